@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.25)
+project(romscope VERSION 0.1.0 LANGUAGES CXX)
+
+# options (each prints its state once at configure time)
+include(cmake/options.cmake)
+romscope_option(ROMSCOPE_BUILD_TESTS "Build the doctest suites" ON)
+romscope_option(ROMSCOPE_BUILD_BENCH "Build romscope_bench (Google Benchmark)" ON)
+romscope_option(ROMSCOPE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+romscope_option(ROMSCOPE_TSAN "Build everything with ThreadSanitizer" OFF)
+romscope_option(ROMSCOPE_WERROR "Treat warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(cmake/warnings.cmake)
+add_subdirectory(third_party)
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(ROMSCOPE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

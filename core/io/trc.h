@@ -1,0 +1,43 @@
+#pragma once
+// TRC marker files (OpenSim's format): tab separated, five header lines, then
+// "Frame#<TAB>Time<TAB>X1<TAB>Y1<TAB>Z1…" rows; empty cells mark a missing sample.
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace romscope {
+
+struct TrcData {
+  double data_rate_hz = 60.0;
+  double camera_rate_hz = 60.0;
+  std::string units = "mm";          // units named in the file header; coordinates are mm
+  std::vector<std::string> labels;   // one per marker
+  std::vector<long> frame_numbers;   // one per frame
+  std::vector<double> times_s;       // one per frame
+  std::vector<double> coords_mm;     // frame-major: [frame][marker][xyz]; NaN where missing
+
+  std::size_t frameCount() const { return times_s.size(); }
+  std::size_t markerCount() const { return labels.size(); }
+  const double* marker(std::size_t frame, std::size_t m) const {
+    return coords_mm.data() + (frame * labels.size() + m) * 3;
+  }
+  bool present(std::size_t frame, std::size_t m) const { return !std::isnan(marker(frame, m)[0]); }
+  std::optional<std::size_t> findLabel(std::string_view label) const;
+};
+
+// Parse TRC text; source names the file in error messages. Throws InputError naming the source
+// and the 1-based line for: empty or truncated input, a header that is not TRC, unknown units,
+// non-numeric or non-finite or out-of-range cells (|x| > 1e6 mm), rows of the wrong width, a
+// marker with only some of X/Y/Z, fewer rows than the header's NumFrames.
+TrcData parseTrc(std::string_view text, const std::string& source);
+TrcData readTrc(const std::filesystem::path& path);  // throws InputError (also if unreadable)
+
+// Write TRC in mm with the given labels; missing samples as empty cells.
+std::string formatTrc(const TrcData& data, const std::string& file_name);
+void writeTrc(const std::filesystem::path& path, const TrcData& data);
+
+}  // namespace romscope

@@ -1,0 +1,3 @@
+romscope_core_library(joints
+  SOURCES catalogue.cpp
+  DEPS romscope::geometry)

@@ -1,0 +1,3 @@
+romscope_core_library(tracking
+  SOURCES carrier.cpp labeling.cpp carrier_check.cpp
+  DEPS romscope::geometry)

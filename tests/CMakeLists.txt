@@ -1,0 +1,59 @@
+# Tests mirror the source tree: tests/core/<folder>/*_test.cpp → romscope_test_<folder>.
+# Each executable runs under CTest; the sanitizer build (ROMSCOPE_SANITIZE) runs the same ones.
+add_library(romscope_doctest_main STATIC doctest_main.cpp)
+target_link_libraries(romscope_doctest_main PUBLIC doctest::doctest)
+target_include_directories(romscope_doctest_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(romscope_doctest_main PUBLIC
+  ROMSCOPE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ROMSCOPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# romscope_test(name DEPS libs... SOURCES files...)
+function(romscope_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_SOURCES)
+    return()
+  endif()
+  add_executable(romscope_test_${name} ${ARG_SOURCES})
+  target_link_libraries(romscope_test_${name} PRIVATE romscope_doctest_main ${ARG_DEPS})
+  romscope_warnings(romscope_test_${name})
+  add_test(NAME ${name} COMMAND romscope_test_${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+endfunction()
+
+file(GLOB geometry_tests CONFIGURE_DEPENDS core/geometry/*_test.cpp)
+file(GLOB tracking_tests CONFIGURE_DEPENDS core/tracking/*_test.cpp)
+file(GLOB joints_tests CONFIGURE_DEPENDS core/joints/*_test.cpp)
+file(GLOB io_tests CONFIGURE_DEPENDS core/io/*_test.cpp)
+file(GLOB measure_tests CONFIGURE_DEPENDS core/measure/*_test.cpp)
+file(GLOB sim_tests CONFIGURE_DEPENDS core/sim/*_test.cpp)
+file(GLOB app_tests CONFIGURE_DEPENDS app/*_test.cpp)
+
+romscope_test(geometry SOURCES ${geometry_tests} DEPS romscope::geometry)
+romscope_test(tracking SOURCES ${tracking_tests} DEPS romscope::tracking)
+romscope_test(joints SOURCES ${joints_tests} DEPS romscope::joints)
+romscope_test(io SOURCES ${io_tests} DEPS romscope::io)
+romscope_test(measure SOURCES ${measure_tests} DEPS romscope::measure romscope::io)
+romscope_test(sim SOURCES ${sim_tests} DEPS romscope::sim romscope::measure)
+romscope_test(app SOURCES ${app_tests} DEPS romscope::core)
+if(TARGET romscope_test_app)
+  target_compile_definitions(romscope_test_app PRIVATE ROMSCOPE_EXE="$<TARGET_FILE:romscope>")
+  add_dependencies(romscope_test_app romscope)
+endif()
+
+# scipy as a live oracle for the Euler decomposition, when Debian's python3-scipy is present
+# (Debian's interpreter first: that is where python3-scipy installs; exit 77 = skipped)
+find_program(ROMSCOPE_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(ROMSCOPE_PYTHON3 NAMES python3)
+if(ROMSCOPE_PYTHON3)
+  add_test(NAME euler_scipy_oracle
+           COMMAND ${ROMSCOPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/core/geometry/euler_scipy_oracle.py
+                   $<TARGET_FILE:romscope_euler_dump>)
+  set_tests_properties(euler_scipy_oracle PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+add_executable(romscope_euler_dump core/geometry/euler_dump.cpp)
+target_link_libraries(romscope_euler_dump PRIVATE romscope::geometry)
+romscope_warnings(romscope_euler_dump)
+
+if(ROMSCOPE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
