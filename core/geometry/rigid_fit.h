@@ -18,7 +18,7 @@ enum class FitSolver { ClosedForm, GaussNewton };
 
 struct FitOptions {
   FitSolver solver = FitSolver::ClosedForm;
-  double gn_step_tolerance = 1e-13;  // stop when |Δ|₁ (rad + mm) falls under this
+  double gn_step_tolerance = 1e-13;  // stop when |Δ|₁ (rad + mm, centred) falls under this
   int gn_max_iterations = 60;        // give up (ok = false) after this many steps
 };
 

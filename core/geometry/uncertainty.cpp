@@ -1,1 +1,38 @@
-// placeholder, replaced by its implementation
+#include "core/geometry/uncertainty.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+
+#include "core/geometry/rotation.h"
+
+namespace romscope {
+
+Eigen::Matrix3d rotationCovariance(std::span<const Eigen::Vector3d> pts, double sigma_mm) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) centroid += p;
+  centroid /= static_cast<double>(pts.size());
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) {
+    const Eigen::Vector3d c = p - centroid;
+    inertia += c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose();
+  }
+  return sigma_mm * sigma_mm * inertia.inverse();
+}
+
+Eigen::Vector3d eulerAngleSd(const EulerSequence& seq, const Eigen::Vector3d& angles,
+                             const Eigen::Matrix3d& body_cov) {
+  const Eigen::Matrix3d M = eulerRateMatrix(seq, angles);
+  Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
+  const double inf = std::numeric_limits<double>::infinity();
+  if (std::abs(lu.determinant()) < 1e-12) {
+    // at gimbal lock only a2 is defined; its axis is e_j in the final frame (a3 = 0)
+    const int j = seq.axes[1];
+    return {inf, std::sqrt(std::max(0.0, body_cov(j, j))) * kDegPerRad, inf};
+  }
+  const Eigen::Matrix3d Minv = lu.inverse();
+  const Eigen::Matrix3d cov = Minv * body_cov * Minv.transpose();
+  return cov.diagonal().cwiseMax(0.0).cwiseSqrt() * kDegPerRad;
+}
+
+}  // namespace romscope
