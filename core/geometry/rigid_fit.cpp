@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 namespace romscope {
@@ -24,25 +25,44 @@ double weightAt(std::span<const double> weights, std::size_t i) {
 Centred centre(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b,
                std::span<const double> w) {
   Centred c;
-  for (std::size_t i = 0; i < a.size(); ++i) {
+  const std::size_t n = a.size();
+  double sw = 0, ma[3] = {0, 0, 0}, mb[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
     const double wi = weightAt(w, i);
-    c.weight += wi;
-    c.model_centroid += wi * a[i];
-    c.measured_centroid += wi * b[i];
+    sw += wi;
+    for (int k = 0; k < 3; ++k) {
+      ma[k] += wi * a[i][k];
+      mb[k] += wi * b[i][k];
+    }
   }
-  if (!(c.weight > 0)) return c;
-  c.model_centroid /= c.weight;
-  c.measured_centroid /= c.weight;
-  double ea = 0, eb = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
+  c.weight = sw;
+  if (!(sw > 0)) return c;
+  for (int k = 0; k < 3; ++k) {
+    ma[k] /= sw;
+    mb[k] /= sw;
+  }
+  double S[3][3] = {}, C[3][3] = {}, ea = 0, eb = 0;
+  for (std::size_t i = 0; i < n; ++i) {
     const double wi = weightAt(w, i);
-    const Eigen::Vector3d ca = a[i] - c.model_centroid;
-    const Eigen::Vector3d cb = b[i] - c.measured_centroid;
-    c.S.noalias() += wi * ca * cb.transpose();
-    c.C.noalias() += wi * ca * ca.transpose();
-    ea += wi * ca.squaredNorm();
-    eb += wi * cb.squaredNorm();
+    const double pa[3] = {a[i][0] - ma[0], a[i][1] - ma[1], a[i][2] - ma[2]};
+    const double pb[3] = {b[i][0] - mb[0], b[i][1] - mb[1], b[i][2] - mb[2]};
+    for (int r = 0; r < 3; ++r) {
+      const double wr = wi * pa[r];
+      for (int k = 0; k < 3; ++k) {
+        S[r][k] += wr * pb[k];
+        C[r][k] += wr * pa[k];
+      }
+      ea += wr * pa[r];
+      eb += wi * pb[r] * pb[r];
+    }
   }
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) {
+      c.S(r, k) = S[r][k];
+      c.C(r, k) = C[r][k];
+    }
+  c.model_centroid = {ma[0], ma[1], ma[2]};
+  c.measured_centroid = {mb[0], mb[1], mb[2]};
   c.energy = 0.5 * (ea + eb);
   return c;
 }
@@ -65,32 +85,61 @@ double det3(double a, double b, double c, double d, double e, double f, double g
   return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
 }
 
-// Null vector of a rank-3 symmetric 4×4 M from the largest of its adjugate columns.
-Eigen::Vector4d adjugateNullVector(const Eigen::Matrix4d& M, double* best_norm) {
-  Eigen::Vector4d best = Eigen::Vector4d::Zero();
-  *best_norm = 0;
-  for (int skip = 0; skip < 4; ++skip) {
-    int r[3], n = 0;
-    for (int k = 0; k < 4; ++k)
-      if (k != skip) r[n++] = k;
-    Eigen::Vector4d v;
-    for (int col = 0; col < 4; ++col) {
-      int c[3], m = 0;
-      for (int k = 0; k < 4; ++k)
-        if (k != col) c[m++] = k;
-      const double d = det3(M(r[0], c[0]), M(r[0], c[1]), M(r[0], c[2]), M(r[1], c[0]),
-                            M(r[1], c[1]), M(r[1], c[2]), M(r[2], c[0]), M(r[2], c[1]),
-                            M(r[2], c[2]));
-      v[col] = (col % 2 == 0) ? d : -d;
-    }
-    const double norm = v.squaredNorm();
-    if (norm > *best_norm) {
-      *best_norm = norm;
-      best = v;
-    }
+// kOthers[k] = the three indices other than k, in order.
+constexpr int kOthers[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+
+double cofactor(const Eigen::Matrix4d& M, int row, int col) {
+  const int* r = kOthers[row];
+  const int* c = kOthers[col];
+  const double d = det3(M(r[0], c[0]), M(r[0], c[1]), M(r[0], c[2]), M(r[1], c[0]), M(r[1], c[1]),
+                        M(r[1], c[2]), M(r[2], c[0]), M(r[2], c[1]), M(r[2], c[2]));
+  return ((row + col) & 1) == 0 ? d : -d;
+}
+
+// Null vector of a rank-3 symmetric 4×4 M: adj(M) = k·q·qᵀ, so the largest diagonal cofactor
+// picks the best-conditioned adjugate column (7 3×3 determinants instead of 16).
+Eigen::Vector4d adjugateNullVector(const Eigen::Matrix4d& M, double* norm) {
+  int best = 0;
+  double diag[4];
+  for (int k = 0; k < 4; ++k) {
+    diag[k] = cofactor(M, k, k);
+    if (std::abs(diag[k]) > std::abs(diag[best])) best = k;
   }
-  *best_norm = std::sqrt(*best_norm);
-  return best;
+  Eigen::Vector4d v;
+  for (int k = 0; k < 4; ++k) v[k] = k == best ? diag[k] : cofactor(M, k, best);
+  *norm = v.norm();
+  return v;
+}
+
+// Largest and smallest root of the characteristic cubic of a PSD 3×3 matrix, by Newton from
+// outside the root interval (monotone there, so no trigonometric closed form is needed).
+void extremeEigenvalues(const Eigen::Matrix3d& C, double* lo, double* hi) {
+  const double tr = C.trace();
+  const double m = C(0, 0) * C(1, 1) - C(0, 1) * C(1, 0) + C(0, 0) * C(2, 2) - C(0, 2) * C(2, 0) +
+                   C(1, 1) * C(2, 2) - C(1, 2) * C(2, 1);
+  const double det = C.determinant();
+  const auto newton = [&](double x) {
+    for (int it = 0; it < 60; ++it) {
+      const double p = ((x - tr) * x + m) * x - det;
+      const double dp = (3 * x - 2 * tr) * x + m;
+      if (dp == 0) break;
+      const double step = p / dp;
+      x -= step;
+      if (std::abs(step) <= 1e-12 * tr) break;
+    }
+    return x;
+  };
+  *hi = newton(tr);
+  *lo = std::max(0.0, newton(0.0));
+}
+
+// sqrt(λmin/λmax) of the inertia tensor tr(C)·I − C, whose eigenvalues are tr − cᵢ.
+double inertiaConditioning(const Eigen::Matrix3d& C) {
+  double lo = 0, hi = 0;
+  extremeEigenvalues(C, &lo, &hi);
+  const double tr = C.trace();
+  const double imin = tr - hi, imax = tr - lo;
+  return imax > 0 ? std::sqrt(std::clamp(imin / imax, 0.0, 1.0)) : 0.0;
 }
 
 void finish(RigidFit& fit, std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b,
@@ -100,14 +149,7 @@ void finish(RigidFit& fit, std::span<const Eigen::Vector3d> a, std::span<const E
   for (std::size_t i = 0; i < a.size(); ++i)
     sum += weightAt(w, i) * (fit.R * a[i] + fit.t - b[i]).squaredNorm();
   fit.rms_mm = std::sqrt(sum / c.weight);
-  // Inertia tensor I = tr(C)·I − C has eigenvalues tr − cᵢ.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(c.C, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
-  const double tr = ev.sum();
-  const double imax = tr - ev[0];
-  const double imin = tr - ev[2];
-  fit.conditioning = imax > 0 ? std::sqrt(std::max(0.0, imin) / imax) : 0.0;
+  fit.conditioning = inertiaConditioning(c.C);
   fit.ill_conditioned = fit.conditioning < kIllConditionedBelow;
 }
 
