@@ -6,6 +6,7 @@
 // σ²·I_c⁻¹ with I_c = Σ(|cᵢ|²I − cᵢcᵢᵀ), the inertia tensor of the centred model points
 // (clinical-rom.md §4). The closed-form fit reaches this bound to first order.
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 
 #include "core/geometry/euler.h"
@@ -14,6 +15,12 @@ namespace romscope {
 
 // Covariance (rad²) of the fitted rotation's body-frame error for per-axis marker noise σ (mm).
 Eigen::Matrix3d rotationCovariance(std::span<const Eigen::Vector3d> model_points, double sigma_mm);
+
+// Covariance (deg²) of the Euler angles given the body-frame covariance (rad²) of R; nullopt at
+// gimbal lock, where a1 and a3 are undefined.
+std::optional<Eigen::Matrix3d> eulerAngleCovariance(const EulerSequence& sequence,
+                                                    const Eigen::Vector3d& angles_rad,
+                                                    const Eigen::Matrix3d& body_covariance);
 
 // Standard deviation (deg) of each Euler angle given the body-frame covariance of R.
 // Returns +inf for the angles that are undefined at gimbal lock.

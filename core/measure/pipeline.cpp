@@ -1,1 +1,195 @@
-// placeholder, replaced by its implementation
+#include "core/measure/pipeline.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/LU>
+
+#include "core/geometry/rotation.h"
+#include "core/geometry/uncertainty.h"
+
+namespace romscope {
+namespace {
+
+// Body-frame covariance of R' = M·R·M (M a reflection): δ' = −M·δ.
+Eigen::Matrix3d mirrorCovariance(const Eigen::Matrix3d& cov) {
+  const Eigen::Matrix3d M = Eigen::Vector3d(1, 1, -1).asDiagonal();
+  return M * cov * M;
+}
+
+}  // namespace
+
+MeasurementPipeline::MeasurementPipeline(PipelineConfig config) : config_(std::move(config)) {
+  sequence_ = config_.preset ? config_.preset->sequence : config_.sequence;
+  const CarrierDefinition* defs[2] = {&config_.distal,
+                                      config_.proximal ? &*config_.proximal : nullptr};
+  for (int k = 0; k < 2; ++k) {
+    if (!defs[k]) continue;
+    const auto& d = *defs[k];
+    if (d.markers_mm.size() < 3 ||
+        d.markers_mm.size() > static_cast<std::size_t>(kMaxCarrierMarkers))
+      throw std::invalid_argument("carrier \"" + d.name + "\" needs 3 to 8 markers");
+    const auto frame = carrierFrame(d.markers_mm);
+    if (!frame)
+      throw std::invalid_argument("carrier \"" + d.name + "\": first three markers are collinear");
+    models_[static_cast<std::size_t>(k)].def = d;
+    models_[static_cast<std::size_t>(k)].frame_in_model = *frame;
+  }
+}
+
+unsigned MeasurementPipeline::visibilityMask(const CarrierObservation& obs) const {
+  unsigned mask = 0;
+  for (int i = 0; i < obs.count; ++i)
+    if (obs.visible[static_cast<std::size_t>(i)]) mask |= 1u << i;
+  return mask;
+}
+
+const Eigen::Matrix3d& MeasurementPipeline::carrierCovariance(int which, unsigned mask) const {
+  const CarrierModel& m = models_[static_cast<std::size_t>(which)];
+  if (!m.cached[mask]) {
+    std::array<Eigen::Vector3d, kMaxCarrierMarkers> pts;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < m.def.markers_mm.size(); ++i)
+      if (mask & (1u << i)) pts[n++] = m.def.markers_mm[i];
+    const std::span<const Eigen::Vector3d> visible(pts.data(), n);
+    // fit error in model coordinates, carried into the carrier frame: Fᵀ·Σ·F
+    const Eigen::Matrix3d cov = rotationCovariance(visible, config_.marker_sigma_mm);
+    m.covariance[mask] = m.frame_in_model.transpose() * cov * m.frame_in_model;
+    m.conditioning[mask] = fitConditioning(visible);
+    m.cached[mask] = true;
+  }
+  return m.covariance[mask];
+}
+
+CarrierPose MeasurementPipeline::solve(int which, const CarrierObservation& obs) const {
+  const CarrierModel& m = models_[static_cast<std::size_t>(which)];
+  CarrierPose pose;
+  std::array<Eigen::Vector3d, kMaxCarrierMarkers> model, measured;
+  std::size_t n = 0;
+  const int count = std::min<int>(obs.count, static_cast<int>(m.def.markers_mm.size()));
+  for (int i = 0; i < count; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!obs.visible[ui] || !obs.position_mm[ui].allFinite()) continue;
+    model[n] = m.def.markers_mm[ui];
+    measured[n] = obs.position_mm[ui];
+    ++n;
+  }
+  pose.visible = static_cast<int>(n);
+  if (n < 3) return pose;
+  FitOptions options;
+  options.solver = config_.solver;
+  const RigidFit fit =
+      fitRigid(std::span(model.data(), n), std::span(measured.data(), n), {}, options);
+  if (!fit.ok) return pose;
+  pose.frame = fit.R * m.frame_in_model;
+  pose.origin_mm = fit.R * m.def.markers_mm[0] + fit.t;
+  pose.rms_mm = fit.rms_mm;
+  pose.conditioning = fit.conditioning;
+  pose.valid = !fit.ill_conditioned;
+  return pose;
+}
+
+void MeasurementPipeline::beginNeutral() {
+  distal_acc_.clear();
+  proximal_acc_.clear();
+}
+
+bool MeasurementPipeline::addNeutral(const CarrierObservation& distal,
+                                     const CarrierObservation* proximal) {
+  const CarrierPose d = solve(0, distal);
+  if (!d.valid) return false;
+  CarrierPose p;
+  if (twoCarrier()) {
+    if (!proximal) return false;
+    p = solve(1, *proximal);
+    if (!p.valid) return false;
+    proximal_acc_.add(p.frame, carrierCovariance(1, visibilityMask(*proximal)));
+  }
+  distal_acc_.add(d.frame, carrierCovariance(0, visibilityMask(distal)));
+  return true;
+}
+
+bool MeasurementPipeline::finishNeutral() {
+  if (distal_acc_.count() == 0) return false;
+  neutral_distal_ = distal_acc_.result();
+  if (twoCarrier()) neutral_proximal_ = proximal_acc_.result();
+  rom_.reset();
+  return true;
+}
+
+std::optional<Eigen::Matrix3d> MeasurementPipeline::jointRotation(const CarrierPose& d,
+                                                                  const CarrierPose* p) const {
+  if (!hasNeutral() || !d.valid) return std::nullopt;
+  if (!twoCarrier()) return neutral_distal_.frame.transpose() * d.frame;  // C0ᵀ·C(t)
+  if (!p || !p->valid) return std::nullopt;
+  // (Cp0ᵀ·Cd0)ᵀ·(Cp(t)ᵀ·Cd(t))
+  return (neutral_proximal_.frame.transpose() * neutral_distal_.frame).transpose() *
+         (p->frame.transpose() * d.frame);
+}
+
+AngleFrame MeasurementPipeline::process(const CarrierObservation& distal,
+                                        const CarrierObservation* proximal, long frame_number,
+                                        double time_s) {
+  AngleFrame out;
+  const CarrierPose d = solve(0, distal);
+  out.visible_distal = d.visible;
+  out.residual_distal_mm = d.rms_mm;
+  out.ill_conditioned = d.visible >= 3 && !d.valid;
+  CarrierPose p;
+  if (twoCarrier() && proximal) {
+    p = solve(1, *proximal);
+    out.visible_proximal = p.visible;
+    out.residual_proximal_mm = p.rms_mm;
+    out.ill_conditioned = out.ill_conditioned || (p.visible >= 3 && !p.valid);
+  }
+  const auto R = jointRotation(d, twoCarrier() ? &p : nullptr);
+  if (!R) return out;
+
+  // body-frame covariance of the joint rotation (first order, see uncertainty.h)
+  Eigen::Matrix3d cov = carrierCovariance(0, visibilityMask(distal));
+  cov += R->transpose() * neutral_distal_.covariance * *R;
+  if (twoCarrier()) {
+    const Eigen::Matrix3d Y = p.frame.transpose() * d.frame;  // Cp(t)ᵀ·Cd(t)
+    cov += Y.transpose() *
+           (carrierCovariance(1, visibilityMask(*proximal)) + neutral_proximal_.covariance) * Y;
+  }
+
+  const bool mirror = config_.preset && config_.preset->mirror;
+  const Eigen::Matrix3d Rd = mirror ? presetRotation(*config_.preset, *R) : *R;
+  if (mirror) cov = mirrorCovariance(cov);
+  const EulerAngles e = decomposeEuler(Rd, sequence_);
+  out.raw_deg = e.deg();
+  out.gimbal_lock = e.gimbal_lock;
+  out.gimbal_margin_deg = e.singularity_margin_rad * kDegPerRad;
+  out.valid = true;
+
+  const auto angle_cov = eulerAngleCovariance(sequence_, e.rad, cov);
+  const double inf = std::numeric_limits<double>::infinity();
+  if (angle_cov) {
+    out.raw_sd_deg = angle_cov->diagonal().cwiseMax(0.0).cwiseSqrt();
+  } else {
+    out.raw_sd_deg = eulerAngleSd(sequence_, e.rad, cov);
+  }
+  if (config_.preset) {
+    out.clinical_deg = clinicalAngles(*config_.preset, out.raw_deg);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto& c = config_.preset->angles[k].coefficient;
+      const Eigen::Vector3d cv(c[0], c[1], c[2]);
+      const auto ki = static_cast<Eigen::Index>(k);
+      if (angle_cov) {
+        out.sd_deg[ki] = std::sqrt(std::max(0.0, cv.dot(*angle_cov * cv)));
+      } else {
+        // at lock only a combination without a1/a3 is defined
+        out.sd_deg[ki] = (cv[0] != 0 || cv[2] != 0) ? inf : out.raw_sd_deg[1];
+      }
+    }
+  } else {
+    out.clinical_deg = out.raw_deg;
+    out.sd_deg = out.raw_sd_deg;
+  }
+  rom_.add(out.clinical_deg, frame_number, time_s);
+  return out;
+}
+
+}  // namespace romscope

@@ -1,1 +1,18 @@
-// placeholder, replaced by its implementation
+#include "core/measure/rom.h"
+
+#include <cmath>
+
+namespace romscope {
+
+void RomCapture::add(const Eigen::Vector3d& angles, long frame, double time_s) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double v = angles[static_cast<Eigen::Index>(k)];
+    if (!std::isfinite(v)) continue;
+    RomExtent& e = extents_[k];
+    if (v < e.min_deg || e.min_frame < 0) e.min_deg = v, e.min_frame = frame, e.min_time_s = time_s;
+    if (v > e.max_deg || e.max_frame < 0) e.max_deg = v, e.max_frame = frame, e.max_time_s = time_s;
+  }
+  ++samples_;
+}
+
+}  // namespace romscope

@@ -1,3 +1,2 @@
-romscope_core_library(sim
-  SOURCES exam_model.cpp
-  DEPS romscope::geometry romscope::tracking romscope::joints)
+romscope_core_library(
+    sim SOURCES exam_model.cpp DEPS romscope::geometry romscope::tracking romscope::joints)

@@ -1,0 +1,46 @@
+#pragma once
+// The command-line subcommands. Each returns the process exit code:
+// 0 success, 1 bad data or runtime failure, 2 usage error.
+#include <optional>
+#include <string>
+
+namespace romscope::app {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitData = 1;
+inline constexpr int kExitUsage = 2;
+
+struct AnalyzeOptions {
+  std::string trc_path;
+  std::string distal;
+  std::optional<std::string> proximal;
+  std::optional<std::string> sequence;
+  std::optional<std::string> joint;
+  std::optional<std::string> side;
+  std::string mode = "isb";  // isb | paper (with --joint)
+  std::optional<int> neutral_frames;
+  std::optional<std::string> carriers_path;
+  std::string output;  // "-" = standard output
+  std::string solver = "closed-form";
+  double noise_mm = 0.25;  // marker noise (3D RMS) for the predicted uncertainty
+};
+int runAnalyze(const AnalyzeOptions& options);
+
+struct AccuracyOptions {
+  bool json = false;
+  double noise_mm = 0.25;
+  int trials = 10;
+  unsigned seed = 20160701;
+};
+int runAccuracy(const AccuracyOptions& options);
+
+struct DemoOptions {
+  std::string joint = "elbow";
+  std::string side = "right";
+  double speed = 1.0;  // 1 = real time; 0 = as fast as possible
+  unsigned seed = 1;
+  double print_hz = 4;  // table rows per second of exam time
+};
+int runDemo(const DemoOptions& options);
+
+}  // namespace romscope::app

@@ -1,0 +1,96 @@
+#include "core/measure/angle_csv.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace romscope {
+
+AngleCsvWriter::AngleCsvWriter(std::FILE* out, const JointPreset* preset, bool two_carrier)
+    : out_(out), preset_(preset), two_carrier_(two_carrier) {
+  buffer_.reserve(1 << 20);
+}
+
+AngleCsvWriter::~AngleCsvWriter() {
+  flush();
+}
+
+std::vector<std::string> AngleCsvWriter::columns() const {
+  std::vector<std::string> c = {"frame",      "time_s",     "angle1_deg",
+                                "angle2_deg", "angle3_deg", "valid"};
+  if (preset_)
+    for (const auto& a : preset_->angles) c.push_back(a.column);
+  for (const char* s : {"gimbal_lock", "gimbal_margin_deg", "sd1_deg", "sd2_deg", "sd3_deg"})
+    c.push_back(s);
+  if (preset_)
+    for (const auto& a : preset_->angles)
+      c.push_back(a.column.substr(0, a.column.size() - 4) + "_sd_deg");
+  c.push_back("residual_distal_mm");
+  c.push_back("visible_distal");
+  if (two_carrier_) {
+    c.push_back("residual_proximal_mm");
+    c.push_back("visible_proximal");
+  }
+  return c;
+}
+
+void AngleCsvWriter::writeHeader() {
+  const auto cols = columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (i) buffer_ += ',';
+    buffer_ += cols[i];
+  }
+  buffer_ += '\n';
+}
+
+void AngleCsvWriter::number(double v, int decimals) {
+  if (!std::isfinite(v)) {
+    if (std::isinf(v)) buffer_ += v > 0 ? "inf" : "-inf";
+    return;  // NaN: empty cell
+  }
+  char tmp[64];
+  const auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::fixed, decimals);
+  buffer_.append(tmp, r.ptr);
+}
+
+void AngleCsvWriter::writeRow(long frame, double time_s, const AngleFrame& a) {
+  char tmp[32];
+  buffer_.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, frame).ptr);
+  buffer_ += ',';
+  char t[64];
+  buffer_.append(t, std::to_chars(t, t + sizeof t, time_s).ptr);  // shortest exact form
+  const auto cell = [&](double v, int decimals) {
+    buffer_ += ',';
+    number(v, decimals);
+  };
+  const auto blank = [&] { buffer_ += ','; };
+  for (int k = 0; k < 3; ++k) a.valid ? cell(a.raw_deg[k], 4) : blank();
+  buffer_ += a.valid ? ",1" : ",0";
+  if (preset_)
+    for (int k = 0; k < 3; ++k) a.valid ? cell(a.clinical_deg[k], 4) : blank();
+  buffer_ += a.valid ? (a.gimbal_lock ? ",1" : ",0") : ",";
+  a.valid ? cell(a.gimbal_margin_deg, 3) : blank();
+  for (int k = 0; k < 3; ++k) a.valid ? cell(a.raw_sd_deg[k], 4) : blank();
+  if (preset_)
+    for (int k = 0; k < 3; ++k) a.valid ? cell(a.sd_deg[k], 4) : blank();
+  a.visible_distal >= 3 ? cell(a.residual_distal_mm, 4) : blank();
+  buffer_ += ',';
+  buffer_.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, a.visible_distal).ptr);
+  if (two_carrier_) {
+    a.visible_proximal >= 3 ? cell(a.residual_proximal_mm, 4) : blank();
+    buffer_ += ',';
+    buffer_.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, a.visible_proximal).ptr);
+  }
+  buffer_ += '\n';
+  if (buffer_.size() > (1 << 20) - 4096) flush();
+}
+
+bool AngleCsvWriter::flush() {
+  if (!buffer_.empty() && out_) {
+    if (std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size()) failed_ = true;
+    buffer_.clear();
+  }
+  if (out_ && std::fflush(out_) != 0) failed_ = true;
+  return !failed_;
+}
+
+}  // namespace romscope

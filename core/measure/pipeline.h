@@ -1,0 +1,100 @@
+#pragma once
+// The one measurement pipeline for every source (TRC file, emulator, tracker, recording):
+// configure → capture neutral → per frame: carrier poses → joint rotation → Euler angles,
+// clinical angles, validity, gimbal flag, residuals, predicted uncertainty → ROM capture.
+#include <array>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "core/geometry/euler.h"
+#include "core/geometry/rigid_fit.h"
+#include "core/joints/catalogue.h"
+#include "core/measure/neutral.h"
+#include "core/measure/rom.h"
+#include "core/tracking/carrier.h"
+
+namespace romscope {
+
+struct PipelineConfig {
+  EulerSequence sequence;                     // used when no preset is given
+  std::optional<JointPreset> preset;          // joint/side: sequence, mirroring, clinical names
+  CarrierDefinition distal;                   // the moving segment's carrier
+  std::optional<CarrierDefinition> proximal;  // set: two-carrier mode; unset: single-carrier
+  FitSolver solver = FitSolver::ClosedForm;
+  double marker_sigma_mm = perAxisSigmaDefault();  // per-axis noise for predicted uncertainty
+  static double perAxisSigmaDefault() { return 0.25 / 1.7320508075688772; }  // 0.25 mm 3D RMS
+};
+
+// One processed frame; a fixed-size record on the hot path.
+struct AngleFrame {
+  Eigen::Vector3d raw_deg = Eigen::Vector3d::Zero();  // a1, a2, a3 of the sequence
+  Eigen::Vector3d clinical_deg =
+      Eigen::Vector3d::Zero();  // preset's clinical angles (= raw without preset)
+  Eigen::Vector3d sd_deg = Eigen::Vector3d::Zero();      // predicted SD of clinical_deg
+  Eigen::Vector3d raw_sd_deg = Eigen::Vector3d::Zero();  // predicted SD of raw_deg
+  double residual_distal_mm = 0;
+  double residual_proximal_mm = 0;
+  double gimbal_margin_deg = 0;  // distance of a2 from its singular value
+  int visible_distal = 0;
+  int visible_proximal = 0;
+  bool valid = false;  // every carrier has ≥ 3 markers and a neutral exists
+  bool gimbal_lock = false;
+  bool ill_conditioned = false;  // a carrier's visible markers are near collinear
+};
+static_assert(sizeof(AngleFrame) <= 256, "AngleFrame is a hot-path record");
+
+class MeasurementPipeline {
+ public:
+  explicit MeasurementPipeline(PipelineConfig config);
+
+  const PipelineConfig& config() const { return config_; }
+  const EulerSequence& sequence() const { return sequence_; }
+  bool twoCarrier() const { return config_.proximal.has_value(); }
+
+  // Pose of one carrier from its observed markers (uses every visible marker).
+  CarrierPose solveDistal(const CarrierObservation& obs) const { return solve(0, obs); }
+  CarrierPose solveProximal(const CarrierObservation& obs) const { return solve(1, obs); }
+
+  // Neutral capture: feed still frames, then finish. Frames where a needed carrier is invalid are
+  // skipped (returns false). finishNeutral() returns false if no frame was usable.
+  void beginNeutral();
+  bool addNeutral(const CarrierObservation& distal, const CarrierObservation* proximal = nullptr);
+  bool finishNeutral();
+  int neutralFrames() const { return distal_acc_.count(); }
+  const NeutralPose& neutralDistal() const { return neutral_distal_; }
+  const NeutralPose& neutralProximal() const { return neutral_proximal_; }
+  bool hasNeutral() const { return neutral_distal_.valid(); }
+
+  // One frame. Valid frames also update the ROM capture.
+  AngleFrame process(const CarrierObservation& distal, const CarrierObservation* proximal,
+                     long frame_number = 0, double time_s = 0);
+  // Joint rotation from two poses (no ROM update); nullopt without a neutral.
+  std::optional<Eigen::Matrix3d> jointRotation(const CarrierPose& distal,
+                                               const CarrierPose* proximal) const;
+
+  const RomCapture& rom() const { return rom_; }  // of clinical_deg
+  void resetRom() { rom_.reset(); }
+
+ private:
+  struct CarrierModel {
+    CarrierDefinition def;
+    Eigen::Matrix3d frame_in_model = Eigen::Matrix3d::Identity();  // carrier axes, model coords
+    // body-frame covariance of the carrier frame per visibility mask, filled lazily
+    mutable std::array<Eigen::Matrix3d, 1 << kMaxCarrierMarkers> covariance{};
+    mutable std::array<bool, 1 << kMaxCarrierMarkers> cached{};
+    mutable std::array<double, 1 << kMaxCarrierMarkers> conditioning{};
+  };
+  CarrierPose solve(int which, const CarrierObservation& obs) const;
+  const Eigen::Matrix3d& carrierCovariance(int which, unsigned mask) const;
+  unsigned visibilityMask(const CarrierObservation& obs) const;
+
+  PipelineConfig config_;
+  EulerSequence sequence_;
+  std::array<CarrierModel, 2> models_;
+  NeutralAccumulator distal_acc_, proximal_acc_;
+  NeutralPose neutral_distal_, neutral_proximal_;
+  RomCapture rom_;
+};
+
+}  // namespace romscope
