@@ -10,6 +10,7 @@
 // second-best assignments score within the ambiguity margin is flagged ambiguous.
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,7 +20,7 @@
 namespace romscope {
 
 struct LabelingOptions {
-  double distance_tolerance_mm = 3.0;  // a pairwise distance may differ this much from definition
+  double distance_tolerance_mm = 2.0;  // a pairwise distance may differ this much (≈10σ at 0.25 mm)
   double continuity_gate_mm = 20.0;    // max marker travel between frames for the continuity path
   double ambiguity_margin = 0.5;       // second-best/best score ratio below 1/(this) → ambiguous
   bool use_continuity = true;
@@ -58,6 +59,36 @@ class StrayLabeler {
   const std::vector<CarrierDefinition>& carriers() const { return carriers_; }
 
  private:
+  // One assignment of strays to a carrier's definition markers.
+  struct Assignment {
+    std::array<int, kMaxCarrierMarkers> stray{};  // −1 = missing
+    double error = 0;                             // Σ (measured − definition distance)², mm²
+    double cost = 0;                              // error + missing-marker penalties
+    int pairs = 0;                                // assigned pairs summed in error
+    int visible = 0;
+    std::uint64_t used = 0;  // bit s: stray s is assigned
+    bool found = false;
+  };
+  // A non-coplanar quadruple of definition markers and the sign of its triple product.
+  struct Quad {
+    std::array<std::int8_t, 4> m{};
+    std::int8_t sign = 0;
+  };
+  struct Search;  // backtracking state (labeling.cpp)
+
+  void computeDistances(std::span<const Eigen::Vector3d> strays);
+  Assignment search(int carrier, std::span<const Eigen::Vector3d> strays, std::uint64_t allowed,
+                    double bound, const Assignment* distinct_from) const;
+  void descend(Search& s, int marker, std::uint64_t used, int missing, double error,
+               int pairs) const;
+  void leaf(Search& s, std::uint64_t used, int missing, double error, int pairs) const;
+  int handedness(int carrier, const std::array<int, kMaxCarrierMarkers>& stray,
+                 std::span<const Eigen::Vector3d> strays) const;
+  bool continuity(int carrier, std::span<const Eigen::Vector3d> strays, std::uint64_t taken,
+                  Assignment& out) const;
+  void resolveConflicts(std::span<const int> pending, std::span<const Eigen::Vector3d> strays,
+                        std::uint64_t allowed, std::array<Assignment, kMaxCarriers>& chosen) const;
+
   std::vector<CarrierDefinition> carriers_;
   LabelingOptions options_;
   // per carrier: definition distance matrix and the previous frame's marker positions
@@ -66,6 +97,17 @@ class StrayLabeler {
   std::array<std::array<Eigen::Vector3d, kMaxCarrierMarkers>, kMaxCarriers> previous_{};
   std::array<std::array<bool, kMaxCarrierMarkers>, kMaxCarriers> previous_seen_{};
   std::array<bool, kMaxCarriers> has_previous_{};
+  std::array<bool, kMaxCarriers> previous_ambiguous_{};  // continuity inherits the identity
+  // accepted squared-distance window per definition pair: [(d − tol)², (d + tol)²]
+  std::array<std::array<std::array<double, kMaxCarrierMarkers>, kMaxCarrierMarkers>, kMaxCarriers>
+      low2_{}, high2_{};
+  std::array<int, kMaxCarriers> count_{};
+  // robust non-coplanar quadruples per carrier, most robust first (C(8,4) = 70 at most)
+  std::array<std::array<Quad, 70>, kMaxCarriers> quads_{};
+  std::array<int, kMaxCarriers> quad_count_{};
+  double penalty_ = 0;  // cost of one missing marker, mm²
+  // per-frame scratch (no allocation in label()): squared stray pairwise distances
+  std::array<std::array<double, kMaxStrays>, kMaxStrays> stray_d2_{};
 };
 
 // Warnings for a carrier definition that cannot be labeled reliably: two pairwise distances
@@ -73,6 +115,6 @@ class StrayLabeler {
 // (symmetry: equilateral, square, mirror-symmetric layouts), collinear first three markers,
 // markers closer than 10 mm. Empty when the definition is sound.
 std::vector<std::string> checkCarrierDefinition(const CarrierDefinition& carrier,
-                                                double distance_tolerance_mm = 3.0);
+                                                double distance_tolerance_mm = 2.0);
 
 }  // namespace romscope
