@@ -69,7 +69,7 @@ EulerAngles decomposeEuler(const Eigen::Matrix3d& R, const EulerSequence& seq) {
     // Cardan R = Ri(a1)·Rj(a2)·Rk(a3): R[i][k] = s·sin a2, with s the parity of (i, j, k).
     const int k = seq.axes[2];
     const double s = parity(i, j);
-    const double a2 = std::atan2(s * R(i, k), std::hypot(R(i, i), R(i, j)));
+    const double a2 = std::atan2(s * R(i, k), std::sqrt(R(i, i) * R(i, i) + R(i, j) * R(i, j)));
     const double margin = kPi / 2 - std::abs(a2);
     out.singularity_margin_rad = margin;
     if (margin < kGimbalLockTolerance) {
@@ -83,7 +83,7 @@ EulerAngles decomposeEuler(const Eigen::Matrix3d& R, const EulerSequence& seq) {
     // Proper Euler R = Ri(a1)·Rj(a2)·Ri(a3); m is the unused axis, s the parity of (i, j, m).
     const int m = 3 - i - j;
     const double s = parity(i, j);
-    const double a2 = std::atan2(std::hypot(R(i, j), R(i, m)), R(i, i));
+    const double a2 = std::atan2(std::sqrt(R(i, j) * R(i, j) + R(i, m) * R(i, m)), R(i, i));
     const double margin = std::min(a2, kPi - a2);
     out.singularity_margin_rad = margin;
     if (margin < kGimbalLockTolerance) {

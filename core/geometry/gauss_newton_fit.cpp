@@ -37,7 +37,7 @@ Eigen::Matrix3d initialRotation(std::span<const Eigen::Vector3d> a,
 RigidFit fitRigidGaussNewton(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b,
                              std::span<const double> w, const FitOptions& options) {
   // conditioning, validity and the residual come from the same code as the closed form
-  RigidFit fit = fitRigidClosedForm(a, b, w);
+  RigidFit fit = fitRigidClosedForm(a, b, w, options.compute_conditioning);
   if (!fit.ok) return fit;
   const auto weight = [&](std::size_t i) { return w.empty() ? 1.0 : w[i]; };
 

@@ -143,12 +143,16 @@ double inertiaConditioning(const Eigen::Matrix3d& C) {
 }
 
 void finish(RigidFit& fit, std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b,
-            std::span<const double> w, const Centred& c) {
+            std::span<const double> w, const Centred& c, bool conditioning) {
   fit.t = c.measured_centroid - fit.R * c.model_centroid;
   double sum = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
     sum += weightAt(w, i) * (fit.R * a[i] + fit.t - b[i]).squaredNorm();
   fit.rms_mm = std::sqrt(sum / c.weight);
+  if (!conditioning) {
+    fit.ill_conditioned = false;  // not computed: the caller knows the model's conditioning
+    return;
+  }
   fit.conditioning = inertiaConditioning(c.C);
   fit.ill_conditioned = fit.conditioning < kIllConditionedBelow;
 }
@@ -165,7 +169,7 @@ bool validInput(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vecto
 }  // namespace
 
 RigidFit fitRigidClosedForm(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b,
-                            std::span<const double> w) {
+                            std::span<const double> w, bool conditioning) {
   RigidFit fit;
   if (!validInput(a, b, w)) return fit;
   const Centred c = centre(a, b, w);
@@ -200,7 +204,7 @@ RigidFit fitRigidClosedForm(std::span<const Eigen::Vector3d> a, std::span<const 
   q.normalize();
   fit.R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
   fit.ok = true;
-  finish(fit, a, b, w, c);
+  finish(fit, a, b, w, c, conditioning);
   return fit;
 }
 
@@ -208,7 +212,7 @@ RigidFit fitRigid(std::span<const Eigen::Vector3d> model, std::span<const Eigen:
                   std::span<const double> weights, const FitOptions& options) {
   if (options.solver == FitSolver::GaussNewton)
     return fitRigidGaussNewton(model, measured, weights, options);
-  return fitRigidClosedForm(model, measured, weights);
+  return fitRigidClosedForm(model, measured, weights, options.compute_conditioning);
 }
 
 double fitConditioning(std::span<const Eigen::Vector3d> points, std::span<const double> weights) {
@@ -217,7 +221,7 @@ double fitConditioning(std::span<const Eigen::Vector3d> points, std::span<const 
   const Centred c = centre(points, points, weights);
   if (!(c.weight > 0)) return 0.0;
   fit.R.setIdentity();
-  finish(fit, points, points, weights, c);
+  finish(fit, points, points, weights, c, true);
   return fit.conditioning;
 }
 

@@ -20,6 +20,9 @@ struct FitOptions {
   FitSolver solver = FitSolver::ClosedForm;
   double gn_step_tolerance = 1e-13;  // stop when |Δ|₁ (rad + mm, centred) falls under this
   int gn_max_iterations = 60;        // give up (ok = false) after this many steps
+  // false: skip the conditioning (it depends on the model points only, so a caller fitting the
+  // same carrier every frame computes it once with fitConditioning())
+  bool compute_conditioning = true;
 };
 
 // Conditioning below this (see RigidFit::conditioning) means near-collinear markers.
@@ -41,7 +44,7 @@ RigidFit fitRigid(std::span<const Eigen::Vector3d> model, std::span<const Eigen:
 
 RigidFit fitRigidClosedForm(std::span<const Eigen::Vector3d> model,
                             std::span<const Eigen::Vector3d> measured,
-                            std::span<const double> weights = {});
+                            std::span<const double> weights = {}, bool compute_conditioning = true);
 
 RigidFit fitRigidGaussNewton(std::span<const Eigen::Vector3d> model,
                              std::span<const Eigen::Vector3d> measured,

@@ -40,8 +40,10 @@ MeasurementPipeline::MeasurementPipeline(PipelineConfig config) : config_(std::m
 
 unsigned MeasurementPipeline::visibilityMask(const CarrierObservation& obs) const {
   unsigned mask = 0;
-  for (int i = 0; i < obs.count; ++i)
-    if (obs.visible[static_cast<std::size_t>(i)]) mask |= 1u << i;
+  for (int i = 0; i < obs.count && i < kMaxCarrierMarkers; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (obs.visible[ui] && obs.position_mm[ui].allFinite()) mask |= 1u << i;
+  }
   return mask;
 }
 
@@ -67,26 +69,30 @@ CarrierPose MeasurementPipeline::solve(int which, const CarrierObservation& obs)
   CarrierPose pose;
   std::array<Eigen::Vector3d, kMaxCarrierMarkers> model, measured;
   std::size_t n = 0;
+  unsigned mask = 0;
   const int count = std::min<int>(obs.count, static_cast<int>(m.def.markers_mm.size()));
   for (int i = 0; i < count; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!obs.visible[ui] || !obs.position_mm[ui].allFinite()) continue;
     model[n] = m.def.markers_mm[ui];
     measured[n] = obs.position_mm[ui];
+    mask |= 1u << i;
     ++n;
   }
   pose.visible = static_cast<int>(n);
   if (n < 3) return pose;
   FitOptions options;
   options.solver = config_.solver;
+  options.compute_conditioning = false;  // a property of the visible model points: cached
+  carrierCovariance(which, mask);        // fills that cache
   const RigidFit fit =
       fitRigid(std::span(model.data(), n), std::span(measured.data(), n), {}, options);
   if (!fit.ok) return pose;
   pose.frame = fit.R * m.frame_in_model;
   pose.origin_mm = fit.R * m.def.markers_mm[0] + fit.t;
   pose.rms_mm = fit.rms_mm;
-  pose.conditioning = fit.conditioning;
-  pose.valid = !fit.ill_conditioned;
+  pose.conditioning = m.conditioning[mask];
+  pose.valid = pose.conditioning >= kIllConditionedBelow;
   return pose;
 }
 
