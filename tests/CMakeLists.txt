@@ -57,3 +57,8 @@ romscope_warnings(romscope_euler_dump)
 if(ROMSCOPE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# synthetic TRC files for timing `romscope analyze` (README "Measured figures")
+add_executable(romscope_make_trc tools/make_trc.cpp)
+target_link_libraries(romscope_make_trc PRIVATE romscope::io)
+romscope_warnings(romscope_make_trc)
