@@ -1,0 +1,112 @@
+// Tests core/sim/exam_model.cpp end to end: simulated strays → labeling → pipeline → angles equal
+// to the simulator's ground truth within the predicted noise, on both sides.
+#include "core/sim/exam_model.h"
+
+#include <cmath>
+
+#include <doctest/doctest.h>
+
+#include "core/io/carrier_json.h"
+#include "core/measure/pipeline.h"
+#include "core/tracking/labeling.h"
+
+using namespace romscope;
+
+namespace {
+
+struct ExamOutcome {
+  long valid = 0, frames = 0;
+  double worst_sigma = 0;
+  RomCapture rom;
+};
+
+ExamOutcome runExam(Joint joint, Side side) {
+  ExamConfig cfg;
+  cfg.joint = joint;
+  cfg.side = side;
+  cfg.seed = 77;
+  ExamSimulator sim(cfg);
+  PipelineConfig pc;
+  pc.preset = jointPreset(joint, side);
+  pc.proximal = cfg.proximal;
+  pc.distal = cfg.distal;
+  MeasurementPipeline pipeline(pc);
+  StrayLabeler labeler({cfg.proximal, cfg.distal});
+  SimFrame f;
+  ExamOutcome out;
+  const long neutral = 100;
+  pipeline.beginNeutral();
+  while (sim.next(&f)) {
+    const std::span<const Eigen::Vector3d> strays(f.strays.data(),
+                                                  static_cast<std::size_t>(f.stray_count));
+    const auto labels = labeler.label(strays);
+    const auto prox = labeler.observation(labels, 0, strays);
+    const auto dist = labeler.observation(labels, 1, strays);
+    if (f.frame <= neutral) {
+      pipeline.addNeutral(dist, &prox);
+      if (f.frame == neutral) REQUIRE(pipeline.finishNeutral());
+      continue;
+    }
+    const AngleFrame a = pipeline.process(dist, &prox, f.frame, f.time_s);
+    ++out.frames;
+    if (!a.valid) continue;
+    ++out.valid;
+    for (int k = 0; k < 3; ++k)
+      if (std::isfinite(a.sd_deg[k]))
+        out.worst_sigma = std::max(
+            out.worst_sigma, std::abs(a.clinical_deg[k] - f.truth_clinical_deg[k]) / a.sd_deg[k]);
+  }
+  out.rom = pipeline.rom();
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "simulated elbow exam: every frame valid, angles within the predicted noise of the truth") {
+  for (Side side : {Side::Right, Side::Left}) {
+    const ExamOutcome r = runExam(Joint::Elbow, side);
+    CHECK(r.valid == r.frames);  // the occluded marker leaves 3 of 4
+    CHECK(r.worst_sigma < 5.0);
+    // 90 % of the normal ranges: flexion 135°, pronation and supination 72°
+    CHECK(r.rom.extents()[0].max_deg == doctest::Approx(135).epsilon(0.01));
+    CHECK(r.rom.extents()[2].max_deg == doctest::Approx(72).epsilon(0.02));
+    CHECK(r.rom.extents()[2].min_deg == doctest::Approx(-72).epsilon(0.02));
+  }
+}
+
+TEST_CASE("simulated exams of the lower limb follow the same chain") {
+  for (Joint j : {Joint::Knee, Joint::Hip, Joint::Ankle}) {
+    const ExamOutcome r = runExam(j, Side::Left);
+    INFO(jointName(j));
+    CHECK(r.valid >= r.frames - 2);
+    CHECK(r.worst_sigma < 5.0);
+    CHECK(r.rom.extents()[0].range_deg() > 30);
+  }
+}
+
+TEST_CASE("the committed default carriers are the simulator's and pass the definition check") {
+  const auto defs = loadCarriersJson(std::string(ROMSCOPE_ASSETS_DIR) + "/carriers/default.json");
+  REQUIRE(defs.size() == 2);
+  const CarrierDefinition expected[2] = {ExamConfig::defaultProximalCarrier(),
+                                         ExamConfig::defaultDistalCarrier()};
+  for (int k = 0; k < 2; ++k) {
+    CHECK(defs[k].name == expected[k].name);
+    REQUIRE(defs[k].markers_mm.size() == expected[k].markers_mm.size());
+    for (std::size_t i = 0; i < defs[k].markers_mm.size(); ++i)
+      CHECK((defs[k].markers_mm[i] - expected[k].markers_mm[i]).norm() < 1e-12);
+    CHECK(checkCarrierDefinition(defs[k]).empty());
+  }
+}
+
+TEST_CASE("the simulator is repeatable for a seed") {
+  ExamConfig cfg;
+  ExamSimulator a(cfg), b(cfg);
+  SimFrame fa, fb;
+  for (int k = 0; k < 200; ++k) {
+    REQUIRE(a.next(&fa));
+    REQUIRE(b.next(&fb));
+    REQUIRE(fa.stray_count == fb.stray_count);
+    for (int i = 0; i < fa.stray_count; ++i) CHECK(fa.strays[i] == fb.strays[i]);
+  }
+}
