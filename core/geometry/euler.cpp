@@ -1,8 +1,9 @@
 #include "core/geometry/euler.h"
 
-#include <Eigen/Geometry>
 #include <cctype>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "core/geometry/rotation.h"
 
@@ -10,10 +11,14 @@ namespace romscope {
 namespace {
 
 // (−π, π]: atan2 may return −π exactly; the contract's interval is open there.
-double wrapHalfOpen(double a) { return a <= -kPi ? a + 2 * kPi : a; }
+double wrapHalfOpen(double a) {
+  return a <= -kPi ? a + 2 * kPi : a;
+}
 
 // +1 when (a, b, c) is a cyclic permutation of (X, Y, Z), −1 otherwise.
-double parity(int a, int b) { return ((b - a + 3) % 3) == 1 ? 1.0 : -1.0; }
+double parity(int a, int b) {
+  return ((b - a + 3) % 3) == 1 ? 1.0 : -1.0;
+}
 
 }  // namespace
 
@@ -50,7 +55,9 @@ const std::array<EulerSequence, 12>& allEulerSequences() {
   return all;
 }
 
-Eigen::Vector3d EulerAngles::deg() const { return rad * kDegPerRad; }
+Eigen::Vector3d EulerAngles::deg() const {
+  return rad * kDegPerRad;
+}
 
 Eigen::Matrix3d axisRotation(int axis, double angle_rad) {
   return Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::Unit(axis)).toRotationMatrix();

@@ -5,11 +5,12 @@
 // "ZYX" means R = Rz(a1)·Ry(a2)·Rx(a3). Ranges: a1, a3 in (−180°, 180°]; a2 in [−90°, 90°]
 // (Cardan) or [0°, 180°] (proper Euler). At gimbal lock a3 = 0, a1 carries the whole rotation and
 // the result is flagged. Same numbers as scipy's Rotation.as_euler(upper-case sequence).
-#include <Eigen/Core>
 #include <array>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include <Eigen/Core>
 
 namespace romscope {
 

@@ -1,9 +1,10 @@
 // The seed paper's solver: Gauss–Newton on rotation + translation, stopped on the 1-norm of the
 // parameter step. Started from the triad of the first three non-collinear markers so that it
 // converges to the global least-squares minimum like the closed form.
+#include <cmath>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
-#include <cmath>
 
 #include "core/geometry/rigid_fit.h"
 #include "core/geometry/rotation.h"

@@ -1,10 +1,11 @@
 #include "core/geometry/rigid_fit.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <algorithm>
-#include <cmath>
 
 namespace romscope {
 namespace {

@@ -9,8 +9,9 @@
 //    returned (the reflection guard is built into the method).
 //  - GaussNewton: the seed paper's iteration on rotation + translation, stopped when the 1-norm of
 //    the parameter step falls under a threshold. Kept for reproduction and cross-checking.
-#include <Eigen/Core>
 #include <span>
+
+#include <Eigen/Core>
 
 namespace romscope {
 
@@ -31,11 +32,11 @@ inline constexpr double kIllConditionedBelow = 0.1;
 struct RigidFit {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // model → measured rotation
   Eigen::Vector3d t = Eigen::Vector3d::Zero();      // model → measured translation (mm)
-  double rms_mm = 0.0;       // weighted RMS distance between R·model + t and measured
-  double conditioning = 0;   // sqrt(λmin/λmax) of the model's inertia tensor: 1 ideal, 0 collinear
+  double rms_mm = 0.0;      // weighted RMS distance between R·model + t and measured
+  double conditioning = 0;  // sqrt(λmin/λmax) of the model's inertia tensor: 1 ideal, 0 collinear
   bool ill_conditioned = true;  // conditioning < kIllConditionedBelow
-  bool ok = false;           // false: fewer than 3 points, zero weight, or no convergence
-  int iterations = 0;        // Newton (closed form) or Gauss–Newton steps taken
+  bool ok = false;              // false: fewer than 3 points, zero weight, or no convergence
+  int iterations = 0;           // Newton (closed form) or Gauss–Newton steps taken
 };
 
 // model and measured have the same length (≥ 3); weights empty or the same length, ≥ 0.
@@ -51,6 +52,7 @@ RigidFit fitRigidGaussNewton(std::span<const Eigen::Vector3d> model,
                              std::span<const double> weights, const FitOptions& options);
 
 // Inertia-tensor conditioning of a point set: sqrt(λmin/λmax) of Σ w(|c|²I − ccᵀ), c centred.
-double fitConditioning(std::span<const Eigen::Vector3d> points, std::span<const double> weights = {});
+double fitConditioning(std::span<const Eigen::Vector3d> points,
+                       std::span<const double> weights = {});
 
 }  // namespace romscope

@@ -1,8 +1,9 @@
 #include "core/geometry/rotation.h"
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
-#include <cmath>
 
 namespace romscope {
 
@@ -27,8 +28,8 @@ Eigen::Vector3d logSO3(const Eigen::Matrix3d& R) {
 double rotationAngleBetween(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {
   const Eigen::Matrix3d D = A.transpose() * B;
   const Eigen::Vector3d s(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1));
-  const double sin2 = s.norm();           // 2·sin θ
-  const double cos2 = D.trace() - 1.0;    // 2·cos θ
+  const double sin2 = s.norm();         // 2·sin θ
+  const double cos2 = D.trace() - 1.0;  // 2·cos θ
   return std::atan2(sin2, cos2);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Small rotation helpers shared by the fit, the averaging and the uncertainty model.
-#include <Eigen/Core>
 #include <span>
+
+#include <Eigen/Core>
 
 namespace romscope {
 

@@ -1,9 +1,10 @@
 #include "core/geometry/uncertainty.h"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include <Eigen/LU>
 
 #include "core/geometry/rotation.h"
 

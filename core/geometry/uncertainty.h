@@ -5,9 +5,10 @@
 // error δθ (small rotation in the model frame, R̂ = R·exp([δθ]×)) has covariance
 // σ²·I_c⁻¹ with I_c = Σ(|cᵢ|²I − cᵢcᵢᵀ), the inertia tensor of the centred model points
 // (clinical-rom.md §4). The closed-form fit reaches this bound to first order.
-#include <Eigen/Core>
 #include <optional>
 #include <span>
+
+#include <Eigen/Core>
 
 #include "core/geometry/euler.h"
 
@@ -28,6 +29,8 @@ Eigen::Vector3d eulerAngleSd(const EulerSequence& sequence, const Eigen::Vector3
                              const Eigen::Matrix3d& body_covariance);
 
 // Per-axis σ (mm) from a 3D RMS figure (e.g. NDI's 0.25 mm volumetric RMS): σ = rms/√3.
-inline double perAxisSigma(double rms3d_mm) { return rms3d_mm / 1.7320508075688772; }
+inline double perAxisSigma(double rms3d_mm) {
+  return rms3d_mm / 1.7320508075688772;
+}
 
 }  // namespace romscope

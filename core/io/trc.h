@@ -14,11 +14,11 @@ namespace romscope {
 struct TrcData {
   double data_rate_hz = 60.0;
   double camera_rate_hz = 60.0;
-  std::string units = "mm";          // units named in the file header; coordinates are mm
-  std::vector<std::string> labels;   // one per marker
-  std::vector<long> frame_numbers;   // one per frame
-  std::vector<double> times_s;       // one per frame
-  std::vector<double> coords_mm;     // frame-major: [frame][marker][xyz]; NaN where missing
+  std::string units = "mm";         // units named in the file header; coordinates are mm
+  std::vector<std::string> labels;  // one per marker
+  std::vector<long> frame_numbers;  // one per frame
+  std::vector<double> times_s;      // one per frame
+  std::vector<double> coords_mm;    // frame-major: [frame][marker][xyz]; NaN where missing
 
   std::size_t frameCount() const { return times_s.size(); }
   std::size_t markerCount() const { return labels.size(); }

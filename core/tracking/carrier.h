@@ -1,11 +1,12 @@
 #pragma once
 // A carrier: a rigid set of marker balls strapped to one limb segment (design.md "Carrier frame").
-#include <Eigen/Core>
 #include <array>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace romscope {
 

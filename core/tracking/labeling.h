@@ -8,12 +8,13 @@
 // unassigned. Mirror images are rejected (a proper rotation must map definition to strays).
 // Carriers are assigned jointly so that no stray serves two carriers. A carrier whose best and
 // second-best assignments score within the ambiguity margin is flagged ambiguous.
-#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "core/tracking/carrier.h"
 
@@ -21,8 +22,8 @@ namespace romscope {
 
 struct LabelingOptions {
   double distance_tolerance_mm = 2.0;  // a pairwise distance may differ this much (≈10σ at 0.25 mm)
-  double continuity_gate_mm = 20.0;    // max marker travel between frames for the continuity path
-  double ambiguity_margin = 0.5;       // second-best/best score ratio below 1/(this) → ambiguous
+  double continuity_gate_mm = 20.0;  // max marker travel between frames for the continuity path
+  double ambiguity_margin = 0.5;     // second-best/best score ratio below 1/(this) → ambiguous
   bool use_continuity = true;
 };
 

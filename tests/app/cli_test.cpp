@@ -1,10 +1,5 @@
 // Tests the romscope command line as a user runs it (app/): the analyze contract, exit codes,
 // and one clear message for every kind of bad input.
-#include <doctest/doctest.h>
-
-#include <nlohmann/json.hpp>
-
-#include <Eigen/Geometry>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +8,10 @@
 #include <string>
 #include <sys/wait.h>
 #include <vector>
+
+#include <Eigen/Geometry>
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/geometry/euler.h"
 #include "core/geometry/rotation.h"
@@ -52,7 +51,8 @@ void spit(const fs::path& p, const std::string& text) {
 
 Result run(const std::string& args) {
   const fs::path out = tempDir() / "stdout.txt", err = tempDir() / "stderr.txt";
-  const std::string cmd = std::string(ROMSCOPE_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const std::string cmd =
+      std::string(ROMSCOPE_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   Result r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -70,7 +70,8 @@ TrcData makeTrc(int frames = 150) {
   t.data_rate_hz = t.camera_rate_hz = 60;
   for (int i = 1; i <= 4; ++i) t.labels.push_back("forearm_" + std::to_string(i));
   const Eigen::Matrix3d F = *carrierFrame(kDistal.markers_mm);
-  const Eigen::Matrix3d mount = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized()).matrix();
+  const Eigen::Matrix3d mount =
+      Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized()).matrix();
   for (int f = 0; f < frames; ++f) {
     t.frame_numbers.push_back(f + 1);
     t.times_s.push_back(f / 60.0);
@@ -111,7 +112,8 @@ std::vector<std::vector<std::string>> csvRows(const std::string& text) {
 
 TEST_CASE("analyze: one row per frame with the contract's columns and correct angles") {
   const fs::path trc = writeGood();
-  const Result r = run("analyze " + trc.string() + " --distal forearm --sequence ZYX --neutral-frames 30 --output -");
+  const Result r = run("analyze " + trc.string() +
+                       " --distal forearm --sequence ZYX --neutral-frames 30 --output -");
   REQUIRE(r.code == 0);
   const auto rows = csvRows(r.out);
   REQUIRE(rows.size() == 151);
@@ -135,7 +137,8 @@ TEST_CASE("analyze: one row per frame with the contract's columns and correct an
 TEST_CASE("analyze with --joint adds the clinical columns and writes the output file") {
   const fs::path trc = writeGood();
   const fs::path out = tempDir() / "elbow.csv";
-  const Result r = run("analyze " + trc.string() + " --distal forearm --joint elbow --side left --output " + out.string());
+  const Result r = run("analyze " + trc.string() +
+                       " --distal forearm --joint elbow --side left --output " + out.string());
   REQUIRE(r.code == 0);
   const auto rows = csvRows(slurp(out));
   CHECK(rows[0][6] == "flexion_extension_deg");
@@ -147,8 +150,11 @@ TEST_CASE("analyze with --joint adds the clinical columns and writes the output 
 TEST_CASE("analyze with --carriers uses the JSON definition") {
   const fs::path trc = writeGood();
   const fs::path json = tempDir() / "carriers.json";
-  spit(json, R"({"carriers": [{"name": "forearm", "markers_mm": [[0,0,0],[80,0,0],[20,60,0],[50,20,35]]}]})");
-  const Result r = run("analyze " + trc.string() + " --distal forearm --sequence ZXY --carriers " + json.string() + " --output -");
+  spit(
+      json,
+      R"({"carriers": [{"name": "forearm", "markers_mm": [[0,0,0],[80,0,0],[20,60,0],[50,20,35]]}]})");
+  const Result r = run("analyze " + trc.string() + " --distal forearm --sequence ZXY --carriers " +
+                       json.string() + " --output -");
   REQUIRE(r.code == 0);
   const auto rows = csvRows(r.out);
   CHECK(std::stod(rows[150][2]) == doctest::Approx(90).epsilon(1e-6));
@@ -184,7 +190,8 @@ TEST_CASE("bad input: one clear message naming the file (and line), non-zero exi
     INFO(c.name);
     const fs::path p = tempDir() / c.name;
     spit(p, c.content);
-    const Result r = run("analyze " + p.string() + " --distal forearm --sequence ZYX --output -" + c.extra_args);
+    const Result r =
+        run("analyze " + p.string() + " --distal forearm --sequence ZYX --output -" + c.extra_args);
     CHECK(r.code == c.code);
     CHECK(r.err.find(c.expect) != std::string::npos);
     CHECK(r.err.find(c.name) != std::string::npos);
@@ -204,36 +211,43 @@ TEST_CASE("bad input: carriers with too few markers, malformed JSON, missing fil
 
   const fs::path bad_json = tempDir() / "bad.json";
   spit(bad_json, "{\"carriers\": [ {\"name\": \"forearm\", \"markers_mm\": [[0,0,0],[1,2]] ]}");
-  r = run("analyze " + trc.string() + " --distal forearm --sequence ZYX --carriers " + bad_json.string() + " --output -");
+  r = run("analyze " + trc.string() + " --distal forearm --sequence ZYX --carriers " +
+          bad_json.string() + " --output -");
   CHECK(r.code == 1);
   CHECK(r.err.find("bad.json") != std::string::npos);
 
   const fs::path mismatch = tempDir() / "three.json";
-  spit(mismatch, R"({"carriers": [{"name": "forearm", "markers_mm": [[0,0,0],[80,0,0],[20,60,0]]}]})");
-  r = run("analyze " + trc.string() + " --distal forearm --sequence ZYX --carriers " + mismatch.string() + " --output -");
+  spit(mismatch,
+       R"({"carriers": [{"name": "forearm", "markers_mm": [[0,0,0],[80,0,0],[20,60,0]]}]})");
+  r = run("analyze " + trc.string() + " --distal forearm --sequence ZYX --carriers " +
+          mismatch.string() + " --output -");
   CHECK(r.code == 1);
   CHECK(r.err.find("3 markers") != std::string::npos);
 
-  r = run("analyze " + (tempDir() / "missing.trc").string() + " --distal forearm --sequence ZYX --output -");
+  r = run("analyze " + (tempDir() / "missing.trc").string() +
+          " --distal forearm --sequence ZYX --output -");
   CHECK(r.code == 1);
   CHECK(r.err.find("missing.trc") != std::string::npos);
 
-  r = run("analyze " + trc.string() + " --distal forearm --sequence ZYX --output /nonexistent/dir/out.csv");
+  r = run("analyze " + trc.string() +
+          " --distal forearm --sequence ZYX --output /nonexistent/dir/out.csv");
   CHECK(r.code == 1);
   CHECK(r.err.find("/nonexistent/dir/out.csv") != std::string::npos);
 }
 
 TEST_CASE("usage errors exit 2") {
   const std::string trc = writeGood().string();
-  for (const std::string& args : std::vector<std::string>{"analyze " + trc + " --distal forearm --sequence ZZY --output -",
-                                 "analyze " + trc + " --distal forearm --sequence ABC --output -",
-                                 "analyze " + trc + " --distal forearm --output -",
-                                 "analyze " + trc + " --distal forearm --joint elbow --output -",
-                                 "analyze " + trc + " --distal forearm --joint finger --side left --output -",
-                                 "analyze " + trc + " --distal forearm --sequence ZYX --joint elbow --side left --output -",
-                                 "analyze " + trc + " --distal forearm --sequence ZYX --neutral-frames 0 --output -",
-                                 "analyze " + trc + " --distal forearm --sequence ZYX",
-                                 "frobnicate", "accuracy --trials 0"}) {
+  for (const std::string& args : std::vector<std::string>{
+           "analyze " + trc + " --distal forearm --sequence ZZY --output -",
+           "analyze " + trc + " --distal forearm --sequence ABC --output -",
+           "analyze " + trc + " --distal forearm --output -",
+           "analyze " + trc + " --distal forearm --joint elbow --output -",
+           "analyze " + trc + " --distal forearm --joint finger --side left --output -",
+           "analyze " + trc +
+               " --distal forearm --sequence ZYX --joint elbow --side left --output -",
+           "analyze " + trc + " --distal forearm --sequence ZYX --neutral-frames 0 --output -",
+           "analyze " + trc + " --distal forearm --sequence ZYX", "frobnicate",
+           "accuracy --trials 0"}) {
     INFO(args);
     const Result r = run(args);
     CHECK(r.code == 2);

@@ -1,11 +1,11 @@
 // Rigid-fit benchmarks: romscope's closed form, Eigen::umeyama and the Gauss–Newton solver on the
 // same data (argument = marker count). Each run first checks that the three agree.
-#include <benchmark/benchmark.h>
-
-#include <Eigen/Geometry>
 #include <random>
 #include <stdexcept>
 #include <vector>
+
+#include <Eigen/Geometry>
+#include <benchmark/benchmark.h>
 
 #include "core/geometry/rigid_fit.h"
 #include "core/geometry/rotation.h"
@@ -25,12 +25,14 @@ const FitData& data(int n) {
   std::uniform_real_distribution<double> u(-60, 60);
   std::normal_distribution<double> g(0, 0.15), q(0, 1);
   for (int k = 0; k < 256; ++k) {
-    const Eigen::Matrix3d R = Eigen::Quaterniond(q(rng), q(rng), q(rng), q(rng)).normalized().matrix();
+    const Eigen::Matrix3d R =
+        Eigen::Quaterniond(q(rng), q(rng), q(rng), q(rng)).normalized().matrix();
     std::vector<Eigen::Vector3d> a, b;
     Eigen::Matrix3Xd am(3, n), bm(3, n);
     for (int i = 0; i < n; ++i) {
       a.emplace_back(u(rng), u(rng), u(rng));
-      b.push_back(R * a.back() + Eigen::Vector3d(10, -200, -1500) + Eigen::Vector3d(g(rng), g(rng), g(rng)));
+      b.push_back(R * a.back() + Eigen::Vector3d(10, -200, -1500) +
+                  Eigen::Vector3d(g(rng), g(rng), g(rng)));
       am.col(i) = a.back();
       bm.col(i) = b.back();
     }
@@ -47,7 +49,8 @@ const FitData& data(int n) {
     const auto b = romscope::fitRigid(d.model[k], d.measured[k], {}, gn);
     const Eigen::Matrix4d T = Eigen::umeyama(d.model_m[k], d.measured_m[k], false);
     const Eigen::Matrix3d Ru = T.topLeftCorner<3, 3>();
-    if (romscope::rotationAngleBetween(a.R, Ru) > 1e-9 || romscope::rotationAngleBetween(a.R, b.R) > 1e-9)
+    if (romscope::rotationAngleBetween(a.R, Ru) > 1e-9 ||
+        romscope::rotationAngleBetween(a.R, b.R) > 1e-9)
       throw std::runtime_error("solvers disagree");
   }
   return d;

@@ -1,11 +1,11 @@
 // Pipeline benchmarks: two labeled 3-marker carriers to joint angles per frame
 // (two rigid fits + relative rotation + decomposition), without and with the per-frame
 // uncertainty propagation and clinical mapping that `romscope analyze` writes.
-#include <benchmark/benchmark.h>
-
-#include <Eigen/Geometry>
 #include <random>
 #include <vector>
+
+#include <Eigen/Geometry>
+#include <benchmark/benchmark.h>
 
 #include "core/geometry/euler.h"
 #include "core/geometry/rigid_fit.h"
@@ -31,8 +31,10 @@ const Frames& frames() {
     std::normal_distribution<double> n(0, 0.144);
     for (int k = 0; k < 256; ++k) {
       const double s = 2 * romscope::kPi * k / 256;
-      const Eigen::Matrix3d Rp = Eigen::AngleAxisd(0.3 * std::sin(s), Eigen::Vector3d::UnitY()).matrix();
-      const Eigen::Matrix3d Rd = Rp * Eigen::AngleAxisd(1.2 * (1 - std::cos(s)), Eigen::Vector3d::UnitZ()).matrix();
+      const Eigen::Matrix3d Rp =
+          Eigen::AngleAxisd(0.3 * std::sin(s), Eigen::Vector3d::UnitY()).matrix();
+      const Eigen::Matrix3d Rd =
+          Rp * Eigen::AngleAxisd(1.2 * (1 - std::cos(s)), Eigen::Vector3d::UnitZ()).matrix();
       for (int c = 0; c < 2; ++c) {
         const auto& def = c == 0 ? kProximal : kDistal;
         const Eigen::Matrix3d& R = c == 0 ? Rp : Rd;
@@ -52,7 +54,8 @@ const Frames& frames() {
 }
 
 // The bare chain: two fits, the relative rotation against a neutral, one decomposition. The
-// carriers' conditioning depends on their definitions only and is computed once, as the pipeline does.
+// carriers' conditioning depends on their definitions only and is computed once, as the pipeline
+// does.
 void BM_JointAngles_two_carriers(benchmark::State& state) {
   const Frames& f = frames();
   const auto seq = *romscope::parseEulerSequence("ZXY");

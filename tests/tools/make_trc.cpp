@@ -1,6 +1,6 @@
 // romscope_make_trc: writes a synthetic labeled TRC for timing `romscope analyze`: two 3-marker
-// carriers ("proximal", "distal") at 60 Hz, still for 2 s, then flexing through 0–120° every 4 s, with
-// 0.25 mm 3D RMS noise.  Usage: romscope_make_trc FRAMES OUT.trc
+// carriers ("proximal", "distal") at 60 Hz, still for 2 s, then flexing through 0–120° every 4 s,
+// with 0.25 mm 3D RMS noise.  Usage: romscope_make_trc FRAMES OUT.trc
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>

@@ -1,9 +1,9 @@
 // Tests core/geometry/euler.cpp (the scipy oracle is euler_scipy_oracle.py).
 #include "core/geometry/euler.h"
 
-#include <doctest/doctest.h>
-
 #include <random>
+
+#include <doctest/doctest.h>
 
 #include "core/geometry/rotation.h"
 #include "test_points.h"
@@ -37,7 +37,8 @@ TEST_CASE("decompose inverts compose for all 12 sequences over their ranges") {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-179.9, 180.0);
   for (const auto& seq : allEulerSequences()) {
-    std::uniform_real_distribution<double> mid(seq.proper() ? 0.1 : -89.9, seq.proper() ? 179.9 : 89.9);
+    std::uniform_real_distribution<double> mid(seq.proper() ? 0.1 : -89.9,
+                                               seq.proper() ? 179.9 : 89.9);
     for (int k = 0; k < 500; ++k) {
       const Eigen::Vector3d a = Eigen::Vector3d(u(rng), mid(rng), u(rng)) * kRadPerDeg;
       const EulerAngles e = decomposeEuler(composeEuler(seq, a), seq);
@@ -86,7 +87,8 @@ TEST_CASE("gimbal lock: a3 = 0, a1 carries the rotation, the frame is flagged") 
     if (seq.proper()) CHECK(e.rad[0] == doctest::Approx(0.7));
     // one tenth of a degree away the frame is not locked and the margin says how far
     const EulerAngles near = decomposeEuler(
-        composeEuler(seq, Eigen::Vector3d(0.4, lock + (seq.proper() ? 1 : -1) * 0.1 * kRadPerDeg, 0.3)),
+        composeEuler(seq,
+                     Eigen::Vector3d(0.4, lock + (seq.proper() ? 1 : -1) * 0.1 * kRadPerDeg, 0.3)),
         seq);
     CHECK_FALSE(near.gimbal_lock);
     CHECK(near.singularity_margin_rad * kDegPerRad == doctest::Approx(0.1).epsilon(1e-6));

@@ -1,9 +1,8 @@
 // Tests core/geometry/rigid_fit.cpp and gauss_newton_fit.cpp.
 #include "core/geometry/rigid_fit.h"
 
-#include <doctest/doctest.h>
-
 #include <Eigen/Geometry>
+#include <doctest/doctest.h>
 
 #include "core/geometry/rotation.h"
 #include "test_points.h"

@@ -1,9 +1,9 @@
 // Tests core/geometry/rotation.cpp.
 #include "core/geometry/rotation.h"
 
-#include <doctest/doctest.h>
-
 #include <random>
+
+#include <doctest/doctest.h>
 
 #include "test_points.h"
 
@@ -30,7 +30,8 @@ TEST_CASE("mean rotation of symmetric perturbations is the centre") {
   const Eigen::Matrix3d centre = expSO3({0.2, 0.4, -0.1});
   std::vector<Eigen::Matrix3d> set;
   for (int axis = 0; axis < 3; ++axis)
-    for (double s : {-1.0, 1.0}) set.push_back(centre * expSO3(Eigen::Vector3d::Unit(axis) * 0.05 * s));
+    for (double s : {-1.0, 1.0})
+      set.push_back(centre * expSO3(Eigen::Vector3d::Unit(axis) * 0.05 * s));
   CHECK(rotationAngleBetween(meanRotation(set), centre) < 1e-12);
   CHECK(projectToSO3(2.0 * centre).isApprox(centre, 1e-12));
   Eigen::Matrix3d reflect = centre;

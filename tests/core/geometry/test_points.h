@@ -1,8 +1,9 @@
 #pragma once
 // Shared helpers for the geometry tests: random rotations and marker sets.
-#include <Eigen/Geometry>
 #include <random>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 namespace romscope::test {
 

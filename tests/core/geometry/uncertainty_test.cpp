@@ -1,10 +1,10 @@
 // Tests core/geometry/uncertainty.cpp against Monte Carlo and the closed-form triangle results.
 #include "core/geometry/uncertainty.h"
 
-#include <doctest/doctest.h>
+#include <random>
 
 #include <Eigen/Geometry>
-#include <random>
+#include <doctest/doctest.h>
 
 #include "core/geometry/rigid_fit.h"
 #include "core/geometry/rotation.h"
@@ -13,7 +13,8 @@ using namespace romscope;
 
 TEST_CASE("equilateral triangle: sigma/a about the normal, sqrt(2) sigma/a in plane") {
   const double a = 75.0, sigma = 0.144;
-  const std::vector<Eigen::Vector3d> tri = {{0, 0, 0}, {a, 0, 0}, {a / 2, a * std::sqrt(3.0) / 2, 0}};
+  const std::vector<Eigen::Vector3d> tri = {
+      {0, 0, 0}, {a, 0, 0}, {a / 2, a * std::sqrt(3.0) / 2, 0}};
   const Eigen::Matrix3d cov = rotationCovariance(tri, sigma);
   CHECK(std::sqrt(cov(2, 2)) == doctest::Approx(sigma / a).epsilon(1e-9));
   CHECK(std::sqrt(cov(0, 0)) == doctest::Approx(std::sqrt(2.0) * sigma / a).epsilon(1e-9));

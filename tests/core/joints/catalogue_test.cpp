@@ -2,9 +2,9 @@
 // on both sides, in ISB and paper mode.
 #include "core/joints/catalogue.h"
 
-#include <doctest/doctest.h>
-
 #include <set>
+
+#include <doctest/doctest.h>
 
 #include "core/geometry/rotation.h"
 
@@ -12,12 +12,15 @@ using namespace romscope;
 
 namespace {
 
-Eigen::Vector3d clinical(Joint j, Side s, const Eigen::Matrix3d& R, AngleMode mode = AngleMode::Isb) {
+Eigen::Vector3d clinical(Joint j, Side s, const Eigen::Matrix3d& R,
+                         AngleMode mode = AngleMode::Isb) {
   const JointPreset p = jointPreset(j, s, mode);
   return clinicalAngles(p, decomposeEuler(presetRotation(p, R), p.sequence).deg());
 }
 
-Eigen::Matrix3d about(int axis, double deg) { return axisRotation(axis, deg * kRadPerDeg); }
+Eigen::Matrix3d about(int axis, double deg) {
+  return axisRotation(axis, deg * kRadPerDeg);
+}
 
 }  // namespace
 
@@ -55,7 +58,8 @@ TEST_CASE("parsing joint, side and mode names") {
   CHECK_FALSE(parseAngleMode("x"));
 }
 
-TEST_CASE("flexion is positive for hip, elbow, wrist, knee, neck and waist; dorsiflexion for ankle") {
+TEST_CASE(
+    "flexion is positive for hip, elbow, wrist, knee, neck and waist; dorsiflexion for ankle") {
   // +Z swings a hanging segment anteriorly; the knee, neck and trunk flex the other way
   CHECK(clinical(Joint::Hip, Side::Right, about(2, 30))[0] == doctest::Approx(30));
   CHECK(clinical(Joint::Elbow, Side::Right, about(2, 120))[0] == doctest::Approx(120));
@@ -93,14 +97,16 @@ TEST_CASE("shoulder ISB Y-X-Y: plane of elevation, elevation, axial rotation") {
   CHECK(left[1] == doctest::Approx(120));
   CHECK(std::abs(left[0]) < 1e-9);
   // internal rotation about the raised humerus' long axis
-  const Eigen::Vector3d rotated = clinical(Joint::Shoulder, Side::Right, about(0, -90) * about(1, 30));
+  const Eigen::Vector3d rotated =
+      clinical(Joint::Shoulder, Side::Right, about(0, -90) * about(1, 30));
   CHECK(rotated[1] == doctest::Approx(90));
   CHECK(rotated[2] == doctest::Approx(30));
   CHECK_FALSE(jointPreset(Joint::Shoulder, Side::Right).note.empty());
 }
 
 TEST_CASE("paper mode Z-Y-X: flexion, axial rotation, ab/adduction") {
-  const Eigen::Vector3d a = clinical(Joint::Elbow, Side::Right, about(2, 60) * about(1, 20), AngleMode::Paper);
+  const Eigen::Vector3d a =
+      clinical(Joint::Elbow, Side::Right, about(2, 60) * about(1, 20), AngleMode::Paper);
   CHECK(a[0] == doctest::Approx(60));
   CHECK(a[1] == doctest::Approx(20));
   CHECK(a[2] == doctest::Approx(0).epsilon(1e-9));

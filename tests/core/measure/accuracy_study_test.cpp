@@ -27,7 +27,8 @@ TEST_CASE("accuracy study responds to the noise level (errors scale with sigma)"
   loud.noise_rms3d_mm = 1.0;
   const AccuracyReport a = runAccuracyStudy(quiet), b = runAccuracyStudy(loud);
   for (int k = 0; k < 3; ++k) {
-    CHECK(b.groups[k].predicted_frame_sd_deg == doctest::Approx(20 * a.groups[k].predicted_frame_sd_deg).epsilon(0.01));
+    CHECK(b.groups[k].predicted_frame_sd_deg ==
+          doctest::Approx(20 * a.groups[k].predicted_frame_sd_deg).epsilon(0.01));
     CHECK(b.groups[k].closed_form.mean_deg > a.groups[k].closed_form.mean_deg);
   }
   AccuracyConfig none;

@@ -1,10 +1,10 @@
 // Tests core/measure/angle_csv.cpp: the contract's first six columns and empty invalid cells.
 #include "core/measure/angle_csv.h"
 
-#include <doctest/doctest.h>
-
 #include <cstdio>
 #include <string>
+
+#include <doctest/doctest.h>
 
 using namespace romscope;
 
@@ -38,7 +38,8 @@ TEST_CASE("header starts with the contract's six columns; clinical names follow 
   const JointPreset knee = jointPreset(Joint::Knee, Side::Left);
   const std::string named = render(&knee, true, a);
   CHECK(named.rfind("frame,time_s,angle1_deg,angle2_deg,angle3_deg,valid,flexion_extension_deg,"
-                    "varus_valgus_deg,internal_rotation_external_rotation_deg,", 0) == 0);
+                    "varus_valgus_deg,internal_rotation_external_rotation_deg,",
+                    0) == 0);
   CHECK(named.find("residual_proximal_mm,visible_proximal") != std::string::npos);
 }
 

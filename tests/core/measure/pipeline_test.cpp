@@ -1,10 +1,10 @@
 // Tests core/measure/pipeline.cpp, neutral.cpp and rom.cpp.
 #include "core/measure/pipeline.h"
 
-#include <doctest/doctest.h>
+#include <random>
 
 #include <Eigen/Geometry>
-#include <random>
+#include <doctest/doctest.h>
 
 #include "core/geometry/rotation.h"
 
@@ -17,7 +17,8 @@ const CarrierDefinition kProximal{"proximal", {{0, 0, 0}, {0, 70, 0}, {-40, 20, 
 
 // Observation of a carrier whose carrier frame is C and marker 1 at o, with optional noise.
 CarrierObservation observe(const CarrierDefinition& def, const Eigen::Matrix3d& C,
-                           const Eigen::Vector3d& o, double sigma = 0, std::mt19937* rng = nullptr) {
+                           const Eigen::Vector3d& o, double sigma = 0,
+                           std::mt19937* rng = nullptr) {
   const Eigen::Matrix3d W = C * carrierFrame(def.markers_mm)->transpose();
   CarrierObservation obs;
   obs.count = static_cast<int>(def.markers_mm.size());
@@ -30,9 +31,12 @@ CarrierObservation observe(const CarrierDefinition& def, const Eigen::Matrix3d& 
   return obs;
 }
 
-Eigen::Matrix3d about(int axis, double deg) { return axisRotation(axis, deg * kRadPerDeg); }
+Eigen::Matrix3d about(int axis, double deg) {
+  return axisRotation(axis, deg * kRadPerDeg);
+}
 
-const Eigen::Matrix3d kMount = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized()).matrix();
+const Eigen::Matrix3d kMount =
+    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized()).matrix();
 const Eigen::Vector3d kWhere(50, -80, -1500);
 
 }  // namespace
@@ -47,7 +51,8 @@ TEST_CASE("single carrier: R = C0^T C(t) decomposed in the configured sequence")
   REQUIRE(p.finishNeutral());
   const Eigen::Vector3d truth(35, -20, 70);
   const Eigen::Matrix3d R = composeEuler(cfg.sequence, truth * kRadPerDeg);
-  const AngleFrame a = p.process(observe(kDistal, kMount * R, kWhere + Eigen::Vector3d(10, 0, 0)), nullptr, 7, 0.1);
+  const AngleFrame a =
+      p.process(observe(kDistal, kMount * R, kWhere + Eigen::Vector3d(10, 0, 0)), nullptr, 7, 0.1);
   REQUIRE(a.valid);
   CHECK((a.raw_deg - truth).norm() < 1e-9);
   CHECK(a.residual_distal_mm < 1e-9);
@@ -83,7 +88,8 @@ TEST_CASE("two carriers: a common motion of both segments gives no joint angle")
   cfg.proximal = kProximal;
   MeasurementPipeline p(cfg);
   p.beginNeutral();
-  const Eigen::Matrix3d thigh = kMount, shank = kMount * about(1, 10);  // carriers need not be parallel
+  const Eigen::Matrix3d thigh = kMount,
+                        shank = kMount * about(1, 10);  // carriers need not be parallel
   const CarrierObservation thigh0 = observe(kProximal, thigh, kWhere);
   CHECK(p.addNeutral(observe(kDistal, shank, kWhere), &thigh0));
   REQUIRE(p.finishNeutral());
@@ -91,7 +97,8 @@ TEST_CASE("two carriers: a common motion of both segments gives no joint angle")
   const Eigen::Matrix3d body = about(1, 40) * about(0, 15);
   const Eigen::Matrix3d flex = about(2, -60);
   const auto prox = observe(kProximal, body * thigh, kWhere);
-  // distal frame relative to its neutral pose, expressed in the proximal frame: Cd = Cp·(Cp0ᵀ·Cd0)·R
+  // distal frame relative to its neutral pose, expressed in the proximal frame: Cd =
+  // Cp·(Cp0ᵀ·Cd0)·R
   const auto dist = observe(kDistal, body * thigh * (thigh.transpose() * shank) * flex, kWhere);
   const AngleFrame a = p.process(dist, &prox);
   REQUIRE(a.valid);
@@ -107,7 +114,8 @@ TEST_CASE("neutral capture averages a noisy still window and measures stillness"
   std::mt19937 rng(3);
   NeutralAccumulator acc;
   const Eigen::Matrix3d truth = kMount;
-  for (int k = 0; k < 60; ++k) acc.add(truth * expSO3(Eigen::Vector3d::Random() * 0.002), Eigen::Matrix3d::Identity() * 1e-6);
+  for (int k = 0; k < 60; ++k)
+    acc.add(truth * expSO3(Eigen::Vector3d::Random() * 0.002), Eigen::Matrix3d::Identity() * 1e-6);
   const NeutralPose n = acc.result();
   CHECK(n.frames == 60);
   CHECK(rotationAngleBetween(n.frame, truth) < 0.001);
@@ -193,7 +201,8 @@ TEST_CASE("the Gauss-Newton solver gives the same angles through the pipeline") 
   pa.finishNeutral();
   pb.finishNeutral();
   for (int k = 0; k < 50; ++k) {
-    const auto obs = observe(kDistal, kMount * about(2, 3.0 * k) * about(0, 10), kWhere, 0.15, &rng);
+    const auto obs =
+        observe(kDistal, kMount * about(2, 3.0 * k) * about(0, 10), kWhere, 0.15, &rng);
     CHECK((pa.process(obs, nullptr).raw_deg - pb.process(obs, nullptr).raw_deg).norm() < 1e-9);
   }
 }
