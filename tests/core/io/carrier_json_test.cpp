@@ -1,11 +1,13 @@
 #include "core/io/carrier_json.h"
 
 #include <functional>
+#include <random>
 #include <string>
 
 #include <doctest/doctest.h>
 
 #include "core/io/input_error.h"
+#include "input_error_capture.h"
 
 using romscope::CarrierDefinition;
 using romscope::InputError;
@@ -13,16 +15,7 @@ using romscope::parseCarriersJson;
 
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("<wrong exception type> ") + e.what();
-  }
-  return "<no exception>";
-}
+using romscope::test::errorOf;
 
 std::string parseError(const std::string& text) {
   return errorOf([&] { parseCarriersJson(text, "rig.json"); });
@@ -169,5 +162,25 @@ TEST_CASE("bad carrier files are errors naming the source") {
     CHECK(contains(e, "rig.json"));
     CHECK(contains(e, "collinear"));
     CHECK(contains(parseError(oneCarrier("[[0,0,0],[0,0,0],[0,10,0]]")), "collinear"));
+  }
+}
+
+TEST_CASE("random corruption of a valid definition gives InputError or a parse, never a crash") {
+  const std::string good =
+      R"({"carriers": [{"name": "distal", "markers_mm": [[0, 0, 0], [80, 0, 0], [20, 60, 0]]}]})";
+  std::mt19937 rng(5);
+  const std::string alphabet = "{}[],:\"0123456789.-e namrkscid_";
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string s = good;
+    for (int e = 0; e < 1 + static_cast<int>(rng() % 3); ++e) {
+      const std::size_t at = rng() % s.size();
+      if (rng() % 2)
+        s[at] = alphabet[rng() % alphabet.size()];
+      else
+        s.erase(at, 1 + rng() % 4);
+      if (s.empty()) break;
+    }
+    const std::string err = errorOf([&] { parseCarriersJson(s, "rig.json"); });
+    if (err != "<no exception>") CHECK(err.rfind("rig.json", 0) == 0);
   }
 }

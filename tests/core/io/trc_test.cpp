@@ -5,12 +5,14 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
 #include <doctest/doctest.h>
 
 #include "core/io/input_error.h"
+#include "input_error_capture.h"
 
 using romscope::InputError;
 using romscope::parseTrc;
@@ -44,16 +46,7 @@ std::string trcText(const std::vector<std::string>& labels, int num_frames,
 
 const std::vector<std::string> kTwo = {"a_1", "a_2"};
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("<wrong exception type> ") + e.what();
-  }
-  return "<no exception>";
-}
+using romscope::test::errorOf;
 
 std::string parseError(const std::string& text, const std::string& source = "bad.trc") {
   return errorOf([&] { parseTrc(text, source); });
@@ -416,4 +409,49 @@ TEST_CASE("readTrc / writeTrc with files") {
     std::filesystem::remove(path);
     CHECK(contains(e, path.string() + ":7:"));
   }
+}
+
+TEST_CASE("random corruption of a valid file gives InputError or a parse, never a crash") {
+  TrcData t;
+  t.labels = {"a_1", "a_2", "a_3"};
+  for (int f = 0; f < 40; ++f) {
+    t.frame_numbers.push_back(f + 1);
+    t.times_s.push_back(f / 60.0);
+    for (int k = 0; k < 9; ++k) t.coords_mm.push_back(100.0 * k + f);
+  }
+  const std::string good = romscope::formatTrc(t, "fuzz.trc");
+  std::mt19937 rng(99);
+  const std::string alphabet = "0123456789.-+eE\t\n\r ,xNan";
+  int parsed = 0, rejected = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string s = good;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = rng() % s.size();
+      switch (rng() % 4) {
+        case 0:
+          s[at] = alphabet[rng() % alphabet.size()];
+          break;
+        case 1:
+          s.erase(at, 1 + rng() % 8);
+          break;
+        case 2:
+          s.insert(at, 1, alphabet[rng() % alphabet.size()]);
+          break;
+        default:
+          s.resize(at);
+          break;  // truncation
+      }
+      if (s.empty()) break;
+    }
+    const std::string err = errorOf([&] { parseTrc(s, "fuzz.trc"); });
+    if (err == "<no exception>") {
+      ++parsed;
+    } else {
+      ++rejected;
+      CHECK(err.rfind("fuzz.trc", 0) == 0);  // an InputError that names the source
+    }
+  }
+  CHECK(rejected > 1000);
+  CHECK(parsed > 0);
 }
