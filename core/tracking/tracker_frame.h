@@ -1,0 +1,41 @@
+#pragma once
+// One tracker frame as it travels from the acquisition thread to the frame loop (design.md data
+// flow): a fixed-size plain record, so the queue never allocates.
+#include <array>
+#include <cstdint>
+
+#include "core/tracking/carrier.h"
+
+namespace romscope {
+
+inline constexpr int kMaxTools = 8;
+
+struct TrackedTool {
+  std::uint8_t handle = 0;
+  std::uint8_t status = 0;        // BX handle status: 0x01 valid, 0x02 missing, 0x04 disabled
+  std::uint32_t port_status = 0;  // TX/BX port status bits (0x40 out of volume, …)
+  std::uint32_t frame = 0;        // the tool's frame number
+  double q[4] = {1, 0, 0, 0};     // rotation quaternion (w, x, y, z), valid tools only
+  double t_mm[3] = {0, 0, 0};     // translation, mm
+  double error_mm = 0;            // RMS fit error reported by the tracker
+  bool valid() const { return status == 0x01; }
+};
+
+struct StrayMarker {
+  double x_mm = 0, y_mm = 0, z_mm = 0;
+  bool out_of_volume = false;
+};
+
+struct TrackerFrame {
+  std::uint32_t device_frame = 0;   // the tracker's own frame counter
+  std::int64_t host_time_ns = 0;    // steady clock at reception of the reply's last byte
+  std::uint16_t system_status = 0;
+  std::uint8_t tool_count = 0;
+  std::uint8_t stray_count = 0;     // ≤ kMaxStrays
+  std::uint16_t strays_dropped = 0; // strays the device reported beyond kMaxStrays
+  std::array<TrackedTool, kMaxTools> tools{};
+  std::array<StrayMarker, kMaxStrays> strays{};
+};
+static_assert(sizeof(TrackerFrame) <= 2048, "TrackerFrame is the queue's element: keep it fixed and small");
+
+}  // namespace romscope
