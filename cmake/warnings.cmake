@@ -3,6 +3,11 @@ add_library(romscope_build_flags INTERFACE)
 add_library(romscope::build_flags ALIAS romscope_build_flags)
 target_compile_options(romscope_build_flags INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${ROMSCOPE_WERROR}>:-Werror>)
+# GCC 12 reports impossible memcpy overlaps in inlined std::string concatenation
+# ("literal" + std::string) at -O2/-O3: a known false positive (GCC PR 105651), off for GCC 12.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(romscope_build_flags INTERFACE -Wno-restrict)
+endif()
 if(ROMSCOPE_SANITIZE)
   target_compile_options(romscope_build_flags INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -15,10 +15,11 @@ add_subdirectory(tracking)
 add_subdirectory(joints)
 add_subdirectory(io)
 add_subdirectory(ndi)
+add_subdirectory(acquisition)
 add_subdirectory(measure)
 add_subdirectory(sim)
 
 add_library(romscope_core INTERFACE)
 add_library(romscope::core ALIAS romscope_core)
 target_link_libraries(romscope_core INTERFACE romscope::geometry romscope::tracking
-                      romscope::joints romscope::io romscope::ndi romscope::measure romscope::sim)
+                      romscope::joints romscope::io romscope::ndi romscope::acquisition romscope::measure romscope::sim)

@@ -21,21 +21,23 @@ struct TrackedTool {
   bool valid() const { return status == 0x01; }
 };
 
+// float: the device reports float32 (BX) or 0.01 mm (TX); float resolves 0.25 µm at 2.4 m
 struct StrayMarker {
-  double x_mm = 0, y_mm = 0, z_mm = 0;
+  float x_mm = 0, y_mm = 0, z_mm = 0;
   bool out_of_volume = false;
 };
 
 struct TrackerFrame {
-  std::uint32_t device_frame = 0;   // the tracker's own frame counter
-  std::int64_t host_time_ns = 0;    // steady clock at reception of the reply's last byte
+  std::uint32_t device_frame = 0;  // the tracker's own frame counter
+  std::int64_t host_time_ns = 0;   // steady clock at reception of the reply's last byte
   std::uint16_t system_status = 0;
   std::uint8_t tool_count = 0;
-  std::uint8_t stray_count = 0;     // ≤ kMaxStrays
-  std::uint16_t strays_dropped = 0; // strays the device reported beyond kMaxStrays
+  std::uint8_t stray_count = 0;      // ≤ kMaxStrays
+  std::uint16_t strays_dropped = 0;  // strays the device reported beyond kMaxStrays
   std::array<TrackedTool, kMaxTools> tools{};
   std::array<StrayMarker, kMaxStrays> strays{};
 };
-static_assert(sizeof(TrackerFrame) <= 2048, "TrackerFrame is the queue's element: keep it fixed and small");
+static_assert(sizeof(TrackerFrame) <= 1536,
+              "TrackerFrame is the queue's element: keep it fixed and small");
 
 }  // namespace romscope

@@ -1,0 +1,164 @@
+#include "core/acquisition/acquisition.h"
+
+#include <chrono>
+#include <exception>
+#include <readerwriterqueue/readerwriterqueue.h>
+
+namespace romscope {
+
+const char* stateName(AcquisitionState s) {
+  switch (s) {
+    case AcquisitionState::Stopped:
+      return "stopped";
+    case AcquisitionState::Connecting:
+      return "connecting";
+    case AcquisitionState::Tracking:
+      return "tracking";
+    case AcquisitionState::Lost:
+      return "lost";
+    case AcquisitionState::Reconnecting:
+      return "reconnecting";
+    case AcquisitionState::Finished:
+      return "finished";
+  }
+  return "?";
+}
+
+AcquisitionThread::AcquisitionThread(SourceFactory factory, AcquisitionOptions options)
+    : factory_(std::move(factory)),
+      options_(options),
+      queue_(std::make_unique<moodycamel::ReaderWriterQueue<TrackerFrame, 512>>(
+          options.queue_capacity)) {}
+
+AcquisitionThread::~AcquisitionThread() {
+  stop();
+}
+
+void AcquisitionThread::start() {
+  if (running_.exchange(true)) return;
+  stop_.store(false, std::memory_order_release);
+  thread_ = std::thread([this] { run(); });
+}
+
+void AcquisitionThread::stop() {
+  stop_.store(true, std::memory_order_release);
+  if (thread_.joinable()) thread_.join();
+  running_.store(false, std::memory_order_release);
+}
+
+bool AcquisitionThread::tryPop(TrackerFrame* frame) {
+  return queue_->try_dequeue(*frame);
+}
+
+std::size_t AcquisitionThread::queued() const {
+  return queue_->size_approx();
+}
+
+bool AcquisitionThread::pollEvent(AcquisitionEvent* event) {
+  std::lock_guard lock(events_mutex_);
+  if (events_.empty()) return false;
+  *event = std::move(events_.front());
+  events_.pop_front();
+  return true;
+}
+
+AcquisitionCounters AcquisitionThread::counters() const {
+  AcquisitionCounters c;
+  c.frames = frames_.load(std::memory_order_relaxed);
+  c.dropped = dropped_.load(std::memory_order_relaxed);
+  c.reconnects = reconnects_.load(std::memory_order_relaxed);
+  c.crc_errors = crc_errors_.load(std::memory_order_relaxed);
+  c.timeouts = timeouts_.load(std::memory_order_relaxed);
+  c.resyncs = resyncs_.load(std::memory_order_relaxed);
+  return c;
+}
+
+void AcquisitionThread::publish(AcquisitionEvent::Kind kind, std::string text) {
+  std::lock_guard lock(events_mutex_);
+  if (events_.size() >= 256) events_.pop_front();  // a small channel: keep the newest
+  events_.push_back({kind, std::move(text)});
+}
+
+bool AcquisitionThread::waitFor(double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until) {
+    if (stop_.load(std::memory_order_acquire)) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return !stop_.load(std::memory_order_acquire);
+}
+
+void AcquisitionThread::run() {
+  double backoff = options_.reconnect_initial_s;
+  std::uint64_t crc_base = 0, timeout_base = 0, resync_base = 0;  // counters of earlier links
+  bool first = true;
+  while (!stop_.load(std::memory_order_acquire)) {
+    state_.store(first ? AcquisitionState::Connecting : AcquisitionState::Reconnecting);
+    std::unique_ptr<FrameSource> source;
+    try {
+      source = factory_();
+      source->open();
+    } catch (const std::exception& e) {
+      publish(AcquisitionEvent::Kind::Error, e.what());
+      if (!options_.reconnect) break;
+      state_.store(AcquisitionState::Lost);
+      if (!waitFor(backoff)) break;
+      backoff = std::min(backoff * 2, options_.reconnect_max_s);
+      continue;
+    }
+    if (!first) reconnects_.fetch_add(1, std::memory_order_relaxed);
+    first = false;
+    backoff = options_.reconnect_initial_s;
+    state_.store(AcquisitionState::Tracking);
+    publish(AcquisitionEvent::Kind::Connected, source->describe());
+    try {
+      TrackerFrame frame;
+      while (!stop_.load(std::memory_order_acquire)) {
+        if (!source->poll(&frame)) {
+          if (source->finished()) break;
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          continue;
+        }
+        // never blocks: try_enqueue fails instead of allocating when the queue is full
+        if (queue_->try_enqueue(frame))
+          frames_.fetch_add(1, std::memory_order_relaxed);
+        else
+          dropped_.fetch_add(1, std::memory_order_relaxed);
+        std::uint64_t crc = 0, to = 0, rs = 0;
+        source->sourceCounters(&crc, &to, &rs);
+        crc_errors_.store(crc_base + crc, std::memory_order_relaxed);
+        timeouts_.store(timeout_base + to, std::memory_order_relaxed);
+        resyncs_.store(resync_base + rs, std::memory_order_relaxed);
+      }
+      const bool ended = source->finished();
+      source->close();
+      if (ended) publish(AcquisitionEvent::Kind::Finished, source->describe() + ": end of data");
+      break;
+    } catch (const std::exception& e) {
+      std::uint64_t crc = 0, to = 0, rs = 0;
+      source->sourceCounters(&crc, &to, &rs);
+      crc_base += crc;
+      timeout_base += to;
+      resync_base += rs;
+      crc_errors_.store(crc_base, std::memory_order_relaxed);
+      timeouts_.store(timeout_base, std::memory_order_relaxed);
+      resyncs_.store(resync_base, std::memory_order_relaxed);
+      try {
+        source->close();
+      } catch (...) {
+      }
+      publish(AcquisitionEvent::Kind::Lost, e.what());
+      state_.store(AcquisitionState::Lost);
+      if (!options_.reconnect) {
+        state_.store(AcquisitionState::Finished);
+        publish(AcquisitionEvent::Kind::Finished, "link lost");
+        running_.store(false, std::memory_order_release);
+        return;
+      }
+      if (!waitFor(backoff)) break;
+    }
+  }
+  state_.store(stop_.load() ? AcquisitionState::Stopped : AcquisitionState::Finished);
+}
+
+}  // namespace romscope

@@ -1,0 +1,28 @@
+#pragma once
+// A tracker session as the acquisition thread's frame source, paced by the tracker's frame
+// counter: after a new frame it sleeps until just before the next one is due, then polls.
+#include <chrono>
+
+#include "core/acquisition/acquisition.h"
+#include "core/ndi/session.h"
+
+namespace romscope {
+
+class SessionSource : public FrameSource {
+ public:
+  SessionSource(ndi::SessionConfig config, ndi::Session::TransportFactory factory = {});
+  void open() override;
+  bool poll(TrackerFrame* frame) override;
+  void close() override;
+  std::string describe() const override;
+  void sourceCounters(std::uint64_t* crc_errors, std::uint64_t* timeouts,
+                      std::uint64_t* resyncs) const override;
+  const ndi::Session& session() const { return session_; }
+
+ private:
+  ndi::Session session_;
+  double period_s_;
+  std::chrono::steady_clock::time_point next_due_{};
+};
+
+}  // namespace romscope

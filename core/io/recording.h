@@ -1,0 +1,55 @@
+#pragma once
+// romscope's recording format: raw tracker frames (strays, tools, status), append-only.
+//
+//   file   = "RSREC001" u32 header_length header_json records…
+//   record = u32 0x52464D52 ("RMFR") u16 payload_length payload u32 checksum(payload)
+// Little endian. Written as frames arrive and flushed at least every second, so a crash loses at
+// most the last second; a truncated or partly corrupt file still opens: reading stops at a cut
+// record (reported as truncated) and skips a corrupt one to the next record marker.
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/tracking/tracker_frame.h"
+
+namespace romscope {
+
+struct RecordingHeader {
+  std::string device;    // what was recorded, e.g. "/dev/ttyUSB0 at 115200 baud"
+  std::string firmware;  // VER freeze tag
+  double rate_hz = 60;
+  std::string started_utc;  // ISO 8601
+};
+
+class RecordingWriter {
+ public:
+  // Creates (or truncates) the file; throws InputError naming it when that fails.
+  RecordingWriter(const std::filesystem::path& path, const RecordingHeader& header);
+  ~RecordingWriter();
+  RecordingWriter(const RecordingWriter&) = delete;
+  RecordingWriter& operator=(const RecordingWriter&) = delete;
+  void append(const TrackerFrame& frame);  // throws InputError on a write failure
+  void flush();
+  std::uint64_t frames() const { return frames_; }
+
+ private:
+  std::filesystem::path path_;
+  std::FILE* file_ = nullptr;
+  std::vector<std::uint8_t> buffer_;
+  std::uint64_t frames_ = 0;
+  std::int64_t last_flush_ns_ = 0;
+};
+
+struct Recording {
+  RecordingHeader header;
+  std::vector<TrackerFrame> frames;
+  bool truncated = false;     // the last record was cut off (e.g. by a crash)
+  std::uint64_t corrupt = 0;  // records skipped for a bad checksum or length
+};
+
+// Throws InputError naming the file when it is not a romscope recording or cannot be read.
+Recording readRecording(const std::filesystem::path& path);
+
+}  // namespace romscope

@@ -1,0 +1,87 @@
+#pragma once
+// An NDI Polaris Spectra emulator speaking the Combined API (../shared/docs/ndi-combined-api.md),
+// driven by a simulated subject performing a ROM exam (exam_model.h). The protocol core is pure
+// (bytes in, bytes out, explicit time) so it runs in-process in tests; EmulatorServer serves it
+// over a pseudo-terminal or TCP from its own thread for `romscope sim` and for driver tests.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/sim/exam_model.h"
+#include "core/tracking/tracker_frame.h"
+
+namespace romscope::sim {
+
+struct FaultConfig {
+  double corrupt_reply_probability = 0;  // flip a byte in a reply (its CRC then fails)
+  double line_noise_probability = 0;     // insert random garbage bytes before a reply
+  double stall_probability = 0;          // hold a reply back for stall_ms
+  int stall_ms = 0;
+  double disconnect_after_s = 0;         // > 0: drop the link this long after tracking starts
+};
+
+struct EmulatorConfig {
+  ExamConfig exam;                 // the subject; its carriers are in exam.proximal/distal
+  bool repeat_exam = true;         // start the exam over when it ends
+  std::string firmware = "Polaris Spectra Rev 007.000";
+  std::string serial_number = "P6-01234";
+  double systematic_distortion_mm = 0;  // smooth spatial distortion amplitude (on top of exam noise)
+  double phantom_rate_hz = 0.5;    // extra phantom reflections per second
+  FaultConfig faults;
+  std::uint32_t seed = 1;
+  std::string truth_csv;           // non-empty: write ground truth per reported frame
+};
+
+struct EmulatorCounters {
+  std::uint64_t commands = 0, bad_crc = 0, unknown = 0, frames_reported = 0;
+  std::uint64_t corrupted = 0, noise_bursts = 0, stalls = 0, disconnects = 0;
+};
+
+class PolarisEmulator {
+ public:
+  explicit PolarisEmulator(EmulatorConfig config);
+  ~PolarisEmulator();
+  // Host bytes received at time now_s (seconds, any monotonic origin); replies are appended to out.
+  void receive(std::span<const std::uint8_t> bytes, double now_s, std::vector<std::uint8_t>* out);
+  // A serial break (or the equivalent a pty cannot carry): reset, reply RESET.
+  void receiveBreak(double now_s, std::vector<std::uint8_t>* out);
+  // Baud rate the host must use after the last COMM (9600 after reset).
+  int baudRate() const;
+  bool tracking() const;
+  // true once faults.disconnect_after_s has elapsed in tracking: the server drops the link.
+  bool wantsDisconnect(double now_s) const;
+  const EmulatorCounters& counters() const;
+  // The frame (tools, strays, frame number) and ground truth most recently reported.
+  const TrackerFrame& lastFrame() const;
+  Eigen::Vector3d lastTruthClinicalDeg() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Serves a PolarisEmulator on a pty or a TCP listener from one thread; stop() (or the
+// destructor) sets an atomic flag and joins.
+class EmulatorServer {
+ public:
+  static std::unique_ptr<EmulatorServer> startPty(EmulatorConfig config);
+  // host "127.0.0.1", port 0 picks a free one; address() gives the bound HOST:PORT. After a
+  // disconnect fault (or a client closing), it accepts the next client.
+  static std::unique_ptr<EmulatorServer> startTcp(EmulatorConfig config, const std::string& host,
+                                                  int port);
+  ~EmulatorServer();
+  void stop();
+  const std::string& address() const;  // pty: the slave path; tcp: "HOST:PORT"
+  EmulatorCounters counters() const;   // a snapshot (thread-safe)
+
+ private:
+  EmulatorServer();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace romscope::sim

@@ -1,0 +1,178 @@
+// Tests core/acquisition/acquisition.cpp: the producer never blocks, drops are counted, lost
+// links reconnect with backoff, events travel on their own channel. Run under ThreadSanitizer too.
+#include "core/acquisition/acquisition.h"
+
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include <doctest/doctest.h>
+
+using namespace romscope;
+using namespace std::chrono_literals;
+
+namespace {
+
+// A source producing frames at a fixed rate; optionally fails after some frames or at open.
+struct TestSource : FrameSource {
+  double rate_hz = 400;
+  int fail_after = -1;  // throw (link lost) after this many frames
+  int limit = -1;       // finish after this many frames
+  std::atomic<int>* opens = nullptr;
+  std::atomic<std::int64_t>* slowest_poll_ns = nullptr;
+  bool fail_open = false;
+  int produced = 0;
+  std::uint32_t frame_no = 0;
+  std::chrono::steady_clock::time_point next = std::chrono::steady_clock::now();
+
+  void open() override {
+    if (opens) ++*opens;
+    if (fail_open) throw std::runtime_error("no device");
+  }
+  bool poll(TrackerFrame* f) override {
+    if (limit >= 0 && produced >= limit) return false;
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next) return false;
+    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(1.0 / rate_hz));
+    if (fail_after >= 0 && produced >= fail_after) throw std::runtime_error("cable pulled");
+    ++produced;
+    f->device_frame = ++frame_no;
+    f->host_time_ns = now.time_since_epoch().count();
+    return true;
+  }
+  bool finished() const override { return limit >= 0 && produced >= limit; }
+  void close() override {}
+  std::string describe() const override { return "test source"; }
+  void sourceCounters(std::uint64_t* c, std::uint64_t* t, std::uint64_t* r) const override {
+    *c = 2;
+    *t = 1;
+    *r = 0;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("400 Hz producer, stalled consumer: the queue fills, drops are counted, nothing blocks") {
+  AcquisitionOptions opt;
+  opt.queue_capacity = 64;
+  AcquisitionThread acq(
+      [] {
+        auto s = std::make_unique<TestSource>();
+        s->limit = 400;  // one second
+        return s;
+      },
+      opt);
+  const auto t0 = std::chrono::steady_clock::now();
+  acq.start();
+  // consumer stalls: read nothing until the producer is done
+  while (acq.state() != AcquisitionState::Finished && std::chrono::steady_clock::now() - t0 < 5s)
+    std::this_thread::sleep_for(5ms);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(acq.state() == AcquisitionState::Finished);
+  CHECK(elapsed < 3.0);  // the producer kept its pace (1 s of frames) instead of waiting for room
+  const AcquisitionCounters c = acq.counters();
+  CHECK(c.frames + c.dropped == 400);
+  CHECK(c.dropped > 200);  // the queue holds at least its capacity (rounded up to its block size)
+  CHECK(c.frames <= 256);
+  CHECK(c.frames >= 64);
+  CHECK(c.crc_errors == 2);
+  // the queued frames are the first ones, in order
+  TrackerFrame f;
+  std::uint32_t expected = 1;
+  std::uint64_t popped = 0;
+  while (acq.tryPop(&f)) {
+    CHECK(f.device_frame == expected++);
+    ++popped;
+  }
+  CHECK(popped == c.frames);
+  AcquisitionEvent e;
+  REQUIRE(acq.pollEvent(&e));
+  CHECK(e.kind == AcquisitionEvent::Kind::Connected);
+  REQUIRE(acq.pollEvent(&e));
+  CHECK(e.kind == AcquisitionEvent::Kind::Finished);
+  acq.stop();
+}
+
+TEST_CASE("a consumer draining at 60 Hz loses nothing from a 400 Hz producer with room to spare") {
+  AcquisitionThread acq([] {
+    auto s = std::make_unique<TestSource>();
+    s->limit = 200;
+    return s;
+  });
+  acq.start();
+  std::uint64_t got = 0;
+  std::uint32_t last = 0;
+  bool ordered = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (got < 200 && std::chrono::steady_clock::now() - t0 < 5s) {
+    TrackerFrame f;
+    while (acq.tryPop(&f)) {
+      ordered = ordered && f.device_frame == last + 1;
+      last = f.device_frame;
+      ++got;
+    }
+    std::this_thread::sleep_for(16ms);
+  }
+  CHECK(got == 200);
+  CHECK(ordered);
+  CHECK(acq.counters().dropped == 0);
+}
+
+TEST_CASE("a lost link reconnects with backoff and goes on") {
+  std::atomic<int> opens{0};
+  AcquisitionOptions opt;
+  opt.reconnect_initial_s = 0.02;
+  AcquisitionThread acq(
+      [&] {
+        auto s = std::make_unique<TestSource>();
+        s->rate_hz = 1000;
+        s->fail_after = 20;
+        s->opens = &opens;
+        return s;
+      },
+      opt);
+  acq.start();
+  const auto t0 = std::chrono::steady_clock::now();
+  while (acq.counters().reconnects < 3 && std::chrono::steady_clock::now() - t0 < 5s) {
+    TrackerFrame f;
+    while (acq.tryPop(&f)) {
+    }
+    std::this_thread::sleep_for(2ms);
+  }
+  acq.stop();
+  CHECK(acq.counters().reconnects >= 3);
+  CHECK(opens.load() >= 4);
+  CHECK(acq.counters().frames >= 60);
+  CHECK(acq.counters().crc_errors >= 6);  // counters of earlier links are kept
+  CHECK(acq.state() == AcquisitionState::Stopped);
+  bool saw_lost = false;
+  AcquisitionEvent e;
+  while (acq.pollEvent(&e))
+    saw_lost = saw_lost || (e.kind == AcquisitionEvent::Kind::Lost && e.text == "cable pulled");
+  CHECK(saw_lost);
+}
+
+TEST_CASE("a device that cannot be opened is retried until stop, which joins promptly") {
+  AcquisitionOptions opt;
+  opt.reconnect_initial_s = 0.01;
+  opt.reconnect_max_s = 0.05;
+  AcquisitionThread acq(
+      [] {
+        auto s = std::make_unique<TestSource>();
+        s->fail_open = true;
+        return s;
+      },
+      opt);
+  acq.start();
+  std::this_thread::sleep_for(100ms);
+  const auto t0 = std::chrono::steady_clock::now();
+  acq.stop();
+  CHECK(std::chrono::steady_clock::now() - t0 < 500ms);
+  AcquisitionEvent e;
+  REQUIRE(acq.pollEvent(&e));
+  CHECK(e.kind == AcquisitionEvent::Kind::Error);
+  CHECK(e.text == "no device");
+}

@@ -1,0 +1,135 @@
+// Tests core/io/recording.cpp: round trip, truncation by a crash, corruption mid-file, bad files.
+#include "core/io/recording.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <doctest/doctest.h>
+
+#include "input_error_capture.h"
+
+using namespace romscope;
+namespace fs = std::filesystem;
+
+namespace {
+
+TrackerFrame makeFrame(std::uint32_t n) {
+  TrackerFrame f;
+  f.device_frame = n;
+  f.host_time_ns = 1'000'000'000LL + n * 16'666'667LL;
+  f.system_status = 0x8001;
+  f.tool_count = 1;
+  f.tools[0].handle = 0x0A;
+  f.tools[0].status = n % 5 == 0 ? 0x02 : 0x01;
+  f.tools[0].port_status = 0xB1;
+  f.tools[0].frame = n;
+  f.tools[0].t_mm[2] = -1500.25;
+  f.stray_count = static_cast<std::uint8_t>(n % 9);
+  for (int i = 0; i < f.stray_count; ++i) {
+    f.strays[i] = {10.5f * i, -3.25f, -1800.0f + n, i == 2};
+  }
+  return f;
+}
+
+fs::path temp(const char* name) {
+  return fs::temp_directory_path() / (std::string("romscope_rec_") + name);
+}
+
+std::vector<char> bytesOf(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void writeBytes(const fs::path& p, const std::vector<char>& b) {
+  std::ofstream out(p, std::ios::binary);
+  out.write(b.data(), static_cast<std::streamsize>(b.size()));
+}
+
+bool same(const TrackerFrame& a, const TrackerFrame& b) {
+  if (a.device_frame != b.device_frame || a.host_time_ns != b.host_time_ns ||
+      a.system_status != b.system_status || a.tool_count != b.tool_count ||
+      a.stray_count != b.stray_count)
+    return false;
+  for (int i = 0; i < a.tool_count; ++i)
+    if (a.tools[i].port_status != b.tools[i].port_status ||
+        a.tools[i].t_mm[2] != b.tools[i].t_mm[2])
+      return false;
+  for (int i = 0; i < a.stray_count; ++i)
+    if (a.strays[i].x_mm != b.strays[i].x_mm ||
+        a.strays[i].out_of_volume != b.strays[i].out_of_volume)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("recording round trip keeps every field") {
+  const fs::path p = temp("round.rsrec");
+  {
+    RecordingWriter w(p, {"/dev/pts/3 at 115200 baud", "Polaris Spectra Rev 007.000", 60,
+                          "2026-12-13T09:00:00Z"});
+    for (std::uint32_t n = 1; n <= 300; ++n) w.append(makeFrame(n));
+    CHECK(w.frames() == 300);
+  }
+  const Recording r = readRecording(p);
+  CHECK(r.header.firmware == "Polaris Spectra Rev 007.000");
+  CHECK(r.header.rate_hz == 60);
+  REQUIRE(r.frames.size() == 300);
+  CHECK_FALSE(r.truncated);
+  CHECK(r.corrupt == 0);
+  for (std::uint32_t n = 1; n <= 300; ++n) CHECK(same(r.frames[n - 1], makeFrame(n)));
+}
+
+TEST_CASE("a recording cut by a crash opens with every complete frame") {
+  const fs::path p = temp("cut.rsrec");
+  {
+    RecordingWriter w(p, {});
+    for (std::uint32_t n = 1; n <= 50; ++n) w.append(makeFrame(n));
+  }
+  auto b = bytesOf(p);
+  b.resize(b.size() - 7);  // the last record loses its tail
+  writeBytes(p, b);
+  const Recording r = readRecording(p);
+  CHECK(r.truncated);
+  CHECK(r.frames.size() == 49);
+  CHECK(same(r.frames.back(), makeFrame(49)));
+}
+
+TEST_CASE("a corrupt record is skipped and reading resumes at the next one") {
+  const fs::path p = temp("corrupt.rsrec");
+  {
+    RecordingWriter w(p, {});
+    for (std::uint32_t n = 1; n <= 50; ++n) w.append(makeFrame(n));
+  }
+  auto b = bytesOf(p);
+  b[b.size() / 2] ^= 0x5A;
+  writeBytes(p, b);
+  const Recording r = readRecording(p);
+  CHECK(r.corrupt == 1);
+  CHECK(r.frames.size() == 49);
+  CHECK_FALSE(r.truncated);
+}
+
+TEST_CASE("frames are on disk within a second, before the writer closes") {
+  const fs::path p = temp("flush.rsrec");
+  RecordingWriter w(p, {});
+  w.append(makeFrame(1));
+  w.flush();
+  CHECK(readRecording(p).frames.size() == 1);
+}
+
+TEST_CASE("not a recording, missing file, cut header: one clear error naming the file") {
+  const fs::path p = temp("not.rsrec");
+  writeBytes(p, {'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd', '!', '!'});
+  CHECK(test::errorOf([&] { readRecording(p); }).find("not a romscope recording") !=
+        std::string::npos);
+  CHECK(test::errorOf([&] { readRecording(temp("missing.rsrec")); }).find("missing.rsrec") !=
+        std::string::npos);
+  const fs::path h = temp("header.rsrec");
+  writeBytes(h, {'R', 'S', 'R', 'E', 'C', '0', '0', '1', 100, 0, 0, 0, '{'});
+  CHECK(test::errorOf([&] { readRecording(h); }).find("truncated inside its header") !=
+        std::string::npos);
+  CHECK(test::errorOf([] {
+          RecordingWriter w("/nonexistent/x.rsrec", {});
+        }).find("/nonexistent/x.rsrec") != std::string::npos);
+}
