@@ -29,14 +29,20 @@ struct ParsedCommand {
   bool crc_ok = true;    // false: ':' form whose CRC does not match (device answers ERROR04)
 };
 // Device side: one command line without its CR. nullopt when there is no mnemonic at all.
+// Rules: the mnemonic is the leading run of letters and digits. "INIT" → no CRC, no params;
+// "BX 0801" → params "0801" verbatim (spaces and '=' allowed); "MN:..." always carries a CRC:
+// its last 4 characters (hex, either case) must be the CRC of everything before them as
+// received, else crc_ok = false. With fewer than 4 characters after ':' or a non-hex tail
+// (e.g. "INIT:" alone) had_crc = true, crc_ok = false and params = all after ':'.
+// "INIT:E3A5" → params "", crc_ok. A trailing CR/LF is ignored.
 std::optional<ParsedCommand> parseCommand(std::string_view line);
 
 // ---- framing --------------------------------------------------------------------------------
 
 struct ReplyFrame {
   enum class Type { Ascii, Binary } type = Type::Ascii;
-  std::string text;                 // ASCII: the reply text without CRC and CR
-  std::vector<std::uint8_t> body;   // Binary: the body (between header CRC and body CRC)
+  std::string text;                // ASCII: the reply text without CRC and CR
+  std::vector<std::uint8_t> body;  // Binary: the body (between header CRC and body CRC)
 };
 
 struct FramerCounters {
@@ -49,28 +55,51 @@ struct FramerCounters {
 // Splits a byte stream into replies. Bytes that cannot start a frame are skipped (resync);
 // a frame with a bad CRC is counted and dropped. A binary frame starts with C4 A5; anything else
 // is ASCII up to CR.
+// Rules in detail:
+// - binary: C4 A5, uint16 length, uint16 header CRC (over the 4 bytes before it), body, uint16
+//   body CRC; the framer waits for all length + 8 bytes, so CR bytes inside a body are data. A bad
+//   header CRC counts a CRC error and drops only C4 A5 (the search resumes right after them); a
+//   bad body CRC counts a CRC error and drops the whole frame.
+// - ASCII: starts with a letter or digit and ends at CR; the last 4 characters before the CR are
+//   the CRC (hex, either case) of the text before them. A bad CRC counts a CRC error and drops
+//   the line, unless OKAY/ERROR/RESET/WARNING starts inside it with a matching CRC (printable
+//   line noise in front of a reply: those bytes count as a resync).
+// - line noise: bytes that cannot start a reply, control bytes other than LF/TAB inside a line,
+//   and C4 A5 inside a line end the line so far; they are skipped and counted as one resync per
+//   run (skipped_bytes counts them). A line without CR longer than kMaxAsciiLine is dropped the
+//   same way, so garbage cannot grow the buffer without bound. Lines under 4 characters too.
 class ReplyFramer {
  public:
+  static constexpr std::size_t kMaxAsciiLine = 64 * 1024;
+
   void feed(std::span<const std::uint8_t> bytes);
   std::optional<ReplyFrame> next();  // the next complete, CRC-checked reply
-  void clear();                      // drop buffered bytes (before a new command)
+  // Same, into *out, reusing its string and vector capacity (no allocation once warm).
+  bool next(ReplyFrame& out);
+  void clear();  // drop buffered bytes (before a new command)
   const FramerCounters& counters() const { return counters_; }
   std::size_t buffered() const { return buffer_.size() - start_; }
 
  private:
+  void skip(std::size_t n);  // resync: drop n bytes at start_
+
   std::vector<std::uint8_t> buffer_;
   std::size_t start_ = 0;
+  std::size_t scan_ = 0;  // how far the pending ASCII line has been searched for CR
   FramerCounters counters_;
 };
 
 // ---- reply parsers --------------------------------------------------------------------------
 
-bool isOkay(std::string_view text);                          // "OKAY"
-bool isReset(std::string_view text);                         // "RESET"
+// 1 to 8 hex digits, either case → *value (may be null); false on anything else.
+bool parseHex(std::string_view digits, std::uint32_t* value);
+
+bool isOkay(std::string_view text);                             // "OKAY"
+bool isReset(std::string_view text);                            // "RESET"
 std::optional<std::uint8_t> parseError(std::string_view text);  // "ERROR0C" → 0x0C
 // "WARNING" (code −1) or "WARNINGxx"
 std::optional<int> parseWarning(std::string_view text);
-std::string errorDescription(std::uint8_t code);             // fact sheet §3.6, one phrase
+std::string errorDescription(std::uint8_t code);  // fact sheet §3.6, one phrase
 
 struct VersionInfo {
   std::string firmware;    // first line, e.g. "Polaris Spectra Control Firmware"
@@ -98,6 +127,22 @@ inline constexpr std::uint16_t kReplyStrays = 0x1000;
 // Fill frame (tools, strays, system status; not device_frame/host_time) from a TX text or a BX
 // body. false with *error set on a malformed reply. device_frame is set to the first tool's
 // frame number when a tool reports one.
+// - text is the TX reply without CRC and CR (as ReplyFramer gives it); body is the BX body
+//   (between header CRC and body CRC). tool_count, stray_count, strays_dropped and
+//   system_status are reset first; on failure *frame is left partly filled. error may be null.
+// - options: the reply options that were requested. 0x0001, 0x0002 (tool/marker information,
+//   skipped), 0x0800 and 0x1000 are understood, in BX also 0x0008 (per-tool markers, skipped);
+//   0x0004 (single active stray, whose layout the sources dispute) is refused.
+// - handle status: valid 0x01 (transform, port status, frame), missing 0x02 (port status and
+//   frame only), disabled 0x04 (nothing more in BX; in TX `DISABLED` with or without 8 + 8 hex
+//   characters of port status and frame, §9 item 2). Any other BX status is read like missing.
+//   TX `UNOCCUPIED` is read like `DISABLED`. Beyond kMaxTools handles the rest are read and
+//   skipped. Port and system status are unsigned.
+// - strays (0x1000): the TX stray count is hex (ndicapi, MITK) or decimal (IGSTK); positions
+//   may be given for every counted marker or only for those inside the volume (§9 items 3, 4).
+//   The reading whose length matches the reply is taken. strays[] holds the markers that came
+//   with a position, in reply order, with their out-of-volume flag; a marker whose position was
+//   left out is not listed. Beyond kMaxStrays the rest are counted in strays_dropped.
 bool parseTx(std::string_view text, std::uint16_t options, TrackerFrame* frame, std::string* error);
 bool parseBx(std::span<const std::uint8_t> body, std::uint16_t options, TrackerFrame* frame,
              std::string* error);
@@ -105,7 +150,17 @@ bool parseBx(std::span<const std::uint8_t> body, std::uint16_t options, TrackerF
 // ---- reply formatters (the emulator's side) -------------------------------------------------
 
 std::string formatAsciiReply(std::string_view text);  // text + CRC + CR
-// strays are all reported with positions (as with 0x0800); out-of-volume bits LSB first
+// The complete reply as the device sends it: formatTx gives text + CRC + CR, formatBx the whole
+// frame (C4 A5, length, header CRC, body, body CRC). Strays are all reported with positions (as
+// with 0x0800), the TX stray count in hex. Handles with status 0x04 come out as `DISABLED` + LF
+// in TX (nothing after it) and as handle + status in BX; other non-valid handles as `MISSING`.
+// With 0x0002 the tool and marker information is all zeros; with BX 0x0008 each handle reports
+// 0 markers; 0x0004 is not produced. TX fields are rounded and clamped to their widths.
+//
+// Out-of-volume bits: the fact sheet's sources do not say which bit is which marker. romscope
+// uses LSB first, both ways: stray i is bit (i mod 4) of hex digit i / 4 in TX (digits in
+// marker order; IGSTK's GetTXPassiveStrayOutOfVolume reads them the same way) and bit (i mod 8)
+// of byte i / 8 in BX. Three strays with the first out of volume → TX digit `1`, BX byte 0x01.
 std::string formatTx(const TrackerFrame& frame, std::uint16_t options);
 std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t options);
 

@@ -1,0 +1,33 @@
+# libFuzzer target for the NDI reply path (clang only; tests/CMakeLists.txt guards the include).
+# The codec sources are compiled into the fuzzer itself with the fuzzer and sanitizer flags, so
+# no other target gets them. `ctest -R fuzz_replies_short` runs it 20 s on tests/fuzz/corpus;
+# tests/fuzz/run_fuzz.sh builds a separate clang tree and runs it longer.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  return()
+endif()
+
+set(ROMSCOPE_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+                        -fno-omit-frame-pointer -g)
+set(ndi_dir ${PROJECT_SOURCE_DIR}/core/ndi)
+add_executable(romscope_fuzz_replies
+  fuzz_replies.cpp
+  ${ndi_dir}/crc.cpp ${ndi_dir}/codec_command.cpp ${ndi_dir}/codec_framer.cpp
+  ${ndi_dir}/codec_replies.cpp ${ndi_dir}/codec_tracking.cpp)
+target_include_directories(romscope_fuzz_replies PRIVATE ${PROJECT_SOURCE_DIR})
+# tracker_frame.h includes carrier.h, which includes Eigen (header only, nothing compiled)
+target_link_libraries(romscope_fuzz_replies PRIVATE Eigen3::Eigen)
+target_compile_options(romscope_fuzz_replies PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
+target_link_options(romscope_fuzz_replies PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
+romscope_warnings(romscope_fuzz_replies)
+
+# New inputs go to a scratch folder in the build tree; the seed corpus in the source tree is
+# only read. Crash reproducers land in the build folder.
+set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/corpus_work)
+file(MAKE_DIRECTORY ${fuzz_work})
+add_test(NAME fuzz_replies_short
+         COMMAND romscope_fuzz_replies -max_total_time=20 -timeout=10 -rss_limit_mb=2048
+                 -dict=${CMAKE_CURRENT_SOURCE_DIR}/replies.dict
+                 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ -print_final_stats=1
+                 ${fuzz_work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(fuzz_replies_short PROPERTIES TIMEOUT 120 LABELS fuzz)
