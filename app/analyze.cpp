@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/angle_choice.h"
 #include "app/commands.h"
 #include "core/geometry/rotation.h"
 #include "core/io/carrier_json.h"
@@ -19,10 +20,6 @@
 
 namespace romscope::app {
 namespace {
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // TRC columns of carrier NAME: labels NAME_1, NAME_2, … in order.
 std::vector<std::size_t> carrierColumns(const TrcData& trc, const std::string& name,
@@ -129,26 +126,10 @@ void printRom(const MeasurementPipeline& pipeline, const JointPreset* preset) {
 int analyze(const AnalyzeOptions& o) {
   // command-line values first: a bad value is a usage error (exit 2)
   PipelineConfig config;
-  std::optional<JointPreset> preset;
-  if (o.sequence) {
-    const auto seq = parseEulerSequence(*o.sequence);
-    if (!seq)
-      throw UsageError(
-          "invalid --sequence \"" + *o.sequence +
-          "\": give three axes from X, Y, Z with no two neighbours equal (e.g. ZYX, ZXY, YXY)");
-    config.sequence = *seq;
-  } else {
-    const auto joint = parseJoint(*o.joint);
-    if (!joint)
-      throw UsageError("unknown --joint \"" + *o.joint +
-                       "\" (neck, waist, shoulder, elbow, wrist, hip, knee, ankle)");
-    const auto side = parseSide(*o.side);
-    if (!side) throw UsageError("unknown --side \"" + *o.side + "\" (left or right)");
-    const auto mode = parseAngleMode(o.mode);
-    if (!mode) throw UsageError("unknown --mode \"" + o.mode + "\" (isb or paper)");
-    preset = jointPreset(*joint, *side, *mode);
-    config.preset = preset;
-  }
+  const AngleChoice angles = chooseAngles(o.sequence, o.joint, o.side, o.mode);
+  const std::optional<JointPreset>& preset = angles.preset;
+  config.sequence = angles.sequence;
+  config.preset = preset;
   if (o.solver == "gauss-newton")
     config.solver = FitSolver::GaussNewton;
   else if (o.solver != "closed-form")

@@ -43,4 +43,40 @@ struct DemoOptions {
 };
 int runDemo(const DemoOptions& options);
 
+struct MeasureOptions {
+  std::string device;  // PATH, tcp://HOST:PORT, sim, or a recording (FILE.rsrec)
+  std::string carriers_path;
+  std::string distal;
+  std::optional<std::string> proximal;
+  std::optional<std::string> sequence;
+  std::optional<std::string> joint;
+  std::optional<std::string> side;
+  std::string mode = "isb";
+  double neutral_seconds = 2.0;
+  double seconds = 0;         // 0: until Ctrl-C (or the end of a recording)
+  std::string tools;          // comma-separated .rom files: tools[0] tracks distal, [1] proximal
+  std::string output;         // angle CSV, "-" for standard output
+  std::string record;         // optional raw recording of everything received
+  double replay_speed = 1.0;  // recordings: 1 real time, 0 as fast as possible
+  unsigned seed = 1;          // sim
+  double noise_mm = 0.25;
+};
+int runMeasure(const MeasureOptions& options);
+
+struct RecordOptions {
+  std::string device;
+  double seconds = 10;
+  std::string tools;
+  std::string output;
+  unsigned seed = 1;
+};
+int runRecord(const RecordOptions& options);
+
+struct ExportOptions {
+  std::string recording;
+  std::string trc;
+  std::string carriers_path;
+};
+int runExport(const ExportOptions& options);
+
 }  // namespace romscope::app

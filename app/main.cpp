@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/sim_command.h"
 
 namespace {
 
@@ -63,6 +64,88 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(0.0, 100.0));
   demo->add_option("--seed", de.seed, "Random seed of the simulated subject");
 
+  MeasureOptions me;
+  auto* measure = cli.add_subcommand(
+      "measure", "Live joint angles from a tracker, the emulator or a recording");
+  measure
+      ->add_option("--device", me.device,
+                   "Serial path, tcp://HOST:PORT, sim (built-in emulator) or a recording")
+      ->required();
+  measure->add_option("--carriers", me.carriers_path, "Carrier definitions (JSON)")->required();
+  measure->add_option("--distal", me.distal, "Carrier on the moving segment")->required();
+  measure->add_option("--proximal", me.proximal,
+                      "Carrier on the reference segment (two-carrier mode)");
+  auto* mseq = measure->add_option("--sequence", me.sequence, "Euler sequence, e.g. ZYX");
+  auto* mjoint = measure->add_option("--joint", me.joint,
+                                     "neck, waist, shoulder, elbow, wrist, hip, knee, ankle");
+  auto* mside = measure->add_option("--side", me.side, "left or right (with --joint)");
+  measure->add_option("--mode", me.mode, "isb (default) or paper, with --joint");
+  measure->add_option("--neutral-seconds", me.neutral_seconds,
+                      "Seconds at the start averaged as the neutral pose (default 2)");
+  measure->add_option("--seconds", me.seconds,
+                      "Stop this long after the first tracked frame (default: Ctrl-C)");
+  measure->add_option("--tools", me.tools,
+                      "Comma-separated .rom files tracked by the Polaris: the first is the distal "
+                      "carrier, the second the proximal");
+  measure->add_option("--output", me.output, "Angle CSV, '-' for standard output")->required();
+  measure->add_option("--record", me.record, "Also record every raw frame to this file");
+  measure
+      ->add_option("--replay-speed", me.replay_speed,
+                   "Recordings: 1 = real time (default), 0 = as fast as possible")
+      ->check(CLI::Range(0.0, 1000.0));
+  measure->add_option("--seed", me.seed, "Emulator seed (--device sim)");
+  mseq->excludes(mjoint);
+  mjoint->excludes(mseq);
+  mside->needs(mjoint);
+  mjoint->needs(mside);
+
+  RecordOptions re;
+  auto* record = cli.add_subcommand("record", "Record raw tracker frames");
+  record->add_option("--device", re.device, "Serial path, tcp://HOST:PORT or sim")->required();
+  record->add_option("--seconds", re.seconds, "How long to record (default 10)");
+  record->add_option("--tools", re.tools, "Comma-separated .rom files to track as tools");
+  record->add_option("--output", re.output, "Recording file")->required();
+  record->add_option("--seed", re.seed, "Emulator seed (--device sim)");
+
+  ExportOptions ex;
+  auto* exporter =
+      cli.add_subcommand("export", "Label a recording's markers to carriers and write TRC");
+  exporter->add_option("file", ex.recording, "Recording")->required();
+  exporter->add_option("--trc", ex.trc, "TRC output")->required();
+  exporter->add_option("--carriers", ex.carriers_path, "Carrier definitions (JSON)")->required();
+
+  SimOptions si;
+  auto* simulator =
+      cli.add_subcommand("sim", "The built-in Polaris emulator on a pseudo-terminal or TCP");
+  auto* pty = simulator->add_flag("--pty", si.pty,
+                                  "Serve on a pseudo-terminal (its path is the first output line)");
+  auto* tcp = simulator
+                  ->add_option("--tcp", si.tcp,
+                               "Serve on TCP HOST:PORT (default 127.0.0.1:8765; port 0 picks one)")
+                  ->expected(0, 1)
+                  ->default_str("127.0.0.1:8765");
+  pty->excludes(tcp);
+  simulator->add_option("--joint", si.joint, "Joint the subject exercises (default elbow)");
+  simulator->add_option("--side", si.side, "left or right (default right)");
+  simulator->add_option("--carriers", si.carriers_path,
+                        "Carrier definitions with \"proximal\" and \"distal\"");
+  simulator->add_option("--seed", si.seed, "Random seed");
+  simulator->add_option("--seconds", si.seconds, "Stop after this long (default: Ctrl-C)");
+  simulator->add_option("--truth", si.truth_csv,
+                        "Write the ground truth per reported frame to this CSV");
+  simulator->add_option("--noise-mm", si.noise_mm, "White marker noise, 3D RMS mm (default 0.25)");
+  simulator->add_option("--distortion-mm", si.distortion_mm,
+                        "Smooth systematic distortion amplitude, mm");
+  simulator->add_option("--corrupt", si.corrupt, "Probability of a corrupted reply")
+      ->check(CLI::Range(0.0, 1.0));
+  simulator->add_option("--line-noise", si.line_noise, "Probability of noise bytes before a reply")
+      ->check(CLI::Range(0.0, 1.0));
+  simulator->add_option("--stall", si.stall, "Probability of a stalled reply")
+      ->check(CLI::Range(0.0, 1.0));
+  simulator->add_option("--stall-ms", si.stall_ms, "Length of a stall (default 200 ms)");
+  simulator->add_option("--disconnect-after", si.disconnect_after,
+                        "Drop the link this many seconds into tracking");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -81,6 +164,17 @@ int run(int argc, char** argv) {
     return runAnalyze(an);
   }
   if (*accuracy) return runAccuracy(ac);
+  if (*measure) return runMeasure(me);
+  if (*record) return runRecord(re);
+  if (*exporter) return runExport(ex);
+  if (*simulator) {
+    if (!si.pty && si.tcp.empty() && tcp->count() == 0) {
+      std::fprintf(stderr, "romscope sim: give --pty or --tcp HOST:PORT\n");
+      return kExitUsage;
+    }
+    if (tcp->count() > 0 && si.tcp.empty()) si.tcp = "127.0.0.1:8765";
+    return runSim(si);
+  }
   return runDemo(de);
 }
 

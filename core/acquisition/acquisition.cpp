@@ -1,7 +1,9 @@
 #include "core/acquisition/acquisition.h"
 
 #include <chrono>
+#include <ctime>
 #include <exception>
+#include <pthread.h>
 #include <readerwriterqueue/readerwriterqueue.h>
 
 namespace romscope {
@@ -73,6 +75,17 @@ AcquisitionCounters AcquisitionThread::counters() const {
   return c;
 }
 
+double AcquisitionThread::cpuSeconds() const {
+  if (!running_.load(std::memory_order_acquire)) return 0;
+  clockid_t clock;
+  // const_cast: native_handle() is not const, reading the clock id changes nothing
+  auto& thread = const_cast<std::thread&>(thread_);
+  if (!thread.joinable() || pthread_getcpuclockid(thread.native_handle(), &clock) != 0) return 0;
+  timespec ts{};
+  if (clock_gettime(clock, &ts) != 0) return 0;
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 void AcquisitionThread::publish(AcquisitionEvent::Kind kind, std::string text) {
   std::lock_guard lock(events_mutex_);
   if (events_.size() >= 256) events_.pop_front();  // a small channel: keep the newest
@@ -120,6 +133,9 @@ void AcquisitionThread::run() {
           continue;
         }
         // never blocks: try_enqueue fails instead of allocating when the queue is full
+        frame.queued_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                              std::chrono::steady_clock::now().time_since_epoch())
+                              .count();
         if (queue_->try_enqueue(frame))
           frames_.fetch_add(1, std::memory_order_relaxed);
         else

@@ -76,6 +76,8 @@ class AcquisitionThread {
   bool pollEvent(AcquisitionEvent* event);
 
   AcquisitionState state() const { return state_.load(std::memory_order_acquire); }
+  // CPU time the producer thread has used so far (seconds); 0 when not running.
+  double cpuSeconds() const;
   AcquisitionCounters counters() const;
 
  private:

@@ -13,12 +13,12 @@ void SessionSource::open() {
 }
 
 bool SessionSource::poll(TrackerFrame* frame) {
-  // wake at 85 % of the frame period: early enough for the next frame, late enough not to spin
+  // wake at 92 % of the frame period: early enough for the next frame, late enough not to spin
   std::this_thread::sleep_until(next_due_);
   if (!session_.poll(frame)) return false;
   next_due_ = std::chrono::steady_clock::now() +
               std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                  std::chrono::duration<double>(0.85 * period_s_));
+                  std::chrono::duration<double>(0.92 * period_s_));
   return true;
 }
 

@@ -11,7 +11,9 @@ struct NeutralPose {
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();   // mean carrier frame
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // body-frame rad² of that mean
   int frames = 0;                                        // frames averaged
-  double stillness_deg = 0;  // largest deviation of a frame from the mean (motion in the window)
+  // largest deviation of a frame from the mean (motion in the window); in two-carrier mode the
+  // pipeline reports the joint's (relative) stillness here
+  double stillness_deg = 0;
   bool valid() const { return frames > 0; }
 };
 

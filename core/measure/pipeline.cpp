@@ -99,6 +99,7 @@ CarrierPose MeasurementPipeline::solve(int which, const CarrierObservation& obs)
 void MeasurementPipeline::beginNeutral() {
   distal_acc_.clear();
   proximal_acc_.clear();
+  relative_acc_.clear();
 }
 
 bool MeasurementPipeline::addNeutral(const CarrierObservation& distal,
@@ -111,6 +112,7 @@ bool MeasurementPipeline::addNeutral(const CarrierObservation& distal,
     p = solve(1, *proximal);
     if (!p.valid) return false;
     proximal_acc_.add(p.frame, carrierCovariance(1, visibilityMask(*proximal)));
+    relative_acc_.add(p.frame.transpose() * d.frame, Eigen::Matrix3d::Zero());
   }
   distal_acc_.add(d.frame, carrierCovariance(0, visibilityMask(distal)));
   return true;
@@ -119,7 +121,11 @@ bool MeasurementPipeline::addNeutral(const CarrierObservation& distal,
 bool MeasurementPipeline::finishNeutral() {
   if (distal_acc_.count() == 0) return false;
   neutral_distal_ = distal_acc_.result();
-  if (twoCarrier()) neutral_proximal_ = proximal_acc_.result();
+  if (twoCarrier()) {
+    neutral_proximal_ = proximal_acc_.result();
+    // the subject may sway as a whole; what matters is that the joint held still
+    neutral_distal_.stillness_deg = relative_acc_.result().stillness_deg;
+  }
   rom_.reset();
   return true;
 }

@@ -93,6 +93,7 @@ class MeasurementPipeline {
   EulerSequence sequence_;
   std::array<CarrierModel, 2> models_;
   NeutralAccumulator distal_acc_, proximal_acc_;
+  NeutralAccumulator relative_acc_;  // two-carrier: Cpᵀ·Cd, whose spread is the joint's stillness
   NeutralPose neutral_distal_, neutral_proximal_;
   RomCapture rom_;
 };

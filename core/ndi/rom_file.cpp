@@ -85,8 +85,9 @@ CarrierDefinition parseRom(const std::vector<std::uint8_t>& bytes, const std::st
   const std::uint16_t computed = checksumOf(bytes);
   if (stored != computed) {
     char text[96];
-    std::snprintf(text, sizeof text, "tool definition checksum mismatch (stored %04X, computed %04X)",
-                  stored, computed);
+    std::snprintf(text, sizeof text,
+                  "tool definition checksum mismatch (stored %04X, computed %04X)", stored,
+                  computed);
     throw InputError(source, text);
   }
   const int count = bytes[kMarkerCountAt];

@@ -90,18 +90,21 @@ std::string Session::describe() const {
   return transport_ ? transport_->describe() : config_.device;
 }
 
-bool Session::readFrame(ReplyFrame* frame, int timeout_ms) {
+bool Session::readFrame(ReplyFrame* frame, int timeout_ms, bool give_up_on_bad_crc) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
   std::uint8_t buffer[4096];
   for (;;) {
     const FramerCounters before = framer_.counters();
     auto next = framer_.next();
-    counters_.crc_errors += framer_.counters().crc_errors - before.crc_errors;
+    const std::uint64_t bad = framer_.counters().crc_errors - before.crc_errors;
+    counters_.crc_errors += bad;
     counters_.resyncs += framer_.counters().resyncs - before.resyncs;
     if (next) {
       *frame = std::move(*next);
       return true;
     }
+    // the reply was there but damaged: ask again now rather than wait out the timeout
+    if (bad > 0 && give_up_on_bad_crc && framer_.buffered() == 0) return false;
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
     if (left <= 0) return false;
@@ -305,7 +308,9 @@ bool Session::poll(TrackerFrame* frame) {
     throw SessionError(describe() + ": the device closed the link");
   if (!w.ok()) throw SessionError(describe() + ": write failed: " + w.error);
   ReplyFrame reply;
-  if (!readFrame(&reply, config_.tracking_timeout_ms)) {
+  const std::uint64_t crc_before = counters_.crc_errors;
+  if (!readFrame(&reply, config_.tracking_timeout_ms, true)) {
+    if (counters_.crc_errors > crc_before) return false;  // counted as a CRC error, not a timeout
     ++counters_.timeouts;
     if (++consecutive_timeouts_ >= 8)
       throw SessionError(describe() + ": the device stopped answering");

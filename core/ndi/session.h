@@ -70,7 +70,7 @@ class Session {
  private:
   std::string command(std::string_view mnemonic, std::string_view params, int timeout_ms);
   std::string expectOkay(std::string_view mnemonic, std::string_view params);
-  bool readFrame(ReplyFrame* frame, int timeout_ms);
+  bool readFrame(ReplyFrame* frame, int timeout_ms, bool give_up_on_bad_crc = false);
   void reset();
   void negotiateBaud();
   void loadTools();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -21,12 +22,15 @@ double smoothstep(double u) {
 }
 
 // Carrier markers in world space: the carrier frame (from its first three markers) equals the
-// segment frame W; marker 1 sits at origin.
+// segment frame W; marker 1 sits at origin. *R, *t: the definition → world transform.
 void placeCarrier(const CarrierDefinition& def, const Eigen::Matrix3d& W,
-                  const Eigen::Vector3d& origin, std::vector<Eigen::Vector3d>* out) {
+                  const Eigen::Vector3d& origin, std::vector<Eigen::Vector3d>* out,
+                  Eigen::Matrix3d* R, Eigen::Vector3d* t) {
   const Eigen::Matrix3d F = *carrierFrame(def.markers_mm);
   const Eigen::Matrix3d M = W * F.transpose();
   for (const auto& m : def.markers_mm) out->push_back(M * (m - def.markers_mm[0]) + origin);
+  *R = M;
+  *t = origin - M * def.markers_mm[0];
 }
 
 }  // namespace
@@ -112,9 +116,27 @@ bool ExamSimulator::next(SimFrame* out) {
   const Eigen::Matrix3d Wd = Wp * R;
   const Eigen::Vector3d joint_centre(40, -100, -1500);
   std::vector<Eigen::Vector3d> markers;
-  placeCarrier(config_.proximal, Wp, joint_centre + Wp * Eigen::Vector3d(30, 150, 60), &markers);
+  placeCarrier(config_.proximal, Wp, joint_centre + Wp * Eigen::Vector3d(30, 150, 60), &markers,
+               &out->carrier_rotation[kProximalCarrier],
+               &out->carrier_translation[kProximalCarrier]);
   const std::size_t proximal_count = markers.size();
-  placeCarrier(config_.distal, Wd, joint_centre + Wd * Eigen::Vector3d(30, -160, 60), &markers);
+  placeCarrier(config_.distal, Wd, joint_centre + Wd * Eigen::Vector3d(30, -160, 60), &markers,
+               &out->carrier_rotation[kDistalCarrier], &out->carrier_translation[kDistalCarrier]);
+  // marker i of `markers` → (carrier, index in its definition)
+  const auto labelOf = [&](std::size_t i) {
+    return i < proximal_count ? std::pair<int, std::size_t>{kProximalCarrier, i}
+                              : std::pair<int, std::size_t>{kDistalCarrier, i - proximal_count};
+  };
+  for (int c = 0; c < 2; ++c) {
+    const std::size_t n = c == kProximalCarrier ? proximal_count : markers.size() - proximal_count;
+    out->carrier_count[static_cast<std::size_t>(c)] =
+        static_cast<int>(std::min<std::size_t>(n, kMaxCarrierMarkers));
+    out->carrier_visible[static_cast<std::size_t>(c)].fill(false);
+  }
+  for (std::size_t i = 0; i < markers.size(); ++i) {
+    const auto [c, k] = labelOf(i);
+    if (k < kMaxCarrierMarkers) out->carrier_markers[static_cast<std::size_t>(c)][k] = markers[i];
+  }
 
   std::normal_distribution<double> noise(0, config_.noise_rms3d_mm / std::sqrt(3.0));
   std::vector<Eigen::Vector3d> strays;
@@ -122,6 +144,11 @@ bool ExamSimulator::next(SimFrame* out) {
   for (std::size_t i = 0; i < markers.size(); ++i) {
     if (occluded && i == markers.size() - 1) continue;  // last distal marker hidden
     strays.push_back(markers[i] + Eigen::Vector3d(noise(rng_), noise(rng_), noise(rng_)));
+    const auto [c, k] = labelOf(i);
+    if (k < kMaxCarrierMarkers) {
+      out->carrier_markers[static_cast<std::size_t>(c)][k] = strays.back();
+      out->carrier_visible[static_cast<std::size_t>(c)][k] = true;
+    }
   }
   std::uniform_real_distribution<double> u01(0, 1);
   if (u01(rng_) < config_.phantom_probability) {

@@ -35,11 +35,28 @@ struct ExamConfig {
   static CarrierDefinition defaultDistalCarrier();
 };
 
+// Index of a carrier in SimFrame's per-carrier arrays.
+inline constexpr int kProximalCarrier = 0;
+inline constexpr int kDistalCarrier = 1;
+
 struct SimFrame {
   long frame = 0;
   double time_s = 0;
   std::array<Eigen::Vector3d, kMaxStrays> strays{};
   int stray_count = 0;
+  // The same markers labeled, per carrier (kProximalCarrier, kDistalCarrier), in definition
+  // order: the noisy positions the strays were shuffled from (an occluded marker is not visible
+  // and keeps its noise-free position; phantoms are not in here). carrier_count[c] is the number
+  // of markers of carrier c written (its definition, at most kMaxCarrierMarkers).
+  std::array<std::array<Eigen::Vector3d, kMaxCarrierMarkers>, 2> carrier_markers{};
+  std::array<std::array<bool, kMaxCarrierMarkers>, 2> carrier_visible{};
+  std::array<int, 2> carrier_count{};
+  // Noise-free pose of each carrier: marker_i(tracker) = R·markers_mm[i] + t, i.e. the rigid
+  // transform from the carrier definition's coordinates to tracker coordinates (mm).
+  std::array<Eigen::Matrix3d, 2> carrier_rotation{Eigen::Matrix3d::Identity(),
+                                                  Eigen::Matrix3d::Identity()};
+  std::array<Eigen::Vector3d, 2> carrier_translation{Eigen::Vector3d::Zero(),
+                                                     Eigen::Vector3d::Zero()};
   Eigen::Matrix3d truth_rotation = Eigen::Matrix3d::Identity();  // joint rotation (design.md)
   Eigen::Vector3d truth_clinical_deg = Eigen::Vector3d::Zero();  // of the joint's ISB preset
 };

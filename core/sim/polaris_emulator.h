@@ -22,6 +22,10 @@ struct FaultConfig {
   double stall_probability = 0;          // hold a reply back for stall_ms
   int stall_ms = 0;
   double disconnect_after_s = 0;         // > 0: drop the link this long after tracking starts
+  // pty only (a pty path cannot be reopened by the device): the "pulled cable" stays silent this
+  // long, reading and discarding what the host sends, then the link is back. TCP closes the
+  // connection instead and accepts the next client.
+  double link_down_s = 3.0;
 };
 
 struct EmulatorConfig {
@@ -34,6 +38,9 @@ struct EmulatorConfig {
   FaultConfig faults;
   std::uint32_t seed = 1;
   std::string truth_csv;           // non-empty: write ground truth per reported frame
+  // pty only: bytes to the host leave at the emulated baud rate (10 bits a byte, baudRate()), as
+  // on a real serial line, so a host cannot poll faster than the line allows. TCP is not paced.
+  bool pace_serial_output = true;
 };
 
 struct EmulatorCounters {
@@ -49,6 +56,19 @@ class PolarisEmulator {
   void receive(std::span<const std::uint8_t> bytes, double now_s, std::vector<std::uint8_t>* out);
   // A serial break (or the equivalent a pty cannot carry): reset, reply RESET.
   void receiveBreak(double now_s, std::vector<std::uint8_t>* out);
+  // Time passes without host bytes: the frame counter runs on, and replies held back by a stall
+  // fault (faults.stall_*) whose time has come are appended to out. Stalled replies are not lost
+  // and keep their order: later replies wait behind them.
+  void advance(double now_s, std::vector<std::uint8_t>* out);
+  // When the next held-back reply is due (+infinity when none is held).
+  double nextReleaseTime() const;
+  // The server acted on wantsDisconnect(): counts the disconnect, drops a half-received command
+  // and held replies, and re-arms the fault for disconnect_after_s after now_s + down_s. The
+  // device itself does not notice a pulled cable: its mode, tools and baud rate stay.
+  void linkDropped(double now_s, double down_s = 0);
+  // A client went away or a new one arrived (TCP): drop a half-received command and held replies;
+  // the disconnect fault counts disconnect_after_s from now_s again (a new link, a new countdown).
+  void linkReset(double now_s);
   // Baud rate the host must use after the last COMM (9600 after reset).
   int baudRate() const;
   bool tracking() const;
@@ -58,6 +78,9 @@ class PolarisEmulator {
   // The frame (tools, strays, frame number) and ground truth most recently reported.
   const TrackerFrame& lastFrame() const;
   Eigen::Vector3d lastTruthClinicalDeg() const;
+  // The exam sample behind the last reported frame (noise-free carrier poses, labeled markers
+  // before the emulator's distortion).
+  const SimFrame& lastSimFrame() const;
 
  private:
   struct State;

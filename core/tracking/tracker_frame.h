@@ -30,6 +30,7 @@ struct StrayMarker {
 struct TrackerFrame {
   std::uint32_t device_frame = 0;  // the tracker's own frame counter
   std::int64_t host_time_ns = 0;   // steady clock at reception of the reply's last byte
+  std::int64_t queued_ns = 0;      // steady clock when the acquisition thread queued it
   std::uint16_t system_status = 0;
   std::uint8_t tool_count = 0;
   std::uint8_t stray_count = 0;      // ≤ kMaxStrays

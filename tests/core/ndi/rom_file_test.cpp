@@ -71,8 +71,7 @@ TEST_CASE("parseRom reads back what makeRom wrote (8700339 geometry)") {
   const CarrierDefinition back = parseRom(rom, "test.rom");
   CHECK(back.name == "8700339");
   REQUIRE(back.markers_mm.size() == 4);
-  for (std::size_t i = 0; i < 4; ++i)
-    CHECK((back.markers_mm[i] - def.markers_mm[i]).norm() < 1e-5);
+  for (std::size_t i = 0; i < 4; ++i) CHECK((back.markers_mm[i] - def.markers_mm[i]).norm() < 1e-5);
   CHECK(back.markers_mm[3].y() == doctest::Approx(-44.32).epsilon(1e-6));
   CHECK(back.markers_mm[2].z() == doctest::Approx(88.0));
 

@@ -1,0 +1,69 @@
+#include "app/device_source.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/acquisition/recording_source.h"
+#include "core/acquisition/session_source.h"
+
+namespace romscope::app {
+namespace {
+
+bool isRecording(const std::string& path) {
+  // only regular files: opening a serial device (or a pty) to peek would disturb it
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  std::ifstream in(path, std::ios::binary);
+  char magic[8] = {};
+  return in.read(magic, 8) && std::string(magic, 8) == "RSREC001";
+}
+
+}  // namespace
+
+std::vector<std::string> splitList(const std::string& csv) {
+  std::vector<std::string> out;
+  std::string item;
+  for (char c : csv + ",") {
+    if (c == ',') {
+      if (!item.empty()) out.push_back(item);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  return out;
+}
+
+DeviceSource openDevice(const DeviceSpec& spec) {
+  DeviceSource out;
+  if (spec.device != "sim" && isRecording(spec.device)) {
+    const std::string path = spec.device;
+    const double speed = spec.replay_speed;
+    out.factory = [path, speed] { return std::make_unique<RecordingSource>(path, speed); };
+    out.description = "recording " + path;
+    out.replay = true;
+    return out;
+  }
+  ndi::SessionConfig session;
+  session.device = spec.device;
+  for (const auto& t : spec.tool_roms) session.tool_roms.emplace_back(t);
+  if (spec.device == "sim") {
+    sim::EmulatorConfig emu;
+    emu.exam.joint = spec.joint;
+    emu.exam.side = spec.side;
+    emu.exam.proximal = spec.sim_proximal;
+    emu.exam.distal = spec.sim_distal;
+    emu.exam.seed = spec.seed;
+    emu.exam.noise_rms3d_mm = spec.noise_mm;
+    emu.seed = spec.seed;
+    out.emulator = sim::EmulatorServer::startPty(emu);
+    session.device = out.emulator->address();
+    out.description = "built-in emulator on " + session.device;
+  } else {
+    out.description = spec.device;
+  }
+  out.factory = [session] { return std::make_unique<SessionSource>(session); };
+  return out;
+}
+
+}  // namespace romscope::app

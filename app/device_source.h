@@ -1,0 +1,39 @@
+#pragma once
+// Turns a --device value into the acquisition thread's source: a serial path, tcp://HOST:PORT,
+// "sim" (the built-in emulator on a pseudo-terminal, driven exactly like a real tracker), or a
+// romscope recording (FILE.rsrec) replayed through the same door.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/acquisition/acquisition.h"
+#include "core/joints/catalogue.h"
+#include "core/sim/polaris_emulator.h"
+#include "core/tracking/carrier.h"
+
+namespace romscope::app {
+
+struct DeviceSpec {
+  std::string device;
+  std::vector<std::string> tool_roms;
+  // for "sim": the subject and its carriers
+  Joint joint = Joint::Elbow;
+  Side side = Side::Right;
+  CarrierDefinition sim_proximal = ExamConfig::defaultProximalCarrier();
+  CarrierDefinition sim_distal = ExamConfig::defaultDistalCarrier();
+  unsigned seed = 1;
+  double noise_mm = 0.25;
+  double replay_speed = 1.0;
+};
+
+struct DeviceSource {
+  AcquisitionThread::SourceFactory factory;
+  std::unique_ptr<sim::EmulatorServer> emulator;  // owned for "sim"; stops last
+  std::string description;
+  bool replay = false;
+};
+
+DeviceSource openDevice(const DeviceSpec& spec);  // throws std::runtime_error / InputError
+std::vector<std::string> splitList(const std::string& csv);
+
+}  // namespace romscope::app

@@ -1,0 +1,343 @@
+// romscope measure: live joint angles from a tracker (or the emulator, or a recording):
+// connect, track, label the strays to the carriers, take the neutral pose from the first
+// seconds of tracking, write one CSV row per tracker frame, show a live status line, stop
+// cleanly on Ctrl-C or at the end, flushing everything.
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <memory>
+#include <thread>
+#include <unistd.h>
+
+#include "app/angle_choice.h"
+#include "app/commands.h"
+#include "app/device_source.h"
+#include "core/io/carrier_json.h"
+#include "core/io/input_error.h"
+#include "core/io/recording.h"
+#include "core/measure/angle_csv.h"
+#include "core/measure/frame_observer.h"
+#include "core/measure/pipeline.h"
+#include "core/ndi/rom_file.h"
+
+namespace romscope::app {
+namespace {
+
+// Set from the signal handler; the only process-wide state, as a handler can reach no object.
+volatile std::sig_atomic_t g_stop_requested = 0;
+extern "C" void onSignal(int) {
+  g_stop_requested = 1;
+}
+
+struct SignalGuard {
+  using Handler = void (*)(int);
+  Handler old_int, old_term;
+  SignalGuard() : old_int(std::signal(SIGINT, onSignal)), old_term(std::signal(SIGTERM, onSignal)) {
+    g_stop_requested = 0;
+  }
+  ~SignalGuard() {
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+  }
+};
+
+const CarrierDefinition& findCarrier(const std::vector<CarrierDefinition>& defs,
+                                     const std::string& name, const std::string& source) {
+  for (const auto& d : defs)
+    if (d.name == name) return d;
+  std::string names;
+  for (const auto& d : defs) names += (names.empty() ? "" : ", ") + d.name;
+  throw InputError(source, "no carrier named \"" + name + "\" (carriers: " + names + ")");
+}
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+class LiveStatus {
+ public:
+  explicit LiveStatus(bool tty) : tty_(tty) {}
+  void show(const std::string& line) {
+    if (tty_) {
+      std::fprintf(stderr, "\r\033[K%s", line.c_str());
+    } else {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void message(const std::string& text) {
+    if (tty_ && shown_) std::fprintf(stderr, "\r\033[K");
+    std::fprintf(stderr, "romscope measure: %s\n", text.c_str());
+    shown_ = false;
+  }
+  void end() {
+    if (tty_ && shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool tty_;
+  bool shown_ = false;
+};
+
+int measure(const MeasureOptions& o) {
+  const AngleChoice angles = chooseAngles(o.sequence, o.joint, o.side, o.mode);
+  if (o.neutral_seconds <= 0) throw UsageError("--neutral-seconds must be positive");
+  if (o.seconds < 0) throw UsageError("--seconds must be ≥ 0");
+  if (o.proximal && *o.proximal == o.distal)
+    throw UsageError("--proximal and --distal name the same carrier");
+
+  const auto defs = loadCarriersJson(o.carriers_path);
+  PipelineConfig config;
+  config.sequence = angles.sequence;
+  config.preset = angles.preset;
+  config.distal = findCarrier(defs, o.distal, o.carriers_path);
+  if (o.proximal) config.proximal = findCarrier(defs, *o.proximal, o.carriers_path);
+  config.marker_sigma_mm = o.noise_mm / std::sqrt(3.0);
+  for (const auto& d : {&config.distal, config.proximal ? &*config.proximal : nullptr})
+    if (d)
+      for (const auto& w : checkCarrierDefinition(*d))
+        std::fprintf(stderr, "romscope measure: warning: %s\n", w.c_str());
+
+  // observations in the order distal, proximal; --tools binds tools to them in that order
+  std::vector<CarrierDefinition> observed = {config.distal};
+  if (config.proximal) observed.push_back(*config.proximal);
+  const std::vector<std::string> tools = splitList(o.tools);
+  std::vector<int> tool_of(observed.size(), -1);
+  for (std::size_t k = 0; k < tools.size() && k < observed.size(); ++k) {
+    const CarrierDefinition rom = ndi::loadRom(tools[k]);
+    if (rom.markers_mm.size() != observed[k].markers_mm.size())
+      throw InputError(tools[k], "has " + std::to_string(rom.markers_mm.size()) +
+                                     " markers but carrier \"" + observed[k].name + "\" has " +
+                                     std::to_string(observed[k].markers_mm.size()));
+    tool_of[k] = static_cast<int>(k);
+  }
+
+  DeviceSpec spec;
+  spec.device = o.device;
+  spec.tool_roms = tools;
+  spec.seed = o.seed;
+  spec.noise_mm = o.noise_mm;
+  spec.replay_speed = o.replay_speed;
+  if (angles.preset) {
+    spec.joint = angles.preset->joint;
+    spec.side = angles.preset->side;
+  }
+  // the emulator's subject wears the carriers being measured
+  spec.sim_distal = config.distal;
+  spec.sim_distal.name = "distal";
+  if (config.proximal) {
+    spec.sim_proximal = *config.proximal;
+    spec.sim_proximal.name = "proximal";
+  }
+
+  std::FILE* out = stdout;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, &std::fclose);
+  if (o.output != "-") {
+    file.reset(std::fopen(o.output.c_str(), "wb"));
+    if (!file)
+      throw InputError(o.output, std::string("cannot open for writing: ") + std::strerror(errno));
+    out = file.get();
+  }
+
+  DeviceSource device = openDevice(spec);
+  std::unique_ptr<RecordingWriter> recorder;
+  MeasurementPipeline pipeline(config);
+  FrameObserver observer(observed, tool_of);
+  AngleCsvWriter csv(out, angles.preset ? &*angles.preset : nullptr, config.proximal.has_value());
+  csv.writeHeader();
+  AcquisitionThread acquisition(device.factory);
+  LiveStatus status(isatty(STDERR_FILENO) != 0);
+  const SignalGuard signals;
+  status.message("connecting to " + device.description);
+  acquisition.start();
+
+  std::vector<CarrierObservation> obs;
+  std::vector<TrackerFrame> neutral_frames;  // written once the neutral exists
+  bool tracked = false, neutral_done = false, ended = false;
+  std::int64_t t0 = 0;
+  long rows = 0, valid = 0;
+  AngleFrame last;
+  int last_markers = 0;
+  double rate = 0;
+  std::int64_t rate_t = 0, last_host_ns = 0;
+  long rate_n = 0;
+  auto next_status = std::chrono::steady_clock::now();
+  int exit_code = kExitOk;
+
+  const auto process = [&](const TrackerFrame& f) {
+    observer.observe(f, &obs);
+    const double t = static_cast<double>(f.host_time_ns - t0) * 1e-9;
+    const CarrierObservation* prox = config.proximal ? &obs[1] : nullptr;
+    const AngleFrame a = pipeline.process(obs[0], prox, f.device_frame, t);
+    csv.writeRow(f.device_frame, t, a);
+    ++rows;
+    valid += a.valid ? 1 : 0;
+    last = a;
+  };
+
+  while (!ended) {
+    AcquisitionEvent event;
+    while (acquisition.pollEvent(&event)) {
+      switch (event.kind) {
+        case AcquisitionEvent::Kind::Connected:
+          status.message("tracking: " + event.text);
+          break;
+        case AcquisitionEvent::Kind::Lost:
+          status.message("link lost (" + event.text + "); reconnecting");
+          break;
+        case AcquisitionEvent::Kind::Error:
+          status.message(event.text);
+          if (!tracked) {  // never connected: a wrong path or a device that is not there
+            exit_code = kExitData;
+            ended = true;
+          }
+          break;
+        case AcquisitionEvent::Kind::Finished:
+          ended = acquisition.queued() == 0;
+          break;
+      }
+    }
+    TrackerFrame f;
+    while (acquisition.tryPop(&f)) {
+      if (!tracked) {
+        tracked = true;
+        t0 = f.host_time_ns;
+        rate_t = t0;
+        pipeline.beginNeutral();
+        if (!o.record.empty())
+          recorder = std::make_unique<RecordingWriter>(
+              o.record, RecordingHeader{device.description, "", 60, utcNow()});
+      }
+      if (recorder) recorder->append(f);
+      last_markers = f.stray_count;
+      last_host_ns = f.host_time_ns;
+      ++rate_n;
+      const double t = static_cast<double>(f.host_time_ns - t0) * 1e-9;
+      if (!neutral_done) {
+        observer.observe(f, &obs);
+        pipeline.addNeutral(obs[0], config.proximal ? &obs[1] : nullptr);
+        neutral_frames.push_back(f);
+        if (t >= o.neutral_seconds && pipeline.finishNeutral()) {
+          neutral_done = true;
+          status.message("neutral pose from " + std::to_string(pipeline.neutralFrames()) +
+                         " frames, stillness " +
+                         std::to_string(pipeline.neutralDistal().stillness_deg).substr(0, 5) + "°");
+          observer.reset();
+          for (const auto& nf : neutral_frames) process(nf);
+          neutral_frames.clear();
+        }
+        continue;
+      }
+      if (o.seconds > 0 && t > o.seconds) {
+        ended = true;
+        break;
+      }
+      process(f);
+    }
+    if (g_stop_requested) ended = true;
+    if (device.replay && acquisition.state() == AcquisitionState::Finished &&
+        acquisition.queued() == 0)
+      ended = true;
+
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next_status) {
+      next_status = now + std::chrono::milliseconds(500);
+      if (rate_n > 1 && tracked) {
+        const double span = static_cast<double>(last_host_ns - rate_t) * 1e-9;
+        if (span > 0.5) {
+          rate = static_cast<double>(rate_n - 1) / span;
+          rate_t = last_host_ns;
+          rate_n = 1;
+        }
+      }
+      const AcquisitionCounters c = acquisition.counters();
+      char line[512];
+      std::string angles_text = neutral_done ? "" : "capturing neutral…";
+      if (neutral_done && last.valid)
+        for (int k = 0; k < 3; ++k) {
+          const auto& ext = pipeline.rom().extents()[static_cast<std::size_t>(k)];
+          char a[96];
+          std::snprintf(a, sizeof a, " %+7.1f° [%+.0f, %+.0f]", last.clinical_deg[k], ext.min_deg,
+                        ext.max_deg);
+          angles_text += a;
+        }
+      else if (neutral_done)
+        angles_text = "carrier not visible";
+      std::snprintf(
+          line, sizeof line, "%s %4.1f Hz  markers %2d  %s | crc %llu to %llu drop %llu rc %llu",
+          stateName(acquisition.state()), rate, last_markers, angles_text.c_str(),
+          static_cast<unsigned long long>(c.crc_errors),
+          static_cast<unsigned long long>(c.timeouts), static_cast<unsigned long long>(c.dropped),
+          static_cast<unsigned long long>(c.reconnects));
+      status.show(line);
+    }
+    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  acquisition.stop();
+  // whatever arrived before the stop is written too
+  TrackerFrame f;
+  while (neutral_done && acquisition.tryPop(&f)) {
+    const double t = static_cast<double>(f.host_time_ns - t0) * 1e-9;
+    if (o.seconds > 0 && t > o.seconds) break;
+    if (recorder) recorder->append(f);
+    process(f);
+  }
+  if (!neutral_done && !neutral_frames.empty() && pipeline.finishNeutral()) {
+    neutral_done = true;
+    for (const auto& nf : neutral_frames) process(nf);
+  }
+  status.end();
+  if (recorder) recorder->flush();
+  if (!csv.flush())
+    throw InputError(o.output, std::string("write failed: ") + std::strerror(errno));
+  const AcquisitionCounters c = acquisition.counters();
+  std::fprintf(
+      stderr,
+      "romscope measure: %ld frames written, %ld valid; %llu received, %llu dropped, %llu CRC "
+      "errors, "
+      "%llu timeouts, %llu reconnects\n",
+      rows, valid, static_cast<unsigned long long>(c.frames),
+      static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.crc_errors),
+      static_cast<unsigned long long>(c.timeouts), static_cast<unsigned long long>(c.reconnects));
+  if (exit_code == kExitOk && !tracked) {
+    std::fprintf(stderr, "romscope measure: no frame was received from %s\n",
+                 device.description.c_str());
+    return kExitData;
+  }
+  if (tracked && !neutral_done)
+    std::fprintf(
+        stderr,
+        "romscope measure: no neutral pose: the distal carrier was never seen with 3 markers\n");
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto& e = pipeline.rom().extents()[k];
+    const std::string name =
+        angles.preset ? angles.preset->angles[k].name : "angle" + std::to_string(k + 1);
+    if (!e.empty())
+      std::fprintf(stderr, "  %-28s min %8.2f° (frame %ld)   max %8.2f° (frame %ld)\n",
+                   name.c_str(), e.min_deg, e.min_frame, e.max_deg, e.max_frame);
+  }
+  return exit_code;
+}
+
+}  // namespace
+
+int runMeasure(const MeasureOptions& options) {
+  try {
+    return measure(options);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "romscope measure: %s\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "romscope measure: %s\n", e.what());
+    return kExitData;
+  }
+}
+
+}  // namespace romscope::app

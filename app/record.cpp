@@ -1,0 +1,142 @@
+// romscope record: raw tracker frames into a recording; romscope export: a recording labeled to
+// carriers and written as TRC.
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <thread>
+
+#include "app/commands.h"
+#include "app/device_source.h"
+#include "core/io/carrier_json.h"
+#include "core/io/input_error.h"
+#include "core/io/recording.h"
+#include "core/io/trc.h"
+#include "core/measure/frame_observer.h"
+
+namespace romscope::app {
+namespace {
+
+volatile std::sig_atomic_t g_record_stop = 0;
+extern "C" void onRecordSignal(int) {
+  g_record_stop = 1;
+}
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+}  // namespace
+
+int runRecord(const RecordOptions& o) {
+  try {
+    if (o.seconds <= 0) {
+      std::fprintf(stderr, "romscope record: --seconds must be positive\n");
+      return kExitUsage;
+    }
+    DeviceSpec spec;
+    spec.device = o.device;
+    spec.tool_roms = splitList(o.tools);
+    spec.seed = o.seed;
+    DeviceSource device = openDevice(spec);
+    RecordingWriter writer(o.output, {device.description, "", 60, utcNow()});
+    AcquisitionThread acquisition(device.factory);
+    g_record_stop = 0;
+    auto old_int = std::signal(SIGINT, onRecordSignal);
+    auto old_term = std::signal(SIGTERM, onRecordSignal);
+    acquisition.start();
+    std::int64_t t0 = -1;
+    bool done = false;
+    int code = kExitOk;
+    while (!done) {
+      AcquisitionEvent e;
+      while (acquisition.pollEvent(&e)) {
+        std::fprintf(stderr, "romscope record: %s\n", e.text.c_str());
+        if (e.kind == AcquisitionEvent::Kind::Error && t0 < 0) {
+          code = kExitData;
+          done = true;
+        }
+      }
+      TrackerFrame f;
+      while (acquisition.tryPop(&f)) {
+        if (t0 < 0) t0 = f.host_time_ns;
+        if (static_cast<double>(f.host_time_ns - t0) * 1e-9 > o.seconds) {
+          done = true;
+          break;
+        }
+        writer.append(f);
+      }
+      if (g_record_stop) done = true;
+      if (device.replay && acquisition.state() == AcquisitionState::Finished &&
+          acquisition.queued() == 0)
+        done = true;
+      if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    acquisition.stop();
+    writer.flush();
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+    const AcquisitionCounters c = acquisition.counters();
+    std::fprintf(
+        stderr,
+        "romscope record: %llu frames in %s (%llu dropped, %llu CRC errors, %llu reconnects)\n",
+        static_cast<unsigned long long>(writer.frames()), o.output.c_str(),
+        static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.crc_errors),
+        static_cast<unsigned long long>(c.reconnects));
+    if (code == kExitOk && writer.frames() == 0) {
+      std::fprintf(stderr, "romscope record: no frame was received from %s\n",
+                   device.description.c_str());
+      return kExitData;
+    }
+    return code;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "romscope record: %s\n", e.what());
+    return kExitData;
+  }
+}
+
+int runExport(const ExportOptions& o) {
+  try {
+    const Recording rec = readRecording(o.recording);
+    const auto defs = loadCarriersJson(o.carriers_path);
+    if (defs.empty()) throw InputError(o.carriers_path, "defines no carriers");
+    FrameObserver observer(defs);
+    TrcData trc;
+    trc.data_rate_hz = trc.camera_rate_hz = rec.header.rate_hz > 0 ? rec.header.rate_hz : 60;
+    std::size_t markers = 0;
+    for (const auto& d : defs) {
+      for (std::size_t i = 0; i < d.markers_mm.size(); ++i)
+        trc.labels.push_back(d.name + "_" + std::to_string(i + 1));
+      markers += d.markers_mm.size();
+    }
+    std::vector<CarrierObservation> obs;
+    const std::int64_t t0 = rec.frames.empty() ? 0 : rec.frames.front().host_time_ns;
+    double last_t = -1;
+    for (const TrackerFrame& f : rec.frames) {
+      double t = static_cast<double>(f.host_time_ns - t0) * 1e-9;
+      if (t <= last_t) t = last_t + 1e-6;  // TRC times must increase
+      last_t = t;
+      observer.observe(f, &obs);
+      trc.frame_numbers.push_back(f.device_frame);
+      trc.times_s.push_back(t);
+      for (std::size_t c = 0; c < defs.size(); ++c)
+        for (std::size_t i = 0; i < defs[c].markers_mm.size(); ++i)
+          for (int k = 0; k < 3; ++k)
+            trc.coords_mm.push_back(obs[c].visible[i] ? obs[c].position_mm[i][k] : std::nan(""));
+    }
+    writeTrc(o.trc, trc);
+    std::fprintf(stderr, "romscope export: %zu frames, %zu markers of %zu carriers → %s%s\n",
+                 trc.frameCount(), markers, defs.size(), o.trc.c_str(),
+                 rec.truncated ? " (the recording was truncated; every complete frame is in)" : "");
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "romscope export: %s\n", e.what());
+    return kExitData;
+  }
+}
+
+}  // namespace romscope::app

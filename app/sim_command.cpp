@@ -1,0 +1,178 @@
+// romscope sim: the built-in Polaris emulator (core/sim) served on a pseudo-terminal or TCP until
+// Ctrl-C / SIGTERM or --seconds.
+//
+// Options (SimOptions, wired in main.cpp):
+//   --pty                serve on a new pseudo-terminal; its slave path is the first stdout line
+//   --tcp [HOST:PORT]    serve on TCP (default 127.0.0.1:8765; port 0 picks a free one); the
+//                        bound HOST:PORT is the first stdout line. Without --pty, TCP is used.
+//   --joint J, --side S  the simulated subject's exam (default elbow, right)
+//   --carriers FILE      carrier JSON; the carriers named "proximal" and "distal" are used
+//   --seed N             random seed of the subject and of the faults
+//   --seconds S          stop after S seconds (0, the default: run until SIGINT/SIGTERM)
+//   --truth FILE         ground-truth CSV per reported frame
+//   --noise-mm X         white marker noise, 3D RMS mm (default 0.25)
+//   --distortion-mm X    smooth systematic distortion amplitude, mm (default 0)
+//   --corrupt P, --line-noise P, --stall P, --stall-ms MS, --disconnect-after S   faults
+// Exit codes: 0 ok, 1 runtime failure (bad carrier file, cannot listen, …), 2 usage (bad joint,
+// side, TCP address or option value). A final counters line goes to stderr.
+#include "app/sim_command.h"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <thread>
+
+#include "app/commands.h"
+#include "core/io/carrier_json.h"
+#include "core/io/input_error.h"
+#include "core/joints/catalogue.h"
+#include "core/sim/polaris_emulator.h"
+
+namespace romscope::app {
+namespace {
+
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void onStopSignal(int) {
+  g_stop.store(true);
+}
+
+// "HOST:PORT" (HOST may be "[v6]") → host, port; false when malformed.
+bool parseHostPort(const std::string& text, std::string* host, int* port) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 >= text.size()) return false;
+  *host = text.substr(0, colon);
+  if (host->size() > 2 && host->front() == '[' && host->back() == ']')
+    *host = host->substr(1, host->size() - 2);
+  const std::string digits = text.substr(colon + 1);
+  if (digits.size() > 5 || digits.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  *port = std::stoi(digits);
+  return !host->empty() && *port <= 65535;
+}
+
+void printCounters(const sim::EmulatorCounters& c) {
+  std::fprintf(
+      stderr,
+      "romscope sim: %llu commands, %llu bad CRC, %llu unknown, %llu frames reported, "
+      "%llu corrupted, %llu noise bursts, %llu stalls, %llu disconnects\n",
+      static_cast<unsigned long long>(c.commands), static_cast<unsigned long long>(c.bad_crc),
+      static_cast<unsigned long long>(c.unknown),
+      static_cast<unsigned long long>(c.frames_reported),
+      static_cast<unsigned long long>(c.corrupted), static_cast<unsigned long long>(c.noise_bursts),
+      static_cast<unsigned long long>(c.stalls), static_cast<unsigned long long>(c.disconnects));
+}
+
+// Restores the previous SIGINT/SIGTERM handlers when it goes out of scope.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = onStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+}  // namespace
+
+int runSim(const SimOptions& o) {
+  const auto joint = parseJoint(o.joint);
+  const auto side = parseSide(o.side);
+  if (!joint || !side) {
+    std::fprintf(stderr, "romscope sim: unknown joint \"%s\" or side \"%s\"\n", o.joint.c_str(),
+                 o.side.c_str());
+    return kExitUsage;
+  }
+  std::string host;
+  int port = 0;
+  if (!o.pty) {
+    const std::string address = o.tcp.empty() ? "127.0.0.1:8765" : o.tcp;
+    if (!parseHostPort(address, &host, &port)) {
+      std::fprintf(stderr, "romscope sim: --tcp wants HOST:PORT (port 0–65535), not \"%s\"\n",
+                   address.c_str());
+      return kExitUsage;
+    }
+  }
+  if (o.seconds < 0 || o.noise_mm < 0 || o.distortion_mm < 0 || o.stall_ms < 0 ||
+      o.disconnect_after < 0 || o.corrupt < 0 || o.corrupt > 1 || o.line_noise < 0 ||
+      o.line_noise > 1 || o.stall < 0 || o.stall > 1) {
+    std::fprintf(stderr,
+                 "romscope sim: --seconds, --noise-mm, --distortion-mm, --stall-ms and "
+                 "--disconnect-after must be ≥ 0, probabilities in [0, 1]\n");
+    return kExitUsage;
+  }
+
+  sim::EmulatorConfig cfg;
+  cfg.exam.joint = *joint;
+  cfg.exam.side = *side;
+  cfg.exam.seed = o.seed;
+  cfg.exam.noise_rms3d_mm = o.noise_mm;
+  cfg.seed = o.seed;
+  cfg.truth_csv = o.truth_csv;
+  cfg.systematic_distortion_mm = o.distortion_mm;
+  cfg.faults.corrupt_reply_probability = o.corrupt;
+  cfg.faults.line_noise_probability = o.line_noise;
+  cfg.faults.stall_probability = o.stall;
+  cfg.faults.stall_ms = o.stall_ms;
+  cfg.faults.disconnect_after_s = o.disconnect_after;
+
+  std::unique_ptr<sim::EmulatorServer> server;
+  try {
+    if (!o.carriers_path.empty()) {
+      const auto carriers = loadCarriersJson(o.carriers_path);
+      const CarrierDefinition* proximal = nullptr;
+      const CarrierDefinition* distal = nullptr;
+      for (const auto& c : carriers) {
+        if (c.name == "proximal") proximal = &c;
+        if (c.name == "distal") distal = &c;
+      }
+      if (!proximal || !distal)
+        throw InputError(o.carriers_path,
+                         "the emulator needs carriers named \"proximal\" and \"distal\"");
+      cfg.exam.proximal = *proximal;
+      cfg.exam.distal = *distal;
+    }
+    server =
+        o.pty ? sim::EmulatorServer::startPty(cfg) : sim::EmulatorServer::startTcp(cfg, host, port);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "romscope sim: %s\n", e.what());
+    return kExitData;
+  }
+
+  StopSignals signals;
+  std::printf("%s\n", server->address().c_str());
+  std::fflush(stdout);
+  std::fprintf(stderr, "romscope sim: %s %s exam on %s%s; Ctrl-C stops\n",
+               std::string(sideName(*side)).c_str(), std::string(jointName(*joint)).c_str(),
+               o.pty ? "pseudo-terminal " : "tcp://", server->address().c_str());
+
+  const auto start = std::chrono::steady_clock::now();
+  while (!g_stop.load()) {
+    if (o.seconds > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+            o.seconds)
+      break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  server->stop();
+  printCounters(server->counters());
+  return kExitOk;
+}
+
+}  // namespace romscope::app

@@ -1,0 +1,165 @@
+// The live commands as a user runs them: measure against the built-in emulator, record → export
+// → analyze, replay through the same pipeline, `romscope sim --pty` driven by `romscope measure`
+// from another process, and bad devices, files and arguments.
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+fs::path dir() {
+  static const fs::path d = [] {
+    fs::path p =
+        fs::temp_directory_path() / ("romscope_measure_test_" + std::to_string(::getpid()));
+    fs::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Result run(const std::string& args) {
+  const fs::path out = dir() / "out.txt", err = dir() / "err.txt";
+  const int status = std::system(
+      (std::string(ROMSCOPE_EXE) + " " + args + " >" + out.string() + " 2>" + err.string())
+          .c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, slurp(out), slurp(err)};
+}
+
+const std::string kCarriers = std::string(ROMSCOPE_ASSETS_DIR) + "/carriers/default.json";
+const std::string kElbow =
+    " --carriers " + kCarriers + " --distal distal --proximal proximal --joint elbow --side right";
+
+std::vector<std::vector<std::string>> rows(const std::string& csv) {
+  std::vector<std::vector<std::string>> out;
+  std::stringstream ss(csv);
+  std::string line;
+  while (std::getline(ss, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, ',')) cells.push_back(c);
+    out.push_back(cells);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("measure --device sim: one row per tracker frame, tracker frame numbers, a recording") {
+  const fs::path csv = dir() / "live.csv", rec = dir() / "live.rsrec";
+  const Result r =
+      run("measure --device sim" + kElbow + " --neutral-seconds 1 --seconds 4 --output " +
+          csv.string() + " --record " + rec.string());
+  REQUIRE(r.code == 0);
+  const auto t = rows(slurp(csv));
+  REQUIRE(t.size() > 200);  // 4 s at 60 Hz
+  CHECK(t[0][0] == "frame");
+  CHECK(t[0][6] == "flexion_extension_deg");
+  long previous = -1, valid = 0;
+  double max_flexion = -1e9;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const long frame = std::stol(t[i][0]);
+    CHECK(frame > previous);  // the tracker's own counter, never repeated
+    previous = frame;
+    if (t[i][5] == "1") {
+      ++valid;
+      max_flexion = std::max(max_flexion, std::stod(t[i][6]));
+    }
+  }
+  CHECK(valid >= static_cast<long>(t.size()) - 5);
+  CHECK(max_flexion > 20);  // the subject has begun to flex
+  CHECK(r.err.find("neutral pose from") != std::string::npos);
+  CHECK(r.err.find("0 dropped") != std::string::npos);
+
+  // the recording replays through the same pipeline to the same angles
+  const fs::path replay = dir() / "replay.csv";
+  const Result p = run("measure --device " + rec.string() + " --replay-speed 0" + kElbow +
+                       " --neutral-seconds 1 --output " + replay.string());
+  REQUIRE(p.code == 0);
+  const auto u = rows(slurp(replay));
+  REQUIRE(u.size() >= t.size());
+  for (std::size_t i = 1; i < t.size(); ++i) CHECK(u[i][6] == t[i][6]);
+}
+
+TEST_CASE("record, export to TRC, analyze; a truncated recording still exports") {
+  const fs::path rec = dir() / "rec.rsrec", trc = dir() / "rec.trc", csv = dir() / "rec.csv";
+  REQUIRE(run("record --device sim --seconds 2 --output " + rec.string()).code == 0);
+  Result e = run("export " + rec.string() + " --trc " + trc.string() + " --carriers " + kCarriers);
+  REQUIRE(e.code == 0);
+  CHECK(slurp(trc).find("distal_4") != std::string::npos);
+  Result a = run("analyze " + trc.string() +
+                 " --distal distal --proximal proximal --joint elbow --side right --output " +
+                 csv.string());
+  CHECK(a.code == 0);
+  CHECK(rows(slurp(csv)).size() > 100);
+
+  fs::resize_file(rec, fs::file_size(rec) - 10);  // a crash cut the last frame
+  e = run("export " + rec.string() + " --trc " + trc.string() + " --carriers " + kCarriers);
+  CHECK(e.code == 0);
+  CHECK(e.err.find("truncated") != std::string::npos);
+}
+
+TEST_CASE("romscope sim --pty in one process, romscope measure on its device path in another") {
+  const fs::path sim_out = dir() / "sim_out.txt", sim_err = dir() / "sim_err.txt";
+  const std::string cmd = std::string(ROMSCOPE_EXE) + " sim --pty --seconds 8 >" +
+                          sim_out.string() + " 2>" + sim_err.string() + " &";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::string path;
+  for (int i = 0; i < 200 && path.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const std::string first = slurp(sim_out);
+    if (first.find('\n') != std::string::npos) path = first.substr(0, first.find('\n'));
+  }
+  REQUIRE(path.rfind("/dev/pts/", 0) == 0);
+  const fs::path csv = dir() / "pty.csv";
+  const Result r = run("measure --device " + path + kElbow +
+                       " --neutral-seconds 1 --seconds 2 --output " + csv.string());
+  CHECK(r.code == 0);
+  CHECK(rows(slurp(csv)).size() > 100);
+  CHECK(r.err.find("tracking: " + path) != std::string::npos);
+}
+
+TEST_CASE("bad devices, carriers and arguments: a clear message and the right exit code") {
+  Result r = run("measure --device /dev/romscope-no-such-port" + kElbow + " --output -");
+  CHECK(r.code == 1);
+  CHECK(r.err.find("/dev/romscope-no-such-port") != std::string::npos);
+  r = run("measure --device sim --carriers " + kCarriers +
+          " --distal forearm --sequence ZYX --output -");
+  CHECK(r.code == 1);
+  CHECK(r.err.find("no carrier named \"forearm\"") != std::string::npos);
+  r = run("measure --device sim --carriers " + kCarriers + " --distal distal --output -");
+  CHECK(r.code == 2);
+  r = run("measure --device sim" + kElbow + " --tools /nonexistent.rom --output -");
+  CHECK(r.code == 1);
+  CHECK(r.err.find("/nonexistent.rom") != std::string::npos);
+  r = run("export " + (dir() / "nothing.rsrec").string() + " --trc x.trc --carriers " + kCarriers);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("nothing.rsrec") != std::string::npos);
+  r = run("sim");
+  CHECK(r.code == 2);
+  r = run("record --device sim --seconds 0 --output x.rsrec");
+  CHECK(r.code == 2);
+}
