@@ -79,4 +79,11 @@ struct ExportOptions {
 };
 int runExport(const ExportOptions& options);
 
+struct MakeRomOptions {
+  std::string carriers_path;
+  std::string carrier;
+  std::string output;
+};
+int runMakeRom(const MakeRomOptions& options);
+
 }  // namespace romscope::app

@@ -114,6 +114,13 @@ int run(int argc, char** argv) {
   exporter->add_option("--trc", ex.trc, "TRC output")->required();
   exporter->add_option("--carriers", ex.carriers_path, "Carrier definitions (JSON)")->required();
 
+  MakeRomOptions mr;
+  auto* make_rom = cli.add_subcommand(
+      "make-rom", "Write a carrier as an NDI tool definition (.rom) for --tools");
+  make_rom->add_option("--carriers", mr.carriers_path, "Carrier definitions (JSON)")->required();
+  make_rom->add_option("--carrier", mr.carrier, "Carrier name")->required();
+  make_rom->add_option("--output", mr.output, ".rom file to write")->required();
+
   SimOptions si;
   auto* simulator =
       cli.add_subcommand("sim", "The built-in Polaris emulator on a pseudo-terminal or TCP");
@@ -167,6 +174,7 @@ int run(int argc, char** argv) {
   if (*measure) return runMeasure(me);
   if (*record) return runRecord(re);
   if (*exporter) return runExport(ex);
+  if (*make_rom) return runMakeRom(mr);
   if (*simulator) {
     if (!si.pty && si.tcp.empty() && tcp->count() == 0) {
       std::fprintf(stderr, "romscope sim: give --pty or --tcp HOST:PORT\n");

@@ -14,6 +14,8 @@
 #include "core/io/recording.h"
 #include "core/io/trc.h"
 #include "core/measure/frame_observer.h"
+#include "core/ndi/rom_file.h"
+#include "core/tracking/labeling.h"
 
 namespace romscope::app {
 namespace {
@@ -135,6 +137,28 @@ int runExport(const ExportOptions& o) {
     return kExitOk;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "romscope export: %s\n", e.what());
+    return kExitData;
+  }
+}
+
+int runMakeRom(const MakeRomOptions& o) {
+  try {
+    const auto defs = loadCarriersJson(o.carriers_path);
+    for (const auto& d : defs) {
+      if (d.name != o.carrier) continue;
+      for (const auto& w : checkCarrierDefinition(d))
+        std::fprintf(stderr, "romscope make-rom: warning: %s\n", w.c_str());
+      const auto rom = ndi::makeRom(d, "romscope-" + d.name);
+      std::FILE* f = std::fopen(o.output.c_str(), "wb");
+      if (!f || std::fwrite(rom.data(), 1, rom.size(), f) != rom.size() || std::fclose(f) != 0)
+        throw InputError(o.output, "cannot write the tool definition");
+      std::fprintf(stderr, "romscope make-rom: carrier \"%s\" (%zu markers) → %s\n", d.name.c_str(),
+                   d.markers_mm.size(), o.output.c_str());
+      return kExitOk;
+    }
+    throw InputError(o.carriers_path, "no carrier named \"" + o.carrier + "\"");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "romscope make-rom: %s\n", e.what());
     return kExitData;
   }
 }

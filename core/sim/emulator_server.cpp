@@ -63,6 +63,7 @@ struct EmulatorServer::Impl {
   std::thread thread;
   std::string address;
   bool is_pty = false;
+  double time_scale = 1.0;  // emulated seconds per real second
   ndi::PseudoTerminal pty;
   int listen_fd = -1;
   int client_fd = -1;
@@ -78,7 +79,7 @@ struct EmulatorServer::Impl {
   }
 
   double now() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return time_scale * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
   void closeClient() {
@@ -257,6 +258,7 @@ std::unique_ptr<EmulatorServer> EmulatorServer::startPty(EmulatorConfig config) 
   std::unique_ptr<EmulatorServer> server(new EmulatorServer());
   Impl& impl = *server->impl_;
   impl.config = config;
+  impl.time_scale = config.time_scale > 0 ? config.time_scale : 1.0;
   impl.emulator = std::make_unique<PolarisEmulator>(std::move(config));
   impl.is_pty = true;
   impl.pty = ndi::openPseudoTerminal(/*hold_slave_open=*/true);
@@ -311,6 +313,7 @@ std::unique_ptr<EmulatorServer> EmulatorServer::startTcp(EmulatorConfig config,
   Impl& impl = *server->impl_;
   impl.listen_fd = fd;
   impl.config = config;
+  impl.time_scale = config.time_scale > 0 ? config.time_scale : 1.0;
   impl.emulator = std::make_unique<PolarisEmulator>(std::move(config));
   impl.address = host + ":" + std::to_string(bound_port);
   impl.thread = std::thread([&impl] { impl.serveTcp(); });

@@ -41,6 +41,9 @@ struct EmulatorConfig {
   // pty only: bytes to the host leave at the emulated baud rate (10 bits a byte, baudRate()), as
   // on a real serial line, so a host cannot poll faster than the line allows. TCP is not paced.
   bool pace_serial_output = true;
+  // Emulated seconds per real second (the server's clock): 10 runs a 10-minute session in one
+  // minute at 600 frames/s, for accelerated soak tests. Pair it with SessionConfig::rate_hz.
+  double time_scale = 1.0;
 };
 
 struct EmulatorCounters {

@@ -163,3 +163,39 @@ TEST_CASE("bad devices, carriers and arguments: a clear message and the right ex
   r = run("record --device sim --seconds 0 --output x.rsrec");
   CHECK(r.code == 2);
 }
+
+TEST_CASE("tool mode from the command line: make-rom, then measure with --tools") {
+  const fs::path rom = dir() / "distal.rom", csv = dir() / "tools.csv";
+  REQUIRE(
+      run("make-rom --carriers " + kCarriers + " --carrier distal --output " + rom.string()).code ==
+      0);
+  CHECK(fs::file_size(rom) == 752);
+  const Result r = run("measure --device sim" + kElbow + " --tools " + rom.string() +
+                       " --neutral-seconds 1 --seconds 2 --output " + csv.string());
+  REQUIRE(r.code == 0);
+  const auto t = rows(slurp(csv));
+  REQUIRE(t.size() > 100);
+  long valid = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) valid += t[i][5] == "1" ? 1 : 0;
+  CHECK(valid > static_cast<long>(t.size()) - 5);
+  CHECK(run("make-rom --carriers " + kCarriers + " --carrier nothing --output x.rom").code == 1);
+}
+
+TEST_CASE("Ctrl-C stops measure cleanly with everything flushed") {
+  const fs::path csv = dir() / "sigint.csv", err = dir() / "sigint_err.txt",
+                 pid = dir() / "sigint.pid";
+  const std::string cmd = std::string(ROMSCOPE_EXE) + " measure --device sim" + kElbow +
+                          " --neutral-seconds 1 --output " + csv.string() + " 2>" + err.string() +
+                          " & echo $! >" + pid.string();
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(3500));
+  const std::string p = slurp(pid);
+  REQUIRE(!p.empty());
+  REQUIRE(std::system(("kill -INT " + p).c_str()) == 0);
+  for (int i = 0; i < 100 && slurp(err).find("frames written") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  CHECK(slurp(err).find("frames written") != std::string::npos);
+  const auto t = rows(slurp(csv));
+  CHECK(t.size() > 60);
+  CHECK(t.back().size() == t.front().size());  // the last row is complete
+}

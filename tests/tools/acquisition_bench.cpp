@@ -4,7 +4,9 @@
 //    (the consumer spins on the queue, so this is the producer's share), p50/p99/max;
 //  - CPU of the acquisition thread in % of one core;
 //  - frames, drops and duplicates over the run.
-// Usage: romscope_acquisition_bench [SECONDS=20]
+// Usage: romscope_acquisition_bench [SECONDS=20] [TIME_SCALE=1]
+//   TIME_SCALE 10 runs the emulator ten times faster (600 frames/s): 60 s = a 10-minute session,
+//   with the consumer draining at 60 Hz of real time.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,10 +21,13 @@
 int main(int argc, char** argv) {
   using namespace romscope;
   const double seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
+  const double scale = argc > 2 ? std::atof(argv[2]) : 1.0;
   sim::EmulatorConfig cfg;
+  cfg.time_scale = scale;
   auto server = sim::EmulatorServer::startPty(cfg);
   ndi::SessionConfig sc;
   sc.device = server->address();
+  sc.rate_hz = static_cast<int>(60 * scale);
   AcquisitionThread acq([sc] { return std::make_unique<SessionSource>(sc); });
   acq.start();
   while (acq.state() != AcquisitionState::Tracking)
@@ -43,6 +48,9 @@ int main(int argc, char** argv) {
           1e-3);
       if (last != 0 && f.device_frame != last + 1) ++gaps;
       last = f.device_frame;
+    } else if (scale > 1) {
+      // accelerated soak: drain like a 60 Hz frame loop, everything queued at once
+      std::this_thread::sleep_for(std::chrono::microseconds(16667));
     } else {
       std::this_thread::yield();
     }
