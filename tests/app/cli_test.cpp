@@ -17,48 +17,23 @@
 #include "core/geometry/rotation.h"
 #include "core/io/trc.h"
 #include "core/tracking/carrier.h"
+#include "run_romscope.h"
 
 namespace fs = std::filesystem;
 using namespace romscope;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using test::Result;
+using test::slurp;
+using test::spit;
 
 fs::path tempDir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("romscope_cli_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
+  return test::scratchDir();
 }
 
 Result run(const std::string& args) {
-  const fs::path out = tempDir() / "stdout.txt", err = tempDir() / "stderr.txt";
-  const std::string cmd =
-      std::string(ROMSCOPE_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return test::runRomscope(args);
 }
 
 const CarrierDefinition kDistal{"forearm", {{0, 0, 0}, {80, 0, 0}, {20, 60, 0}, {50, 20, 35}}};

@@ -14,38 +14,21 @@
 
 #include <doctest/doctest.h>
 
+#include "run_romscope.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using romscope::test::Result;
+using romscope::test::slurp;
 
 fs::path dir() {
-  static const fs::path d = [] {
-    fs::path p =
-        fs::temp_directory_path() / ("romscope_measure_test_" + std::to_string(::getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return romscope::test::scratchDir();
 }
 
 Result run(const std::string& args) {
-  const fs::path out = dir() / "out.txt", err = dir() / "err.txt";
-  const int status = std::system(
-      (std::string(ROMSCOPE_EXE) + " " + args + " >" + out.string() + " 2>" + err.string())
-          .c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, slurp(out), slurp(err)};
+  return romscope::test::runRomscope(args);
 }
 
 const std::string kCarriers = std::string(ROMSCOPE_ASSETS_DIR) + "/carriers/default.json";
