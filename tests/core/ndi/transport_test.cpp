@@ -119,7 +119,9 @@ TEST_SUITE("transport") {
     const std::vector<std::pair<char, int>> table{{'0', 9600},   {'1', 14400},   {'2', 19200},
                                                   {'3', 38400},  {'4', 57600},   {'5', 115200},
                                                   {'6', 921600}, {'7', 1228739}, {'A', 230400}};
-    for (const auto& [code, baud] : table) {
+    for (const auto& entry : table) {
+      const char code = entry.first;  // not a structured binding: clang 14 cannot capture those
+      const int baud = entry.second;
       CAPTURE(code);
       CHECK(ndi::commBaudCode(baud) == code);
       CHECK(ndi::commBaudRate(code) == baud);
