@@ -263,15 +263,20 @@ void Session::open() {
   have_frame_ = false;
   consecutive_timeouts_ = 0;
 
+  // A serial tracker is reset first (break → RESET at 9600), so a device left tracking or at a
+  // high baud rate by a crashed session starts clean. A pty or TCP link cannot carry a break:
+  // INIT straight away, and the RESET command only if INIT goes unanswered.
   bool initialised = false;
-  try {
-    initialised = isOkay(command("INIT", "", 2000));
-  } catch (const SessionError&) {
-  }
-  if (!initialised) {
+  if (transport_->canBreak()) {
     reset();
-    expectOkay("INIT", "");
+  } else {
+    try {
+      initialised = isOkay(command("INIT", "", 2000));
+    } catch (const SessionError&) {
+    }
+    if (!initialised) reset();
   }
+  if (!initialised) expectOkay("INIT", "");
   log_.push_back("initialised");
   negotiateBaud();
 

@@ -1,0 +1,108 @@
+// The driver's serial-only paths (core/ndi/session.cpp) against the in-process emulator through a
+// transport that behaves like a real serial line: a break resets the device, and bytes only get
+// through when host and device use the same baud rate.
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include <doctest/doctest.h>
+
+#include "core/ndi/session.h"
+#include "core/sim/polaris_emulator.h"
+
+using namespace romscope;
+
+namespace {
+
+class EmulatedSerialLine : public ndi::Transport {
+ public:
+  EmulatedSerialLine(sim::PolarisEmulator* device, std::set<int> host_cannot)
+      : device_(device), host_cannot_(std::move(host_cannot)) {}
+
+  ndi::IoResult write(std::span<const std::uint8_t> bytes, int) override {
+    // at mismatched rates the device sees garbage: nothing it can answer
+    if (host_baud_ == device_->baudRate()) device_->receive(bytes, now(), &pending_);
+    return {ndi::IoResult::Status::Ok, bytes.size(), {}};
+  }
+  ndi::IoResult read(std::span<std::uint8_t> buffer, int timeout_ms) override {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    for (;;) {
+      device_->advance(now(), &pending_);
+      if (!pending_.empty()) {
+        const std::size_t n = std::min(buffer.size(), pending_.size());
+        std::copy_n(pending_.begin(), n, buffer.begin());
+        pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+        return {ndi::IoResult::Status::Ok, n, {}};
+      }
+      if (std::chrono::steady_clock::now() >= until) return {ndi::IoResult::Status::Timeout, 0, {}};
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  }
+  bool sendBreak() override {
+    ++breaks;
+    pending_.clear();
+    device_->receiveBreak(now(), &pending_);
+    return true;
+  }
+  bool setBaudRate(int baud) override {
+    if (host_cannot_.count(baud)) return false;
+    host_baud_ = baud;
+    return true;
+  }
+  bool canBreak() const override { return true; }
+  bool canChangeBaud() const override { return true; }
+  void discardInput() override { pending_.clear(); }
+  std::string describe() const override {
+    return "emulated serial line at " + std::to_string(host_baud_);
+  }
+  int breaks = 0;
+
+ private:
+  double now() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+  sim::PolarisEmulator* device_;
+  std::set<int> host_cannot_;
+  std::vector<std::uint8_t> pending_;
+  int host_baud_ = 9600;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+TEST_CASE("serial session: break → RESET → INIT, then COMM to the fastest rate, then tracking") {
+  sim::PolarisEmulator device(sim::EmulatorConfig{});
+  EmulatedSerialLine* line = nullptr;
+  ndi::Session session({}, [&] {
+    auto t = std::make_unique<EmulatedSerialLine>(&device, std::set<int>{});
+    line = t.get();
+    return t;
+  });
+  session.open();
+  CHECK(line->breaks == 1);
+  CHECK(session.log().front() == "reset by serial break");
+  CHECK(session.baudRate() == 1228739);
+  CHECK(device.baudRate() == 1228739);
+  CHECK(device.tracking());
+  TrackerFrame f;
+  bool got = false;
+  for (int i = 0; i < 200 && !got; ++i) got = session.poll(&f);
+  CHECK(got);
+  session.close();
+  CHECK(device.baudRate() == 9600);  // COMM:00000 on close: the next session opens at 9600
+  CHECK_FALSE(device.tracking());
+}
+
+TEST_CASE("serial session: when the host cannot follow the device to a rate, it falls back") {
+  sim::PolarisEmulator device(sim::EmulatorConfig{});
+  ndi::Session session({}, [&] {
+    return std::make_unique<EmulatedSerialLine>(&device, std::set<int>{1228739, 921600});
+  });
+  session.open();
+  CHECK(session.baudRate() == 230400);
+  CHECK(device.baudRate() == 230400);
+  bool fell_back = false;
+  for (const auto& l : session.log())
+    fell_back = fell_back || l.find("could not use 1228739") != std::string::npos;
+  CHECK(fell_back);
+}
