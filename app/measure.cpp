@@ -7,7 +7,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <memory>
 #include <thread>
 #include <unistd.h>
@@ -51,13 +50,6 @@ const CarrierDefinition& findCarrier(const std::vector<CarrierDefinition>& defs,
   std::string names;
   for (const auto& d : defs) names += (names.empty() ? "" : ", ") + d.name;
   throw InputError(source, "no carrier named \"" + name + "\" (carriers: " + names + ")");
-}
-
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
 }
 
 class LiveStatus {
@@ -213,7 +205,7 @@ int measure(const MeasureOptions& o) {
         pipeline.beginNeutral();
         if (!o.record.empty())
           recorder = std::make_unique<RecordingWriter>(
-              o.record, RecordingHeader{device.description, "", 60, utcNow()});
+              o.record, RecordingHeader{device.description, "", 60, ""});
       }
       if (recorder) recorder->append(f);
       last_markers = f.stray_count;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <ctime>
 #include <thread>
 
 #include "app/commands.h"
@@ -25,13 +24,6 @@ extern "C" void onRecordSignal(int) {
   g_record_stop = 1;
 }
 
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
 }  // namespace
 
 int runRecord(const RecordOptions& o) {
@@ -45,7 +37,7 @@ int runRecord(const RecordOptions& o) {
     spec.tool_roms = splitList(o.tools);
     spec.seed = o.seed;
     DeviceSource device = openDevice(spec);
-    RecordingWriter writer(o.output, {device.description, "", 60, utcNow()});
+    RecordingWriter writer(o.output, {device.description, "", 60, ""});
     AcquisitionThread acquisition(device.factory);
     g_record_stop = 0;
     auto old_int = std::signal(SIGINT, onRecordSignal);

@@ -20,7 +20,7 @@ struct RecordingHeader {
   std::string device;    // what was recorded, e.g. "/dev/ttyUSB0 at 115200 baud"
   std::string firmware;  // VER freeze tag
   double rate_hz = 60;
-  std::string started_utc;  // ISO 8601
+  std::string started_utc;  // ISO 8601; the writer fills in the current time when empty
 };
 
 class RecordingWriter {

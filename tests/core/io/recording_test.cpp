@@ -110,6 +110,16 @@ TEST_CASE("a corrupt record is skipped and reading resumes at the next one") {
   CHECK_FALSE(r.truncated);
 }
 
+TEST_CASE("the writer stamps the start time when the caller gives none") {
+  const fs::path p = temp("stamp.rsrec");
+  { RecordingWriter w(p, {}); }
+  const std::string t = readRecording(p).header.started_utc;
+  REQUIRE(t.size() == 20);  // 2026-12-13T09:00:00Z
+  CHECK(t[4] == '-');
+  CHECK(t[10] == 'T');
+  CHECK(t.back() == 'Z');
+}
+
 TEST_CASE("frames are on disk within a second, before the writer closes") {
   const fs::path p = temp("flush.rsrec");
   RecordingWriter w(p, {});
