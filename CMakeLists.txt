@@ -20,6 +20,7 @@ endif()
 include(cmake/warnings.cmake)
 add_subdirectory(third_party)
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(ROMSCOPE_BUILD_TESTS)

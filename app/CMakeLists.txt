@@ -1,5 +1,7 @@
+add_subdirectory(gui)
+
 add_executable(romscope main.cpp analyze.cpp accuracy.cpp demo.cpp sim_command.cpp angle_choice.cpp
-               device_source.cpp measure.cpp record.cpp)
+               measure.cpp record.cpp gui_command.cpp)
 target_include_directories(romscope PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(romscope PRIVATE romscope::core CLI11::CLI11)
+target_link_libraries(romscope PRIVATE romscope::gui romscope::core CLI11::CLI11)
 romscope_warnings(romscope)

@@ -79,6 +79,25 @@ struct ExportOptions {
 };
 int runExport(const ExportOptions& options);
 
+// The visualiser (app/gui): the window, a screenshot run, and the render benchmark.
+struct GuiOptions {
+  int width = 1280, height = 720;
+  std::string screenshot;       // non-empty: hidden window, N frames, write this PNG, exit
+  int frames = 600;             // screenshot: frames to run (at 60 virtual frames per second)
+  std::string language = "en";  // en | zh
+};
+int runGui(const GuiOptions& options);
+
+struct BenchRenderOptions {
+  int width = 1280, height = 720;
+  int frames = 600;
+  bool json = false;
+  double warmup_s = 8;  // wait for tracking, the neutral and a running exam first
+};
+int runBenchRender(const BenchRenderOptions& options);
+// "1280x720" → width, height; false when malformed.
+bool parseSize(const std::string& text, int* width, int* height);
+
 struct MakeRomOptions {
   std::string carriers_path;
   std::string carrier;

@@ -13,8 +13,23 @@ namespace {
 using namespace romscope::app;
 
 int run(int argc, char** argv) {
-  CLI::App cli{"romscope: joint range of motion from an NDI Polaris optical tracker"};
+  CLI::App cli{
+      "romscope: joint range of motion from an NDI Polaris optical tracker.\n"
+      "With no subcommand: the visualiser (a window; without a display, the terminal "
+      "live view)"};
   cli.require_subcommand(0, 1);
+  GuiOptions gui;
+  std::string gui_size;
+  cli.add_option("--screenshot", gui.screenshot,
+                 "Run the visualiser hidden for --frames frames on the default source and write "
+                 "the last frame as PNG");
+  auto* gui_frames =
+      cli.add_option("--frames", gui.frames, "Frames for --screenshot (default 600 = 10 s)")
+          ->check(CLI::Range(1, 100000));
+  auto* gui_size_opt =
+      cli.add_option("--size", gui_size, "Window or screenshot size WxH (default 1280x720)");
+  cli.add_option("--lang", gui.language, "Interface language: en (default) or zh (简体中文)")
+      ->check(CLI::IsMember({"en", "zh"}));
 
   AnalyzeOptions an;
   auto* analyze = cli.add_subcommand("analyze", "Joint angles from a labeled TRC marker file");
@@ -56,8 +71,8 @@ int run(int argc, char** argv) {
   accuracy->add_option("--seed", ac.seed, "Random seed");
 
   DemoOptions de;
-  auto* demo = cli.add_subcommand(
-      "demo", "A simulated exam, analysed live (the default with no subcommand)");
+  auto* demo =
+      cli.add_subcommand("demo", "A simulated exam, analysed live, as a table in the terminal");
   demo->add_option("--joint", de.joint, "Joint to examine (default elbow)");
   demo->add_option("--side", de.side, "left or right (default right)");
   demo->add_option("--speed", de.speed, "1 = real time (default), 0 = as fast as possible")
@@ -153,6 +168,17 @@ int run(int argc, char** argv) {
   simulator->add_option("--disconnect-after", si.disconnect_after,
                         "Drop the link this many seconds into tracking");
 
+  BenchRenderOptions br;
+  std::string bench_size;
+  auto* bench = cli.add_subcommand("bench", "Benchmarks of the visualiser");
+  bench->require_subcommand(1);
+  auto* bench_render = bench->add_subcommand(
+      "render", "Render the visualiser offscreen on the live emulator and time its frames");
+  bench_render->add_option("--frames", br.frames, "Frames to time (default 600)")
+      ->check(CLI::Range(1, 1000000));
+  bench_render->add_option("--size", bench_size, "Size WxH (default 1280x720)");
+  bench_render->add_flag("--json", br.json, "Print one JSON object");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -183,7 +209,26 @@ int run(int argc, char** argv) {
     if (tcp->count() > 0 && si.tcp.empty()) si.tcp = "127.0.0.1:8765";
     return runSim(si);
   }
-  return runDemo(de);
+  if (*demo) return runDemo(de);
+  if (*bench_render) {
+    if (!bench_size.empty() && !parseSize(bench_size, &br.width, &br.height)) {
+      std::fprintf(stderr, "romscope bench render: --size wants WxH, e.g. 1280x720 (got \"%s\")\n",
+                   bench_size.c_str());
+      return kExitUsage;
+    }
+    return runBenchRender(br);
+  }
+  if (!gui_size.empty() && !parseSize(gui_size, &gui.width, &gui.height)) {
+    std::fprintf(stderr, "romscope: --size wants WxH between 320x240 and 8192x8192 (got \"%s\")\n",
+                 gui_size.c_str());
+    return kExitUsage;
+  }
+  if (gui.screenshot.empty() && gui_frames->count() > 0) {
+    std::fprintf(stderr, "romscope: --frames goes with --screenshot\n");
+    return kExitUsage;
+  }
+  (void)gui_size_opt;
+  return runGui(gui);
 }
 
 }  // namespace

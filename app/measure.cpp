@@ -85,7 +85,11 @@ int measure(const MeasureOptions& o) {
   if (o.proximal && *o.proximal == o.distal)
     throw UsageError("--proximal and --distal name the same carrier");
 
-  const auto defs = loadCarriersJson(o.carriers_path);
+  // no file: the built-in emulator's carriers (the visualiser's terminal fallback)
+  const auto defs = o.carriers_path.empty()
+                        ? std::vector<CarrierDefinition>{ExamConfig::defaultProximalCarrier(),
+                                                         ExamConfig::defaultDistalCarrier()}
+                        : loadCarriersJson(o.carriers_path);
   PipelineConfig config;
   config.sequence = angles.sequence;
   config.preset = angles.preset;
@@ -131,8 +135,8 @@ int measure(const MeasureOptions& o) {
 
   std::FILE* out = stdout;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, &std::fclose);
-  if (o.output != "-") {
-    file.reset(std::fopen(o.output.c_str(), "wb"));
+  if (o.output != "-") {  // "" (internal): the live view only, no CSV
+    file.reset(std::fopen(o.output.empty() ? "/dev/null" : o.output.c_str(), "wb"));
     if (!file)
       throw InputError(o.output, std::string("cannot open for writing: ") + std::strerror(errno));
     out = file.get();

@@ -260,3 +260,19 @@ TEST_CASE("demo runs the simulated exam to the ROM summary") {
   CHECK(r.out.find("flexion/extension") != std::string::npos);
   CHECK(r.out.find("% of normal flexion") != std::string::npos);
 }
+
+TEST_CASE("with no display, romscope says so in one line and runs the terminal live view") {
+  const auto err = test::scratchDir() / "nodisplay_err.txt";
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY timeout --preserve-status -s INT 6 " +
+                          std::string(ROMSCOPE_EXE) + " >/dev/null 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  const std::string text = test::slurp(err);
+  INFO(text);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);  // Ctrl-C ends the live view cleanly
+  const auto first_line = text.substr(0, text.find('\n'));
+  CHECK(first_line.find("no display") != std::string::npos);
+  CHECK(first_line.find("romscope measure") != std::string::npos);
+  CHECK(text.find("tracking") != std::string::npos);  // the emulator answered; angles followed
+  CHECK(text.find("neutral pose from") != std::string::npos);
+}

@@ -1,0 +1,251 @@
+#include "app/gui/app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "render/gl/gl.h"
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include "app/gui/humanoid_view.h"
+#include "app/gui/window.h"
+#include "render/gl/gl_error.h"
+#include "render/gl/offscreen.h"
+#include "render/gl/orbit_camera.h"
+
+namespace romscope::app {
+namespace {
+
+std::int64_t nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+double msSince(std::int64_t t0) {
+  return static_cast<double>(nowNs() - t0) * 1e-6;
+}
+
+void applyTheme() {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 4.0f;
+  style.FrameRounding = 3.0f;
+  style.WindowBorderSize = 1.0f;
+  style.WindowPadding = ImVec2(8, 6);
+  style.ItemSpacing = ImVec2(6, 4);
+  style.Colors[ImGuiCol_WindowBg].w = 0.94f;
+}
+
+}  // namespace
+
+App::App(AppOptions options) : options_(std::move(options)) {
+  width_ = options_.width;
+  height_ = options_.height;
+  tr_.setLanguage(options_.language);
+  window_ = std::make_unique<Window>(width_, height_, "romscope", !options_.offscreen);
+  window_->setVsync(options_.vsync && !options_.offscreen);
+  if (options_.offscreen) target_ = std::make_unique<render::OffscreenTarget>(width_, height_);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is computed; nothing to persist between runs
+  applyTheme();
+  loadUiFonts(&fonts_);
+  ImGui_ImplGlfw_InitForOpenGL(window_->handle(), true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  imgui_ready_ = true;
+
+  humanoid_ = std::make_unique<HumanoidView>(findHumanoidAsset());
+
+  if (options_.scripted) {
+    ExamConfig exam;  // the emulator's subject, same defaults as `romscope sim`
+    exam.joint = session_.settings().joint;
+    exam.side = session_.settings().side;
+    scripted_.emplace(exam);
+  } else {
+    SourceRequest r;
+    r.kind = SourceKind::Emulator;
+    r.carriers = session_.settings().carriers;
+    r.proximal = session_.settings().proximal;
+    r.distal = session_.settings().distal;
+    source_.open(r);
+  }
+  last_frame_ns_ = nowNs();
+}
+
+App::~App() {
+  source_.close();
+  humanoid_.reset();  // its GL objects go before the context
+  target_.reset();
+  if (imgui_ready_) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+}
+
+void App::applyPendingEdits() {
+  if (!panels_.pending_source) return;
+  SourceRequest r = *panels_.pending_source;
+  panels_.pending_source.reset();
+  if (scripted_) return;  // the scripted subject is not a device
+  r.carriers = session_.settings().carriers;
+  r.proximal = session_.settings().proximal;
+  r.distal = session_.settings().distal;
+  r.joint = session_.settings().joint;
+  r.side = session_.settings().side;
+  source_.open(r);
+  session_.apply(session_.settings());  // a new source: a new neutral and a new exam
+  session_.resetClock();
+  panels_.auto_exam_started = false;
+}
+
+void App::handleCamera() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureMouse) return;
+  const ImVec2 m = io.MousePos;
+  const bool inside = m.x >= static_cast<float>(panels_.scene_x) &&
+                      m.x < static_cast<float>(panels_.scene_x + panels_.scene_w) &&
+                      m.y >= static_cast<float>(panels_.scene_y) &&
+                      m.y < static_cast<float>(panels_.scene_y + panels_.scene_h);
+  if (!inside) return;
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
+    humanoid_->camera().orbit(io.MouseDelta.x, io.MouseDelta.y);
+  if (io.MouseWheel != 0) humanoid_->camera().zoom(io.MouseWheel);
+  if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left))
+    humanoid_->camera() = render::OrbitCamera{};
+}
+
+void App::buildUi(double) {
+  PanelContext ctx{session_, source_, *humanoid_, tr_, fonts_, panels_, session_.timeS()};
+  drawMenuBar(ctx, &tr_);
+  drawDevicePanel(ctx);
+  drawExamPanel(ctx);
+  drawRecordingPanel(ctx);
+  drawAnglesPanel(ctx);
+  drawMarkersPanel(ctx);
+  drawPlotsPanel(ctx);
+  drawTeachingPanel(ctx);
+  panels_.relayout = false;
+  handleCamera();
+}
+
+FrameTiming App::frame() {
+  FrameTiming t;
+  const std::int64_t start = nowNs();
+  const double dt = std::clamp(static_cast<double>(start - last_frame_ns_) * 1e-9, 0.0, 0.25);
+  last_frame_ns_ = start;
+  glfwPollEvents();
+
+  // drain the queue and solve
+  const std::int64_t t_drain = nowNs();
+  applyPendingEdits();
+  std::int64_t oldest_queued = 0;
+  if (scripted_) {
+    virtual_time_s_ += 1.0 / options_.scripted_rate_hz;
+    t.frames_drained = scripted_->feedUntil(virtual_time_s_, &session_);
+    source_.showExternal("built-in emulator's subject, in-process on a virtual clock",
+                         session_.frames(), options_.scripted_rate_hz);
+  } else {
+    t.frames_drained = source_.drain(&session_, dt);
+    oldest_queued = source_.lastDrainOldestQueuedNs();
+  }
+  t.late_frames = 0;
+  if (oldest_queued > 0 && previous_drain_ns_ > 0 && oldest_queued < previous_drain_ns_)
+    t.late_frames = 1;  // it was already queued when the previous frame drained: it waited a frame
+  previous_drain_ns_ = t_drain;
+  if (panels_.auto_exam && session_.hasFrame()) {
+    if (session_.neutralState() == NeutralState::None) session_.captureNeutral();
+    if (session_.neutralState() == NeutralState::Ready && !session_.examRunning() &&
+        !panels_.auto_exam_started) {
+      session_.startExam();
+      panels_.auto_exam_started = true;
+    }
+  }
+  humanoid_->update(session_, panels_);
+  t.drain_solve_ms = msSince(t_drain);
+
+  // the UI (CPU only)
+  const std::int64_t t_ui = nowNs();
+  int fb_w = width_, fb_h = height_;
+  if (!target_) window_->framebufferSize(&fb_w, &fb_h);
+  const bool resized = fb_w != layout_w_ || fb_h != layout_h_;
+  layout_w_ = fb_w;
+  layout_h_ = fb_h;
+  width_ = fb_w;
+  height_ = fb_h;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  if (target_) {  // a hidden window: the offscreen target is the display
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
+    io.DisplayFramebufferScale = ImVec2(1, 1);
+    io.DeltaTime =
+        static_cast<float>(scripted_ ? 1.0 / options_.scripted_rate_hz : std::max(dt, 1e-4));
+  }
+  ImGui::NewFrame();
+  layoutPanels(&panels_, width_, height_, resized);
+  buildUi(dt);
+  ImGui::Render();
+  t.ui_build_ms = msSince(t_ui);
+
+  // GL: scene, then ImGui over it
+  const std::int64_t t_gl = nowNs();
+  if (target_) {
+    target_->bind();
+  } else {
+    render::OffscreenTarget::bindDefault();
+    glViewport(0, 0, width_, height_);
+  }
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0.09f, 0.1f, 0.11f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  humanoid_->draw(panels_.scene_x, panels_.scene_y, panels_.scene_w, panels_.scene_h, height_);
+  glViewport(0, 0, width_, height_);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (target_)
+    glFinish();
+  else
+    window_->swap();
+  const std::int64_t end = nowNs();
+  t.gl_ms = static_cast<double>(end - t_gl) * 1e-6;
+  t.total_ms = static_cast<double>(end - start) * 1e-6;
+  if (oldest_queued > 0) t.queue_to_screen_ms = static_cast<double>(end - oldest_queued) * 1e-6;
+  ++frame_index_;
+  return t;
+}
+
+int App::run() {
+  while (!window_->shouldClose()) {
+    if (window_->iconified()) {
+      // nothing to show: sleep, but keep draining so recording and the exam go on
+      glfwWaitEventsTimeout(0.05);
+      source_.drain(&session_, 0.05);
+      last_frame_ns_ = nowNs();
+      continue;
+    }
+    frame();
+  }
+  return 0;
+}
+
+std::vector<std::uint8_t> App::readPixels() const {
+  if (target_) target_->bind();
+  return render::readPixelsRgba(width_, height_);
+}
+
+void App::writeScreenshot(const std::string& png_path) const {
+  render::writePng(png_path, width_, height_, readPixels());
+}
+
+std::string App::glErrors() const {
+  return render::glErrors();
+}
+
+}  // namespace romscope::app

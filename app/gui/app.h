@@ -1,0 +1,98 @@
+#pragma once
+// The visualiser: one App object owns the window, the ImGui context, the exam model, the frame
+// source and the humanoid scene. Each frame: poll events → drain the queue → solve → build the
+// UI (edits apply before drawing) → draw the 3D scene → render ImGui → swap. It sleeps while
+// iconified but keeps draining, so a recording or an exam goes on.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/exam_session.h"
+#include "app/gui/fonts.h"
+#include "app/gui/i18n.h"
+#include "app/gui/panels.h"
+#include "app/gui/scripted_exam.h"
+#include "app/gui/source_control.h"
+
+namespace romscope::render {
+class OffscreenTarget;
+}
+
+namespace romscope::app {
+
+class Window;
+class HumanoidView;
+
+struct AppOptions {
+  int width = 1280, height = 720;
+  bool offscreen = false;  // hidden window; frames go to an offscreen target (screenshot, bench)
+  bool scripted = false;   // the emulator's subject in-process on a virtual clock (screenshot)
+  double scripted_rate_hz = 60;  // virtual seconds per frame = 1 / this
+  bool vsync = true;
+  Language language = Language::English;
+};
+
+// Where a frame's time went (milliseconds), for `romscope bench render`.
+struct FrameTiming {
+  double drain_solve_ms = 0;  // queue drain + labeling + fits + angles
+  double ui_build_ms = 0;     // ImGui::NewFrame … ImGui::Render (CPU only)
+  double gl_ms = 0;           // scene + ImGui draw + finish/swap
+  double total_ms = 0;
+  int frames_drained = 0;
+  // for frames drained this frame: the worst time from entering the queue to being on screen
+  double queue_to_screen_ms = -1;
+  // 1 when a drained frame had been queued before the previous frame's drain (it missed a
+  // displayed frame); the target is 0
+  int late_frames = 0;
+};
+
+class App {
+ public:
+  explicit App(AppOptions options);  // throws std::runtime_error (no display, no GL 3.3)
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  int run();            // interactive loop until the window closes; returns the exit code
+  FrameTiming frame();  // one frame
+  // The last frame's pixels (offscreen mode), top-down RGBA.
+  std::vector<std::uint8_t> readPixels() const;
+  void writeScreenshot(const std::string& png_path) const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  ExamSession& session() { return session_; }
+  SourceControl& source() { return source_; }
+  HumanoidView& humanoid() { return *humanoid_; }
+  PanelState& panels() { return panels_; }
+  Translator& translator() { return tr_; }
+  std::string glErrors() const;  // empty when none since the last call
+
+ private:
+  void buildUi(double dt_s);
+  void handleCamera();
+  void applyPendingEdits();
+
+  AppOptions options_;
+  std::unique_ptr<Window> window_;
+  std::unique_ptr<render::OffscreenTarget> target_;
+  UiFonts fonts_;
+  Translator tr_;
+  ExamSession session_;
+  SourceControl source_;
+  std::optional<ScriptedExam> scripted_;
+  std::unique_ptr<HumanoidView> humanoid_;
+  PanelState panels_;
+  int width_ = 0, height_ = 0;
+  int layout_w_ = 0, layout_h_ = 0;
+  std::int64_t last_frame_ns_ = 0;
+  double virtual_time_s_ = 0;
+  std::int64_t previous_drain_ns_ = 0;
+  std::uint64_t frame_index_ = 0;
+  bool imgui_ready_ = false;
+};
+
+}  // namespace romscope::app

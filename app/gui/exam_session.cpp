@@ -1,0 +1,294 @@
+#include "app/gui/exam_session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#include "core/geometry/rigid_fit.h"
+#include "core/sim/exam_model.h"
+
+namespace romscope::app {
+namespace {
+
+constexpr double kRadToDeg = 57.29577951308232;
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+double rotationAngleDeg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  const double c = std::clamp(((a.transpose() * b).trace() - 1.0) / 2.0, -1.0, 1.0);
+  return std::acos(c) * kRadToDeg;
+}
+
+std::size_t plotCapacity(const ExamSettings& s) {
+  return static_cast<std::size_t>(std::max(1.0, s.plot_seconds) * 130.0);  // ≥ 120 Hz trackers
+}
+
+}  // namespace
+
+ExamSettings defaultExamSettings() {
+  ExamSettings s;
+  s.carriers = {ExamConfig::defaultProximalCarrier(), ExamConfig::defaultDistalCarrier()};
+  s.proximal = 0;
+  s.distal = 1;
+  return s;
+}
+
+ExamSession::ExamSession(ExamSettings settings)
+    : settings_(std::move(settings)), isb_preset_(jointPreset(settings_.joint, settings_.side)) {
+  rebuild();
+}
+
+void ExamSession::apply(ExamSettings settings) {
+  settings_ = std::move(settings);
+  rebuild();
+}
+
+void ExamSession::rebuild() {
+  const int n = static_cast<int>(settings_.carriers.size());
+  settings_.distal = std::clamp(settings_.distal, 0, std::max(0, n - 1));
+  settings_.proximal = std::clamp(settings_.proximal, 0, std::max(0, n - 1));
+  const bool two = settings_.two_carrier && n >= 2 && settings_.proximal != settings_.distal &&
+                   settings_.mode == AngleMode::Isb;
+  isb_preset_ = jointPreset(settings_.joint, settings_.side, AngleMode::Isb);
+  preset_.reset();
+  PipelineConfig config;
+  if (settings_.custom_sequence) {
+    config.sequence = *settings_.custom_sequence;
+  } else {
+    preset_ = jointPreset(settings_.joint, settings_.side, settings_.mode);
+    config.preset = preset_;
+  }
+  if (n > 0) config.distal = settings_.carriers[static_cast<std::size_t>(settings_.distal)];
+  if (two) config.proximal = settings_.carriers[static_cast<std::size_t>(settings_.proximal)];
+  config.marker_sigma_mm = settings_.noise_mm / std::sqrt(3.0);
+  pipeline_ = std::make_unique<MeasurementPipeline>(config);
+  // every carrier on the subject is labeled (so the technician sees all of them); the pipeline
+  // takes the distal and proximal observations from that list
+  observer_ = std::make_unique<FrameObserver>(settings_.carriers);
+  observed_carrier_.clear();
+  for (int c = 0; c < n; ++c) observed_carrier_.push_back(c);
+  obs_.assign(static_cast<std::size_t>(n), CarrierObservation{});
+  for (auto& s : series_) s = plot::TimeSeries(plotCapacity(settings_));
+  rom_.reset();
+  exam_running_ = false;
+  neutral_state_ = NeutralState::None;
+  window_reference_.reset();
+  window_motion_deg_ = 0;
+  last_ = AngleFrame{};
+  joint_rotation_.reset();
+  carrier_diag_.assign(static_cast<std::size_t>(n), CarrierDiagnostic{});
+  for (int c = 0; c < n; ++c) {
+    carrier_diag_[static_cast<std::size_t>(c)].name =
+        settings_.carriers[static_cast<std::size_t>(c)].name;
+    carrier_diag_[static_cast<std::size_t>(c)].count =
+        static_cast<int>(settings_.carriers[static_cast<std::size_t>(c)].markers_mm.size());
+  }
+  residual_recent_.assign(static_cast<std::size_t>(n), {});
+  for (auto& r : residual_recent_) r.fill(kNan);
+  residual_head_.assign(static_cast<std::size_t>(n), 0);
+}
+
+void ExamSession::discontinuity() {
+  for (auto& s : series_) s.clear();
+  observer_->reset();
+}
+
+void ExamSession::captureNeutral() {
+  neutral_state_ = NeutralState::Capturing;
+  pipeline_->beginNeutral();
+  window_reference_.reset();
+  window_motion_deg_ = 0;
+  window_start_s_ = time_s_;
+  rom_.reset();
+  exam_running_ = false;
+}
+
+double ExamSession::neutralProgress() const {
+  if (neutral_state_ == NeutralState::Ready) return 1.0;
+  if (neutral_state_ != NeutralState::Capturing || !window_reference_) return 0.0;
+  return std::clamp((time_s_ - window_start_s_) / settings_.neutral_seconds, 0.0, 1.0);
+}
+
+void ExamSession::startExam() {
+  if (neutral_state_ != NeutralState::Ready) return;
+  rom_.reset();
+  exam_running_ = true;
+}
+
+void ExamSession::stopExam() {
+  exam_running_ = false;
+}
+
+const ClinicalAngle* ExamSession::clinical(int k) const {
+  return preset_ ? &preset_->angles[static_cast<std::size_t>(k)] : nullptr;
+}
+
+std::string ExamSession::angleName(int k, bool chinese) const {
+  if (const ClinicalAngle* a = clinical(k)) return chinese ? a->name_zh : a->name;
+  const char axis = "XYZ"[sequence().axes[static_cast<std::size_t>(k)]];
+  return std::string("a") + char('1' + k) + " (" + axis + ")";
+}
+
+void ExamSession::feedNeutral() {
+  const bool two = pipeline_->twoCarrier();
+  const CarrierObservation& dist = obs_[static_cast<std::size_t>(settings_.distal)];
+  const CarrierObservation* prox =
+      two ? &obs_[static_cast<std::size_t>(settings_.proximal)] : nullptr;
+  const CarrierPose pd = pipeline_->solveDistal(dist);
+  const CarrierPose pp = prox ? pipeline_->solveProximal(*prox) : CarrierPose{};
+  if (!pd.valid || (prox && !pp.valid)) return;
+  // stillness of what the neutral stands for: the joint (two carriers) or the distal carrier
+  const Eigen::Matrix3d current =
+      prox ? Eigen::Matrix3d(pp.frame.transpose() * pd.frame) : pd.frame;
+  if (!window_reference_) {
+    window_reference_ = current;
+    window_start_s_ = time_s_;
+    pipeline_->beginNeutral();
+  }
+  window_motion_deg_ = rotationAngleDeg(*window_reference_, current);
+  if (window_motion_deg_ > settings_.stillness_limit_deg) {  // moved: start the window again
+    window_reference_ = current;
+    window_start_s_ = time_s_;
+    window_motion_deg_ = 0;
+    pipeline_->beginNeutral();
+  }
+  pipeline_->addNeutral(dist, prox);
+  if (time_s_ - window_start_s_ >= settings_.neutral_seconds && pipeline_->finishNeutral()) {
+    neutral_state_ = NeutralState::Ready;
+    neutral_stillness_deg_ = pipeline_->neutralDistal().stillness_deg;
+  }
+}
+
+void ExamSession::process(const TrackerFrame& frame) {
+  if (t0_ns_ < 0) t0_ns_ = frame.host_time_ns;
+  time_s_ = static_cast<double>(frame.host_time_ns - t0_ns_) * 1e-9;
+  device_frame_ = frame.device_frame;
+  last_queued_ns_ = frame.queued_ns;
+  ++frames_;
+  const LabelingResult& labels = observer_->observe(frame, &obs_);
+  updateDiagnostics(frame, labels);
+  if (neutral_state_ == NeutralState::Capturing) feedNeutral();
+
+  const bool two = pipeline_->twoCarrier();
+  const CarrierObservation& dist = obs_[static_cast<std::size_t>(settings_.distal)];
+  const CarrierObservation* prox =
+      two ? &obs_[static_cast<std::size_t>(settings_.proximal)] : nullptr;
+  joint_rotation_.reset();
+  if (neutral_state_ != NeutralState::Ready) {
+    last_ = AngleFrame{};
+    last_.visible_distal = dist.visibleCount();
+    last_.visible_proximal = prox ? prox->visibleCount() : 0;
+    for (auto& s : series_) s.push(time_s_, kNan);
+    return;
+  }
+  last_ = pipeline_->process(dist, prox, frame.device_frame, time_s_);
+  if (last_.valid) {
+    const CarrierPose pd = pipeline_->solveDistal(dist);
+    const CarrierPose pp = prox ? pipeline_->solveProximal(*prox) : CarrierPose{};
+    joint_rotation_ = pipeline_->jointRotation(pd, prox ? &pp : nullptr);
+    if (exam_running_) rom_.add(last_.clinical_deg, frame.device_frame, time_s_);
+  }
+  for (int k = 0; k < 3; ++k)
+    series_[static_cast<std::size_t>(k)].push(time_s_, last_.valid ? last_.clinical_deg[k] : kNan);
+}
+
+void ExamSession::updateDiagnostics(const TrackerFrame& frame, const LabelingResult& labels) {
+  const int n = static_cast<int>(settings_.carriers.size());
+  markers_.clear();
+  std::array<std::int8_t, kMaxStrays> owner_carrier;
+  std::array<std::int8_t, kMaxStrays> owner_marker;
+  owner_carrier.fill(-1);
+  owner_marker.fill(-1);
+  for (int c = 0; c < n && c < labels.carrier_count; ++c) {
+    const CarrierLabel& l = labels.carriers[static_cast<std::size_t>(c)];
+    for (int i = 0; i < l.count; ++i) {
+      const int s = l.stray[static_cast<std::size_t>(i)];
+      if (s < 0 || s >= kMaxStrays) continue;
+      owner_carrier[static_cast<std::size_t>(s)] = static_cast<std::int8_t>(c);
+      owner_marker[static_cast<std::size_t>(s)] = static_cast<std::int8_t>(i);
+    }
+  }
+  for (int s = 0; s < frame.stray_count; ++s) {
+    const StrayMarker& m = frame.strays[static_cast<std::size_t>(s)];
+    MarkerDiagnostic d;
+    d.position_mm = Eigen::Vector3d(m.x_mm, m.y_mm, m.z_mm);
+    d.out_of_volume = m.out_of_volume;
+    d.carrier = owner_carrier[static_cast<std::size_t>(s)];
+    d.marker = owner_marker[static_cast<std::size_t>(s)];
+    markers_.push_back(d);
+  }
+  unassigned_ = labels.unassigned;
+
+  for (int c = 0; c < n; ++c) {
+    CarrierDiagnostic& cd = carrier_diag_[static_cast<std::size_t>(c)];
+    const CarrierDefinition& def = settings_.carriers[static_cast<std::size_t>(c)];
+    const CarrierObservation& o = obs_[static_cast<std::size_t>(c)];
+    const CarrierLabel* l =
+        c < labels.carrier_count ? &labels.carriers[static_cast<std::size_t>(c)] : nullptr;
+    cd.visible = o.visibleCount();
+    cd.ambiguous = l && l->ambiguous;
+    cd.distance_rms_mm = l ? l->distance_rms_mm : 0;
+    std::uint8_t bits = 0;
+    std::array<Eigen::Vector3d, kMaxCarrierMarkers> model, measured;
+    std::array<int, kMaxCarrierMarkers> which{};
+    int k = 0;
+    for (int i = 0; i < o.count && i < kMaxCarrierMarkers; ++i) {
+      cd.visible_now[static_cast<std::size_t>(i)] = o.visible[static_cast<std::size_t>(i)];
+      cd.distance_error_mm[static_cast<std::size_t>(i)] = 0;
+      if (!o.visible[static_cast<std::size_t>(i)]) continue;
+      bits = static_cast<std::uint8_t>(bits | (1u << i));
+      model[static_cast<std::size_t>(k)] = def.markers_mm[static_cast<std::size_t>(i)];
+      measured[static_cast<std::size_t>(k)] = o.position_mm[static_cast<std::size_t>(i)];
+      which[static_cast<std::size_t>(k)] = i;
+      ++k;
+    }
+    // inter-marker distance errors against the definition (worst pair per marker)
+    for (int a = 0; a < k; ++a)
+      for (int b = a + 1; b < k; ++b) {
+        const auto ia = static_cast<std::size_t>(which[static_cast<std::size_t>(a)]);
+        const auto ib = static_cast<std::size_t>(which[static_cast<std::size_t>(b)]);
+        const double e = std::abs(
+            (measured[static_cast<std::size_t>(a)] - measured[static_cast<std::size_t>(b)]).norm() -
+            (def.markers_mm[ia] - def.markers_mm[ib]).norm());
+        cd.distance_error_mm[ia] = std::max(cd.distance_error_mm[ia], e);
+        cd.distance_error_mm[ib] = std::max(cd.distance_error_mm[ib], e);
+      }
+    cd.history.push_back(bits);
+    while (cd.history.size() > kHistoryFrames) cd.history.pop_front();
+    cd.valid = k >= 3;
+    cd.slipped = false;
+    if (!cd.valid) continue;
+    const RigidFit fit = fitRigid(std::span(model.data(), static_cast<std::size_t>(k)),
+                                  std::span(measured.data(), static_cast<std::size_t>(k)));
+    cd.rms_mm = fit.rms_mm;
+    cd.ill_conditioned = fit.ill_conditioned;
+    cd.frame = fit.R;
+    cd.origin_mm = fit.t;
+    for (int j = 0; j < k; ++j) {
+      const Eigen::Vector3d predicted = fit.R * model[static_cast<std::size_t>(j)] + fit.t;
+      const int marker = which[static_cast<std::size_t>(j)];
+      for (auto& md : markers_)
+        if (md.carrier == c && md.marker == marker)
+          md.residual_mm = (md.position_mm - predicted).norm();
+    }
+    // slip: a residual jump well above the carrier's recent level
+    auto& recent = residual_recent_[static_cast<std::size_t>(c)];
+    std::array<double, 30> sorted = recent;
+    const auto end =
+        std::remove_if(sorted.begin(), sorted.end(), [](double v) { return std::isnan(v); });
+    const auto count = end - sorted.begin();
+    if (count >= 10) {
+      std::nth_element(sorted.begin(), sorted.begin() + count / 2, end);
+      const double median = sorted[static_cast<std::size_t>(count / 2)];
+      cd.slipped = fit.rms_mm > std::max(0.6, 4.0 * median);
+    }
+    if (!cd.slipped) {
+      int& head = residual_head_[static_cast<std::size_t>(c)];
+      recent[static_cast<std::size_t>(head)] = fit.rms_mm;
+      head = (head + 1) % static_cast<int>(recent.size());
+    }
+  }
+}
+
+}  // namespace romscope::app

@@ -1,0 +1,153 @@
+#pragma once
+// The visualiser's model of one exam, fed frame by frame from the frame loop: label → fit →
+// joint rotation → angles, the neutral capture with its stillness check, the ROM of a started
+// exam, the plot buffers and the technician's marker diagnostics. No window, GL or ImGui here,
+// so the same object is driven by the GUI, the screenshot run and the tests.
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/joints/catalogue.h"
+#include "core/measure/frame_observer.h"
+#include "core/measure/pipeline.h"
+#include "core/measure/rom.h"
+#include "core/tracking/tracker_frame.h"
+#include "render/plot/ring_buffer.h"
+
+namespace romscope::app {
+
+// What the Exam panel edits; applying it rebuilds the pipeline.
+struct ExamSettings {
+  Joint joint = Joint::Elbow;
+  Side side = Side::Right;
+  AngleMode mode = AngleMode::Isb;  // Paper: the seed paper's single-carrier Z-Y-X
+  bool two_carrier = true;
+  std::optional<EulerSequence> custom_sequence;  // set: raw angles of this sequence, no preset
+  std::vector<CarrierDefinition> carriers;       // the carriers on the subject
+  int distal = 1;                                // index into carriers
+  int proximal = 0;                              // index into carriers (two-carrier mode)
+  double neutral_seconds = 2.0;                  // still time the neutral pose averages
+  double stillness_limit_deg = 1.5;              // more motion than this restarts the window
+  double noise_mm = 0.25;                        // 3D RMS marker noise for the predicted SD
+  double plot_seconds = 60;                      // history the plot buffers hold
+};
+ExamSettings defaultExamSettings();  // the emulator's subject: elbow, right, its two carriers
+
+enum class NeutralState { None, Capturing, Ready };
+
+// Per-marker diagnostics for the Markers panel.
+struct MarkerDiagnostic {
+  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();
+  int carrier = -1;  // index into ExamSettings::carriers, −1 = unlabelled
+  int marker = -1;   // index in the carrier's definition
+  double residual_mm = std::numeric_limits<double>::quiet_NaN();
+  bool out_of_volume = false;
+};
+
+struct CarrierDiagnostic {
+  std::string name;
+  int visible = 0, count = 0;
+  bool valid = false, ambiguous = false, ill_conditioned = false;
+  bool slipped = false;        // the residual jumped well above its recent level
+  double rms_mm = 0;           // rigid-fit residual
+  double distance_rms_mm = 0;  // inter-marker distance error against the definition
+  std::array<double, kMaxCarrierMarkers> distance_error_mm{};  // per marker: worst pair error
+  std::array<bool, kMaxCarrierMarkers> visible_now{};
+  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  // fitted carrier axes (tracker frame)
+  Eigen::Vector3d origin_mm = Eigen::Vector3d::Zero();
+  // visibility history: one byte per recent frame, bit i = marker i seen
+  std::deque<std::uint8_t> history;
+};
+
+class ExamSession {
+ public:
+  static constexpr std::size_t kHistoryFrames = 240;  // visibility strip: 4 s at 60 Hz
+
+  explicit ExamSession(ExamSettings settings = defaultExamSettings());
+  void apply(ExamSettings settings);  // rebuild everything; drops the neutral and the ROM
+  const ExamSettings& settings() const { return settings_; }
+  const std::optional<JointPreset>& preset() const { return preset_; }
+  const EulerSequence& sequence() const { return pipeline_->sequence(); }
+  // the ISB preset of the joint (posing, teaching), whatever angles are shown
+  const JointPreset& isbPreset() const { return isb_preset_; }
+
+  // One tracker frame (the frame loop drains the queue into this).
+  void process(const TrackerFrame& frame);
+  void resetClock() { t0_ns_ = -1; }
+  // A replay jumped: the plots restart and labeling forgets the previous frame.
+  void discontinuity();
+
+  // Neutral capture: restarts while the subject moves, finishes after neutral_seconds still.
+  void captureNeutral();
+  NeutralState neutralState() const { return neutral_state_; }
+  double neutralProgress() const;  // 0..1 of the still window
+  double neutralMotionDeg() const { return window_motion_deg_; }
+  double neutralStillnessDeg() const { return neutral_stillness_deg_; }
+
+  // The exam: the ROM table fills between start and stop (needs a neutral).
+  void startExam();
+  void stopExam();
+  bool examRunning() const { return exam_running_; }
+  const RomCapture& rom() const { return rom_; }
+
+  // Latest results.
+  const AngleFrame& last() const { return last_; }
+  bool hasFrame() const { return frames_ > 0; }
+  const std::optional<Eigen::Matrix3d>& jointRotation() const { return joint_rotation_; }
+  double timeS() const { return time_s_; }
+  std::uint32_t deviceFrame() const { return device_frame_; }
+  std::uint64_t frames() const { return frames_; }
+  std::int64_t lastQueuedNs() const { return last_queued_ns_; }
+  const std::vector<MarkerDiagnostic>& markers() const { return markers_; }
+  const std::vector<CarrierDiagnostic>& carriers() const { return carrier_diag_; }
+  int unassignedStrays() const { return unassigned_; }
+
+  // Plot buffers of the three angles shown (clinical with a preset, raw otherwise); NaN = invalid.
+  const plot::TimeSeries& series(int k) const { return series_[static_cast<std::size_t>(k)]; }
+  // Names of the three angles as shown (clinical or "a1 (Z)" …).
+  std::string angleName(int k, bool chinese) const;
+  const ClinicalAngle* clinical(int k) const;  // nullptr without a preset
+
+ private:
+  void rebuild();
+  void updateDiagnostics(const TrackerFrame& frame, const LabelingResult& labels);
+  void feedNeutral();
+
+  ExamSettings settings_;
+  std::optional<JointPreset> preset_;
+  JointPreset isb_preset_;
+  std::unique_ptr<MeasurementPipeline> pipeline_;
+  std::unique_ptr<FrameObserver> observer_;
+  std::vector<int> observed_carrier_;  // observation index → carrier index
+  std::vector<CarrierObservation> obs_;
+  AngleFrame last_;
+  std::optional<Eigen::Matrix3d> joint_rotation_;
+  std::array<plot::TimeSeries, 3> series_;
+  RomCapture rom_;
+  bool exam_running_ = false;
+
+  NeutralState neutral_state_ = NeutralState::None;
+  double window_start_s_ = 0;
+  double window_motion_deg_ = 0;
+  double neutral_stillness_deg_ = 0;
+  std::optional<Eigen::Matrix3d> window_reference_;
+
+  std::int64_t t0_ns_ = -1;
+  double time_s_ = 0;
+  std::uint32_t device_frame_ = 0;
+  std::uint64_t frames_ = 0;
+  std::int64_t last_queued_ns_ = 0;
+  std::vector<MarkerDiagnostic> markers_;
+  std::vector<CarrierDiagnostic> carrier_diag_;
+  std::vector<std::array<double, 30>> residual_recent_;  // per carrier, for the slip detector
+  std::vector<int> residual_head_;
+  int unassigned_ = 0;
+};
+
+}  // namespace romscope::app

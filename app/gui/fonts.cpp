@@ -1,0 +1,66 @@
+#include "app/gui/fonts.h"
+
+#include <filesystem>
+#include <imgui.h>
+#include <initializer_list>
+
+#include "app/gui/i18n.h"
+#include "core/joints/catalogue.h"
+
+namespace romscope::app {
+namespace {
+
+const char* firstExisting(std::initializer_list<const char*> paths) {
+  std::error_code ec;
+  for (const char* p : paths)
+    if (std::filesystem::is_regular_file(p, ec)) return p;
+  return nullptr;
+}
+
+}  // namespace
+
+void loadUiFonts(UiFonts* out, float scale) {
+  ImGuiIO& io = ImGui::GetIO();
+  UiFonts& fonts = *out;
+  const char* latin = firstExisting({"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"});
+  const char* cjk = firstExisting({"/usr/share/fonts/truetype/wqy/wqy-microhei.ttc",
+                                   "/usr/share/fonts/truetype/wqy/wqy-zenhei.ttc",
+                                   "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc"});
+  const float size = 15.0f * scale;
+  if (latin) {
+    // Latin, Greek (σ), arrows, math (± ≤ ≥ − °) and box glyphs the panels use
+    static const ImWchar latin_ranges[] = {0x0020, 0x024F, 0x0370, 0x03FF, 0x2000,
+                                           0x22FF, 0x2500, 0x26FF, 0};
+    fonts.text = io.Fonts->AddFontFromFileTTF(latin, size, nullptr, latin_ranges);
+  }
+  if (!fonts.text) fonts.text = io.Fonts->AddFontDefault();
+  if (cjk) {
+    // only the glyphs the translations and the joint catalogue use: a small atlas, fast to build
+    ImFontGlyphRangesBuilder builder;
+    for (const auto& [en, zh] : translationTable())
+      builder.AddText(zh.data(), zh.data() + zh.size());
+    for (Joint j : allJoints())
+      for (Side s : {Side::Right, Side::Left})
+        for (const auto& a : jointPreset(j, s).angles) builder.AddText(a.name_zh.c_str());
+    fonts.cjk_ranges.clear();
+    builder.BuildRanges(&fonts.cjk_ranges);
+    ImFontConfig merge;
+    merge.MergeMode = true;
+    merge.FontNo = 0;
+    fonts.cjk = io.Fonts->AddFontFromFileTTF(cjk, size, &merge, fonts.cjk_ranges.Data) != nullptr;
+  }
+  if (!fonts.cjk)
+    fonts.message =
+        "no CJK font found (apt-get install fonts-wqy-microhei): 简体中文 text shows as boxes";
+  if (latin) {
+    static const ImWchar number_ranges[] = {0x0020, 0x007F, 0x00B0, 0x00B1, 0x2212, 0x2212, 0};
+    fonts.large = io.Fonts->AddFontFromFileTTF(latin, 34.0f * scale, nullptr, number_ranges);
+  } else {
+    if (!fonts.message.empty()) fonts.message += "; ";
+    fonts.message +=
+        "DejaVu Sans not found (apt-get install fonts-dejavu-core): built-in font used";
+  }
+  if (!fonts.large) fonts.large = fonts.text;
+}
+
+}  // namespace romscope::app

@@ -1,0 +1,155 @@
+#include "app/gui/i18n.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+namespace romscope::app {
+namespace {
+
+using Pair = std::pair<std::string_view, std::string_view>;
+
+// Sorted by the English text at first use (lookups binary-search a sorted copy).
+constexpr std::array kTable = {
+    Pair{"% of normal", "占正常值%"},
+    Pair{"Back to the emulator", "返回仿真器"},
+    Pair{"Built-in emulator", "内置仿真器"},
+    Pair{"CRC errors", "CRC 错误"},
+    Pair{"Capture neutral", "采集中立位"},
+    Pair{"Capture the neutral pose and start the exam as soon as frames arrive",
+         "收到数据后自动采集中立位并开始检查"},
+    Pair{"Capture the neutral pose first (Exam panel)", "请先采集中立位（检查面板）"},
+    Pair{"Connect", "连接"},
+    Pair{"Device", "设备"},
+    Pair{"Exam", "检查"},
+    Pair{"Fit view", "适配视图"},
+    Pair{"Gimbal lock: the first and third angles are not separable",
+         "万向节锁：第一与第三角无法分离"},
+    Pair{"ISB preset", "ISB 预设"},
+    Pair{"Language", "语言"},
+    Pair{"Live angles", "实时角度"},
+    Pair{"Load", "加载"},
+    Pair{"Markers", "标记点"},
+    Pair{"Near gimbal lock: margin", "接近万向节锁：余量"},
+    Pair{"No angle: a carrier has fewer than 3 markers", "无角度：某载体可见标记点少于 3 个"},
+    Pair{"Open", "打开"},
+    Pair{"Pause", "暂停"},
+    Pair{"Pause replay", "暂停回放"},
+    Pair{"Play", "播放"},
+    Pair{"Plots", "曲线"},
+    Pair{"ROM arc", "活动度弧"},
+    Pair{"Record", "录制"},
+    Pair{"Recording", "录制"},
+    Pair{"Replay", "回放"},
+    Pair{"Replay opens a recording with a timeline", "回放可按时间轴拖动录制文件"},
+    Pair{"Reset view", "重置视图"},
+    Pair{"Restart emulator", "重启仿真器"},
+    Pair{"Resume", "继续"},
+    Pair{"Scan ports", "扫描串口"},
+    Pair{"Serial port", "串口"},
+    Pair{"Slow motion: replay a recording at 0.1× to 0.5× (Recording panel)",
+         "慢动作：以 0.1× 至 0.5× 回放录制（录制面板）"},
+    Pair{"Start exam", "开始检查"},
+    Pair{"Stop exam", "停止检查"},
+    Pair{"Stop recording", "停止录制"},
+    Pair{"TCP", "TCP"},
+    Pair{"Teaching", "教学"},
+    Pair{"View", "视图"},
+    Pair{"ambiguous labeling (symmetric layout?)", "标记识别有歧义（布局对称？）"},
+    Pair{"ankle", "踝"},
+    Pair{"automatic", "自动"},
+    Pair{"axes", "坐标轴"},
+    Pair{"carriers JSON file", "载体定义 JSON 文件"},
+    Pair{"carriers loaded", "个载体已加载"},
+    Pair{"click a chart or press Space to pause", "点击曲线或按空格暂停"},
+    Pair{"connecting", "连接中"},
+    Pair{"distal", "远端"},
+    Pair{"distance error", "间距误差"},
+    Pair{"dropped", "丢帧"},
+    Pair{"elbow", "肘"},
+    Pair{"finished", "已结束"},
+    Pair{"fit residual", "拟合残差"},
+    Pair{"frame", "帧号"},
+    Pair{"frames", "帧"},
+    Pair{"ghost", "中立位虚影"},
+    Pair{"gimbal lock", "万向节锁"},
+    Pair{"gimbal margin", "万向节余量"},
+    Pair{"hip", "髋"},
+    Pair{"hold still · motion", "请保持静止 · 运动"},
+    Pair{"ill-conditioned: visible markers nearly collinear", "病态：可见标记点接近共线"},
+    Pair{"joint", "关节"},
+    Pair{"knee", "膝"},
+    Pair{"labels", "标签"},
+    Pair{"left", "左"},
+    Pair{"link lost", "连接中断"},
+    Pair{"margin", "余量"},
+    Pair{"marker", "标记点"},
+    Pair{"marker(s) out of the measurement volume", "个标记点超出测量范围"},
+    Pair{"markers occluded", "个标记点被遮挡"},
+    Pair{"measuring", "测量中"},
+    Pair{"min / max", "最小 / 最大"},
+    Pair{"motion", "运动"},
+    Pair{"neck", "颈"},
+    Pair{"neutral ready · stillness", "中立位就绪 · 静止度"},
+    Pair{"no /dev/serial/by-id, ttyUSB or ttyACM", "未找到 /dev/serial/by-id、ttyUSB 或 ttyACM"},
+    Pair{"no neutral yet", "尚无中立位"},
+    Pair{"normal", "正常值"},
+    Pair{"normal range", "正常范围"},
+    Pair{"not seen", "未看到"},
+    Pair{"of", "/"},
+    Pair{"paper Z-Y-X", "论文 Z-Y-X"},
+    Pair{"paused: drag or scroll to move back in time", "已暂停：拖动或滚动查看历史"},
+    Pair{"proximal", "近端"},
+    Pair{"rate", "频率"},
+    Pair{"reconnecting", "重新连接中"},
+    Pair{"reconnects", "重连"},
+    Pair{"residual", "残差"},
+    Pair{"residual jump: marker or carrier slipped?", "残差突增：标记点或载体滑动？"},
+    Pair{"resyncs", "重同步"},
+    Pair{"right", "右"},
+    Pair{"seconds shown", "显示秒数"},
+    Pair{"shoulder", "肩"},
+    Pair{"single carrier (paper)", "单载体（论文）"},
+    Pair{"speed", "速度"},
+    Pair{"stopped", "已停止"},
+    Pair{"the recording was cut off at the end", "录制文件末尾被截断"},
+    Pair{"timeouts", "超时"},
+    Pair{"tracking", "跟踪中"},
+    Pair{"two carriers (ISB)", "双载体（ISB）"},
+    Pair{"unassigned strays (phantoms, other objects)", "个未分配的散点（伪影或其他物体）"},
+    Pair{"visibility (4 s)", "可见性（4 秒）"},
+    Pair{"volume", "测量范围"},
+    Pair{"waist", "腰"},
+    Pair{"wrist", "腕"},
+};
+
+const std::array<Pair, kTable.size()>& sortedTable() {
+  static const auto sorted = [] {
+    auto t = kTable;
+    std::sort(t.begin(), t.end(), [](const Pair& a, const Pair& b) { return a.first < b.first; });
+    return t;
+  }();
+  return sorted;
+}
+
+}  // namespace
+
+std::span<const std::pair<std::string_view, std::string_view>> translationTable() {
+  return kTable;
+}
+
+const char* Translator::operator()(const char* english) const {
+  if (language_ == Language::English) return english;
+  const auto& t = sortedTable();
+  const std::string_view key(english);
+  const auto it = std::lower_bound(t.begin(), t.end(), key,
+                                   [](const Pair& p, std::string_view k) { return p.first < k; });
+  // the table's strings are literals, so .data() is NUL-terminated
+  return it != t.end() && it->first == key ? it->second.data() : english;
+}
+
+std::string Translator::window(const char* english, const char* id) const {
+  return std::string((*this)(english)) + id;
+}
+
+}  // namespace romscope::app

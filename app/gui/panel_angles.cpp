@@ -1,0 +1,69 @@
+// Live angles: large numbers with the clinical names and signs, ± the predicted SD, and a warning
+// when the decomposition nears gimbal lock.
+#include <cmath>
+#include <cstdio>
+
+#include "app/gui/panels.h"
+#include "render/plot/palette.h"
+
+namespace romscope::app {
+
+void drawAnglesPanel(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  const Translator& tr = ctx.tr;
+  if (!beginPanel(ctx, "Live angles", "###angles", kAnglesPanel, &s.show_angles)) {
+    ImGui::End();
+    return;
+  }
+  const ExamSession& session = ctx.session;
+  const AngleFrame& a = session.last();
+  const bool ready = session.neutralState() == NeutralState::Ready;
+  ImGui::TextDisabled("%s · %s · t = %.1f s", session.isbPreset().name.c_str(),
+                      session.sequence().name().c_str(), session.timeS());
+  if (ImGui::BeginTable("angles", 2, ImGuiTableFlags_SizingStretchProp)) {
+    ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.25f);
+    for (int k = 0; k < 3; ++k) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      const ClinicalAngle* c = session.clinical(k);
+      ImGui::PushStyleColor(ImGuiCol_Text, plot::carrierColour(k));
+      ImGui::TextUnformatted(session.angleName(k, tr.chinese()).c_str());
+      ImGui::PopStyleColor();
+      if (c) ImGui::TextDisabled("+ %s  \xE2\x88\x92 %s", c->positive.c_str(), c->negative.c_str());
+      ImGui::TableNextColumn();
+      ImGui::PushFont(ctx.fonts.large);
+      ImGui::TextUnformatted(a.valid ? formatDeg(a.clinical_deg[k]).c_str() : "\xE2\x80\x94");
+      ImGui::PopFont();
+      if (a.valid) {
+        ImGui::SameLine();
+        if (std::isfinite(a.sd_deg[k]))
+          ImGui::TextDisabled("\xC2\xB1%.2f\xC2\xB0", a.sd_deg[k]);
+        else
+          ImGui::TextDisabled("\xC2\xB1 \xE2\x88\x9E");
+      }
+    }
+    ImGui::EndTable();
+  }
+  if (!ready) {
+    ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.3f, 1), "%s",
+                       tr("Capture the neutral pose first (Exam panel)"));
+  } else if (!a.valid) {
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s (%s %d, %s %d)",
+                       tr("No angle: a carrier has fewer than 3 markers"), tr("distal"),
+                       a.visible_distal, tr("proximal"), a.visible_proximal);
+  } else if (a.gimbal_lock) {
+    ImGui::TextColored(ImVec4(1, 0.35f, 0.25f, 1), "%s",
+                       tr("Gimbal lock: the first and third angles are not separable"));
+  } else if (a.gimbal_margin_deg < 15.0) {
+    ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s %.1f\xC2\xB0", tr("Near gimbal lock: margin"),
+                       a.gimbal_margin_deg);
+  } else {
+    ImGui::TextDisabled("%s %.0f\xC2\xB0 · %s %.2f / %.2f mm", tr("gimbal margin"),
+                        a.gimbal_margin_deg, tr("fit residual"), a.residual_distal_mm,
+                        a.residual_proximal_mm);
+  }
+  ImGui::End();
+}
+
+}  // namespace romscope::app

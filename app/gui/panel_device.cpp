@@ -1,0 +1,135 @@
+// Device: what the frames come from, its state, rate, frame counter and fault counters; switching
+// to a serial port, a TCP address or a recording.
+#include <cstdio>
+
+#include "app/gui/panels.h"
+
+namespace romscope::app {
+namespace {
+
+ImVec4 stateColour(AcquisitionState s) {
+  switch (s) {
+    case AcquisitionState::Tracking:
+      return ImVec4(0.35f, 0.85f, 0.4f, 1);
+    case AcquisitionState::Connecting:
+    case AcquisitionState::Reconnecting:
+      return ImVec4(0.95f, 0.8f, 0.3f, 1);
+    case AcquisitionState::Lost:
+      return ImVec4(1.0f, 0.35f, 0.25f, 1);
+    default:
+      return ImVec4(0.7f, 0.7f, 0.7f, 1);
+  }
+}
+
+const char* stateText(const Translator& tr, AcquisitionState s) {
+  switch (s) {
+    case AcquisitionState::Stopped:
+      return tr("stopped");
+    case AcquisitionState::Connecting:
+      return tr("connecting");
+    case AcquisitionState::Tracking:
+      return tr("tracking");
+    case AcquisitionState::Lost:
+      return tr("link lost");
+    case AcquisitionState::Reconnecting:
+      return tr("reconnecting");
+    case AcquisitionState::Finished:
+      return tr("finished");
+  }
+  return "";
+}
+
+}  // namespace
+
+void drawDevicePanel(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  const Translator& tr = ctx.tr;
+  if (!beginPanel(ctx, "Device", "###device", kDevicePanel, &s.show_device)) {
+    ImGui::End();
+    return;
+  }
+  const SourceStatus& st = ctx.source.status();
+  ImGui::TextColored(stateColour(st.state), "\xE2\x97\x8F %s", stateText(tr, st.state));
+  ImGui::SameLine();
+  ImGui::TextWrapped("%s", st.description.c_str());
+  if (ImGui::BeginTable("device_counters", 4, ImGuiTableFlags_SizingStretchSame)) {
+    const AcquisitionCounters& c = st.counters;
+    ImGui::TableNextColumn();
+    ImGui::Text("%s\n%.1f Hz", tr("rate"), st.rate_hz);
+    ImGui::TableNextColumn();
+    ImGui::Text("%s\n%u", tr("frame"), ctx.session.deviceFrame());
+    ImGui::TableNextColumn();
+    ImGui::Text("%s\n%llu", tr("dropped"), static_cast<unsigned long long>(c.dropped));
+    ImGui::TableNextColumn();
+    ImGui::Text("%s\n%llu", tr("reconnects"), static_cast<unsigned long long>(c.reconnects));
+    ImGui::TableNextColumn();
+    ImGui::Text("%s\n%llu", tr("CRC errors"), static_cast<unsigned long long>(c.crc_errors));
+    ImGui::TableNextColumn();
+    ImGui::Text("%s\n%llu", tr("timeouts"), static_cast<unsigned long long>(c.timeouts));
+    ImGui::TableNextColumn();
+    ImGui::Text("%s\n%llu", tr("resyncs"), static_cast<unsigned long long>(c.resyncs));
+    ImGui::TableNextColumn();
+    ImGui::Text("%s\n%llu", tr("frames"), static_cast<unsigned long long>(c.frames));
+    ImGui::EndTable();
+  }
+  if (!st.last_message.empty()) ImGui::TextDisabled("%s", st.last_message.c_str());
+
+  ImGui::Separator();
+  const char* kinds[] = {tr("Built-in emulator"), tr("Serial port"), tr("TCP"), tr("Recording")};
+  ImGui::SetNextItemWidth(-1);
+  ImGui::Combo("##source_kind", &s.source_kind, kinds, 4);
+  SourceRequest request = ctx.source.request();
+  request.kind = static_cast<SourceKind>(s.source_kind);
+  bool connect = false;
+  switch (request.kind) {
+    case SourceKind::Emulator:
+      connect = ImGui::Button(tr("Restart emulator"));
+      break;
+    case SourceKind::Serial: {
+      if (ImGui::Button(tr("Scan ports"))) s.ports = listSerialPorts();
+      ImGui::SameLine();
+      if (s.ports.empty()) {
+        ImGui::TextDisabled("%s", tr("no /dev/serial/by-id, ttyUSB or ttyACM"));
+      } else {
+        s.port_choice = std::clamp(s.port_choice, 0, static_cast<int>(s.ports.size()) - 1);
+        ImGui::SetNextItemWidth(-1);
+        if (ImGui::BeginCombo("##port", s.ports[static_cast<std::size_t>(s.port_choice)].c_str())) {
+          for (int i = 0; i < static_cast<int>(s.ports.size()); ++i)
+            if (ImGui::Selectable(s.ports[static_cast<std::size_t>(i)].c_str(),
+                                  i == s.port_choice)) {
+              s.port_choice = i;
+              std::snprintf(s.serial_path.data(), s.serial_path.size(), "%s",
+                            s.ports[static_cast<std::size_t>(i)].c_str());
+            }
+          ImGui::EndCombo();
+        }
+      }
+      ImGui::SetNextItemWidth(-80);
+      ImGui::InputTextWithHint("##serial", "/dev/ttyUSB0", s.serial_path.data(),
+                               s.serial_path.size());
+      ImGui::SameLine();
+      connect = ImGui::Button(tr("Connect"));
+      request.address = s.serial_path.data();
+      break;
+    }
+    case SourceKind::Tcp:
+      ImGui::SetNextItemWidth(-80);
+      ImGui::InputTextWithHint("##tcp", "HOST:PORT", s.tcp_address.data(), s.tcp_address.size());
+      ImGui::SameLine();
+      connect = ImGui::Button(tr("Connect"));
+      request.address = s.tcp_address.data();
+      break;
+    case SourceKind::Recording:
+      ImGui::SetNextItemWidth(-80);
+      ImGui::InputTextWithHint("##replay", "FILE.rsrec", s.replay_path.data(),
+                               s.replay_path.size());
+      ImGui::SameLine();
+      connect = ImGui::Button(tr("Open"));
+      request.address = s.replay_path.data();
+      break;
+  }
+  if (connect) s.pending_source = request;
+  ImGui::End();
+}
+
+}  // namespace romscope::app

@@ -1,0 +1,245 @@
+// Exam: joint, side, single or two-carrier mode, sequence, carriers; neutral capture with its
+// stillness progress; start and stop; the ROM table against the normal ranges.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include "app/gui/panels.h"
+#include "core/io/carrier_json.h"
+
+namespace romscope::app {
+namespace {
+
+void rebuildWith(PanelContext& ctx, ExamSettings e, bool subject_changed) {
+  ctx.session.apply(std::move(e));
+  // the built-in emulator's subject follows the exam: it performs the chosen joint and wears
+  // the chosen carriers
+  if (subject_changed && ctx.source.request().kind == SourceKind::Emulator) {
+    SourceRequest r = ctx.source.request();
+    const ExamSettings& s = ctx.session.settings();
+    r.joint = s.joint;
+    r.side = s.side;
+    r.carriers = s.carriers;
+    r.proximal = s.proximal;
+    r.distal = s.distal;
+    ctx.state.pending_source = r;
+  }
+}
+
+void romTable(PanelContext& ctx) {
+  const Translator& tr = ctx.tr;
+  const RomCapture& rom = ctx.session.rom();
+  if (!ImGui::BeginTable(
+          "rom", 4,
+          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
+    return;
+  ImGui::TableSetupColumn(tr("motion"), ImGuiTableColumnFlags_WidthStretch, 1.9f);
+  ImGui::TableSetupColumn(tr("min / max"), ImGuiTableColumnFlags_WidthStretch, 1.6f);
+  ImGui::TableSetupColumn(tr("normal"), ImGuiTableColumnFlags_WidthStretch, 1.4f);
+  ImGui::TableSetupColumn("%", ImGuiTableColumnFlags_WidthStretch, 1.3f);
+  ImGui::TableHeadersRow();
+  for (int k = 0; k < 3; ++k) {
+    const RomExtent& e = rom.extents()[static_cast<std::size_t>(k)];
+    const ClinicalAngle* a = ctx.session.clinical(k);
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    const std::string name = ctx.session.angleName(k, tr.chinese());
+    ImGui::TextUnformatted(a && !tr.chinese() ? a->positive.c_str() : name.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", name.c_str(), tr("% of normal"));
+    ImGui::TableNextColumn();
+    if (e.empty()) {
+      ImGui::TextDisabled("\xE2\x80\x94");
+    } else {
+      ImGui::Text("%s / %s", formatDeg(e.min_deg, 0).c_str(), formatDeg(e.max_deg, 0).c_str());
+    }
+    ImGui::TableNextColumn();
+    if (a && (a->normal.positive_deg > 0 || a->normal.negative_deg > 0)) {
+      ImGui::Text("\xE2\x88\x92%.0f / +%.0f", a->normal.negative_deg, a->normal.positive_deg);
+      if (ImGui::IsItemHovered() && !a->normal.source.empty())
+        ImGui::SetTooltip("%s: %s \xE2\x88\x92 / %s +\n%s", tr("normal range"), a->negative.c_str(),
+                          a->positive.c_str(), a->normal.source.c_str());
+    } else {
+      ImGui::TextDisabled("\xE2\x80\x94");
+    }
+    ImGui::TableNextColumn();
+    if (a && !e.empty()) {
+      const double pos = e.max_deg > 0 ? percentOfNormal(*a, e.max_deg) : NAN;
+      const double neg = e.min_deg < 0 ? percentOfNormal(*a, e.min_deg) : NAN;
+      char buf[64] = "";
+      if (std::isfinite(neg)) std::snprintf(buf, sizeof buf, "%.0f%%", neg);
+      if (std::isfinite(pos))
+        std::snprintf(buf + std::strlen(buf), sizeof buf - std::strlen(buf), "%s%.0f%%",
+                      buf[0] ? " / " : "", pos);
+      const bool low = (std::isfinite(pos) && pos < 75) || (std::isfinite(neg) && neg < 75);
+      if (low)
+        ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1), "%s", buf[0] ? buf : "\xE2\x80\x94");
+      else
+        ImGui::TextUnformatted(buf[0] ? buf : "\xE2\x80\x94");
+    }
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+void drawExamPanel(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  const Translator& tr = ctx.tr;
+  if (!beginPanel(ctx, "Exam", "###exam", kExamPanel, &s.show_exam)) {
+    ImGui::End();
+    return;
+  }
+  ExamSession& session = ctx.session;
+  ExamSettings e = session.settings();
+  bool changed = false, subject = false;
+
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
+  const auto& joints = allJoints();
+  int joint = 0;
+  for (int i = 0; i < 8; ++i)
+    if (joints[static_cast<std::size_t>(i)] == e.joint) joint = i;
+  if (ImGui::BeginCombo(tr("joint"), tr(std::string(jointName(e.joint)).c_str()))) {
+    for (int i = 0; i < 8; ++i) {
+      const std::string name(jointName(joints[static_cast<std::size_t>(i)]));
+      if (ImGui::Selectable(tr(name.c_str()), i == joint)) {
+        e.joint = joints[static_cast<std::size_t>(i)];
+        changed = subject = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::PopItemWidth();
+  ImGui::SameLine();
+  int side = e.side == Side::Left ? 1 : 0;
+  bool side_changed = ImGui::RadioButton(tr("right"), &side, 0);
+  ImGui::SameLine();
+  side_changed |= ImGui::RadioButton(tr("left"), &side, 1);
+  if (side_changed) {
+    e.side = side == 1 ? Side::Left : Side::Right;
+    changed = subject = true;
+  }
+
+  const char* modes[] = {tr("two carriers (ISB)"), tr("single carrier (paper)")};
+  int mode = e.two_carrier && e.mode == AngleMode::Isb ? 0 : 1;
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::Combo("##mode", &mode, modes, 2)) {
+    e.two_carrier = mode == 0;
+    e.mode = mode == 0 ? AngleMode::Isb : AngleMode::Paper;
+    s.sequence_choice = mode;
+    e.custom_sequence.reset();
+    changed = true;
+  }
+  // sequence: the joint's preset or any of the 12
+  std::string current = e.custom_sequence
+                            ? e.custom_sequence->name()
+                            : tr(e.mode == AngleMode::Isb ? "ISB preset" : "paper Z-Y-X");
+  if (!e.custom_sequence) current += " (" + session.sequence().name() + ")";
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##sequence", current.c_str())) {
+    if (ImGui::Selectable(tr("ISB preset"), !e.custom_sequence && e.mode == AngleMode::Isb)) {
+      e.custom_sequence.reset();
+      e.mode = AngleMode::Isb;
+      changed = true;
+    }
+    if (ImGui::Selectable(tr("paper Z-Y-X"), !e.custom_sequence && e.mode == AngleMode::Paper)) {
+      e.custom_sequence.reset();
+      e.mode = AngleMode::Paper;
+      e.two_carrier = false;
+      changed = true;
+    }
+    for (const auto& seq : allEulerSequences()) {
+      const std::string name = seq.name();
+      if (ImGui::Selectable(name.c_str(), e.custom_sequence && e.custom_sequence->name() == name)) {
+        e.custom_sequence = seq;
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+
+  // carriers: which is distal and proximal, and a definitions file
+  const int n = static_cast<int>(e.carriers.size());
+  auto carrierCombo = [&](const char* label, const char* id, int* index) {
+    const char* preview = n > 0 ? e.carriers[static_cast<std::size_t>(*index)].name.c_str() : "";
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(label);
+    ImGui::SameLine(ImGui::GetFontSize() * 4.5f);
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::BeginCombo(id, preview)) {
+      for (int i = 0; i < n; ++i)
+        if (ImGui::Selectable(e.carriers[static_cast<std::size_t>(i)].name.c_str(), i == *index)) {
+          *index = i;
+          changed = subject = true;
+        }
+      ImGui::EndCombo();
+    }
+  };
+  carrierCombo(tr("distal"), "##distal", &e.distal);
+  if (e.two_carrier) carrierCombo(tr("proximal"), "##proximal", &e.proximal);
+  ImGui::SetNextItemWidth(-60);
+  ImGui::InputTextWithHint("##carriers", tr("carriers JSON file"), s.carriers_path.data(),
+                           s.carriers_path.size());
+  ImGui::SameLine();
+  if (ImGui::Button(tr("Load"))) {
+    try {
+      auto defs = loadCarriersJson(s.carriers_path.data());
+      if (defs.empty())
+        throw std::runtime_error(std::string(s.carriers_path.data()) + ": no carriers");
+      e.carriers = std::move(defs);
+      e.proximal = 0;
+      e.distal = e.carriers.size() > 1 ? 1 : 0;
+      s.carriers_message = std::to_string(e.carriers.size()) + " " + tr("carriers loaded");
+      changed = subject = true;
+    } catch (const std::exception& ex) {
+      s.carriers_message = ex.what();
+    }
+  }
+  if (!s.carriers_message.empty()) ImGui::TextWrapped("%s", s.carriers_message.c_str());
+  if (changed) {
+    rebuildWith(ctx, e, subject);
+    s.auto_exam_started = false;
+  }
+  if (session.preset() && !session.preset()->note.empty()) {
+    ImGui::PushTextWrapPos();
+    ImGui::TextColored(ImVec4(0.9f, 0.8f, 0.4f, 1), "%s", session.preset()->note.c_str());
+    ImGui::PopTextWrapPos();
+  }
+
+  ImGui::Separator();
+  // neutral capture
+  if (ImGui::Button(tr("Capture neutral"))) session.captureNeutral();
+  ImGui::SameLine();
+  char overlay[96];
+  switch (session.neutralState()) {
+    case NeutralState::None:
+      std::snprintf(overlay, sizeof overlay, "%s", tr("no neutral yet"));
+      break;
+    case NeutralState::Capturing:
+      std::snprintf(overlay, sizeof overlay, "%s %.1f\xC2\xB0", tr("hold still · motion"),
+                    session.neutralMotionDeg());
+      break;
+    case NeutralState::Ready:
+      std::snprintf(overlay, sizeof overlay, "%s %.2f\xC2\xB0", tr("neutral ready · stillness"),
+                    session.neutralStillnessDeg());
+      break;
+  }
+  ImGui::ProgressBar(static_cast<float>(session.neutralProgress()), ImVec2(-1, 0), overlay);
+  ImGui::BeginDisabled(session.neutralState() != NeutralState::Ready);
+  if (!session.examRunning()) {
+    if (ImGui::Button(tr("Start exam"))) session.startExam();
+  } else if (ImGui::Button(tr("Stop exam"))) {
+    session.stopExam();
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::Checkbox(tr("automatic"), &s.auto_exam);
+  helpMarker(tr("Capture the neutral pose and start the exam as soon as frames arrive"));
+  ImGui::SameLine();
+  if (session.examRunning())
+    ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1), "\xE2\x97\x8F %s", tr("measuring"));
+  romTable(ctx);
+  ImGui::End();
+}
+
+}  // namespace romscope::app

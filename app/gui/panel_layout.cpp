@@ -1,0 +1,122 @@
+// Layout, menu bar and the small helpers the panels share.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "app/gui/panels.h"
+
+namespace romscope::app {
+namespace {
+
+struct Rects {
+  float menu, left, right, plots_h, device_h, exam_h, angles_h, teaching_h;
+};
+
+Rects rectsFor(int width, int height) {
+  Rects r;
+  r.menu = ImGui::GetFrameHeight();
+  r.left = std::round(std::clamp(0.27f * static_cast<float>(width), 300.0f, 400.0f));
+  r.right = std::round(std::clamp(0.32f * static_cast<float>(width), 340.0f, 480.0f));
+  r.plots_h = std::round(std::clamp(0.40f * static_cast<float>(height), 220.0f, 420.0f));
+  const float body = static_cast<float>(height) - r.menu;
+  r.device_h = std::round(0.27f * body);
+  r.exam_h = std::round(0.46f * body);
+  r.angles_h = std::round(std::max(185.0f, 0.27f * body));
+  r.teaching_h = std::round(std::max(135.0f, 0.19f * body));
+  return r;
+}
+
+}  // namespace
+
+PanelState::PanelState() {
+  std::snprintf(tcp_address.data(), tcp_address.size(), "127.0.0.1:8765");
+  std::snprintf(record_path.data(), record_path.size(), "romscope-recording.rsrec");
+  std::snprintf(replay_path.data(), replay_path.size(), "romscope-recording.rsrec");
+  plot_view.span_s = 20;
+}
+
+void layoutPanels(PanelState* s, int width, int height, bool force) {
+  const Rects r = rectsFor(width, height);
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  const float centre_w = std::max(1.0f, w - r.left - r.right);
+  s->scene_x = static_cast<int>(r.left);
+  s->scene_y = static_cast<int>(r.menu);
+  s->scene_w = static_cast<int>(centre_w);
+  s->scene_h = static_cast<int>(std::max(1.0f, h - r.menu - r.plots_h));
+  s->relayout = s->relayout || force;
+  const float rec_y = r.menu + r.device_h + r.exam_h;
+
+  s->rects[kDevicePanel] = {0, r.menu, r.left, r.device_h};
+  s->rects[kExamPanel] = {0, r.menu + r.device_h, r.left, r.exam_h};
+  s->rects[kRecordingPanel] = {0, rec_y, r.left, h - rec_y};
+  s->rects[kAnglesPanel] = {w - r.right, r.menu, r.right, r.angles_h};
+  s->rects[kTeachingPanel] = {w - r.right, r.menu + r.angles_h, r.right, r.teaching_h};
+  const float markers_y = r.menu + r.angles_h + r.teaching_h;
+  s->rects[kMarkersPanel] = {w - r.right, markers_y, r.right, h - markers_y};
+  s->rects[kPlotsPanel] = {r.left, h - r.plots_h, centre_w, r.plots_h};
+}
+
+bool beginPanel(PanelContext& ctx, const char* english_title, const char* id, int which,
+                bool* open) {
+  const PanelRect& r = ctx.state.rects[static_cast<std::size_t>(which)];
+  const ImGuiCond cond = ctx.state.relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y), cond);
+  ImGui::SetNextWindowSize(ImVec2(r.w, r.h), cond);
+  const std::string title = ctx.tr.window(english_title, id);
+  const bool shown = ImGui::Begin(title.c_str(), open, ImGuiWindowFlags_NoCollapse);
+  return shown;
+}
+
+void drawMenuBar(PanelContext& ctx, Translator* tr) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu(ctx.tr("View"))) {
+    PanelState& s = ctx.state;
+    ImGui::MenuItem(ctx.tr("Device"), nullptr, &s.show_device);
+    ImGui::MenuItem(ctx.tr("Exam"), nullptr, &s.show_exam);
+    ImGui::MenuItem(ctx.tr("Live angles"), nullptr, &s.show_angles);
+    ImGui::MenuItem(ctx.tr("Plots"), nullptr, &s.show_plots);
+    ImGui::MenuItem(ctx.tr("Markers"), nullptr, &s.show_markers);
+    ImGui::MenuItem(ctx.tr("Recording"), nullptr, &s.show_recording);
+    ImGui::MenuItem(ctx.tr("Teaching"), nullptr, &s.show_teaching);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu(ctx.tr("Language"))) {
+    if (ImGui::MenuItem("English", nullptr, !tr->chinese())) tr->setLanguage(Language::English);
+    if (ImGui::MenuItem("简体中文", nullptr, tr->chinese(), ctx.fonts.cjk))
+      tr->setLanguage(Language::Chinese);
+    if (!ctx.fonts.cjk) ImGui::TextDisabled("%s", ctx.fonts.message.c_str());
+    ImGui::EndMenu();
+  }
+  const SourceStatus& st = ctx.source.status();
+  ImGui::Separator();
+  ImGui::TextDisabled("%s · %s · %.1f Hz", ctx.session.isbPreset().name.c_str(),
+                      stateName(st.state), st.rate_hz);
+  if (!ctx.fonts.message.empty() && ctx.tr.chinese()) {
+    ImGui::Separator();
+    ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s", ctx.fonts.message.c_str());
+  }
+  ImGui::EndMainMenuBar();
+}
+
+std::string formatDeg(double value, int decimals) {
+  if (!std::isfinite(value)) return "\xE2\x80\x94";  // em dash
+  char buf[32];
+  // U+2212 minus reads better than a hyphen in large numbers
+  std::snprintf(buf, sizeof buf, "%s%.*f\xC2\xB0", value < 0 ? "\xE2\x88\x92" : "+", decimals,
+                std::abs(value));
+  return buf;
+}
+
+void helpMarker(const char* text) {
+  ImGui::SameLine();
+  ImGui::TextDisabled("(?)");
+  if (ImGui::IsItemHovered()) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+    ImGui::TextUnformatted(text);
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+}
+
+}  // namespace romscope::app

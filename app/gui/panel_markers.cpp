@@ -1,0 +1,187 @@
+// Markers, for the technician: every marker in the tracker frame inside the measurement volume,
+// labelled and coloured by carrier, per-marker residuals and distance errors against the
+// definition, the visibility history, and the warnings that need a hand on the carriers.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "app/gui/panels.h"
+#include "render/plot/palette.h"
+
+namespace romscope::app {
+namespace {
+
+void warning(const char* text) {
+  ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.25f, 1), "\xE2\x9A\xA0 %s", text);
+}
+
+void buildMarkerInput(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  const auto& markers = ctx.session.markers();
+  const auto& carriers = ctx.session.carriers();
+  s.label_scratch.resize(markers.size());
+  s.marker_scratch.clear();
+  for (std::size_t i = 0; i < markers.size(); ++i) {
+    const MarkerDiagnostic& m = markers[i];
+    std::string& label = s.label_scratch[i];
+    label.clear();
+    if (m.carrier >= 0 && static_cast<std::size_t>(m.carrier) < carriers.size()) {
+      const std::string& name = carriers[static_cast<std::size_t>(m.carrier)].name;
+      label = (name.empty() ? std::string("?")
+                            : std::string(1, static_cast<char>(std::toupper(name[0])))) +
+              std::to_string(m.marker + 1);
+    }
+    plot::MarkerViewMarker v;
+    v.position_mm = glm::vec3(m.position_mm.x(), m.position_mm.y(), m.position_mm.z());
+    v.carrier = m.carrier;
+    v.residual_mm = static_cast<float>(m.residual_mm);
+    v.out_of_volume = m.out_of_volume;
+    s.marker_scratch.push_back(v);
+  }
+  // labels are views into label_scratch, which no longer reallocates
+  for (std::size_t i = 0; i < markers.size(); ++i) s.marker_scratch[i].label = s.label_scratch[i];
+  // order each carrier's markers by definition index so its polygon reads as the carrier's shape
+  std::stable_sort(s.marker_scratch.begin(), s.marker_scratch.end(),
+                   [&](const auto& a, const auto& b) {
+                     return a.carrier != b.carrier ? a.carrier < b.carrier : a.label < b.label;
+                   });
+  s.carrier_scratch.clear();
+  for (std::size_t c = 0; c < carriers.size(); ++c) {
+    const CarrierDiagnostic& d = carriers[c];
+    plot::MarkerViewCarrier v;
+    v.name = d.name;
+    v.colour = plot::carrierColour(static_cast<int>(c));
+    v.has_frame = d.valid;
+    v.origin_mm = glm::vec3(d.origin_mm.x(), d.origin_mm.y(), d.origin_mm.z());
+    for (int col = 0; col < 3; ++col)
+      v.axes[col] = glm::vec3(d.frame(0, col), d.frame(1, col), d.frame(2, col));
+    s.carrier_scratch.push_back(v);
+  }
+}
+
+void visibilityStrip(const CarrierDiagnostic& d, int marker, ImU32 colour) {
+  const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetTextLineHeight() * 0.7f;
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(p, ImVec2(p.x + w, p.y + h), IM_COL32(40, 40, 46, 255));
+  const auto n = d.history.size();
+  if (n > 0) {
+    const float cell = w / static_cast<float>(ExamSession::kHistoryFrames);
+    const float x0 = p.x + w - cell * static_cast<float>(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool seen = (d.history[i] >> marker) & 1u;
+      const float x = x0 + cell * static_cast<float>(i);
+      dl->AddRectFilled(ImVec2(x, p.y), ImVec2(x + cell + 0.5f, p.y + h),
+                        seen ? plot::withAlpha(colour, 200) : plot::kWarningRed);
+    }
+  }
+  ImGui::Dummy(ImVec2(w, h));
+}
+
+}  // namespace
+
+void drawMarkersPanel(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  const Translator& tr = ctx.tr;
+  if (!beginPanel(ctx, "Markers", "###markers", kMarkersPanel, &s.show_markers)) {
+    ImGui::End();
+    return;
+  }
+  buildMarkerInput(ctx);
+  if (!s.marker_view_fitted && s.marker_scratch.size() >= 3) {  // frame the subject once
+    plot::fitMarkerViewToMarkers(&s.marker_view, s.marker_scratch);
+    s.marker_view_fitted = true;
+  }
+  const float view_h = std::max(120.0f, ImGui::GetContentRegionAvail().y * 0.42f);
+  plot::MarkerViewInput in{s.marker_scratch, s.carrier_scratch};
+  plot::drawMarkerView("##marker_view", ImVec2(-1, view_h), in, &s.marker_view);
+  if (ImGui::SmallButton(tr("Fit view")))
+    plot::fitMarkerViewToMarkers(&s.marker_view, s.marker_scratch);
+  ImGui::SameLine();
+  if (ImGui::SmallButton(tr("Reset view"))) plot::resetMarkerView(&s.marker_view);
+  ImGui::SameLine();
+  ImGui::Checkbox(tr("volume"), &s.marker_view.show_volume);
+  ImGui::SameLine();
+  ImGui::Checkbox(tr("labels"), &s.marker_view.show_labels);
+
+  // warnings first: they are what the technician acts on
+  const auto& carriers = ctx.session.carriers();
+  int oov = 0;
+  for (const auto& m : ctx.session.markers()) oov += m.out_of_volume ? 1 : 0;
+  if (oov > 0) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%d %s", oov, tr("marker(s) out of the measurement volume"));
+    warning(buf);
+  }
+  for (const auto& d : carriers) {
+    char buf[192];
+    if (d.visible < d.count) {
+      std::snprintf(buf, sizeof buf, "%s: %d %s %d %s", d.name.c_str(), d.count - d.visible,
+                    tr("of"), d.count, tr("markers occluded"));
+      warning(buf);
+    }
+    if (d.ambiguous) {
+      std::snprintf(buf, sizeof buf, "%s: %s", d.name.c_str(),
+                    tr("ambiguous labeling (symmetric layout?)"));
+      warning(buf);
+    }
+    if (d.valid && d.ill_conditioned) {
+      std::snprintf(buf, sizeof buf, "%s: %s", d.name.c_str(),
+                    tr("ill-conditioned: visible markers nearly collinear"));
+      warning(buf);
+    }
+    if (d.slipped) {
+      std::snprintf(buf, sizeof buf, "%s: %s %.2f mm", d.name.c_str(),
+                    tr("residual jump: marker or carrier slipped?"), d.rms_mm);
+      warning(buf);
+    }
+  }
+  if (ctx.session.unassignedStrays() > 0)
+    ImGui::TextDisabled("%d %s", ctx.session.unassignedStrays(),
+                        tr("unassigned strays (phantoms, other objects)"));
+
+  if (ImGui::BeginTable("marker_table", 4,
+                        ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
+    ImGui::TableSetupColumn(tr("marker"), ImGuiTableColumnFlags_WidthStretch, 0.9f);
+    ImGui::TableSetupColumn(tr("residual"), ImGuiTableColumnFlags_WidthStretch, 1.0f);
+    ImGui::TableSetupColumn(tr("distance error"), ImGuiTableColumnFlags_WidthStretch, 1.2f);
+    ImGui::TableSetupColumn(tr("visibility (4 s)"), ImGuiTableColumnFlags_WidthStretch, 2.0f);
+    ImGui::TableHeadersRow();
+    const auto& markers = ctx.session.markers();
+    for (std::size_t c = 0; c < carriers.size(); ++c) {
+      const CarrierDiagnostic& d = carriers[c];
+      const ImU32 colour = plot::carrierColour(static_cast<int>(c));
+      for (int i = 0; i < d.count && i < kMaxCarrierMarkers; ++i) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::PushStyleColor(ImGuiCol_Text, colour);
+        ImGui::Text("%s %d", d.name.c_str(), i + 1);
+        ImGui::PopStyleColor();
+        ImGui::TableNextColumn();
+        double residual = NAN;
+        for (const auto& m : markers)
+          if (m.carrier == static_cast<int>(c) && m.marker == i) residual = m.residual_mm;
+        if (d.visible_now[static_cast<std::size_t>(i)] && std::isfinite(residual))
+          ImGui::Text("%.2f mm", residual);
+        else
+          ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", tr("not seen"));
+        ImGui::TableNextColumn();
+        const double de = d.distance_error_mm[static_cast<std::size_t>(i)];
+        if (d.visible_now[static_cast<std::size_t>(i)]) {
+          if (de > 2.0)
+            ImGui::TextColored(ImVec4(1, 0.55f, 0.25f, 1), "%.2f mm", de);
+          else
+            ImGui::Text("%.2f mm", de);
+        }
+        ImGui::TableNextColumn();
+        visibilityStrip(d, i, colour);
+      }
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+}  // namespace romscope::app

@@ -1,0 +1,107 @@
+#pragma once
+// The visualiser's panels. Each is a free function of one PanelContext; the state a panel keeps
+// between frames (text fields, choices, plot and marker views) lives in PanelState, owned by
+// the App. Panels act on the session at once; a source change is queued in PanelState and the
+// App applies it before the frame is drawn.
+#include <array>
+#include <imgui.h>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/exam_session.h"
+#include "app/gui/fonts.h"
+#include "app/gui/i18n.h"
+#include "app/gui/source_control.h"
+#include "render/plot/marker_view.h"
+#include "render/plot/strip_chart.h"
+
+namespace romscope::app {
+
+class HumanoidView;
+
+enum PanelId {
+  kDevicePanel,
+  kExamPanel,
+  kRecordingPanel,
+  kAnglesPanel,
+  kMarkersPanel,
+  kPlotsPanel,
+  kTeachingPanel,
+  kPanelCount
+};
+struct PanelRect {
+  float x = 0, y = 0, w = 100, h = 100;
+};
+
+struct PanelState {
+  bool show_device = true, show_exam = true, show_angles = true, show_plots = true;
+  bool show_markers = true, show_recording = true, show_teaching = true;
+  // Device
+  int source_kind = 0;  // SourceKind
+  std::vector<std::string> ports;
+  int port_choice = 0;
+  std::array<char, 256> serial_path{};
+  std::array<char, 128> tcp_address{};
+  std::optional<SourceRequest> pending_source;  // applied by the App before drawing
+  // Exam
+  bool auto_exam = true;           // capture the neutral and start as soon as frames arrive
+  bool auto_exam_started = false;  // the automatic start happened for this exam
+  int sequence_choice = 0;         // 0 ISB preset, 1 paper Z-Y-X, 2 + k: sequence k of the 12
+  std::array<char, 512> carriers_path{};
+  std::string carriers_message;
+  // Plots
+  plot::StripChartView plot_view;
+  // Markers
+  plot::MarkerViewState marker_view;
+  bool marker_view_fitted = false;
+  std::vector<plot::MarkerViewMarker> marker_scratch;
+  std::vector<plot::MarkerViewCarrier> carrier_scratch;
+  std::vector<std::string> label_scratch;
+  // Recording
+  std::array<char, 512> record_path{};
+  std::array<char, 512> replay_path{};
+  std::string recording_message;
+  // Teaching
+  int teach_first = 4;   // ZXY (index into allEulerSequences())
+  int teach_second = 5;  // ZYX, the paper's
+  bool show_ghost = true, show_gizmo = true, show_arc = true;
+  // the layout: panel rects, applied on the first frame and when the size changes (relayout)
+  std::array<PanelRect, kPanelCount> rects{};
+  bool relayout = true;
+  // where the 3D scene goes (pixels, top-left origin), set by the layout
+  int scene_x = 0, scene_y = 0, scene_w = 1, scene_h = 1;
+  PanelState();
+};
+
+struct PanelContext {
+  ExamSession& session;
+  SourceControl& source;
+  HumanoidView& humanoid;
+  const Translator& tr;
+  const UiFonts& fonts;
+  PanelState& state;
+  double now_s;  // session time, for the plots
+};
+
+// Positions and sizes every panel for a framebuffer of w×h and sets the scene rect.
+void layoutPanels(PanelState* state, int width, int height, bool force);
+
+// ImGui::Begin at the layout's rect with a language-independent ID; pair with ImGui::End().
+bool beginPanel(PanelContext& ctx, const char* english_title, const char* id, int which,
+                bool* open);
+
+void drawMenuBar(PanelContext& ctx, Translator* tr);
+void drawDevicePanel(PanelContext& ctx);
+void drawExamPanel(PanelContext& ctx);
+void drawAnglesPanel(PanelContext& ctx);
+void drawPlotsPanel(PanelContext& ctx);
+void drawMarkersPanel(PanelContext& ctx);
+void drawRecordingPanel(PanelContext& ctx);
+void drawTeachingPanel(PanelContext& ctx);
+
+// Formatting shared by the panels.
+std::string formatDeg(double value, int decimals = 1);  // "+12.3°", "—" for NaN
+void helpMarker(const char* text);                      // "(?)" with a tooltip
+
+}  // namespace romscope::app

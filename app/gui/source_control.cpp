@@ -1,0 +1,232 @@
+#include "app/gui/source_control.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+
+namespace romscope::app {
+namespace {
+
+std::int64_t steadyNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+std::vector<std::string> listSerialPorts() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  std::error_code ec;
+  if (fs::is_directory("/dev/serial/by-id", ec))
+    for (const auto& e : fs::directory_iterator("/dev/serial/by-id", ec)) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  std::vector<std::string> tty;
+  for (const auto& e : fs::directory_iterator("/dev", ec)) {
+    const std::string name = e.path().filename();
+    if (name.rfind("ttyUSB", 0) == 0 || name.rfind("ttyACM", 0) == 0) tty.push_back(e.path());
+  }
+  std::sort(tty.begin(), tty.end());
+  out.insert(out.end(), tty.begin(), tty.end());
+  return out;
+}
+
+SourceControl::~SourceControl() {
+  close();
+}
+
+void SourceControl::note(const std::string& text) {
+  status_.last_message = text;
+  status_.log.push_back(text);
+  while (status_.log.size() > 8) status_.log.pop_front();
+}
+
+void SourceControl::close() {
+  stopRecording();  // flushed: nothing recorded is lost when the source changes
+  if (acquisition_) acquisition_->stop();
+  acquisition_.reset();
+  device_ = DeviceSource{};  // stops the emulator after the thread that talks to it
+  replay_.reset();
+  status_.state = AcquisitionState::Stopped;
+  status_.rate_hz = 0;
+}
+
+void SourceControl::open(const SourceRequest& request) {
+  close();
+  request_ = request;
+  status_ = SourceStatus{};
+  rate_window_frames_ = 0;
+  try {
+    if (request.kind == SourceKind::Recording) {
+      Replay replay;
+      replay.recording = readRecording(request.address);
+      if (replay.recording.frames.empty())
+        throw std::runtime_error(request.address + ": the recording holds no frames");
+      status_.description = "recording " + request.address;
+      replay_ = std::move(replay);
+      replay_paused_ = false;
+      status_.state = AcquisitionState::Tracking;
+      note(status_.description + (replay_->recording.truncated ? " (truncated at the end)" : ""));
+      return;
+    }
+    DeviceSpec spec;
+    switch (request.kind) {
+      case SourceKind::Emulator:
+        spec.device = "sim";
+        break;
+      case SourceKind::Serial:
+        spec.device = request.address;
+        break;
+      case SourceKind::Tcp:
+        spec.device =
+            request.address.rfind("tcp://", 0) == 0 ? request.address : "tcp://" + request.address;
+        break;
+      case SourceKind::Recording:
+        break;
+    }
+    spec.joint = request.joint;
+    spec.side = request.side;
+    spec.seed = request.seed;
+    const auto n = static_cast<int>(request.carriers.size());
+    if (request.kind == SourceKind::Emulator && n >= 2 && request.proximal >= 0 &&
+        request.proximal < n && request.distal >= 0 && request.distal < n) {
+      spec.sim_proximal = request.carriers[static_cast<std::size_t>(request.proximal)];
+      spec.sim_distal = request.carriers[static_cast<std::size_t>(request.distal)];
+    }
+    device_ = openDevice(spec);
+    status_.description = device_.description;
+    acquisition_ = std::make_unique<AcquisitionThread>(device_.factory);
+    acquisition_->start();
+    note("connecting to " + device_.description);
+  } catch (const std::exception& e) {
+    acquisition_.reset();
+    device_ = DeviceSource{};
+    replay_.reset();
+    status_.state = AcquisitionState::Stopped;
+    note(e.what());
+  }
+}
+
+void SourceControl::countRate(std::int64_t host_ns) {
+  if (rate_window_frames_ == 0) rate_window_start_ns_ = host_ns;
+  ++rate_window_frames_;
+  const double span = static_cast<double>(host_ns - rate_window_start_ns_) * 1e-9;
+  if (span >= 1.0) {
+    status_.rate_hz = static_cast<double>(rate_window_frames_ - 1) / span;
+    rate_window_frames_ = 1;
+    rate_window_start_ns_ = host_ns;
+  }
+}
+
+void SourceControl::showExternal(const std::string& description, std::uint64_t frames,
+                                 double rate_hz) {
+  status_.description = description;
+  status_.state = AcquisitionState::Tracking;
+  status_.counters.frames = frames;
+  status_.rate_hz = rate_hz;
+}
+
+int SourceControl::drain(ExamSession* session, double dt_s) {
+  int n = 0;
+  drain_oldest_queued_ns_ = 0;
+  if (replay_) {
+    Replay& r = *replay_;
+    const auto& frames = r.recording.frames;
+    if (r.jumped) {
+      session->discontinuity();
+      r.jumped = false;
+    }
+    if (!replay_paused_) r.position_s += dt_s * replay_speed_;
+    r.position_s = std::clamp(r.position_s, 0.0, replayDuration());
+    const std::int64_t t0 = frames.front().host_time_ns;
+    while (r.next < frames.size() &&
+           static_cast<double>(frames[r.next].host_time_ns - t0) * 1e-9 <= r.position_s) {
+      TrackerFrame f = frames[r.next++];
+      f.queued_ns = steadyNs();
+      session->process(f);
+      countRate(f.host_time_ns);
+      ++n;
+    }
+    status_.state =
+        r.next >= frames.size() ? AcquisitionState::Finished : AcquisitionState::Tracking;
+    status_.counters.frames = r.next;
+    return n;
+  }
+  if (!acquisition_) return 0;
+  AcquisitionEvent event;
+  while (acquisition_->pollEvent(&event)) {
+    switch (event.kind) {
+      case AcquisitionEvent::Kind::Connected:
+        note("tracking: " + event.text);
+        break;
+      case AcquisitionEvent::Kind::Lost:
+        note("link lost (" + event.text + "); reconnecting");
+        break;
+      case AcquisitionEvent::Kind::Error:
+        note(event.text);
+        break;
+      case AcquisitionEvent::Kind::Finished:
+        note("source finished");
+        break;
+    }
+  }
+  TrackerFrame f;
+  while (acquisition_->tryPop(&f)) {
+    if (n == 0) drain_oldest_queued_ns_ = f.queued_ns;
+    if (recorder_) {
+      try {
+        recorder_->append(f);
+      } catch (const std::exception& e) {
+        note(e.what());
+        recorder_.reset();  // what was written so far stays on disk, flushed
+      }
+    }
+    session->process(f);
+    countRate(f.host_time_ns);
+    ++n;
+  }
+  status_.state = acquisition_->state();
+  status_.counters = acquisition_->counters();
+  return n;
+}
+
+void SourceControl::startRecording(const std::string& path) {
+  recorder_ = std::make_unique<RecordingWriter>(
+      path,
+      RecordingHeader{status_.description, "", status_.rate_hz > 0 ? status_.rate_hz : 60, ""});
+  recording_path_ = path;
+  note("recording to " + path);
+}
+
+void SourceControl::stopRecording() {
+  if (!recorder_) return;
+  recorder_->flush();
+  note("recorded " + std::to_string(recorder_->frames()) + " frames to " + recording_path_);
+  recorder_.reset();
+}
+
+double SourceControl::replayDuration() const {
+  if (!replay_) return 0;
+  const auto& f = replay_->recording.frames;
+  return static_cast<double>(f.back().host_time_ns - f.front().host_time_ns) * 1e-9;
+}
+
+void SourceControl::seek(double position_s) {
+  if (!replay_) return;
+  Replay& r = *replay_;
+  r.position_s = std::clamp(position_s, 0.0, replayDuration());
+  const auto& frames = r.recording.frames;
+  const std::int64_t target =
+      frames.front().host_time_ns + static_cast<std::int64_t>(r.position_s * 1e9);
+  // resume a little before the target so the plots show the moments leading up to it
+  const std::int64_t from = target - static_cast<std::int64_t>(2e9);
+  r.next = static_cast<std::size_t>(
+      std::lower_bound(frames.begin(), frames.end(), from,
+                       [](const TrackerFrame& f, std::int64_t t) { return f.host_time_ns < t; }) -
+      frames.begin());
+  r.jumped = true;
+}
+
+}  // namespace romscope::app

@@ -1,0 +1,167 @@
+// romscope (no subcommand): the visualiser; --screenshot for a picture of it; `bench render` for
+// its frame rate and where each frame's time goes. Without a display, the terminal live view.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/gui/app.h"
+#include "app/gui/humanoid_view.h"
+#include "app/gui/window.h"
+#include "render/gl/gl_context.h"
+
+namespace romscope::app {
+namespace {
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const auto i =
+      static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
+}
+
+int terminalFallback() {
+  std::fprintf(
+      stderr,
+      "romscope: no display (DISPLAY and WAYLAND_DISPLAY are unset), so no window: showing "
+      "the terminal live view of `romscope measure` on the built-in emulator instead\n");
+  MeasureOptions m;
+  m.device = "sim";
+  m.distal = "distal";
+  m.proximal = "proximal";
+  m.joint = "elbow";
+  m.side = "right";
+  m.output = "";  // the live status line only
+  return runMeasure(m);
+}
+
+}  // namespace
+
+bool parseSize(const std::string& text, int* width, int* height) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    return false;
+  if (w < 320 || h < 240 || w > 8192 || h > 8192) return false;
+  *width = w;
+  *height = h;
+  return true;
+}
+
+int runGui(const GuiOptions& o) {
+  if (!displayNamed()) {
+    if (!o.screenshot.empty()) {
+      std::fprintf(stderr,
+                   "romscope --screenshot: no display (DISPLAY is unset); run it under "
+                   "xvfb-run -a\n");
+      return kExitData;
+    }
+    return terminalFallback();
+  }
+  AppOptions a;
+  a.width = o.width;
+  a.height = o.height;
+  a.language = o.language == "zh" ? Language::Chinese : Language::English;
+  if (o.screenshot.empty()) {
+    App app(a);
+    return app.run();
+  }
+  a.offscreen = true;
+  a.scripted = true;
+  App app(a);
+  for (int i = 0; i < o.frames; ++i) app.frame();
+  const std::string errors = app.glErrors();
+  app.writeScreenshot(o.screenshot);
+  if (!errors.empty()) {
+    std::fprintf(stderr, "romscope --screenshot: GL errors: %s\n", errors.c_str());
+    return kExitData;
+  }
+  std::printf("%s: %dx%d, %d frames (%.1f s of the emulator's exam)\n", o.screenshot.c_str(),
+              app.width(), app.height(), o.frames, o.frames / 60.0);
+  return kExitOk;
+}
+
+int runBenchRender(const BenchRenderOptions& o) {
+  if (!displayNamed()) {
+    std::fprintf(
+        stderr, "romscope bench render: no display (DISPLAY is unset); run it under xvfb-run -a\n");
+    return kExitData;
+  }
+  AppOptions a;
+  a.width = o.width;
+  a.height = o.height;
+  a.offscreen = true;
+  a.vsync = false;
+  App app(a);
+  // warm up on the live emulator (through the pty, the NDI session and the queue) until the
+  // exam runs, so every panel has data to draw
+  const auto warm_start = std::chrono::steady_clock::now();
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - warm_start).count() <
+         o.warmup_s) {
+    app.frame();
+    if (app.session().examRunning() &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - warm_start).count() > 1.0)
+      break;
+  }
+  const bool exam_running = app.session().examRunning();
+  std::vector<double> total, cpu, drain, ui, gl, latency;
+  long drained = 0, late = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < o.frames; ++i) {
+    const FrameTiming t = app.frame();
+    total.push_back(t.total_ms);
+    cpu.push_back(t.drain_solve_ms + t.ui_build_ms);
+    drain.push_back(t.drain_solve_ms);
+    ui.push_back(t.ui_build_ms);
+    gl.push_back(t.gl_ms);
+    if (t.queue_to_screen_ms >= 0) latency.push_back(t.queue_to_screen_ms);
+    drained += t.frames_drained;
+    late += t.late_frames;
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double gpu_ms = app.humanoid().gpuSkinningMs(50);
+  const double cpu_ms = app.humanoid().cpuSkinningMs(50);
+  const std::string errors = app.glErrors();
+  const double fps = o.frames / wall_s;
+  const auto& mesh = app.humanoid().mesh();
+  if (o.json) {
+    std::printf(
+        "{\"frames\":%d,\"width\":%d,\"height\":%d,\"fps\":%.1f,\"frame_ms_p50\":%.3f,"
+        "\"frame_ms_p99\":%.3f,\"cpu_ms_p50\":%.3f,\"cpu_ms_p99\":%.3f,\"drain_solve_ms_p50\":%.3f,"
+        "\"ui_build_ms_p50\":%.3f,\"gl_ms_p50\":%.3f,\"queue_to_screen_ms_p50\":%.3f,"
+        "\"queue_to_screen_ms_p99\":%.3f,\"tracker_frames\":%ld,\"late_frames\":%ld,\"gpu_skinning_"
+        "ms\":%.4f,"
+        "\"cpu_skinning_ms\":%.4f,\"vertices\":%zu,\"triangles\":%zu,\"exam_running\":%s,"
+        "\"renderer\":\"%s\",\"gl_errors\":\"%s\"}\n",
+        o.frames, app.width(), app.height(), fps, percentile(total, 0.5), percentile(total, 0.99),
+        percentile(cpu, 0.5), percentile(cpu, 0.99), percentile(drain, 0.5), percentile(ui, 0.5),
+        percentile(gl, 0.5), percentile(latency, 0.5), percentile(latency, 0.99), drained, late,
+        gpu_ms, cpu_ms, mesh.vertices.size(), mesh.indices.size() / 3,
+        exam_running ? "true" : "false", render::glRendererString().c_str(), errors.c_str());
+  } else {
+    std::printf("romscope bench render: %d frames at %dx%d on %s\n", o.frames, app.width(),
+                app.height(), render::glRendererString().c_str());
+    std::printf("  %.1f frames/s; frame p50 %.2f ms, p99 %.2f ms\n", fps, percentile(total, 0.5),
+                percentile(total, 0.99));
+    std::printf("  CPU work other than GL (drain + solve + UI build): p50 %.3f ms, p99 %.3f ms\n",
+                percentile(cpu, 0.5), percentile(cpu, 0.99));
+    std::printf(
+        "  queue → screen: p50 %.2f ms, p99 %.2f ms; %ld of %ld tracker frames waited "
+        "longer than one displayed frame\n",
+        percentile(latency, 0.5), percentile(latency, 0.99), late, drained);
+    std::printf("  skinning %zu vertices: GPU %.3f ms, CPU %.3f ms\n", mesh.vertices.size(), gpu_ms,
+                cpu_ms);
+  }
+  if (!errors.empty()) {
+    std::fprintf(stderr, "romscope bench render: GL errors: %s\n", errors.c_str());
+    return kExitData;
+  }
+  return kExitOk;
+}
+
+}  // namespace romscope::app

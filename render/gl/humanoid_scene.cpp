@@ -1,0 +1,133 @@
+#include "render/gl/humanoid_scene.h"
+
+#include "render/gl/frames.h"
+#include "render/gl/gl_error.h"
+
+namespace romscope::render {
+namespace {
+
+constexpr float kGridHalfExtent = 2.0f;
+constexpr float kGridSpacing = 0.25f;
+const glm::vec4 kGridColour{0.45f, 0.47f, 0.5f, 1.0f};
+const glm::vec4 kBoneColour{1.0f, 1.0f, 0.3f, 1.0f};
+
+// The GL state the scene changes and gives back, so the surrounding UI draws as before.
+class SavedState {
+ public:
+  SavedState() {
+    glGetIntegerv(GL_VIEWPORT, viewport_);
+    glGetIntegerv(GL_SCISSOR_BOX, scissor_);
+    scissor_test_ = glIsEnabled(GL_SCISSOR_TEST);
+  }
+  ~SavedState() {
+    glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+    glScissor(scissor_[0], scissor_[1], scissor_[2], scissor_[3]);
+    if (scissor_test_ == GL_TRUE) {
+      glEnable(GL_SCISSOR_TEST);
+    } else {
+      glDisable(GL_SCISSOR_TEST);
+    }
+    // What ImGui's OpenGL3 backend assumes or sets itself: no depth test or culling; it enables
+    // blending with its own functions. Depth writes stay on so the next frame can clear depth.
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    glUseProgram(0);
+    glBindVertexArray(0);
+  }
+  SavedState(const SavedState&) = delete;
+  SavedState& operator=(const SavedState&) = delete;
+
+ private:
+  GLint viewport_[4]{};
+  GLint scissor_[4]{};
+  GLboolean scissor_test_ = GL_FALSE;
+};
+
+}  // namespace
+
+HumanoidScene::HumanoidScene(const SkinnedMesh& mesh) : mesh_renderer_(mesh) {
+  for (const SkeletonJoint& joint : mesh.joints) {
+    bind_positions_.push_back(joint.bind_position);
+    parents_.push_back(joint.parent);
+  }
+}
+
+std::vector<glm::vec3> HumanoidScene::jointPositions(std::span<const glm::mat4> palette) const {
+  std::vector<glm::vec3> positions;
+  const std::size_t count = std::min(palette.size(), bind_positions_.size());
+  positions.reserve(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    positions.emplace_back(palette[j] * glm::vec4(bind_positions_[j], 1.0f));
+  }
+  return positions;
+}
+
+void HumanoidScene::draw(const SceneInput& in, int viewport_x, int viewport_y, int viewport_w,
+                         int viewport_h) {
+  if (viewport_w <= 0 || viewport_h <= 0) return;
+  const SavedState saved;
+  glViewport(viewport_x, viewport_y, viewport_w, viewport_h);
+  glScissor(viewport_x, viewport_y, viewport_w, viewport_h);
+  glEnable(GL_SCISSOR_TEST);
+  glDepthMask(GL_TRUE);
+  glClearColor(in.background.r, in.background.g, in.background.b, in.background.a);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  const glm::mat4 model = md5ToWorld();
+  const glm::mat4 view = camera_.view();
+  const glm::mat4 projection =
+      camera_.projection(static_cast<float>(viewport_w) / static_cast<float>(viewport_h));
+  const glm::mat4 model_view_projection = projection * view * model;
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glDisable(GL_BLEND);
+
+  depth_tested_.clear();
+  if (in.show.grid) addFloorGrid(depth_tested_, kGridHalfExtent, kGridSpacing, kGridColour);
+  line_renderer_.draw(depth_tested_, model_view_projection);
+
+  SkinStyle posed = style_;
+  posed.highlighted_part = in.highlighted_part;
+  posed.alpha = 1.0f;
+  mesh_renderer_.draw(view, projection, model, in.palette, posed);
+
+  // Translucent and overlay passes: blend, keep the depth buffer as the opaque body left it.
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+
+  translucent_.clear();
+  if (in.show.arc && in.arc) addRomArc(translucent_, *in.arc);
+  line_renderer_.draw(translucent_, model_view_projection);
+
+  overlay_.clear();
+  if (in.show.bones) {
+    const std::vector<glm::vec3> joints = jointPositions(in.palette);
+    addBones(overlay_, joints, parents_, kBoneColour);
+  }
+  if (in.show.gizmo && in.gizmo) addAxes(overlay_, *in.gizmo, in.gizmo_length);
+  if (!overlay_.empty()) {
+    glDisable(GL_DEPTH_TEST);
+    line_renderer_.draw(overlay_, model_view_projection);
+    glEnable(GL_DEPTH_TEST);
+  }
+
+  // Ghost last: seen where the posed body does not cover it; back faces culled so it does not
+  // double its own alpha.
+  if (in.show.ghost && !in.neutral_palette.empty()) {
+    SkinStyle ghost = style_;
+    ghost.highlighted_part = -1;
+    ghost.alpha = in.ghost_alpha;
+    mesh_renderer_.draw(view, projection, model, in.neutral_palette, ghost);
+  }
+  checkGl("HumanoidScene::draw");
+}
+
+}  // namespace romscope::render

@@ -1,0 +1,66 @@
+#pragma once
+// The 3D view of the app: the GPU-skinned humanoid (posed, plus an optional translucent neutral
+// "ghost"), floor grid, bones, an ISB axes gizmo and the ROM arc, seen by an orbit camera. Draws
+// into a viewport of the bound framebuffer and leaves GL as Dear ImGui's OpenGL3 backend expects
+// (ImGui renders after the scene in the same frame).
+#include <glm/glm.hpp>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "render/gl/line_renderer.h"
+#include "render/gl/orbit_camera.h"
+#include "render/gl/skinned_mesh_renderer.h"
+#include "render/humanoid/skinned_mesh.h"
+
+namespace romscope::render {
+
+struct SceneShow {
+  bool ghost = true;
+  bool grid = true;
+  bool gizmo = true;
+  bool arc = true;
+  bool bones = false;
+};
+
+// Everything in MD5 model space; the scene applies md5ToWorld().
+struct SceneInput {
+  std::span<const glm::mat4> palette;          // posed: global × inverse_bind per joint
+  std::span<const glm::mat4> neutral_palette;  // the ghost; empty: no ghost
+  int highlighted_part = -1;                   // SkinnedMesh::parts index
+  std::optional<glm::mat4> gizmo;              // columns ISB X, Y, Z + origin (isbGizmoFrame)
+  float gizmo_length = 0.15f;
+  std::optional<RomArc> arc;
+  SceneShow show;
+  glm::vec4 background{0.12f, 0.13f, 0.15f, 1.0f};
+  float ghost_alpha = 0.25f;
+};
+
+class HumanoidScene {
+ public:
+  explicit HumanoidScene(const SkinnedMesh& mesh);
+
+  OrbitCamera& camera() { return camera_; }
+  const OrbitCamera& camera() const { return camera_; }
+  SkinStyle& style() { return style_; }  // colours; highlighted_part comes from SceneInput
+
+  // Viewport in framebuffer pixels, GL convention (origin bottom-left). Clears only that region.
+  void draw(const SceneInput& in, int viewport_x, int viewport_y, int viewport_w, int viewport_h);
+
+  // Joint positions (MD5 space) of a palette: palette[j] × bind position.
+  std::vector<glm::vec3> jointPositions(std::span<const glm::mat4> palette) const;
+  SkinnedMeshRenderer& meshRenderer() { return mesh_renderer_; }
+
+ private:
+  SkinnedMeshRenderer mesh_renderer_;
+  LineRenderer line_renderer_;
+  OrbitCamera camera_;
+  SkinStyle style_;
+  std::vector<glm::vec3> bind_positions_;
+  std::vector<int> parents_;
+  LineBatch depth_tested_;  // grid
+  LineBatch overlay_;       // bones, gizmo: always visible
+  LineBatch translucent_;   // ROM arc
+};
+
+}  // namespace romscope::render

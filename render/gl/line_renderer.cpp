@@ -1,0 +1,143 @@
+#include "render/gl/line_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/gl/gl_error.h"
+
+namespace romscope::render {
+
+void LineBatch::clear() {
+  lines.clear();
+  triangles.clear();
+}
+
+void LineBatch::line(const glm::vec3& a, const glm::vec3& b, const glm::vec4& colour) {
+  lines.push_back({a, colour});
+  lines.push_back({b, colour});
+}
+
+void LineBatch::triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                         const glm::vec4& colour) {
+  triangles.push_back({a, colour});
+  triangles.push_back({b, colour});
+  triangles.push_back({c, colour});
+}
+
+void addFloorGrid(LineBatch& batch, float half_extent, float spacing, const glm::vec4& colour) {
+  if (!(spacing > 0.0f) || !(half_extent > 0.0f)) return;
+  const int steps = static_cast<int>(std::floor(half_extent / spacing + 1e-4f));
+  const float extent = static_cast<float>(steps) * spacing;
+  for (int i = -steps; i <= steps; ++i) {
+    const float t = static_cast<float>(i) * spacing;
+    batch.line({t, -extent, 0.0f}, {t, extent, 0.0f}, colour);
+    batch.line({-extent, t, 0.0f}, {extent, t, 0.0f}, colour);
+  }
+}
+
+void addAxes(LineBatch& batch, const glm::mat4& frame, float length) {
+  const glm::vec3 origin(frame[3]);
+  static const glm::vec4 kColours[3] = {
+      {0.95f, 0.2f, 0.2f, 1.0f}, {0.2f, 0.85f, 0.25f, 1.0f}, {0.25f, 0.45f, 1.0f, 1.0f}};
+  for (int k = 0; k < 3; ++k) {
+    const glm::vec3 direction(frame[k]);
+    const float norm = glm::length(direction);
+    if (norm <= 0.0f) continue;
+    batch.line(origin, origin + direction * (length / norm), kColours[k]);
+  }
+}
+
+std::vector<glm::vec3> arcRim(const RomArc& arc, int segments) {
+  const float axis_length = glm::length(arc.axis);
+  if (segments < 1 || !(axis_length > 0.0f) || !(arc.radius > 0.0f)) return {};
+  const glm::vec3 axis = arc.axis / axis_length;
+  glm::vec3 start = arc.start_direction - glm::dot(arc.start_direction, axis) * axis;
+  if (!(glm::length(start) > 1e-6f)) return {};
+  start = glm::normalize(start);
+  const glm::vec3 side = glm::cross(axis, start);  // start rotated +90° about axis
+  std::vector<glm::vec3> rim;
+  rim.reserve(static_cast<std::size_t>(segments) + 1);
+  for (int i = 0; i <= segments; ++i) {
+    const float t = static_cast<float>(i) / static_cast<float>(segments);
+    const float angle = glm::radians(arc.min_deg + (arc.max_deg - arc.min_deg) * t);
+    rim.push_back(arc.centre + arc.radius * (std::cos(angle) * start + std::sin(angle) * side));
+  }
+  return rim;
+}
+
+void addRomArc(LineBatch& batch, const RomArc& arc, int segments) {
+  const std::vector<glm::vec3> rim = arcRim(arc, segments);
+  if (rim.size() < 2) return;
+  for (std::size_t i = 0; i + 1 < rim.size(); ++i) {
+    batch.triangle(arc.centre, rim[i], rim[i + 1], arc.fill_colour);
+    batch.line(rim[i], rim[i + 1], arc.outline_colour);
+  }
+  batch.line(arc.centre, rim.front(), arc.outline_colour);
+  batch.line(arc.centre, rim.back(), arc.outline_colour);
+}
+
+void addBones(LineBatch& batch, std::span<const glm::vec3> joint_positions,
+              std::span<const int> parents, const glm::vec4& colour) {
+  const std::size_t count = std::min(joint_positions.size(), parents.size());
+  for (std::size_t i = 0; i < count; ++i) {
+    const int parent = parents[i];
+    if (parent < 0 || static_cast<std::size_t>(parent) >= joint_positions.size()) continue;
+    batch.line(joint_positions[static_cast<std::size_t>(parent)], joint_positions[i], colour);
+  }
+}
+
+LineRenderer::LineRenderer()
+    : program_(programFromAssets(
+          {{GL_VERTEX_SHADER, "lines.vert"}, {GL_FRAGMENT_SHADER, "lines.frag"}})) {
+  glBindVertexArray(vertex_array_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, vertices_.id());
+  constexpr auto kStride = static_cast<GLsizei>(sizeof(ColouredVertex));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride,
+                        reinterpret_cast<const void*>(offsetof(ColouredVertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, kStride,
+                        reinterpret_cast<const void*>(offsetof(ColouredVertex, colour)));
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  checkGl("LineRenderer");
+}
+
+void LineRenderer::draw(const LineBatch& batch, const glm::mat4& model_view_projection) {
+  if (batch.empty()) return;
+  const std::size_t line_count = batch.lines.size();
+  const std::size_t triangle_count = batch.triangles.size();
+  constexpr std::size_t kSize = sizeof(ColouredVertex);
+  glBindBuffer(GL_ARRAY_BUFFER, vertices_.id());
+  // Re-specifying the store each frame lets the driver orphan the old one instead of stalling.
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>((line_count + triangle_count) * kSize),
+               nullptr, GL_STREAM_DRAW);
+  if (triangle_count > 0) {
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(triangle_count * kSize),
+                    batch.triangles.data());
+  }
+  if (line_count > 0) {
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(triangle_count * kSize),
+                    static_cast<GLsizeiptr>(line_count * kSize), batch.lines.data());
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  program_.use();
+  glUniformMatrix4fv(program_.uniform("u_model_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(model_view_projection));
+  glBindVertexArray(vertex_array_.id());
+  if (triangle_count > 0) {
+    const GLboolean culling = glIsEnabled(GL_CULL_FACE);
+    glDisable(GL_CULL_FACE);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(triangle_count));
+    if (culling == GL_TRUE) glEnable(GL_CULL_FACE);
+  }
+  if (line_count > 0) {
+    glDrawArrays(GL_LINES, static_cast<GLint>(triangle_count), static_cast<GLsizei>(line_count));
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+}  // namespace romscope::render

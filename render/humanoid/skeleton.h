@@ -1,0 +1,28 @@
+#pragma once
+// The humanoid's joint table (md5-render.md §5.2): names, parents and bind positions in the MD5
+// frame (metres; Z up, facing −Y, the character's left on +X, origin on the floor between the
+// feet). Bind pose = anatomical position, so every joint orientation is the identity.
+#include <glm/glm.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace romscope::render {
+
+struct HumanoidSpec {
+  double stature_m = 1.75;
+  double ring_spacing = 0.0125;  // fraction of stature between rings along a segment
+  int limb_segments = 18;        // radial segments of limbs (torso and head use more)
+};
+
+struct HumanoidJoint {
+  std::string name;
+  int parent = -1;  // index of an earlier joint
+  glm::dvec3 position{0.0};
+};
+
+// Parents first; every subtree is contiguous, so a depth-first walk gives the same order.
+std::vector<HumanoidJoint> humanoidSkeleton(const HumanoidSpec& spec = {});
+int findHumanoidJoint(const std::vector<HumanoidJoint>& joints, std::string_view name);  // −1
+
+}  // namespace romscope::render

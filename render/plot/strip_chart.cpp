@@ -1,0 +1,374 @@
+#include "render/plot/strip_chart.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <imgui_internal.h>  // SetItemUsingMouseWheel: keep the wheel from scrolling the panel
+
+namespace romscope::plot {
+namespace {
+
+constexpr float kLeftMargin = 44.0f;  // y tick labels
+constexpr float kRightMargin = 6.0f;
+constexpr float kTopMargin = 4.0f;
+constexpr double kMinAutoExtent = 10.0;  // degrees: a still joint does not zoom onto noise
+
+struct Column {
+  long index = 0;
+  PlotPoint min, max;
+  int min_seq = 0, max_seq = 0, count = 0;
+};
+
+// Linear map value → screen y over the plot rect.
+struct YMap {
+  float top, bottom;
+  double lo, hi;
+  float operator()(double v) const {
+    return bottom - static_cast<float>((v - lo) / (hi - lo)) * (bottom - top);
+  }
+};
+
+void addDashedHorizontal(ImDrawList* dl, float x0, float x1, float y, ImU32 colour) {
+  constexpr float kDash = 6.0f, kGap = 4.0f;
+  for (float x = x0; x < x1; x += kDash + kGap) {
+    dl->AddLine({x, y}, {std::min(x + kDash, x1), y}, colour, 1.0f);
+  }
+}
+
+void addRightAlignedText(ImDrawList* dl, float right_x, float y, ImU32 colour, const char* text) {
+  const ImVec2 sz = ImGui::CalcTextSize(text);
+  dl->AddText({right_x - sz.x, y}, colour, text);
+}
+
+// Keeps the paused right edge inside the data held (and never past now).
+void clampScroll(StripChartView* view, const TimeSeries* samples, double now_s) {
+  view->span_s = std::clamp(view->span_s, view->min_span_s, view->max_span_s);
+  if (!view->paused) return;
+  view->paused_right_s = std::min(view->paused_right_s, now_s);
+  if (samples && !samples->empty()) {  // an empty chart does not hold back its neighbours
+    const double earliest = std::min(now_s, samples->oldest().time_s + view->span_s);
+    view->paused_right_s = std::max(view->paused_right_s, earliest);
+  }
+}
+
+void handleInput(ImGuiID chart_id, bool pressed, float plot_width, const TimeSeries* samples,
+                 StripChartView* view, double now_s) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool hovered = ImGui::IsItemHovered();
+  const bool active = ImGui::IsItemActive();
+  if (pressed && view->drag_chart != chart_id) toggleStripChartPause(view, now_s);
+  if (active && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+    if (!view->paused) toggleStripChartPause(view, now_s);
+    view->drag_chart = chart_id;
+    view->paused_right_s -= io.MouseDelta.x / plot_width * view->span_s;
+  } else if (!active && view->drag_chart == chart_id) {
+    view->drag_chart = 0;
+  }
+  if (hovered) {
+    ImGui::SetItemUsingMouseWheel();
+    if (io.MouseWheel != 0.0f) {
+      if (io.KeyCtrl) {
+        view->span_s *= std::pow(0.85, static_cast<double>(io.MouseWheel));
+      } else if (view->paused) {
+        view->paused_right_s -= io.MouseWheel * 0.1 * view->span_s;  // wheel up = back in time
+      }
+    }
+  }
+  const int frame = ImGui::GetFrameCount();
+  const int space = ImGui::GetKeyIndex(ImGuiKey_Space);
+  if (view->space_frame != frame && space >= 0 && !io.WantTextInput &&
+      ImGui::IsKeyPressed(space, false) &&
+      ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows)) {
+    view->space_frame = frame;  // the three charts of a panel toggle once
+    toggleStripChartPause(view, now_s);
+  }
+  clampScroll(view, samples, now_s);
+}
+
+void drawSeries(ImDrawList* dl, const std::vector<PlotPoint>& points, float x0, const YMap& y,
+                ImU32 colour, std::vector<ImVec2>* run) {
+  auto flush = [&] {
+    if (run->size() >= 2) {
+      dl->AddPolyline(run->data(), static_cast<int>(run->size()), colour, ImDrawFlags_None, 1.5f);
+    } else if (run->size() == 1) {
+      dl->AddCircleFilled(run->front(), 1.5f, colour, 6);  // an isolated valid sample
+    }
+    run->clear();
+  };
+  run->clear();
+  for (const PlotPoint& p : points) {
+    if (std::isnan(p.value)) {
+      flush();
+    } else {
+      run->push_back({x0 + p.x_px, y(p.value)});
+    }
+  }
+  flush();
+}
+
+void formatValue(char* buf, std::size_t n, double v, int decimals, const char* unit) {
+  if (std::isfinite(v)) {
+    std::snprintf(buf, n, "%.*f%s", decimals, v, unit);
+  } else {
+    std::snprintf(buf, n, "--");
+  }
+}
+
+}  // namespace
+
+void toggleStripChartPause(StripChartView* view, double now_s) {
+  view->paused = !view->paused;
+  if (view->paused) view->paused_right_s = now_s;
+}
+
+bool stripChartHovered(const StripChartView& view) {
+  return view.hover.frame == ImGui::GetFrameCount();
+}
+
+ValueRange decimateMinMax(const TimeSeries& series, double t_left, double t_right, float width_px,
+                          int columns, double max_gap_s, std::vector<PlotPoint>* out) {
+  out->clear();
+  ValueRange visible{HUGE_VAL, -HUGE_VAL};
+  if (series.empty() || !(t_right > t_left) || columns <= 0 || !(width_px > 0)) return visible;
+  std::size_t begin = series.lowerBound(t_left);
+  if (begin > 0) --begin;  // one sample before, so the line reaches the left edge
+  std::size_t end = series.lowerBound(t_right);
+  while (end < series.size() && series.time(end) <= t_right) ++end;
+  if (end < series.size()) ++end;  // and one after
+
+  const double px_per_s = width_px / (t_right - t_left);
+  const double columns_per_px = columns / static_cast<double>(width_px);
+  Column col;
+  bool open = false;
+  auto flush = [&] {
+    if (!open) return;
+    open = false;
+    if (col.count == 1 || col.min_seq == col.max_seq) {
+      out->push_back(col.min);
+    } else if (col.min_seq < col.max_seq) {
+      out->push_back(col.min);
+      out->push_back(col.max);
+    } else {
+      out->push_back(col.max);
+      out->push_back(col.min);
+    }
+  };
+  auto lineBreak = [&](float x) {
+    flush();
+    if (!out->empty() && !std::isnan(out->back().value)) out->push_back({x, NAN});
+  };
+
+  double prev_t = NAN;
+  for (std::size_t i = begin; i < end; ++i) {
+    const TimedSample& s = series[i];
+    const float x = static_cast<float>((s.time_s - t_left) * px_per_s);
+    if (!std::isfinite(s.value)) {
+      lineBreak(x);
+      prev_t = NAN;
+      continue;
+    }
+    if (s.time_s - prev_t > max_gap_s) lineBreak(x);  // false while prev_t is NaN
+    prev_t = s.time_s;
+    if (s.time_s >= t_left && s.time_s <= t_right) {
+      visible.min = std::min(visible.min, s.value);
+      visible.max = std::max(visible.max, s.value);
+    }
+    const PlotPoint p{x, static_cast<float>(s.value)};
+    const long index = static_cast<long>(std::floor(x * columns_per_px));
+    if (open && index == col.index) {
+      ++col.count;
+      if (p.value < col.min.value) col.min = p, col.min_seq = col.count;
+      if (p.value > col.max.value) col.max = p, col.max_seq = col.count;
+    } else {
+      flush();
+      open = true;
+      col = Column{index, p, p, 1, 1, 1};
+    }
+  }
+  flush();
+  if (!out->empty() && std::isnan(out->back().value)) out->pop_back();
+  return visible;
+}
+
+double niceTickStep(double raw_step) {
+  if (!(raw_step > 0) || !std::isfinite(raw_step)) return 1.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(raw_step)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * decade >= raw_step * (1 - 1e-9)) return m * decade;
+  }
+  return 10.0 * decade;
+}
+
+ValueRange autoYRange(ValueRange current, ValueRange data, double min_extent) {
+  const bool have_current = current.max > current.min;
+  if (!(data.max >= data.min)) return have_current ? current : ValueRange{-min_extent, min_extent};
+  if (data.max - data.min < min_extent) {
+    const double mid = 0.5 * (data.min + data.max);
+    data = {mid - 0.5 * min_extent, mid + 0.5 * min_extent};
+  }
+  const double extent = data.max - data.min;
+  const bool outside = !have_current || data.min < current.min || data.max > current.max;
+  const bool too_large = have_current && extent < 0.4 * (current.max - current.min);
+  if (!outside && !too_large) return current;
+  const double pad = 0.1 * extent;
+  const double step = niceTickStep((extent + 2 * pad) / 5);
+  return {std::floor((data.min - pad) / step) * step, std::ceil((data.max + pad) / step) * step};
+}
+
+void drawStripChart(const char* id, ImVec2 size, const StripChartInput& in, StripChartView* view,
+                    double now_s) {
+  ImGui::PushID(id);
+  const ImGuiID chart_id = ImGui::GetID("##chart");
+  const float font = ImGui::GetFontSize();
+  if (size.x <= 0) size.x = ImGui::GetContentRegionAvail().x;
+  if (size.y <= 0) size.y = 120.0f;
+  size.x = std::max(size.x, kLeftMargin + kRightMargin + 20.0f);
+  size.y = std::max(size.y, font * 2 + kTopMargin + 16.0f);
+
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const bool pressed = ImGui::InvisibleButton("##chart", size);
+  const ImVec2 p0{origin.x + kLeftMargin, origin.y + kTopMargin};
+  const ImVec2 p1{origin.x + size.x - kRightMargin, origin.y + size.y - font - 4.0f};
+  const float plot_w = p1.x - p0.x;
+  const TimeSeries* samples = in.series.samples;
+  handleInput(chart_id, pressed, plot_w, samples, view, now_s);
+  const bool hovered = ImGui::IsItemHovered();
+
+  const double t_right = stripChartRightEdge(*view, now_s);
+  const double t_left = t_right - view->span_s;
+  std::vector<PlotPoint>& points = view->scratch.points;
+  ValueRange data{HUGE_VAL, -HUGE_VAL};
+  if (samples) {
+    const int columns = std::max(1, static_cast<int>(plot_w));
+    data = decimateMinMax(*samples, t_left, t_right, plot_w, columns, in.max_gap_s, &points);
+  } else {
+    points.clear();
+  }
+
+  // y range
+  ValueRange y_range = view->fixed_y;
+  if (view->y_mode == YRangeMode::Auto) {
+    auto include = [&data](double v) {
+      data.min = std::min(data.min, v);
+      data.max = std::max(data.max, v);
+    };
+    if (data.max >= data.min) {  // only around real data: an empty chart keeps its last range
+      if (in.neutral) include(*in.neutral);
+      if (in.rom) include(in.rom->min), include(in.rom->max);
+      if (in.normal && view->auto_includes_normal) include(in.normal->min), include(in.normal->max);
+    }
+    ImGuiStorage* storage = ImGui::GetStateStorage();
+    const ImGuiID lo_key = ImGui::GetID("##y_lo"), hi_key = ImGui::GetID("##y_hi");
+    const ValueRange stored{storage->GetFloat(lo_key, 0.0f), storage->GetFloat(hi_key, 0.0f)};
+    y_range = autoYRange(stored, data, kMinAutoExtent);
+    storage->SetFloat(lo_key, static_cast<float>(y_range.min));
+    storage->SetFloat(hi_key, static_cast<float>(y_range.max));
+  }
+  if (!(y_range.max > y_range.min)) y_range = {y_range.min - 1, y_range.min + 1};
+  const YMap y{p0.y, p1.y, y_range.min, y_range.max};
+  auto x_of = [&](double t) {
+    return p0.x + static_cast<float>((t - t_left) / view->span_s) * plot_w;
+  };
+
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  char buf[64];
+  dl->AddRectFilled(p0, p1, kPlotBackground);
+  dl->PushClipRect(p0, p1, true);
+  if (in.normal) {
+    const float ya = y(in.normal->max), yb = y(in.normal->min);
+    dl->AddRectFilled({p0.x, ya}, {p1.x, yb}, kNormalRangeFill);
+    addDashedHorizontal(dl, p0.x, p1.x, ya, kNormalRangeLine);
+    addDashedHorizontal(dl, p0.x, p1.x, yb, kNormalRangeLine);
+  }
+  dl->PopClipRect();
+
+  // y grid and tick labels
+  const double y_step = niceTickStep((y_range.max - y_range.min) * 28.0 / (p1.y - p0.y));
+  for (double v = std::ceil(y_range.min / y_step) * y_step; v <= y_range.max + 1e-9; v += y_step) {
+    const float py = y(v);
+    dl->AddLine({p0.x, py}, {p1.x, py}, kGridLine);
+    std::snprintf(buf, sizeof buf, y_step >= 1 ? "%.0f" : "%.1f", std::abs(v) < 1e-9 ? 0.0 : v);
+    addRightAlignedText(dl, p0.x - 4.0f, py - 0.5f * font, kAxisText, buf);
+  }
+  // time grid: labels in seconds relative to now
+  const double t_step = niceTickStep(view->span_s * 90.0 / plot_w);
+  for (double r = std::ceil((t_left - now_s) / t_step) * t_step; r <= t_right - now_s + 1e-9;
+       r += t_step) {
+    const float px = x_of(now_s + r);
+    dl->AddLine({px, p0.y}, {px, p1.y}, kGridLine);
+    std::snprintf(buf, sizeof buf, "%g s", std::abs(r) < 1e-9 ? 0.0 : r);
+    const float w = ImGui::CalcTextSize(buf).x;
+    dl->AddText({std::clamp(px - 0.5f * w, p0.x, p1.x - w), p1.y + 2.0f}, kAxisText, buf);
+  }
+
+  dl->PushClipRect(p0, p1, true);
+  if (in.rom) {
+    const float ya = y(in.rom->max), yb = y(in.rom->min);
+    dl->AddRectFilled({p0.x, ya}, {p1.x, yb}, withAlpha(in.series.colour, 34));
+    dl->AddLine({p0.x, ya}, {p1.x, ya}, withAlpha(in.series.colour, 150));
+    dl->AddLine({p0.x, yb}, {p1.x, yb}, withAlpha(in.series.colour, 150));
+  }
+  if (in.neutral) dl->AddLine({p0.x, y(*in.neutral)}, {p1.x, y(*in.neutral)}, kNeutralLine, 1.0f);
+  drawSeries(dl, points, p0.x, y, in.series.colour, &view->scratch.screen);
+  dl->PopClipRect();
+
+  // ROM labels at the right, legend with the newest value at the top left
+  if (in.rom) {
+    formatValue(buf, sizeof buf, in.rom->max, in.decimals, in.series.unit);
+    addRightAlignedText(dl, p1.x - 3.0f, y(in.rom->max) - font - 1.0f, in.series.colour, buf);
+    formatValue(buf, sizeof buf, in.rom->min, in.decimals, in.series.unit);
+    addRightAlignedText(dl, p1.x - 3.0f, y(in.rom->min) + 1.0f, in.series.colour, buf);
+  }
+  const double newest = samples && !samples->empty() ? samples->newest().value : NAN;
+  formatValue(buf, sizeof buf, newest, in.decimals, in.series.unit);
+  const ImVec2 legend{p0.x + 6.0f, p0.y + 3.0f};
+  dl->AddRectFilled(legend, {legend.x + 10.0f, legend.y + font - 2.0f}, in.series.colour);
+  dl->AddText({legend.x + 14.0f, legend.y - 1.0f}, kAxisText, in.series.label);
+  const float label_w = ImGui::CalcTextSize(in.series.label).x;
+  dl->AddText({legend.x + 22.0f + label_w, legend.y - 1.0f}, in.series.colour, buf);
+  if (view->paused) {
+    std::snprintf(buf, sizeof buf, "PAUSED  %.1f s", t_right - now_s);
+    addRightAlignedText(dl, p1.x - 4.0f, p0.y + 3.0f, kWarningRed, buf);
+  }
+  dl->AddRect(p0, p1, kPlotBorder);
+
+  // hover readout; the other charts of the view draw a faint linked cursor
+  const int frame = ImGui::GetFrameCount();
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  if (hovered && mouse.x >= p0.x && mouse.x <= p1.x) {
+    StripChartHover& h = view->hover;
+    h = StripChartHover{};
+    h.frame = frame;
+    h.chart = chart_id;
+    h.time_s = t_left + (mouse.x - p0.x) / plot_w * view->span_s;
+    if (samples && !samples->empty()) {
+      const TimedSample& s = (*samples)[samples->nearest(h.time_s)];
+      const double tolerance = std::max(in.max_gap_s, 2.0 * view->span_s / plot_w);
+      if (std::abs(s.time_s - h.time_s) <= tolerance && std::isfinite(s.value)) {
+        h.sample_time_s = s.time_s;
+        h.value = s.value;
+        h.has_sample = true;
+      }
+    }
+    dl->AddLine({mouse.x, p0.y}, {mouse.x, p1.y}, kCursorLine);
+    if (h.has_sample) dl->AddCircle({x_of(h.sample_time_s), y(h.value)}, 4.0f, kCursorLine);
+    ImGui::BeginTooltip();
+    ImGui::TextUnformatted(in.series.label);
+    if (h.has_sample) {
+      formatValue(buf, sizeof buf, h.value, in.decimals, in.series.unit);
+      ImGui::TextUnformatted(buf);
+    } else {
+      ImGui::TextUnformatted("no valid sample");
+    }
+    ImGui::Text("t %.2f s (%.1f s)", h.has_sample ? h.sample_time_s : h.time_s,
+                (h.has_sample ? h.sample_time_s : h.time_s) - now_s);
+    ImGui::EndTooltip();
+  } else if (view->hover.frame >= frame - 1 && view->hover.chart != chart_id &&
+             view->hover.time_s >= t_left && view->hover.time_s <= t_right) {
+    const float px = x_of(view->hover.time_s);
+    dl->AddLine({px, p0.y}, {px, p1.y}, withAlpha(kCursorLine, 70));
+  }
+  ImGui::PopID();
+}
+
+}  // namespace romscope::plot

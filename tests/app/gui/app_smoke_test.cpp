@@ -1,0 +1,115 @@
+// The whole visualiser in a hidden window under Xvfb/Mesa: frames with every panel open must
+// raise no GL error and no ImGui assertion (an assertion aborts the test), show the exam, and
+// survive a language switch, a resize and the controls a user reaches for.
+#include <cstdlib>
+#include <filesystem>
+#include <imgui.h>
+#include <string>
+
+#include <doctest/doctest.h>
+
+#include "app/gui/app.h"
+#include "app/gui/humanoid_view.h"
+#include "run_romscope.h"
+
+using namespace romscope;
+using namespace romscope::app;
+
+namespace {
+
+AppOptions scripted(int w = 960, int h = 600) {
+  AppOptions o;
+  o.width = w;
+  o.height = h;
+  o.offscreen = true;
+  o.scripted = true;
+  return o;
+}
+
+// Distinct colours in a pixel buffer (coarse): a blank or single-colour frame has few.
+int distinctColours(const std::vector<std::uint8_t>& rgba) {
+  std::vector<bool> seen(1 << 12);
+  int n = 0;
+  for (std::size_t i = 0; i + 3 < rgba.size(); i += 4 * 7) {
+    const int key = (rgba[i] >> 4) << 8 | (rgba[i + 1] >> 4) << 4 | (rgba[i + 2] >> 4);
+    if (!seen[static_cast<std::size_t>(key)]) {
+      seen[static_cast<std::size_t>(key)] = true;
+      ++n;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("every panel draws for seconds of an exam with no GL error") {
+  App app(scripted());
+  PanelState& p = app.panels();
+  CHECK((p.show_device && p.show_exam && p.show_angles && p.show_plots && p.show_markers &&
+         p.show_recording && p.show_teaching));
+  for (int i = 0; i < 240; ++i) app.frame();  // 4 s: neutral captured, the exam started
+  CHECK(app.glErrors().empty());
+  CHECK(app.session().neutralState() == NeutralState::Ready);
+  CHECK(app.session().examRunning());
+  CHECK(app.session().last().valid);
+  const auto pixels = app.readPixels();
+  REQUIRE(pixels.size() == 960u * 600u * 4u);
+  CHECK(distinctColours(pixels) > 40);
+  // the humanoid's elbow is flexed mid-exam: the palette is not the bind pose
+  const auto& palette = app.humanoid().palette();
+  const int elbow = app.humanoid().mesh().jointIndex("elbow_R");
+  REQUIRE(elbow >= 0);
+  CHECK(palette[static_cast<std::size_t>(elbow)] != glm::mat4(1.0f));
+
+  // 简体中文 at run time, then a resize (the layout follows the new size)
+  app.translator().setLanguage(Language::Chinese);
+  for (int i = 0; i < 30; ++i) app.frame();
+  CHECK(app.glErrors().empty());
+  app.translator().setLanguage(Language::English);
+  p.plot_view.paused = true;  // paused plots, scrolled back
+  p.plot_view.paused_right_s = 1.0;
+  p.sequence_choice = 2;
+  for (int i = 0; i < 30; ++i) app.frame();
+  CHECK(app.glErrors().empty());
+}
+
+TEST_CASE("changing the exam rebuilds the model and the humanoid follows the joint") {
+  App app(scripted(800, 600));
+  for (int i = 0; i < 30; ++i) app.frame();
+  for (Joint j : allJoints()) {
+    ExamSettings s = app.session().settings();
+    s.joint = j;
+    s.side = j == Joint::Knee ? Side::Left : Side::Right;
+    app.session().apply(s);
+    for (int i = 0; i < 5; ++i) app.frame();
+    CHECK(app.glErrors().empty());
+  }
+  ExamSettings s = app.session().settings();
+  s.custom_sequence = allEulerSequences()[11];
+  app.session().apply(s);
+  for (int i = 0; i < 5; ++i) app.frame();
+  CHECK(app.session().angleName(0, false) == "a1 (Z)");
+  CHECK(app.glErrors().empty());
+}
+
+TEST_CASE("romscope --screenshot writes the PNG and exits 0") {
+  const auto png = test::scratchDir() / "shot.png";
+  const test::Result r =
+      test::runRomscope("--screenshot " + png.string() + " --frames 90 --size 640x400");
+  INFO(r.err);
+  CHECK(r.code == 0);
+  REQUIRE(std::filesystem::exists(png));
+  CHECK(std::filesystem::file_size(png) > 10000);
+  const test::Result bad = test::runRomscope("--screenshot x.png --size 12by7");
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find("--size") != std::string::npos);
+}
+
+TEST_CASE("romscope bench render prints the figures as JSON") {
+  const test::Result r = test::runRomscope("bench render --frames 30 --size 640x400 --json");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  for (const char* key : {"\"fps\":", "\"frame_ms_p50\":", "\"frame_ms_p99\":",
+                          "\"gpu_skinning_ms\":", "\"cpu_skinning_ms\":", "\"cpu_ms_p99\":"})
+    CHECK_MESSAGE(r.out.find(key) != std::string::npos, key);
+}

@@ -1,0 +1,44 @@
+// Every tr("…") in the visualiser has a Chinese translation, and switching the language works.
+#include "app/gui/i18n.h"
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <doctest/doctest.h>
+
+using namespace romscope::app;
+
+TEST_CASE("every tr() text in app/gui has a translation") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(ROMSCOPE_TEST_DATA_DIR) / "../../app/gui";
+  REQUIRE(fs::is_directory(dir));
+  std::set<std::string> keys;
+  for (const auto& table : translationTable()) keys.insert(std::string(table.first));
+  const std::regex call(R"re(\btr\("([^"]*)"\))re");
+  int found = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".cpp") continue;
+    std::ifstream in(entry.path());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    for (std::sregex_iterator it(text.begin(), text.end(), call), end; it != end; ++it) {
+      ++found;
+      INFO(entry.path().filename().string());
+      CHECK_MESSAGE(keys.count((*it)[1]) == 1, "no translation for \"" << (*it)[1] << "\"");
+    }
+  }
+  CHECK(found > 80);
+}
+
+TEST_CASE("the translator switches at run time and falls back to English") {
+  Translator tr;
+  CHECK(std::string(tr("Capture neutral")) == "Capture neutral");
+  tr.setLanguage(Language::Chinese);
+  CHECK(std::string(tr("Capture neutral")) == "采集中立位");
+  CHECK(std::string(tr("not a known text")) == "not a known text");
+  CHECK(tr.window("Device", "###device") == "设备###device");
+}
