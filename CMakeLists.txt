@@ -18,6 +18,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(cmake/warnings.cmake)
+include(cmake/library.cmake)
 add_subdirectory(third_party)
 add_subdirectory(core)
 add_subdirectory(render)

@@ -2,8 +2,10 @@
 // its frame rate and where each frame's time goes. Without a display, the terminal live view.
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,12 @@
 namespace romscope::app {
 namespace {
 
+// Set from the signal handler (a handler can reach no object): Ctrl-C closes the window cleanly.
+volatile std::sig_atomic_t g_gui_stop = 0;
+extern "C" void onGuiSignal(int) {
+  g_gui_stop = 1;
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -24,11 +32,11 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(i, v.size() - 1)];
 }
 
-int terminalFallback() {
-  std::fprintf(
-      stderr,
-      "romscope: no display (DISPLAY and WAYLAND_DISPLAY are unset), so no window: showing "
-      "the terminal live view of `romscope measure` on the built-in emulator instead\n");
+int terminalFallback(const std::string& why) {
+  std::fprintf(stderr,
+               "romscope: no display (%s), so no window: showing the terminal live view of "
+               "`romscope measure` on the built-in emulator instead\n",
+               why.c_str());
   MeasureOptions m;
   m.device = "sim";
   m.distal = "distal";
@@ -60,15 +68,27 @@ int runGui(const GuiOptions& o) {
                    "xvfb-run -a\n");
       return kExitData;
     }
-    return terminalFallback();
+    return terminalFallback("DISPLAY and WAYLAND_DISPLAY are unset");
   }
   AppOptions a;
   a.width = o.width;
   a.height = o.height;
   a.language = o.language == "zh" ? Language::Chinese : Language::English;
   if (o.screenshot.empty()) {
-    App app(a);
-    return app.run();
+    std::unique_ptr<App> created;
+    try {
+      created = std::make_unique<App>(a);
+    } catch (const NoDisplay& e) {  // a display is named but does not answer
+      return terminalFallback(e.what());
+    }
+    App& app = *created;
+    g_gui_stop = 0;
+    const auto old_int = std::signal(SIGINT, onGuiSignal);
+    const auto old_term = std::signal(SIGTERM, onGuiSignal);
+    const int code = app.run([] { return g_gui_stop != 0; });
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+    return code;
   }
   a.offscreen = true;
   a.scripted = true;

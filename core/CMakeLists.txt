@@ -1,14 +1,6 @@
 # romscope_core: the measurement core. No window, GL or ImGui in here.
 # Each folder is one static library romscope_<folder> (alias romscope::<folder>);
 # romscope::core links them all.
-function(romscope_core_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-  add_library(romscope_${name} STATIC ${ARG_SOURCES})
-  add_library(romscope::${name} ALIAS romscope_${name})
-  target_include_directories(romscope_${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(romscope_${name} PUBLIC ${ARG_DEPS})
-  romscope_warnings(romscope_${name})
-endfunction()
 
 add_subdirectory(geometry)
 add_subdirectory(tracking)

@@ -7,16 +7,24 @@ target_compile_definitions(romscope_doctest_main PUBLIC
   ROMSCOPE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ROMSCOPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
-# romscope_test(name DEPS libs... SOURCES files...)
+# romscope_test(name [DISPLAY] DEPS libs... SOURCES files...)
+# DISPLAY: a GL test, run on the current X display or under Xvfb with Mesa's software renderer
+# (run_with_display.sh); Mesa's own allocations are not ours to leak-check.
 function(romscope_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "DISPLAY" "" "SOURCES;DEPS" ${ARGN})
   if(NOT ARG_SOURCES)
     return()
   endif()
   add_executable(romscope_test_${name} ${ARG_SOURCES})
   target_link_libraries(romscope_test_${name} PRIVATE romscope_doctest_main ${ARG_DEPS})
   romscope_warnings(romscope_test_${name})
-  add_test(NAME ${name} COMMAND romscope_test_${name})
+  if(ARG_DISPLAY)
+    add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh
+                                  $<TARGET_FILE:romscope_test_${name}>)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  else()
+    add_test(NAME ${name} COMMAND romscope_test_${name})
+  endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -46,22 +54,8 @@ romscope_test(app SOURCES ${app_tests} DEPS romscope::core)
 romscope_test(humanoid SOURCES ${humanoid_tests} DEPS romscope::humanoid)
 romscope_test(plot SOURCES ${plot_tests} DEPS romscope::plot)
 
-# GL tests need an X display: the current one, or Xvfb with Mesa's software renderer
-# (run_with_display.sh). Mesa's own allocations are not ours to leak-check.
-function(romscope_gl_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-  if(NOT ARG_SOURCES)
-    return()
-  endif()
-  add_executable(romscope_test_${name} ${ARG_SOURCES})
-  target_link_libraries(romscope_test_${name} PRIVATE romscope_doctest_main ${ARG_DEPS})
-  romscope_warnings(romscope_test_${name})
-  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh
-                                $<TARGET_FILE:romscope_test_${name}>)
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-endfunction()
-romscope_gl_test(render_gl SOURCES ${render_gl_tests} DEPS romscope::render)
-romscope_gl_test(gui SOURCES ${gui_tests} DEPS romscope::gui)
+romscope_test(render_gl DISPLAY SOURCES ${render_gl_tests} DEPS romscope::render)
+romscope_test(gui DISPLAY SOURCES ${gui_tests} DEPS romscope::gui)
 if(TARGET romscope_test_gui)
   target_include_directories(romscope_test_gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app)
   target_compile_definitions(romscope_test_gui PRIVATE ROMSCOPE_EXE="$<TARGET_FILE:romscope>")

@@ -1,13 +1,10 @@
 # romscope::gui — the visualiser: window, frame loop, panels, the exam model they show.
-add_library(romscope_gui STATIC
+romscope_library(gui SOURCES
   app.cpp exam_session.cpp fonts.cpp humanoid_view.cpp i18n.cpp panel_angles.cpp
   panel_device.cpp panel_exam.cpp panel_layout.cpp panel_markers.cpp panel_plots.cpp
   panel_recording.cpp panel_teaching.cpp scripted_exam.cpp source_control.cpp window.cpp
-  ../device_source.cpp)
-add_library(romscope::gui ALIAS romscope_gui)
-target_include_directories(romscope_gui PUBLIC ${PROJECT_SOURCE_DIR})
+  ../device_source.cpp
+  DEPS romscope::core romscope::render romscope::plot romscope::humanoid PkgConfig::IMGUI glfw
+       OpenGL::GL)
 target_compile_definitions(romscope_gui PRIVATE
   ROMSCOPE_SOURCE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(romscope_gui PUBLIC romscope::core romscope::render romscope::plot
-                      romscope::humanoid PkgConfig::IMGUI glfw OpenGL::GL)
-romscope_warnings(romscope_gui)

@@ -20,14 +20,8 @@
 namespace romscope::app {
 namespace {
 
-std::int64_t nowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 double msSince(std::int64_t t0) {
-  return static_cast<double>(nowNs() - t0) * 1e-6;
+  return static_cast<double>(steadyNowNs() - t0) * 1e-6;
 }
 
 void applyTheme() {
@@ -76,7 +70,7 @@ App::App(AppOptions options) : options_(std::move(options)) {
     r.distal = session_.settings().distal;
     source_.open(r);
   }
-  last_frame_ns_ = nowNs();
+  last_frame_ns_ = steadyNowNs();
 }
 
 App::~App() {
@@ -138,13 +132,13 @@ void App::buildUi(double) {
 
 FrameTiming App::frame() {
   FrameTiming t;
-  const std::int64_t start = nowNs();
+  const std::int64_t start = steadyNowNs();
   const double dt = std::clamp(static_cast<double>(start - last_frame_ns_) * 1e-9, 0.0, 0.25);
   last_frame_ns_ = start;
   glfwPollEvents();
 
   // drain the queue and solve
-  const std::int64_t t_drain = nowNs();
+  const std::int64_t t_drain = steadyNowNs();
   applyPendingEdits();
   std::int64_t oldest_queued = 0;
   if (scripted_) {
@@ -172,7 +166,7 @@ FrameTiming App::frame() {
   t.drain_solve_ms = msSince(t_drain);
 
   // the UI (CPU only)
-  const std::int64_t t_ui = nowNs();
+  const std::int64_t t_ui = steadyNowNs();
   int fb_w = width_, fb_h = height_;
   if (!target_) window_->framebufferSize(&fb_w, &fb_h);
   const bool resized = fb_w != layout_w_ || fb_h != layout_h_;
@@ -196,7 +190,7 @@ FrameTiming App::frame() {
   t.ui_build_ms = msSince(t_ui);
 
   // GL: scene, then ImGui over it
-  const std::int64_t t_gl = nowNs();
+  const std::int64_t t_gl = steadyNowNs();
   if (target_) {
     target_->bind();
   } else {
@@ -213,7 +207,7 @@ FrameTiming App::frame() {
     glFinish();
   else
     window_->swap();
-  const std::int64_t end = nowNs();
+  const std::int64_t end = steadyNowNs();
   t.gl_ms = static_cast<double>(end - t_gl) * 1e-6;
   t.total_ms = static_cast<double>(end - start) * 1e-6;
   if (oldest_queued > 0) t.queue_to_screen_ms = static_cast<double>(end - oldest_queued) * 1e-6;
@@ -221,17 +215,18 @@ FrameTiming App::frame() {
   return t;
 }
 
-int App::run() {
-  while (!window_->shouldClose()) {
+int App::run(const std::function<bool()>& stop_requested) {
+  while (!window_->shouldClose() && !(stop_requested && stop_requested())) {
     if (window_->iconified()) {
       // nothing to show: sleep, but keep draining so recording and the exam go on
       glfwWaitEventsTimeout(0.05);
       source_.drain(&session_, 0.05);
-      last_frame_ns_ = nowNs();
+      last_frame_ns_ = steadyNowNs();
       continue;
     }
     frame();
   }
+  source_.close();
   return 0;
 }
 

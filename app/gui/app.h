@@ -5,6 +5,7 @@
 // iconified but keeps draining, so a recording or an exam goes on.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,7 +57,9 @@ class App {
   App(const App&) = delete;
   App& operator=(const App&) = delete;
 
-  int run();            // interactive loop until the window closes; returns the exit code
+  // Interactive loop until the window closes or stop_requested() (Ctrl-C in the terminal) says
+  // so; the source closes cleanly either way, so a recording is flushed.
+  int run(const std::function<bool()>& stop_requested = {});
   FrameTiming frame();  // one frame
   // The last frame's pixels (offscreen mode), top-down RGBA.
   std::vector<std::uint8_t> readPixels() const;

@@ -11,14 +11,12 @@ namespace romscope::app {
 void drawAnglesPanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
-  if (!beginPanel(ctx, "Live angles", "###angles", kAnglesPanel, &s.show_angles)) {
-    ImGui::End();
-    return;
-  }
+  const PanelWindow window(ctx, "Live angles", "###angles", kAnglesPanel, &s.show_angles);
+  if (!window) return;
   const ExamSession& session = ctx.session;
   const AngleFrame& a = session.last();
   const bool ready = session.neutralState() == NeutralState::Ready;
-  ImGui::TextDisabled("%s · %s · t = %.1f s", session.isbPreset().name.c_str(),
+  ImGui::TextDisabled("%s · %s · t = %.1f s", presetTitle(session.isbPreset(), tr).c_str(),
                       session.sequence().name().c_str(), session.timeS());
   if (ImGui::BeginTable("angles", 2, ImGuiTableFlags_SizingStretchProp)) {
     ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthStretch, 1.0f);
@@ -30,7 +28,9 @@ void drawAnglesPanel(PanelContext& ctx) {
       ImGui::PushStyleColor(ImGuiCol_Text, plot::carrierColour(k));
       ImGui::TextUnformatted(session.angleName(k, tr.chinese()).c_str());
       ImGui::PopStyleColor();
-      if (c) ImGui::TextDisabled("+ %s  \xE2\x88\x92 %s", c->positive.c_str(), c->negative.c_str());
+      if (c)
+        ImGui::TextDisabled("+ %s  \xE2\x88\x92 %s", tr(c->positive.c_str()),
+                            tr(c->negative.c_str()));
       ImGui::TableNextColumn();
       ImGui::PushFont(ctx.fonts.large);
       ImGui::TextUnformatted(a.valid ? formatDeg(a.clinical_deg[k]).c_str() : "\xE2\x80\x94");
@@ -63,7 +63,6 @@ void drawAnglesPanel(PanelContext& ctx) {
                         a.gimbal_margin_deg, tr("fit residual"), a.residual_distal_mm,
                         a.residual_proximal_mm);
   }
-  ImGui::End();
 }
 
 }  // namespace romscope::app

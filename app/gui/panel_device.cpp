@@ -21,6 +21,8 @@ ImVec4 stateColour(AcquisitionState s) {
   }
 }
 
+}  // namespace
+
 const char* stateText(const Translator& tr, AcquisitionState s) {
   switch (s) {
     case AcquisitionState::Stopped:
@@ -39,15 +41,11 @@ const char* stateText(const Translator& tr, AcquisitionState s) {
   return "";
 }
 
-}  // namespace
-
 void drawDevicePanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
-  if (!beginPanel(ctx, "Device", "###device", kDevicePanel, &s.show_device)) {
-    ImGui::End();
-    return;
-  }
+  const PanelWindow window(ctx, "Device", "###device", kDevicePanel, &s.show_device);
+  if (!window) return;
   const SourceStatus& st = ctx.source.status();
   ImGui::TextColored(stateColour(st.state), "\xE2\x97\x8F %s", stateText(tr, st.state));
   ImGui::SameLine();
@@ -77,7 +75,9 @@ void drawDevicePanel(PanelContext& ctx) {
   ImGui::Separator();
   const char* kinds[] = {tr("Built-in emulator"), tr("Serial port"), tr("TCP"), tr("Recording")};
   ImGui::SetNextItemWidth(-1);
-  ImGui::Combo("##source_kind", &s.source_kind, kinds, 4);
+  if (ImGui::Combo("##source_kind", &s.source_kind, kinds, 4) &&
+      s.source_kind == static_cast<int>(SourceKind::Serial))
+    s.ports = listSerialPorts();  // offer what is plugged in now
   SourceRequest request = ctx.source.request();
   request.kind = static_cast<SourceKind>(s.source_kind);
   bool connect = false;
@@ -129,7 +129,6 @@ void drawDevicePanel(PanelContext& ctx) {
       break;
   }
   if (connect) s.pending_source = request;
-  ImGui::End();
 }
 
 }  // namespace romscope::app

@@ -45,7 +45,7 @@ void romTable(PanelContext& ctx) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
     const std::string name = ctx.session.angleName(k, tr.chinese());
-    ImGui::TextUnformatted(a && !tr.chinese() ? a->positive.c_str() : name.c_str());
+    ImGui::TextUnformatted(a ? tr(a->positive.c_str()) : name.c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", name.c_str(), tr("% of normal"));
     ImGui::TableNextColumn();
     if (e.empty()) {
@@ -86,10 +86,8 @@ void romTable(PanelContext& ctx) {
 void drawExamPanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
-  if (!beginPanel(ctx, "Exam", "###exam", kExamPanel, &s.show_exam)) {
-    ImGui::End();
-    return;
-  }
+  const PanelWindow window(ctx, "Exam", "###exam", kExamPanel, &s.show_exam);
+  if (!window) return;
   ExamSession& session = ctx.session;
   ExamSettings e = session.settings();
   bool changed = false, subject = false;
@@ -239,7 +237,6 @@ void drawExamPanel(PanelContext& ctx) {
   if (session.examRunning())
     ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1), "\xE2\x97\x8F %s", tr("measuring"));
   romTable(ctx);
-  ImGui::End();
 }
 
 }  // namespace romscope::app

@@ -56,15 +56,20 @@ void layoutPanels(PanelState* s, int width, int height, bool force) {
   s->rects[kPlotsPanel] = {r.left, h - r.plots_h, centre_w, r.plots_h};
 }
 
-bool beginPanel(PanelContext& ctx, const char* english_title, const char* id, int which,
-                bool* open) {
+PanelWindow::PanelWindow(PanelContext& ctx, const char* english_title, const char* id, int which,
+                         bool* open) {
+  if (!*open) return;
   const PanelRect& r = ctx.state.rects[static_cast<std::size_t>(which)];
   const ImGuiCond cond = ctx.state.relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
   ImGui::SetNextWindowPos(ImVec2(r.x, r.y), cond);
   ImGui::SetNextWindowSize(ImVec2(r.w, r.h), cond);
   const std::string title = ctx.tr.window(english_title, id);
-  const bool shown = ImGui::Begin(title.c_str(), open, ImGuiWindowFlags_NoCollapse);
-  return shown;
+  begun_ = true;
+  visible_ = ImGui::Begin(title.c_str(), open, ImGuiWindowFlags_NoCollapse);
+}
+
+PanelWindow::~PanelWindow() {
+  if (begun_) ImGui::End();
 }
 
 void drawMenuBar(PanelContext& ctx, Translator* tr) {
@@ -89,13 +94,19 @@ void drawMenuBar(PanelContext& ctx, Translator* tr) {
   }
   const SourceStatus& st = ctx.source.status();
   ImGui::Separator();
-  ImGui::TextDisabled("%s · %s · %.1f Hz", ctx.session.isbPreset().name.c_str(),
-                      stateName(st.state), st.rate_hz);
+  ImGui::TextDisabled("%s · %s · %.1f Hz", presetTitle(ctx.session.isbPreset(), ctx.tr).c_str(),
+                      stateText(ctx.tr, st.state), st.rate_hz);
   if (!ctx.fonts.message.empty() && ctx.tr.chinese()) {
     ImGui::Separator();
     ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s", ctx.fonts.message.c_str());
   }
   ImGui::EndMainMenuBar();
+}
+
+std::string presetTitle(const JointPreset& preset, const Translator& tr) {
+  if (!tr.chinese()) return preset.name;
+  return std::string(tr(std::string(sideName(preset.side)).c_str())) +
+         tr(std::string(jointName(preset.joint)).c_str());
 }
 
 std::string formatDeg(double value, int decimals) {

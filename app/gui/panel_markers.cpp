@@ -85,10 +85,8 @@ void visibilityStrip(const CarrierDiagnostic& d, int marker, ImU32 colour) {
 void drawMarkersPanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
-  if (!beginPanel(ctx, "Markers", "###markers", kMarkersPanel, &s.show_markers)) {
-    ImGui::End();
-    return;
-  }
+  const PanelWindow window(ctx, "Markers", "###markers", kMarkersPanel, &s.show_markers);
+  if (!window) return;
   buildMarkerInput(ctx);
   if (!s.marker_view_fitted && s.marker_scratch.size() >= 3) {  // frame the subject once
     plot::fitMarkerViewToMarkers(&s.marker_view, s.marker_scratch);
@@ -181,7 +179,6 @@ void drawMarkersPanel(PanelContext& ctx) {
     }
     ImGui::EndTable();
   }
-  ImGui::End();
 }
 
 }  // namespace romscope::app

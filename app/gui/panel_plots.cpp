@@ -10,10 +10,8 @@ namespace romscope::app {
 void drawPlotsPanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
-  if (!beginPanel(ctx, "Plots", "###plots", kPlotsPanel, &s.show_plots)) {
-    ImGui::End();
-    return;
-  }
+  const PanelWindow window(ctx, "Plots", "###plots", kPlotsPanel, &s.show_plots);
+  if (!window) return;
   plot::StripChartView& view = s.plot_view;
   if (ImGui::Button(view.paused ? tr("Resume") : tr("Pause")))
     plot::toggleStripChartPause(&view, ctx.now_s);
@@ -37,7 +35,7 @@ void drawPlotsPanel(PanelContext& ctx) {
     plot::StripChartInput in;
     labels[k] = session.angleName(k, tr.chinese());
     const ClinicalAngle* c = session.clinical(k);
-    if (c) labels[k] += "  (+ " + c->positive + ")";
+    if (c) labels[k] += std::string("  (+ ") + tr(c->positive.c_str()) + ")";
     in.series.samples = &session.series(k);
     in.series.colour = plot::carrierColour(k);
     in.series.label = labels[k].c_str();
@@ -49,7 +47,6 @@ void drawPlotsPanel(PanelContext& ctx) {
     std::snprintf(id, sizeof id, "##chart%d", k);
     plot::drawStripChart(id, ImVec2(-1, height), in, &view, ctx.now_s);
   }
-  ImGui::End();
 }
 
 }  // namespace romscope::app

@@ -10,10 +10,8 @@ namespace romscope::app {
 void drawRecordingPanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
-  if (!beginPanel(ctx, "Recording", "###recording", kRecordingPanel, &s.show_recording)) {
-    ImGui::End();
-    return;
-  }
+  const PanelWindow window(ctx, "Recording", "###recording", kRecordingPanel, &s.show_recording);
+  if (!window) return;
   SourceControl& src = ctx.source;
   if (!src.replaying()) {
     ImGui::SetNextItemWidth(-1);
@@ -81,7 +79,6 @@ void drawRecordingPanel(PanelContext& ctx) {
       s.pending_source = r;
     }
   }
-  ImGui::End();
 }
 
 }  // namespace romscope::app

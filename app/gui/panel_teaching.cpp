@@ -42,10 +42,8 @@ void decomposition(const PanelContext& ctx, int index) {
 
 void drawTeachingPanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
-  if (!beginPanel(ctx, "Teaching", "###teaching", kTeachingPanel, &s.show_teaching)) {
-    ImGui::End();
-    return;
-  }
+  const PanelWindow window(ctx, "Teaching", "###teaching", kTeachingPanel, &s.show_teaching);
+  if (!window) return;
   ImGui::Checkbox(ctx.tr("ghost"), &s.show_ghost);
   ImGui::SameLine();
   ImGui::Checkbox(ctx.tr("axes"), &s.show_gizmo);
@@ -62,7 +60,6 @@ void drawTeachingPanel(PanelContext& ctx) {
     decomposition(ctx, s.teach_second);
     ImGui::EndTable();
   }
-  ImGui::End();
 }
 
 }  // namespace romscope::app

@@ -87,9 +87,19 @@ struct PanelContext {
 // Positions and sizes every panel for a framebuffer of w×h and sets the scene rect.
 void layoutPanels(PanelState* state, int width, int height, bool force);
 
-// ImGui::Begin at the layout's rect with a language-independent ID; pair with ImGui::End().
-bool beginPanel(PanelContext& ctx, const char* english_title, const char* id, int which,
-                bool* open);
+// One panel's ImGui window at the layout's rect, with a language-independent ID; nothing when
+// the user closed it (*open false). Ends the window when it goes out of scope.
+class PanelWindow {
+ public:
+  PanelWindow(PanelContext& ctx, const char* english_title, const char* id, int which, bool* open);
+  ~PanelWindow();
+  PanelWindow(const PanelWindow&) = delete;
+  PanelWindow& operator=(const PanelWindow&) = delete;
+  explicit operator bool() const { return visible_; }
+
+ private:
+  bool begun_ = false, visible_ = false;
+};
 
 void drawMenuBar(PanelContext& ctx, Translator* tr);
 void drawDevicePanel(PanelContext& ctx);
@@ -102,6 +112,10 @@ void drawTeachingPanel(PanelContext& ctx);
 
 // Formatting shared by the panels.
 std::string formatDeg(double value, int decimals = 1);  // "+12.3°", "—" for NaN
-void helpMarker(const char* text);                      // "(?)" with a tooltip
+std::string presetTitle(const JointPreset& preset, const Translator& tr);  // "right elbow", "右肘"
+void helpMarker(const char* text);
+const char* stateText(
+    const Translator& tr,
+    AcquisitionState state);  // "tracking", "跟踪中"                      // "(?)" with a tooltip
 
 }  // namespace romscope::app

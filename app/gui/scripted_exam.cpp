@@ -9,9 +9,7 @@ TrackerFrame trackerFrameFromSim(const SimFrame& sim, std::int64_t host_time_ns)
   TrackerFrame f;
   f.device_frame = static_cast<std::uint32_t>(sim.frame);
   f.host_time_ns = host_time_ns;
-  f.queued_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                    std::chrono::steady_clock::now().time_since_epoch())
-                    .count();
+  f.queued_ns = steadyNowNs();
   f.stray_count = static_cast<std::uint8_t>(sim.stray_count);
   for (int i = 0; i < sim.stray_count; ++i) {
     const auto& p = sim.strays[static_cast<std::size_t>(i)];

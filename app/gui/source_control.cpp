@@ -6,16 +6,6 @@
 #include <filesystem>
 
 namespace romscope::app {
-namespace {
-
-std::int64_t steadyNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
-}  // namespace
-
 std::vector<std::string> listSerialPorts() {
   namespace fs = std::filesystem;
   std::vector<std::string> out;
@@ -144,7 +134,7 @@ int SourceControl::drain(ExamSession* session, double dt_s) {
     while (r.next < frames.size() &&
            static_cast<double>(frames[r.next].host_time_ns - t0) * 1e-9 <= r.position_s) {
       TrackerFrame f = frames[r.next++];
-      f.queued_ns = steadyNs();
+      f.queued_ns = steadyNowNs();
       session->process(f);
       countRate(f.host_time_ns);
       ++n;

@@ -28,7 +28,7 @@ bool displayNamed() {
 
 Window::Window(int width, int height, const std::string& title, bool visible) {
   glfwSetErrorCallback(onGlfwError);
-  if (!glfwInit()) throw std::runtime_error("cannot open a window: " + t_glfw_error);
+  if (!glfwInit()) throw NoDisplay("cannot open a window: " + t_glfw_error);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);

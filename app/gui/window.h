@@ -1,5 +1,6 @@
 #pragma once
 // The GLFW window and its OpenGL 3.3 core context. app/ owns the window; render/ only draws.
+#include <stdexcept>
 #include <string>
 
 struct GLFWwindow;
@@ -9,9 +10,15 @@ namespace romscope::app {
 // true when an X11 or Wayland display is named in the environment (GLFW 3.3 needs one).
 bool displayNamed();
 
+// GLFW could not reach a display (none named, or the one named does not answer).
+struct NoDisplay : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class Window {
  public:
-  // Throws std::runtime_error with GLFW's message when there is no display or no GL 3.3.
+  // Throws NoDisplay when GLFW cannot open a display, std::runtime_error (GLFW's message)
+  // when there is no OpenGL 3.3 core context.
   Window(int width, int height, const std::string& title, bool visible);
   ~Window();
   Window(const Window&) = delete;

@@ -1,3 +1,3 @@
-romscope_core_library(joints
+romscope_library(joints
   SOURCES catalogue.cpp
   DEPS romscope::geometry)

@@ -1,3 +1,3 @@
-romscope_core_library(tracking
+romscope_library(tracking
   SOURCES carrier.cpp labeling.cpp carrier_check.cpp
   DEPS romscope::geometry)

@@ -2,6 +2,7 @@
 // One tracker frame as it travels from the acquisition thread to the frame loop (design.md data
 // flow): a fixed-size plain record, so the queue never allocates.
 #include <array>
+#include <chrono>
 #include <cstdint>
 
 #include "core/tracking/carrier.h"
@@ -26,6 +27,13 @@ struct StrayMarker {
   float x_mm = 0, y_mm = 0, z_mm = 0;
   bool out_of_volume = false;
 };
+
+// The host clock of TrackerFrame::host_time_ns and queued_ns: steady, in nanoseconds.
+inline std::int64_t steadyNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
 
 struct TrackerFrame {
   std::uint32_t device_frame = 0;  // the tracker's own frame counter

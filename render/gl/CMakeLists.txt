@@ -56,7 +56,7 @@ std::vector<std::string_view> shaderNames() {
 }  // namespace romscope::render
 ]=])
 
-romscope_render_library(render
+romscope_library(render
   SOURCES
     gl_context.cpp
     gl_error.cpp

@@ -1,6 +1,6 @@
 # romscope::humanoid — the MD5 humanoid: procedural md5mesh generator, assimp loader, posing from
 # joint angles and the CPU skinning reference.
-romscope_render_library(humanoid
+romscope_library(humanoid
   SOURCES skeleton.cpp md5_geometry.cpp md5_weights.cpp md5_body.cpp md5_generator.cpp
           md5_load.cpp skinned_mesh.cpp pose.cpp cpu_skinning.cpp
   DEPS glm::glm assimp::assimp romscope::joints romscope::geometry)
