@@ -2,12 +2,15 @@
 // its frame rate and where each frame's time goes. Without a display, the terminal live view.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "app/gui/app.h"
@@ -128,7 +131,7 @@ int runBenchRender(const BenchRenderOptions& o) {
       break;
   }
   const bool exam_running = app.session().examRunning();
-  std::vector<double> total, cpu, drain, ui, gl, latency;
+  std::vector<double> total, cpu, drain, ui, gl, scene, platform, latency;
   long drained = 0, late = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < o.frames; ++i) {
@@ -138,31 +141,59 @@ int runBenchRender(const BenchRenderOptions& o) {
     drain.push_back(t.drain_solve_ms);
     ui.push_back(t.ui_build_ms);
     gl.push_back(t.gl_ms);
+    platform.push_back(t.platform_ms);
     if (t.queue_to_screen_ms >= 0) latency.push_back(t.queue_to_screen_ms);
     drained += t.frames_drained;
     late += t.late_frames;
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // a shorter pass with a sync point between the scene and the panels, for the GL breakdown
+  app.setSplitGlTiming(true);
+  std::vector<double> split_gl;
+  for (int i = 0; i < std::min(o.frames, 120); ++i) {
+    const FrameTiming t = app.frame();
+    scene.push_back(t.scene_ms);
+    split_gl.push_back(t.gl_ms);
+  }
+  app.setSplitGlTiming(false);
   const double gpu_ms = app.humanoid().gpuSkinningMs(50);
   const double cpu_ms = app.humanoid().cpuSkinningMs(50);
   const std::string errors = app.glErrors();
   const double fps = o.frames / wall_s;
   const auto& mesh = app.humanoid().mesh();
   if (o.json) {
-    std::printf(
-        "{\"frames\":%d,\"width\":%d,\"height\":%d,\"fps\":%.1f,\"frame_ms_p50\":%.3f,"
-        "\"frame_ms_p99\":%.3f,\"cpu_ms_p50\":%.3f,\"cpu_ms_p99\":%.3f,\"drain_solve_ms_p50\":%.3f,"
-        "\"ui_build_ms_p50\":%.3f,\"gl_ms_p50\":%.3f,\"queue_to_screen_ms_p50\":%.3f,"
-        "\"queue_to_screen_ms_p99\":%.3f,\"tracker_frames\":%ld,\"late_frames\":%ld,\"gpu_skinning_"
-        "ms\":%.4f,"
-        "\"cpu_skinning_ms\":%.4f,\"vertices\":%zu,\"triangles\":%zu,\"exam_running\":%s,"
-        "\"renderer\":\"%s\",\"gl_errors\":\"%s\"}\n",
-        o.frames, app.width(), app.height(), fps, percentile(total, 0.5), percentile(total, 0.99),
-        percentile(cpu, 0.5), percentile(cpu, 0.99), percentile(drain, 0.5), percentile(ui, 0.5),
-        percentile(gl, 0.5), percentile(latency, 0.5), percentile(latency, 0.99), drained, late,
-        gpu_ms, cpu_ms, mesh.vertices.size(), mesh.indices.size() / 3,
-        exam_running ? "true" : "false", render::glRendererString().c_str(), errors.c_str());
+    const auto ms = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+    nlohmann::ordered_json j;
+    j["frames"] = o.frames;
+    j["width"] = app.width();
+    j["height"] = app.height();
+    j["fps"] = std::round(fps * 10.0) / 10.0;
+    j["frame_ms_p50"] = ms(percentile(total, 0.5));
+    j["frame_ms_p99"] = ms(percentile(total, 0.99));
+    j["cpu_ms_p50"] = ms(percentile(cpu, 0.5));  // drain + solve + UI build: the ≤ 1 ms target
+    j["cpu_ms_p99"] = ms(percentile(cpu, 0.99));
+    j["drain_solve_ms_p50"] = ms(percentile(drain, 0.5));
+    j["drain_solve_ms_p99"] = ms(percentile(drain, 0.99));
+    j["ui_build_ms_p50"] = ms(percentile(ui, 0.5));
+    j["ui_build_ms_p99"] = ms(percentile(ui, 0.99));
+    j["platform_ms_p50"] = ms(percentile(platform, 0.5));
+    j["platform_ms_p99"] = ms(percentile(platform, 0.99));
+    j["gl_ms_p50"] = ms(percentile(gl, 0.5));
+    j["scene_gl_ms_p50"] = ms(percentile(scene, 0.5));  // from the split pass
+    j["panels_gl_ms_p50"] = ms(percentile(split_gl, 0.5) - percentile(scene, 0.5));
+    j["queue_to_screen_ms_p50"] = ms(percentile(latency, 0.5));
+    j["queue_to_screen_ms_p99"] = ms(percentile(latency, 0.99));
+    j["tracker_frames"] = drained;
+    j["late_frames"] = late;
+    j["gpu_skinning_ms"] = ms(gpu_ms);
+    j["cpu_skinning_ms"] = ms(cpu_ms);
+    j["vertices"] = mesh.vertices.size();
+    j["triangles"] = mesh.indices.size() / 3;
+    j["exam_running"] = exam_running;
+    j["renderer"] = render::glRendererString();
+    j["gl_errors"] = errors;
+    std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf("romscope bench render: %d frames at %dx%d on %s\n", o.frames, app.width(),
                 app.height(), render::glRendererString().c_str());
@@ -170,6 +201,12 @@ int runBenchRender(const BenchRenderOptions& o) {
                 percentile(total, 0.99));
     std::printf("  CPU work other than GL (drain + solve + UI build): p50 %.3f ms, p99 %.3f ms\n",
                 percentile(cpu, 0.5), percentile(cpu, 0.99));
+    std::printf(
+        "  GL: p50 %.2f ms; split by a sync point: the 3D scene %.2f ms, the panels %.2f ms\n",
+        percentile(gl, 0.5), percentile(scene, 0.5),
+        percentile(split_gl, 0.5) - percentile(scene, 0.5));
+    std::printf("  GLFW events + backends' new frame (X server): p50 %.3f ms, p99 %.3f ms\n",
+                percentile(platform, 0.5), percentile(platform, 0.99));
     std::printf(
         "  queue → screen: p50 %.2f ms, p99 %.2f ms; %ld of %ld tracker frames waited "
         "longer than one displayed frame\n",

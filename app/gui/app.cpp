@@ -135,7 +135,9 @@ FrameTiming App::frame() {
   const std::int64_t start = steadyNowNs();
   const double dt = std::clamp(static_cast<double>(start - last_frame_ns_) * 1e-9, 0.0, 0.25);
   last_frame_ns_ = start;
+  const std::int64_t t_platform = steadyNowNs();
   glfwPollEvents();
+  t.platform_ms = msSince(t_platform);
 
   // drain the queue and solve
   const std::int64_t t_drain = steadyNowNs();
@@ -166,7 +168,6 @@ FrameTiming App::frame() {
   t.drain_solve_ms = msSince(t_drain);
 
   // the UI (CPU only)
-  const std::int64_t t_ui = steadyNowNs();
   int fb_w = width_, fb_h = height_;
   if (!target_) window_->framebufferSize(&fb_w, &fb_h);
   const bool resized = fb_w != layout_w_ || fb_h != layout_h_;
@@ -174,8 +175,20 @@ FrameTiming App::frame() {
   layout_h_ = fb_h;
   width_ = fb_w;
   height_ = fb_h;
+  const std::int64_t t_backend = steadyNowNs();
   ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
+  ImGui_ImplGlfw_NewFrame();  // asks the X server for the window and cursor: platform time
+  if (!font_texture_tuned_) {
+    // glyphs are drawn at their rasterised size on whole pixels, so nearest sampling shows the
+    // same text; on a software renderer it halves the cost of every UI fragment
+    const auto texture =
+        static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    font_texture_tuned_ = true;
+  }
   if (target_) {  // a hidden window: the offscreen target is the display
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
@@ -183,6 +196,8 @@ FrameTiming App::frame() {
     io.DeltaTime =
         static_cast<float>(scripted_ ? 1.0 / options_.scripted_rate_hz : std::max(dt, 1e-4));
   }
+  t.platform_ms += msSince(t_backend);
+  const std::int64_t t_ui = steadyNowNs();
   ImGui::NewFrame();
   layoutPanels(&panels_, width_, height_, resized);
   buildUi(dt);
@@ -201,6 +216,10 @@ FrameTiming App::frame() {
   glClearColor(0.09f, 0.1f, 0.11f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   humanoid_->draw(panels_.scene_x, panels_.scene_y, panels_.scene_w, panels_.scene_h, height_);
+  if (target_ && split_gl_timing_) {  // a sync point: only for the bench's breakdown pass
+    glFinish();
+    t.scene_ms = msSince(t_gl);
+  }
   glViewport(0, 0, width_, height_);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (target_)

@@ -38,9 +38,11 @@ struct AppOptions {
 
 // Where a frame's time went (milliseconds), for `romscope bench render`.
 struct FrameTiming {
+  double platform_ms = 0;     // GLFW events and the backends' new frame (X server round trips)
   double drain_solve_ms = 0;  // queue drain + labeling + fits + angles
   double ui_build_ms = 0;     // ImGui::NewFrame … ImGui::Render (CPU only)
   double gl_ms = 0;           // scene + ImGui draw + finish/swap
+  double scene_ms = 0;        // of which the 3D scene (with setSplitGlTiming only)
   double total_ms = 0;
   int frames_drained = 0;
   // for frames drained this frame: the worst time from entering the queue to being on screen
@@ -73,6 +75,9 @@ class App {
   PanelState& panels() { return panels_; }
   Translator& translator() { return tr_; }
   std::string glErrors() const;  // empty when none since the last call
+  // Offscreen: finish the scene before the panels so FrameTiming::scene_ms is filled (adds a
+  // sync point, so frame times measured with it on are not the app's).
+  void setSplitGlTiming(bool on) { split_gl_timing_ = on; }
 
  private:
   void buildUi(double dt_s);
@@ -96,6 +101,8 @@ class App {
   std::int64_t previous_drain_ns_ = 0;
   std::uint64_t frame_index_ = 0;
   bool imgui_ready_ = false;
+  bool split_gl_timing_ = false;
+  bool font_texture_tuned_ = false;
 };
 
 }  // namespace romscope::app

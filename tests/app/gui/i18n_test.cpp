@@ -1,9 +1,9 @@
 // Every tr("…") in the visualiser has a Chinese translation, and switching the language works.
 #include "app/gui/i18n.h"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -17,7 +17,6 @@ TEST_CASE("every tr() text in app/gui has a translation") {
   REQUIRE(fs::is_directory(dir));
   std::set<std::string> keys;
   for (const auto& table : translationTable()) keys.insert(std::string(table.first));
-  const std::regex call(R"re(\btr\("([^"]*)"\))re");
   int found = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() != ".cpp") continue;
@@ -25,10 +24,17 @@ TEST_CASE("every tr() text in app/gui has a translation") {
     std::stringstream ss;
     ss << in.rdbuf();
     const std::string text = ss.str();
-    for (std::sregex_iterator it(text.begin(), text.end(), call), end; it != end; ++it) {
+    // every literal call tr("…") (not ctx.tr.window or names ending in tr)
+    for (std::size_t at = text.find("tr(\""); at != std::string::npos;
+         at = text.find("tr(\"", at + 1)) {
+      const char before = at > 0 ? text[at - 1] : ' ';
+      if (std::isalnum(static_cast<unsigned char>(before)) || before == '_') continue;
+      const std::size_t open = at + 4, close = text.find('"', open);
+      if (close == std::string::npos || text.compare(close, 2, "\")") != 0) continue;
+      const std::string key = text.substr(open, close - open);
       ++found;
       INFO(entry.path().filename().string());
-      CHECK_MESSAGE(keys.count((*it)[1]) == 1, "no translation for \"" << (*it)[1] << "\"");
+      CHECK_MESSAGE(keys.count(key) == 1, "no translation for \"" << key << "\"");
     }
   }
   CHECK(found > 80);
