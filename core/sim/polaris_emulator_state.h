@@ -1,0 +1,192 @@
+// Private to the Polaris emulator (polaris_emulator*.cpp): PolarisEmulator::State, the emulated
+// device, and what its pieces share. Not for other code: include polaris_emulator.h instead.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/geometry/rigid_fit.h"
+#include "core/ndi/codec.h"
+#include "core/sim/exam_model.h"
+#include "core/sim/polaris_emulator.h"
+#include "core/tracking/tracker_frame.h"
+
+namespace romscope::sim {
+namespace detail {
+
+constexpr int kMaxHandles = kMaxTools;
+constexpr std::uint8_t kFirstHandle = 0x02;
+constexpr std::size_t kSromBytes = 1024;
+constexpr std::size_t kMaxLine = 1024;
+constexpr double kRatesHz[3] = {20.0, 30.0, 60.0};
+constexpr double kMatchToleranceMm = 0.5;
+constexpr std::uint32_t kPortOccupied = 0x01, kPortInitialised = 0x10, kPortEnabled = 0x20;
+constexpr std::uint32_t kPortOutOfVolume = 0x40, kPortPartlyOutOfVolume = 0x80;
+
+inline std::string hex2(unsigned v) {
+  char b[8];
+  std::snprintf(b, sizeof b, "%02X", v & 0xFFu);
+  return b;
+}
+
+inline bool parseHexExact(std::string_view s, std::size_t digits, std::uint32_t* v) {
+  return s.size() == digits && ndi::parseHex(s, v);
+}
+
+inline std::optional<int> parseInt(std::string_view s) {
+  if (s.empty() || s.size() > 9) return std::nullopt;
+  int v = 0;
+  std::size_t i = 0;
+  const bool neg = s[0] == '-';
+  if (neg || s[0] == '+') ++i;
+  if (i == s.size()) return std::nullopt;
+  for (; i < s.size(); ++i) {
+    if (s[i] < '0' || s[i] > '9') return std::nullopt;
+    v = v * 10 + (s[i] - '0');
+  }
+  return neg ? -v : v;
+}
+
+// The model name and version out of a freeze tag such as "Polaris Spectra Rev 007.000".
+inline std::string modelOf(const std::string& firmware) {
+  const auto at = firmware.find(" Rev");
+  return at == std::string::npos ? firmware : firmware.substr(0, at);
+}
+inline std::string versionOf(const std::string& firmware) {
+  const auto at = firmware.find("Rev ");
+  return at == std::string::npos ? "000.000" : firmware.substr(at + 4);
+}
+
+struct Handle {
+  bool allocated = false;
+  std::vector<std::uint8_t> srom;
+  std::size_t written_end = 0;  // one past the highest byte written by PVWR
+  bool initialised = false;
+  bool enabled = false;
+  char priority = 'D';
+  CarrierDefinition def;
+  int carrier = -1;      // matched exam carrier (kProximalCarrier/kDistalCarrier), −1 none
+  std::vector<int> map;  // rom marker j → carrier marker map[j]
+};
+
+struct ToolScene {
+  std::uint8_t handle = 0;
+  bool found = false;
+  int visible_out = 0, visible = 0;  // out of volume / all visible markers used in the fit
+  RigidFit fit;
+};
+
+struct Scene {
+  bool valid = false;
+  std::uint32_t frame = 0;
+  double time_s = 0;
+  std::vector<ToolScene> tools;
+  std::vector<StrayMarker> strays;  // all of them, out-of-volume flag set
+};
+
+struct Held {
+  double release_s;
+  std::vector<std::uint8_t> bytes;
+};
+
+// A user parameter (GET/SET/GETINFO).
+struct Param {
+  std::string name, type, description, minimum, maximum, enumeration;
+  bool writable = false;
+  std::function<std::string()> get;
+  std::function<int(std::string_view)> set;  // → 0 OK or an error code
+};
+
+}  // namespace detail
+
+struct PolarisEmulator::State {
+  EmulatorConfig config;
+  ExamConfig exam_config;  // config.exam with the exam's own phantoms off
+  std::unique_ptr<ExamSimulator> exam;
+  int exam_round = 0;
+  double exam_round_start = 0;  // exam clock at the start of this round
+  SimFrame sim;
+  double sim_time = 0;  // sim's time on the exam clock (exam_round_start + sim.time_s)
+  bool sim_valid = false;
+  std::mt19937 scene_rng, fault_rng;
+  JointPreset preset;
+
+  EmulatorCounters counters;
+  std::string line;
+  bool line_overflow = false;
+  int baud = 9600;
+  bool initialised = false, tracking = false;
+  int rate_index = 0;
+  int selected_volume = 0;
+  std::array<detail::Handle, detail::kMaxHandles> handles;
+  bool have_now = false;
+  double last_now = 0;
+  double track_time = 0;  // emulated seconds spent tracking
+  std::uint32_t frame_base = 0;
+  double frame_t0 = 0;
+  double armed_at = 0;
+  detail::Scene scene;
+  TrackerFrame last_frame;
+  Eigen::Vector3d last_truth = Eigen::Vector3d::Zero();
+  SimFrame last_sim;
+  bool truth_written_any = false;
+  std::uint32_t truth_frame = 0;
+  std::ofstream truth;
+  std::deque<detail::Held> held;
+  std::vector<detail::Param> params;
+
+  explicit State(EmulatorConfig c);
+
+  // ---- time, frame counter, subject (polaris_emulator_frames.cpp) -----------------------------
+
+  double rate() const { return detail::kRatesHz[rate_index]; }
+
+  void tick(double now);
+  std::uint32_t frameNumber() const;
+  void setRate(int index);
+  void zeroFrameCounter();
+  // The exam frame nearest to exam time t (monotonic in practice).
+  void sampleExam(double t);
+  bool anyToolEnabled() const;
+  const detail::Scene& currentScene();
+  TrackerFrame frameFor(const detail::Scene& s, std::uint16_t options) const;
+  void writeTruth(const detail::Scene& s);
+
+  // ---- replies and faults (polaris_emulator_faults.cpp) ---------------------------------------
+
+  void releaseDue(double now, std::vector<std::uint8_t>* out);
+  bool chance(double p);
+  void corrupt(std::vector<std::uint8_t>* r);
+  void emit(std::vector<std::uint8_t> reply, double now, std::vector<std::uint8_t>* out);
+  void emitText(const std::string& text, double now, std::vector<std::uint8_t>* out);
+  void emitError(int code, double now, std::vector<std::uint8_t>* out);
+
+  // ---- device state (polaris_emulator.cpp) ----------------------------------------------------
+
+  void freeHandles();
+  void reset();
+  detail::Handle* handleAt(std::string_view hh);
+  std::uint32_t portStatus(const detail::Handle& h) const;
+  void buildParams();
+  std::vector<const detail::Param*> findParams(std::string_view pattern) const;
+
+  // ---- commands (polaris_emulator_commands.cpp) -----------------------------------------------
+
+  void processLine(std::string_view text, double now, std::vector<std::uint8_t>* out);
+  void dispatch(const std::string& m, std::string_view p, double now,
+                std::vector<std::uint8_t>* out);
+};
+
+}  // namespace romscope::sim
