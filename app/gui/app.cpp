@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 
 #include "render/gl/gl.h"
@@ -55,7 +56,13 @@ App::App(AppOptions options) : options_(std::move(options)) {
   ImGui_ImplOpenGL3_Init("#version 330 core");
   imgui_ready_ = true;
 
-  humanoid_ = std::make_unique<HumanoidView>(findHumanoidAsset());
+  const std::string asset = findHumanoidAsset();
+  try {
+    humanoid_ = std::make_unique<HumanoidView>(asset);
+  } catch (const std::exception& e) {  // a damaged asset: the generator makes the same figure
+    std::fprintf(stderr, "romscope: %s; using the built-in humanoid generator instead\n", e.what());
+    humanoid_ = std::make_unique<HumanoidView>("");
+  }
 
   if (options_.scripted) {
     ExamConfig exam;  // the emulator's subject, same defaults as `romscope sim`
@@ -146,6 +153,7 @@ FrameTiming App::frame() {
   if (scripted_) {
     virtual_time_s_ += 1.0 / options_.scripted_rate_hz;
     t.frames_drained = scripted_->feedUntil(virtual_time_s_, &session_);
+    if (t.frames_drained > 0) oldest_queued = t_drain;  // made in-process as the drain began
     source_.showExternal("built-in emulator's subject, in-process on a virtual clock",
                          session_.frames(), options_.scripted_rate_hz);
   } else {
@@ -229,7 +237,11 @@ FrameTiming App::frame() {
   const std::int64_t end = steadyNowNs();
   t.gl_ms = static_cast<double>(end - t_gl) * 1e-6;
   t.total_ms = static_cast<double>(end - start) * 1e-6;
-  if (oldest_queued > 0) t.queue_to_screen_ms = static_cast<double>(end - oldest_queued) * 1e-6;
+  if (oldest_queued > 0) {
+    t.queue_to_screen_ms = static_cast<double>(end - oldest_queued) * 1e-6;
+    panels_.queue_to_screen_ms += 0.1 * (t.queue_to_screen_ms - panels_.queue_to_screen_ms);
+  }
+  if (dt > 0) panels_.render_fps += 0.05 * (1.0 / dt - panels_.render_fps);
   ++frame_index_;
   return t;
 }

@@ -184,6 +184,10 @@ void drawExamPanel(PanelContext& ctx) {
       auto defs = loadCarriersJson(s.carriers_path.data());
       if (defs.empty())
         throw std::runtime_error(std::string(s.carriers_path.data()) + ": no carriers");
+      if (defs.size() > static_cast<std::size_t>(kMaxCarriers))
+        throw std::runtime_error(std::string(s.carriers_path.data()) + ": " +
+                                 std::to_string(defs.size()) + " carriers; at most " +
+                                 std::to_string(kMaxCarriers) + " can be labeled at once");
       e.carriers = std::move(defs);
       e.proximal = 0;
       e.distal = e.carriers.size() > 1 ? 1 : 0;

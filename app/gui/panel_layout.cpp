@@ -94,8 +94,10 @@ void drawMenuBar(PanelContext& ctx, Translator* tr) {
   }
   const SourceStatus& st = ctx.source.status();
   ImGui::Separator();
-  ImGui::TextDisabled("%s · %s · %.1f Hz", presetTitle(ctx.session.isbPreset(), ctx.tr).c_str(),
-                      stateText(ctx.tr, st.state), st.rate_hz);
+  ImGui::TextDisabled("%s · %s · %s %.1f Hz · %s %.0f fps · %s %.0f ms",
+                      presetTitle(ctx.session.isbPreset(), ctx.tr).c_str(),
+                      stateText(ctx.tr, st.state), ctx.tr("tracker"), st.rate_hz, ctx.tr("display"),
+                      ctx.state.render_fps, ctx.tr("latency"), ctx.state.queue_to_screen_ms);
   if (!ctx.fonts.message.empty() && ctx.tr.chinese()) {
     ImGui::Separator();
     ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s", ctx.fonts.message.c_str());

@@ -94,6 +94,7 @@ void drawMarkersPanel(PanelContext& ctx) {
   }
   const float view_h = std::max(120.0f, ImGui::GetContentRegionAvail().y * 0.42f);
   plot::MarkerViewInput in{s.marker_scratch, s.carrier_scratch};
+  s.marker_view.hint = tr("drag: rotate  right-drag: pan  wheel: zoom  double-click: reset");
   plot::drawMarkerView("##marker_view", ImVec2(-1, view_h), in, &s.marker_view);
   if (ImGui::SmallButton(tr("Fit view")))
     plot::fitMarkerViewToMarkers(&s.marker_view, s.marker_scratch);

@@ -69,6 +69,9 @@ struct PanelState {
   // the layout: panel rects, applied on the first frame and when the size changes (relayout)
   std::array<PanelRect, kPanelCount> rects{};
   bool relayout = true;
+  // measured by the App, shown to the user (what peers' users ask for: the rates and latency)
+  double render_fps = 0;
+  double queue_to_screen_ms = 0;  // the last drained tracker frame: queue → on screen
   // where the 3D scene goes (pixels, top-left origin), set by the layout
   int scene_x = 0, scene_y = 0, scene_w = 1, scene_h = 1;
   PanelState();

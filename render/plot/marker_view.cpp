@@ -294,8 +294,9 @@ void drawMarkerView(const char* id, ImVec2 size, const MarkerViewInput& in,
     const ProjectedPoint& p = projected[static_cast<std::size_t>(state->hovered_marker)];
     dl->AddCircle(im(p.screen_px), 16.0f, kCursorLine, 20, 1.0f);
   }
-  dl->AddText({origin.x + 6.0f, rect_max.y - ImGui::GetFontSize() - 4.0f}, kHintText,
-              "drag: rotate  right-drag: pan  wheel: zoom  double-click: reset");
+  if (state->hint && *state->hint)
+    dl->AddText({origin.x + 6.0f, rect_max.y - ImGui::GetFontSize() - 4.0f}, kHintText,
+                state->hint);
   dl->PopClipRect();
   dl->AddRect(origin, rect_max, kPlotBorder);
   if (state->hovered_marker >= 0) {

@@ -87,6 +87,8 @@ struct MarkerViewState {
   bool show_labels = true;
   bool show_polygons = true;
   bool show_frames = true;
+  // the hint drawn in the view's corner (the app passes its translation); empty: none
+  const char* hint = "drag: rotate  right-drag: pan  wheel: zoom  double-click: reset";
   float marker_radius_mm = 25.0f;  // drawn size: a Polaris sphere (11.5 mm) enlarged to read
   int hovered_marker = -1;         // index into the last input's markers, −1 = none
   // scratch reused every frame (no allocation once warmed up)

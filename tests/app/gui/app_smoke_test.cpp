@@ -1,6 +1,7 @@
 // The whole visualiser in a hidden window under Xvfb/Mesa: frames with every panel open must
 // raise no GL error and no ImGui assertion (an assertion aborts the test), show the exam, and
 // survive a language switch, a resize and the controls a user reaches for.
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <imgui.h>
@@ -112,4 +113,56 @@ TEST_CASE("romscope bench render prints the figures as JSON") {
   for (const char* key : {"\"fps\":", "\"frame_ms_p50\":", "\"frame_ms_p99\":",
                           "\"gpu_skinning_ms\":", "\"cpu_skinning_ms\":", "\"cpu_ms_p99\":"})
     CHECK_MESSAGE(r.out.find(key) != std::string::npos, key);
+}
+
+TEST_CASE("the default source is the live emulator through the NDI session and the queue") {
+  AppOptions o;
+  o.width = 800;
+  o.height = 600;
+  o.offscreen = true;  // not scripted: the emulator on a pty, as `romscope` opens it
+  App app(o);
+  CHECK(app.source().request().kind == SourceKind::Emulator);
+  const auto start = std::chrono::steady_clock::now();
+  while (app.session().frames() < 120 &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(20))
+    app.frame();
+  CHECK(app.session().frames() >= 120);
+  CHECK(app.source().status().state == AcquisitionState::Tracking);
+  CHECK(app.source().status().description.find("emulator") != std::string::npos);
+  CHECK(app.glErrors().empty());
+
+  // record from the Recording panel's path, then replay it through the Device panel's request
+  const auto path = test::scratchDir() / "gui_recording.rsrec";
+  app.source().startRecording(path.string());
+  const std::uint64_t before = app.session().frames();
+  while (app.session().frames() < before + 60 &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(30))
+    app.frame();
+  app.source().stopRecording();
+  CHECK(std::filesystem::file_size(path) > 1000);
+  SourceRequest replay;
+  replay.kind = SourceKind::Recording;
+  replay.address = path.string();
+  app.panels().pending_source = replay;
+  app.frame();  // applied before drawing
+  REQUIRE(app.source().replaying());
+  CHECK(app.source().replayRecording()->frames.size() >= 60);
+  for (int i = 0; i < 20; ++i) app.frame();
+  CHECK(app.glErrors().empty());
+}
+
+TEST_CASE("a damaged humanoid asset falls back to the built-in generator") {
+  const auto dir = test::scratchDir() / "broken_assets";
+  std::filesystem::create_directories(dir);
+  test::spit(dir / "humanoid.md5mesh", "MD5Version 10\ncommandline \"\"\nnumJoints 0\n");
+  ::setenv("ROMSCOPE_ASSETS", dir.c_str(), 1);
+  CHECK(findHumanoidAsset() ==
+        std::filesystem::weakly_canonical(dir / "humanoid.md5mesh").string());
+  {
+    App app(scripted(640, 480));
+    CHECK(app.humanoid().mesh().vertices.size() > 5000);
+    for (int i = 0; i < 5; ++i) app.frame();
+    CHECK(app.glErrors().empty());
+  }
+  ::unsetenv("ROMSCOPE_ASSETS");
 }
