@@ -85,6 +85,8 @@ struct GuiOptions {
   std::string screenshot;       // non-empty: hidden window, N frames, write this PNG, exit
   int frames = 600;             // screenshot: frames to run (at 60 virtual frames per second)
   std::string language = "en";  // en | zh
+  std::string joint = "elbow";  // the exam it opens on
+  std::string side = "right";
 };
 int runGui(const GuiOptions& options);
 

@@ -35,7 +35,7 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(i, v.size() - 1)];
 }
 
-int terminalFallback(const std::string& why) {
+int terminalFallback(const std::string& why, const GuiOptions& o) {
   std::fprintf(stderr,
                "romscope: no display (%s), so no window: showing the terminal live view of "
                "`romscope measure` on the built-in emulator instead\n",
@@ -44,8 +44,8 @@ int terminalFallback(const std::string& why) {
   m.device = "sim";
   m.distal = "distal";
   m.proximal = "proximal";
-  m.joint = "elbow";
-  m.side = "right";
+  m.joint = o.joint;
+  m.side = o.side;
   m.output = "";  // the live status line only
   return runMeasure(m);
 }
@@ -64,6 +64,15 @@ bool parseSize(const std::string& text, int* width, int* height) {
 }
 
 int runGui(const GuiOptions& o) {
+  const auto joint = parseJoint(o.joint);
+  const auto side = parseSide(o.side);
+  if (!joint || !side) {
+    std::fprintf(stderr,
+                 "romscope: unknown joint \"%s\" or side \"%s\" (joints: neck, waist, "
+                 "shoulder, elbow, wrist, hip, knee, ankle; sides: left, right)\n",
+                 o.joint.c_str(), o.side.c_str());
+    return kExitUsage;
+  }
   if (!displayNamed()) {
     if (!o.screenshot.empty()) {
       std::fprintf(stderr,
@@ -71,18 +80,20 @@ int runGui(const GuiOptions& o) {
                    "xvfb-run -a\n");
       return kExitData;
     }
-    return terminalFallback("DISPLAY and WAYLAND_DISPLAY are unset");
+    return terminalFallback("DISPLAY and WAYLAND_DISPLAY are unset", o);
   }
   AppOptions a;
   a.width = o.width;
   a.height = o.height;
   a.language = o.language == "zh" ? Language::Chinese : Language::English;
+  a.joint = *joint;
+  a.side = *side;
   if (o.screenshot.empty()) {
     std::unique_ptr<App> created;
     try {
       created = std::make_unique<App>(a);
     } catch (const NoDisplay& e) {  // a display is named but does not answer
-      return terminalFallback(e.what());
+      return terminalFallback(e.what(), o);
     }
     App& app = *created;
     g_gui_stop = 0;

@@ -28,6 +28,8 @@ int run(int argc, char** argv) {
           ->check(CLI::Range(1, 100000));
   auto* gui_size_opt =
       cli.add_option("--size", gui_size, "Window or screenshot size WxH (default 1280x720)");
+  cli.add_option("--joint", gui.joint, "Joint the visualiser opens on (default elbow)");
+  cli.add_option("--side", gui.side, "left or right (default right)");
   cli.add_option("--lang", gui.language, "Interface language: en (default) or zh (简体中文)")
       ->check(CLI::IsMember({"en", "zh"}));
 

@@ -64,6 +64,10 @@ App::App(AppOptions options) : options_(std::move(options)) {
     humanoid_ = std::make_unique<HumanoidView>("");
   }
 
+  ExamSettings settings = session_.settings();
+  settings.joint = options_.joint;
+  settings.side = options_.side;
+  session_.apply(settings);
   if (options_.scripted) {
     ExamConfig exam;  // the emulator's subject, same defaults as `romscope sim`
     exam.joint = session_.settings().joint;
@@ -75,6 +79,8 @@ App::App(AppOptions options) : options_(std::move(options)) {
     r.carriers = session_.settings().carriers;
     r.proximal = session_.settings().proximal;
     r.distal = session_.settings().distal;
+    r.joint = settings.joint;
+    r.side = settings.side;
     source_.open(r);
   }
   last_frame_ns_ = steadyNowNs();

@@ -34,6 +34,8 @@ struct AppOptions {
   double scripted_rate_hz = 60;  // virtual seconds per frame = 1 / this
   bool vsync = true;
   Language language = Language::English;
+  Joint joint = Joint::Elbow;  // the exam the window opens on (the emulator's subject does it)
+  Side side = Side::Right;
 };
 
 // Where a frame's time went (milliseconds), for `romscope bench render`.

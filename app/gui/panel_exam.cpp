@@ -57,19 +57,22 @@ void romTable(PanelContext& ctx) {
     if (a && (a->normal.positive_deg > 0 || a->normal.negative_deg > 0)) {
       ImGui::Text("\xE2\x88\x92%.0f / +%.0f", a->normal.negative_deg, a->normal.positive_deg);
       if (ImGui::IsItemHovered() && !a->normal.source.empty())
-        ImGui::SetTooltip("%s: %s \xE2\x88\x92 / %s +\n%s", tr("normal range"), a->negative.c_str(),
-                          a->positive.c_str(), a->normal.source.c_str());
+        ImGui::SetTooltip("%s: %s \xE2\x88\x92 / %s +\n%s", tr("normal range"),
+                          tr(a->negative.c_str()), tr(a->positive.c_str()),
+                          a->normal.source.c_str());
     } else {
       ImGui::TextDisabled("\xE2\x80\x94");
     }
     ImGui::TableNextColumn();
     if (a && !e.empty()) {
-      const double pos = e.max_deg > 0 ? percentOfNormal(*a, e.max_deg) : NAN;
-      const double neg = e.min_deg < 0 ? percentOfNormal(*a, e.min_deg) : NAN;
+      // a direction not yet exercised (under 2°: noise around neutral) shows no percentage
+      constexpr double kExercisedDeg = 2.0;
+      const double pos = e.max_deg > kExercisedDeg ? percentOfNormal(*a, e.max_deg) : NAN;
+      const double neg = e.min_deg < -kExercisedDeg ? percentOfNormal(*a, e.min_deg) : NAN;
       char buf[64] = "";
-      if (std::isfinite(neg)) std::snprintf(buf, sizeof buf, "%.0f%%", neg);
+      if (std::isfinite(neg)) std::snprintf(buf, sizeof buf, "\xE2\x88\x92%.0f%%", neg);
       if (std::isfinite(pos))
-        std::snprintf(buf + std::strlen(buf), sizeof buf - std::strlen(buf), "%s%.0f%%",
+        std::snprintf(buf + std::strlen(buf), sizeof buf - std::strlen(buf), "%s+%.0f%%",
                       buf[0] ? " / " : "", pos);
       const bool low = (std::isfinite(pos) && pos < 75) || (std::isfinite(neg) && neg < 75);
       if (low)

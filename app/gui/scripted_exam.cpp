@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/sim/polaris_emulator.h"
+
 namespace romscope::app {
 
 TrackerFrame trackerFrameFromSim(const SimFrame& sim, std::int64_t host_time_ns) {

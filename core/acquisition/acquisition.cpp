@@ -133,9 +133,7 @@ void AcquisitionThread::run() {
           continue;
         }
         // never blocks: try_enqueue fails instead of allocating when the queue is full
-        frame.queued_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                              std::chrono::steady_clock::now().time_since_epoch())
-                              .count();
+        frame.queued_ns = steadyNowNs();
         if (queue_->try_enqueue(frame))
           frames_.fetch_add(1, std::memory_order_relaxed);
         else

@@ -27,12 +27,6 @@ std::string utcNow() {
   return buf;
 }
 
-std::int64_t nowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 template <typename T>
 void put(std::vector<std::uint8_t>& out, T v) {
   std::uint8_t b[sizeof(T)];
@@ -148,12 +142,12 @@ void RecordingWriter::append(const TrackerFrame& frame) {
   buffer_.insert(buffer_.end(), payload.begin(), payload.end());
   put(buffer_, checksum(payload.data(), payload.size()));
   ++frames_;
-  const std::int64_t now = nowNs();
+  const std::int64_t now = steadyNowNs();
   if (now - last_flush_ns_ > 1'000'000'000LL || buffer_.size() > (1 << 16)) flush();
 }
 
 void RecordingWriter::flush() {
-  last_flush_ns_ = nowNs();
+  last_flush_ns_ = steadyNowNs();
   if (!file_) return;
   if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size())
     throw InputError(path_.string(), std::string("write failed: ") + std::strerror(errno));

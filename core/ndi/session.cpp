@@ -12,11 +12,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::int64_t nowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
-      .count();
-}
-
 void sleepMs(int ms) {
   std::this_thread::sleep_for(std::chrono::milliseconds(ms));
 }
@@ -322,7 +317,7 @@ bool Session::poll(TrackerFrame* frame) {
     return false;
   }
   consecutive_timeouts_ = 0;
-  const std::int64_t received = nowNs();
+  const std::int64_t received = steadyNowNs();
   if (reply.type != ReplyFrame::Type::Binary) {
     ++counters_.bad_replies;
     return false;

@@ -65,6 +65,7 @@
 // faults put into them.
 #include "core/sim/polaris_emulator.h"
 
+#include <cmath>
 #include <functional>
 #include <initializer_list>
 #include <limits>
@@ -75,6 +76,12 @@
 #include "core/sim/polaris_emulator_state.h"
 
 namespace romscope::sim {
+
+bool inMeasurementVolume(const Eigen::Vector3d& p_mm) {
+  const double d = -p_mm.z();
+  return d >= 950.0 && d <= 2400.0 && std::abs(p_mm.x()) <= 0.32 * d &&
+         std::abs(p_mm.y()) <= 0.28 * d;
+}
 
 using detail::Handle;
 using detail::kFirstHandle;

@@ -16,12 +16,16 @@
 
 namespace romscope::sim {
 
+// The emulator's stand-in for the Spectra pyramid (tracker frame, mm; the tracker looks down −z):
+// 950 ≤ −z ≤ 2400 and |x| ≤ 0.32·|z|, |y| ≤ 0.28·|z|. Markers outside are flagged out of volume.
+bool inMeasurementVolume(const Eigen::Vector3d& p_mm);
+
 struct FaultConfig {
   double corrupt_reply_probability = 0;  // flip a byte in a reply (its CRC then fails)
   double line_noise_probability = 0;     // insert random garbage bytes before a reply
   double stall_probability = 0;          // hold a reply back for stall_ms
   int stall_ms = 0;
-  double disconnect_after_s = 0;         // > 0: drop the link this long after tracking starts
+  double disconnect_after_s = 0;  // > 0: drop the link this long after tracking starts
   // pty only (a pty path cannot be reopened by the device): the "pulled cable" stays silent this
   // long, reading and discarding what the host sends, then the link is back. TCP closes the
   // connection instead and accepts the next client.
@@ -29,15 +33,16 @@ struct FaultConfig {
 };
 
 struct EmulatorConfig {
-  ExamConfig exam;                 // the subject; its carriers are in exam.proximal/distal
-  bool repeat_exam = true;         // start the exam over when it ends
+  ExamConfig exam;          // the subject; its carriers are in exam.proximal/distal
+  bool repeat_exam = true;  // start the exam over when it ends
   std::string firmware = "Polaris Spectra Rev 007.000";
   std::string serial_number = "P6-01234";
-  double systematic_distortion_mm = 0;  // smooth spatial distortion amplitude (on top of exam noise)
-  double phantom_rate_hz = 0.5;    // extra phantom reflections per second
+  double systematic_distortion_mm =
+      0;                         // smooth spatial distortion amplitude (on top of exam noise)
+  double phantom_rate_hz = 0.5;  // extra phantom reflections per second
   FaultConfig faults;
   std::uint32_t seed = 1;
-  std::string truth_csv;           // non-empty: write ground truth per reported frame
+  std::string truth_csv;  // non-empty: write ground truth per reported frame
   // pty only: bytes to the host leave at the emulated baud rate (10 bits a byte, baudRate()), as
   // on a real serial line, so a host cannot poll faster than the line allows. TCP is not paced.
   bool pace_serial_output = true;

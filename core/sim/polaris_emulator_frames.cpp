@@ -28,12 +28,6 @@ using detail::ToolScene;
 
 namespace {
 
-// Spectra pyramid stand-in (see the file comment of polaris_emulator.cpp).
-bool inVolume(const Eigen::Vector3d& p) {
-  const double d = -p.z();
-  return d >= 950.0 && d <= 2400.0 && std::abs(p.x()) <= 0.32 * d && std::abs(p.y()) <= 0.28 * d;
-}
-
 Eigen::Vector3d distortion(const Eigen::Vector3d& p, double amplitude_mm) {
   if (amplitude_mm == 0) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d u = (p - Eigen::Vector3d(0, 0, -1500)) / 700.0;
@@ -49,7 +43,7 @@ StrayMarker strayAt(const Eigen::Vector3d& p) {
   m.x_mm = static_cast<T>(p.x());
   m.y_mm = static_cast<T>(p.y());
   m.z_mm = static_cast<T>(p.z());
-  m.out_of_volume = !inVolume(p);
+  m.out_of_volume = !inMeasurementVolume(p);
   return m;
 }
 
@@ -142,7 +136,7 @@ const Scene& PolarisEmulator::State::currentScene() {
         if (static_cast<int>(k) >= sim.carrier_count[c] || !sim.carrier_visible[c][k]) continue;
         model.push_back(hd.def.markers_mm[j]);
         measured.push_back(pos[c][k]);
-        ts.visible_out += inVolume(pos[c][k]) ? 0 : 1;
+        ts.visible_out += inMeasurementVolume(pos[c][k]) ? 0 : 1;
       }
       ts.visible = static_cast<int>(model.size());
       if (ts.visible >= 3) {

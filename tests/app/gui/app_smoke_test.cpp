@@ -101,6 +101,16 @@ TEST_CASE("romscope --screenshot writes the PNG and exits 0") {
   CHECK(r.code == 0);
   REQUIRE(std::filesystem::exists(png));
   CHECK(std::filesystem::file_size(png) > 10000);
+  const auto knee = test::scratchDir() / "knee.png";
+  const test::Result left_knee = test::runRomscope("--screenshot " + knee.string() +
+                                                   " --frames 60 --size 640x400 --joint knee "
+                                                   "--side left --lang zh");
+  INFO(left_knee.err);
+  CHECK(left_knee.code == 0);
+  CHECK(std::filesystem::exists(knee));
+  const test::Result toe = test::runRomscope("--screenshot x.png --joint toe");
+  CHECK(toe.code == 2);
+  CHECK(toe.err.find("unknown joint \"toe\"") != std::string::npos);
   const test::Result bad = test::runRomscope("--screenshot x.png --size 12by7");
   CHECK(bad.code == 2);
   CHECK(bad.err.find("--size") != std::string::npos);

@@ -541,3 +541,14 @@ TEST_CASE("without repeat_exam the last pose holds") {
   h.bx(0x0001);
   CHECK(h.emu.lastSimFrame().time_s == doctest::Approx(duration).epsilon(0.01));
 }
+
+TEST_CASE("the measurement volume is the emulator's Spectra pyramid") {
+  using romscope::sim::inMeasurementVolume;
+  CHECK(inMeasurementVolume(Eigen::Vector3d(0, 0, -1500)));
+  CHECK(inMeasurementVolume(Eigen::Vector3d(0.32 * 1500 - 1, 0.28 * 1500 - 1, -1500)));
+  CHECK_FALSE(inMeasurementVolume(Eigen::Vector3d(0.32 * 1500 + 1, 0, -1500)));
+  CHECK_FALSE(inMeasurementVolume(Eigen::Vector3d(0, 0.28 * 1500 + 1, -1500)));
+  CHECK_FALSE(inMeasurementVolume(Eigen::Vector3d(0, 0, -900)));   // too near
+  CHECK_FALSE(inMeasurementVolume(Eigen::Vector3d(0, 0, -2500)));  // too far
+  CHECK_FALSE(inMeasurementVolume(Eigen::Vector3d(0, 0, 1500)));   // behind the tracker
+}
