@@ -4,7 +4,8 @@
 #
 # Not `xvfb-run -a`: two of those started at once (ctest runs tests in parallel) can pick the same
 # display number, and the first to finish then kills the other's server. Xvfb -displayfd picks a
-# free display itself and reports it once it is listening.
+# free display itself and reports it once it is listening. -noreset: an X server resets when its
+# last client leaves, and a test that opens its next window during that reset cannot connect.
 set -euo pipefail
 if [[ -n "${DISPLAY:-}" ]] && command -v xdpyinfo >/dev/null && xdpyinfo >/dev/null 2>&1; then
   exec "$@"
@@ -14,11 +15,12 @@ command -v Xvfb >/dev/null || {
   exit 1
 }
 number_file=$(mktemp)
+server_log=$(mktemp)
 exec 3>"$number_file"
-Xvfb -displayfd 3 -screen 0 1920x1080x24 -nolisten tcp >/dev/null 2>&1 &
+Xvfb -displayfd 3 -screen 0 1920x1080x24 -nolisten tcp -noreset >"$server_log" 2>&1 &
 server=$!
 exec 3>&-
-trap 'kill "$server" 2>/dev/null || true; wait "$server" 2>/dev/null || true; rm -f "$number_file"' EXIT
+trap 'kill "$server" 2>/dev/null || true; wait "$server" 2>/dev/null || true; rm -f "$number_file" "$server_log"' EXIT
 number=""
 for _ in $(seq 200); do
   number=$(tr -d '[:space:]' <"$number_file")
@@ -34,4 +36,12 @@ export DISPLAY=":$number"
 unset WAYLAND_DISPLAY
 status=0
 "$@" || status=$?
+if ((status != 0)); then
+  # say whether the X server was still there, and what it said
+  if ! kill -0 "$server" 2>/dev/null; then
+    echo "run_with_display: Xvfb on :$number exited during the test" >&2
+  fi
+  echo "run_with_display: Xvfb's output:" >&2
+  tail -n 30 "$server_log" >&2 || true
+fi
 exit "$status"

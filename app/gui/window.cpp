@@ -1,7 +1,9 @@
 #include "app/gui/window.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -28,7 +30,14 @@ bool displayNamed() {
 
 Window::Window(int width, int height, const std::string& title, bool visible) {
   glfwSetErrorCallback(onGlfwError);
-  if (!glfwInit()) throw NoDisplay("cannot open a window: " + t_glfw_error);
+  // a display that is resetting (an X server whose last client just left) refuses for a moment:
+  // a few tries a tenth of a second apart before calling it absent
+  bool initialised = false;
+  for (int attempt = 0; attempt < 5 && !initialised; ++attempt) {
+    if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    initialised = glfwInit() == GLFW_TRUE;
+  }
+  if (!initialised) throw NoDisplay("cannot open a window: " + t_glfw_error);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
