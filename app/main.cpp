@@ -26,8 +26,7 @@ int run(int argc, char** argv) {
   auto* gui_frames =
       cli.add_option("--frames", gui.frames, "Frames for --screenshot (default 600 = 10 s)")
           ->check(CLI::Range(1, 100000));
-  auto* gui_size_opt =
-      cli.add_option("--size", gui_size, "Window or screenshot size WxH (default 1280x720)");
+  cli.add_option("--size", gui_size, "Window or screenshot size WxH (default 1280x720)");
   cli.add_option("--joint", gui.joint, "Joint the visualiser opens on (default elbow)");
   cli.add_option("--side", gui.side, "left or right (default right)");
   cli.add_option("--lang", gui.language, "Interface language: en (default) or zh (简体中文)")
@@ -229,7 +228,6 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "romscope: --frames goes with --screenshot\n");
     return kExitUsage;
   }
-  (void)gui_size_opt;
   return runGui(gui);
 }
 

@@ -129,7 +129,7 @@ void App::handleCamera() {
     humanoid_->camera() = render::OrbitCamera{};
 }
 
-void App::buildUi(double) {
+void App::buildUi() {
   PanelContext ctx{session_, source_, *humanoid_, tr_, fonts_, panels_, session_.timeS()};
   drawMenuBar(ctx, &tr_);
   drawDevicePanel(ctx);
@@ -214,7 +214,7 @@ FrameTiming App::frame() {
   const std::int64_t t_ui = steadyNowNs();
   ImGui::NewFrame();
   layoutPanels(&panels_, width_, height_, resized);
-  buildUi(dt);
+  buildUi();
   ImGui::Render();
   t.ui_build_ms = msSince(t_ui);
 

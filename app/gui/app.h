@@ -82,7 +82,7 @@ class App {
   void setSplitGlTiming(bool on) { split_gl_timing_ = on; }
 
  private:
-  void buildUi(double dt_s);
+  void buildUi();
   void handleCamera();
   void applyPendingEdits();
 

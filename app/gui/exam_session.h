@@ -103,7 +103,6 @@ class ExamSession {
   double timeS() const { return time_s_; }
   std::uint32_t deviceFrame() const { return device_frame_; }
   std::uint64_t frames() const { return frames_; }
-  std::int64_t lastQueuedNs() const { return last_queued_ns_; }
   const std::vector<MarkerDiagnostic>& markers() const { return markers_; }
   const std::vector<CarrierDiagnostic>& carriers() const { return carrier_diag_; }
   int unassignedStrays() const { return unassigned_; }
@@ -142,7 +141,6 @@ class ExamSession {
   double time_s_ = 0;
   std::uint32_t device_frame_ = 0;
   std::uint64_t frames_ = 0;
-  std::int64_t last_queued_ns_ = 0;
   std::vector<MarkerDiagnostic> markers_;
   std::vector<CarrierDiagnostic> carrier_diag_;
   std::vector<std::array<double, 30>> residual_recent_;  // per carrier, for the slip detector

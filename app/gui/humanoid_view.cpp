@@ -144,8 +144,11 @@ void HumanoidView::update(const ExamSession& session, const PanelState& ui) {
     const Eigen::Vector3d raw = decomposeEuler(presetRotation(preset, *r), preset.sequence).deg();
     render::applyJointAngles(mesh_, preset, raw, &pose_);
   }
-  globals_ = render::jointGlobals(mesh_, pose_);
   palette_ = render::skinningPalette(mesh_, pose_);
+  // the joints' transforms from the palette (what jointGlobals() does), not a second walk
+  globals_.resize(palette_.size());
+  for (std::size_t j = 0; j < palette_.size(); ++j)
+    globals_[j] = palette_[j] * mesh_.joints[j].bind_global;
   // the arc shows the primary angle's ROM, in the ISB clinical sense of the preset
   const auto& e = session.rom().extents()[0];
   const ClinicalAngle* shown = session.clinical(0);

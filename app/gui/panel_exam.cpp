@@ -127,7 +127,6 @@ void drawExamPanel(PanelContext& ctx) {
   if (ImGui::Combo("##mode", &mode, modes, 2)) {
     e.two_carrier = mode == 0;
     e.mode = mode == 0 ? AngleMode::Isb : AngleMode::Paper;
-    s.sequence_choice = mode;
     e.custom_sequence.reset();
     changed = true;
   }

@@ -47,7 +47,6 @@ struct PanelState {
   // Exam
   bool auto_exam = true;           // capture the neutral and start as soon as frames arrive
   bool auto_exam_started = false;  // the automatic start happened for this exam
-  int sequence_choice = 0;         // 0 ISB preset, 1 paper Z-Y-X, 2 + k: sequence k of the 12
   std::array<char, 512> carriers_path{};
   std::string carriers_message;
   // Plots

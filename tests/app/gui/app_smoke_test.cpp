@@ -69,7 +69,6 @@ TEST_CASE("every panel draws for seconds of an exam with no GL error") {
   app.translator().setLanguage(Language::English);
   p.plot_view.paused = true;  // paused plots, scrolled back
   p.plot_view.paused_right_s = 1.0;
-  p.sequence_choice = 2;
   for (int i = 0; i < 30; ++i) app.frame();
   CHECK(app.glErrors().empty());
 }
