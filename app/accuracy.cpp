@@ -1,6 +1,8 @@
-// romscope accuracy: the seed paper's Table 1 protocol in simulation
-// (core/measure/accuracy_study.h).
+// romscope accuracy: the seed paper's Table 1 protocol in simulation, with a Polaris-like error
+// model, a misaligned protractor and a strapped-off carrier (core/measure/accuracy_study.h).
+#include <cmath>
 #include <cstdio>
+#include <exception>
 
 #include <nlohmann/json.hpp>
 
@@ -10,90 +12,172 @@
 namespace romscope::app {
 namespace {
 
-nlohmann::json errorsJson(const SolverErrors& e) {
+// The paper's Table 1 maxima (real device: Polaris Spectra and a digital protractor).
+constexpr double kPaperMaxDeg[3] = {0.29, 0.22, 0.21};
+constexpr const char* kPaperSource =
+    "real device: the seed paper's Table 1 (Polaris Spectra, digital protractor)";
+
+nlohmann::json statsJson(const ErrorStats& e) {
   return {{"mean_deg", e.mean_deg}, {"variance_deg2", e.variance_deg2}, {"max_deg", e.max_deg}};
+}
+
+nlohmann::json readingJson(const ReadingErrors& r) {
+  return {{"driven", statsJson(r.driven)}, {"crosstalk", statsJson(r.crosstalk)}};
+}
+
+nlohmann::json vec(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v[0], v[1], v[2]});
+}
+
+nlohmann::json groupJson(const AccuracyGroup& g) {
+  nlohmann::json trials = nlohmann::json::array();
+  for (const auto& t : g.trials)
+    trials.push_back({{"target_deg", t.target_deg},
+                      {"axis_offset_deg", t.axis_offset_deg},
+                      {"expected_crosstalk_deg", t.expected_crosstalk_deg},
+                      {"calibration_axis_error_deg", t.calibration_axis_error_deg},
+                      {"frame_error_deg", vec(t.frame_error_deg)},
+                      {"window_error_deg", vec(t.window_error_deg)}});
+  return {{"name", g.name},
+          {"motion", g.motion},
+          {"angle_index", g.angle_index},
+          {"calibration", calibrationName(g.calibration)},
+          {"trials", static_cast<int>(g.trials.size())},
+          {"single_frame", readingJson(g.single_frame)},
+          {"window", readingJson(g.window)},
+          {"predicted_frame_sd_deg", g.predicted_frame_sd_deg},
+          {"observed_frame_sd_deg", g.observed_frame_sd_deg},
+          {"max_calibration_axis_error_deg", g.max_calibration_axis_error_deg},
+          {"readings", trials}};
+}
+
+nlohmann::json noiseJson(const NoiseConfig& n) {
+  return {{"model", n.model == NoiseModel::White ? "white" : "polaris"},
+          {"white_rms3d_mm", n.white_rms3d_mm},
+          {"distortion_rms3d_mm", n.distortion_rms3d_mm},
+          {"correlation_mm", n.correlation_mm},
+          {"jitter_rms3d_mm", n.jitter_rms3d_mm},
+          {"jitter_tau_s", n.jitter_tau_s}};
 }
 
 void printJson(const AccuracyReport& r) {
   nlohmann::json groups = nlohmann::json::array();
-  for (const auto& g : r.groups) {
-    nlohmann::json trials = nlohmann::json::array();
-    for (const auto& t : g.trials)
-      trials.push_back({{"target_deg", t.target_deg},
-                        {"closed_form_deg", t.closed_form_deg},
-                        {"gauss_newton_deg", t.gauss_newton_deg}});
-    groups.push_back({{"name", g.name},
-                      {"motion", g.motion},
-                      {"trials", static_cast<int>(g.trials.size())},
-                      {"solver", "closed_form"},
-                      {"mean_deg", g.closed_form.mean_deg},
-                      {"variance_deg2", g.closed_form.variance_deg2},
-                      {"max_deg", g.closed_form.max_deg},
-                      {"gauss_newton", errorsJson(g.gauss_newton)},
-                      {"max_solver_difference_deg", g.max_solver_difference_deg},
-                      {"predicted_frame_sd_deg", g.predicted_frame_sd_deg},
-                      {"observed_frame_sd_deg", g.observed_frame_sd_deg},
-                      {"predicted_reading_sd_deg", g.predicted_reading_sd_deg},
-                      {"readings", trials}});
-  }
+  for (const auto& g : r.groups) groups.push_back(groupJson(g));
+  const auto& c = r.config;
   const nlohmann::json out = {
-      {"protocol",
-       "virtual protractor, single carrier, sequence ZYX (paper mode); neutral and each "
-       "reading = mean of a still window"},
+      {"source", "simulation"},
+      {"setup", c.setup},
+      {"protocol", r.protocol},
       {"noise_model", r.noise_model},
-      {"noise_rms3d_mm", r.config.noise_rms3d_mm},
-      {"rate_hz", r.config.rate_hz},
-      {"window_s", r.config.window_s},
-      {"seed", r.config.seed},
-      {"phantom", r.config.phantom.name},
-      {"paper_max_deg", {{"A", 0.29}, {"B", 0.22}, {"C", 0.21}}},
+      {"noise", noiseJson(c.noise)},
+      {"rate_hz", c.rate_hz},
+      {"window_s", c.window_s},
+      {"seed", c.seed},
+      {"carrier", c.phantom.name},
+      {"carrier_markers", static_cast<int>(c.phantom.markers_mm.size())},
+      {"solver", c.solver == FitSolver::GaussNewton ? "gauss_newton" : "closed_form"},
+      {"max_misalignment_deg", c.max_misalignment_deg},
+      {"strap_offset_deg", c.strap_offset_deg},
+      {"pointer_rms3d_mm", c.pointer_rms3d_mm},
+      {"calibration", calibrationName(c.calibration)},
+      {"paper_max_deg", {{"source", kPaperSource}, {"A", 0.29}, {"B", 0.22}, {"C", 0.21}}},
       {"groups", groups}};
   std::printf("%s\n", out.dump(2).c_str());
 }
 
 void printTable(const AccuracyReport& r) {
-  std::printf("romscope accuracy: the seed paper's protractor protocol (Table 1), in simulation\n");
-  std::printf("  noise model: %s\n", r.noise_model.c_str());
   std::printf(
-      "  phantom: 4-marker carrier, single-carrier Z-Y-X (paper mode); neutral and readings "
-      "from %.1f s still windows at %.0f Hz; %d trials per group\n\n",
-      r.config.window_s, r.config.rate_hz, r.config.trials_per_group);
+      "romscope accuracy: a SIMULATION of the seed paper's protractor protocol (Table 1).\n"
+      "  'paper max' is a real device's figure (%s).\n",
+      kPaperSource);
+  std::printf("  noise model: %s\n  protocol: %s\n\n", r.noise_model.c_str(), r.protocol.c_str());
   std::printf(
-      "  group  motion                                    |error|, closed form        |error|, "
-      "Gauss-Newton       paper max\n");
+      "  groups: A flexion/extension (Z, angle 1), B abduction/adduction (X, angle 3), "
+      "C internal/external rotation (Y, angle 2), D flexion with the carrier strapped "
+      "%.0f deg off\n\n",
+      r.config.strap_offset_deg);
   std::printf(
-      "                                                   mean    var     max         mean    var  "
-      "   max\n");
-  const double paper[3] = {0.29, 0.22, 0.21};
-  for (std::size_t k = 0; k < 3; ++k) {
-    const auto& g = r.groups[k];
-    std::printf("  %-5s  %-40s  %.4f° %.5f %.4f°     %.4f° %.5f %.4f°     %.2f°\n", g.name.c_str(),
-                g.motion.c_str(), g.closed_form.mean_deg, g.closed_form.variance_deg2,
-                g.closed_form.max_deg, g.gauss_newton.mean_deg, g.gauss_newton.variance_deg2,
-                g.gauss_newton.max_deg, paper[k]);
+      "  group calibration  driven |error|, 1 frame    driven |error|, %.1f s window   "
+      "cross-talk max     paper max\n"
+      "                     mean    var     max        mean    var     max          "
+      "1 frame  window    (real device)\n",
+      r.config.window_s);
+  for (const auto& g : r.groups) {
+    const int k = g.name[0] - 'A';
+    char paper[16] = "-";
+    if (k >= 0 && k < 3) std::snprintf(paper, sizeof paper, "%.2f°", kPaperMaxDeg[k]);
+    const auto& f = g.single_frame;
+    std::printf("  %-5s %-11s  %.3f° %.5f %.3f°     %.3f° %.5f %.3f°       %6.3f° %6.3f°   %s\n",
+                g.name.c_str(), calibrationName(g.calibration), f.driven.mean_deg,
+                f.driven.variance_deg2, f.driven.max_deg, g.window.driven.mean_deg,
+                g.window.driven.variance_deg2, g.window.driven.max_deg, f.crosstalk.max_deg,
+                g.window.crosstalk.max_deg, paper);
   }
-  std::printf("\n  per-frame angle SD: predicted (first-order propagation) vs observed\n");
+  std::printf(
+      "\n  per-frame driven-angle SD, predicted (white-noise propagation) vs observed; "
+      "calibrated axis error\n");
   for (const auto& g : r.groups)
-    std::printf(
-        "  %-5s  predicted %.4f°  observed %.4f°  (ratio %.3f)   one reading: predicted SD %.4f°   "
-        "solvers differ by at most %.1e°\n",
-        g.name.c_str(), g.predicted_frame_sd_deg, g.observed_frame_sd_deg,
-        g.observed_frame_sd_deg / g.predicted_frame_sd_deg, g.predicted_reading_sd_deg,
-        g.max_solver_difference_deg);
+    std::printf("  %-5s %-11s  predicted %.4f°  observed %.4f°   axis error max %.3f°\n",
+                g.name.c_str(), calibrationName(g.calibration), g.predicted_frame_sd_deg,
+                g.observed_frame_sd_deg, g.max_calibration_axis_error_deg);
+}
+
+bool within(double v, double lo, double hi) {
+  return v >= lo && v <= hi;  // false for NaN
+}
+
+// Usage errors in words; empty when the options are valid.
+std::string checkOptions(const AccuracyOptions& o) {
+  if (o.noise_mm && o.noise_model != "white")
+    return "--noise-mm is the white model's; give --noise-model white, or use --distortion-mm "
+           "and --jitter-mm";
+  if (o.noise_mm && !within(*o.noise_mm, 0, 10)) return "--noise-mm must be between 0 and 10";
+  if (!within(o.distortion_mm, 0, 10)) return "--distortion-mm must be between 0 and 10";
+  if (!within(o.correlation_mm, 10, 10000)) return "--correlation-mm must be between 10 and 10000";
+  if (!within(o.jitter_mm, 0, 10)) return "--jitter-mm must be between 0 and 10";
+  if (!within(o.jitter_tau_s, 0, 100)) return "--jitter-tau-s must be between 0 and 100";
+  if (!within(o.max_misalignment_deg, 0, 45))
+    return "--max-misalignment-deg must be between 0 and 45";
+  if (!within(o.window_s, 0.001, 60)) return "--window-s must be between 0.001 and 60";
+  if (o.trials < 1) return "--trials must be at least 1";
+  return {};
+}
+
+AccuracyConfig configFrom(const AccuracyOptions& o) {
+  AccuracyConfig c =
+      o.setup == "paper" ? AccuracyConfig::paperSetup() : AccuracyConfig::recommendedSetup();
+  NoiseConfig& n = c.noise;
+  n.model = o.noise_model == "white" ? NoiseModel::White : NoiseModel::Polaris;
+  n.white_rms3d_mm = o.noise_mm.value_or(0.25);
+  n.distortion_rms3d_mm = o.distortion_mm;
+  n.correlation_mm = o.correlation_mm;
+  n.jitter_rms3d_mm = o.jitter_mm;
+  n.jitter_tau_s = o.jitter_tau_s;
+  c.max_misalignment_deg = o.max_misalignment_deg;
+  if (o.calibration)
+    c.calibration = *o.calibration == "landmarks"    ? AccuracyCalibration::Landmarks
+                    : *o.calibration == "functional" ? AccuracyCalibration::Functional
+                                                     : AccuracyCalibration::None;
+  c.window_s = o.window_s;
+  c.trials_per_group = o.trials;
+  c.seed = o.seed;
+  return c;
 }
 
 }  // namespace
 
 int runAccuracy(const AccuracyOptions& o) {
-  if (!(o.noise_mm >= 0) || o.noise_mm > 10) {
-    std::fprintf(stderr, "romscope accuracy: --noise-mm must be between 0 and 10\n");
+  if (const std::string bad = checkOptions(o); !bad.empty()) {
+    std::fprintf(stderr, "romscope accuracy: %s\n", bad.c_str());
     return kExitUsage;
   }
-  AccuracyConfig config;
-  config.noise_rms3d_mm = o.noise_mm;
-  config.trials_per_group = o.trials;
-  config.seed = o.seed;
-  const AccuracyReport report = runAccuracyStudy(config);
+  AccuracyReport report;
+  try {
+    report = runAccuracyStudy(configFrom(o));
+  } catch (const std::exception& e) {  // a functional trial that SARA refuses
+    std::fprintf(stderr, "romscope accuracy: %s\n", e.what());
+    return kExitData;
+  }
   if (o.json)
     printJson(report);
   else

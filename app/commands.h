@@ -3,6 +3,7 @@
 // 0 success, 1 bad data or runtime failure, 2 usage error.
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace romscope::app {
 
@@ -12,7 +13,7 @@ inline constexpr int kExitUsage = 2;
 
 struct AnalyzeOptions {
   std::string trc_path;
-  std::string distal;
+  std::string distal;  // empty: chosen by --joint from the marker set or the calibration
   std::optional<std::string> proximal;
   std::optional<std::string> sequence;
   std::optional<std::string> joint;
@@ -23,12 +24,48 @@ struct AnalyzeOptions {
   std::string output;  // "-" = standard output
   std::string solver = "closed-form";
   double noise_mm = 0.25;  // marker noise (3D RMS) for the predicted uncertainty
+  std::optional<std::string> calibration_path;  // CAL.json: angles between anatomical frames
+  std::string zero = "anatomical";              // anatomical | static (with a calibration)
+  std::optional<std::string> neutral_from;      // static trial: layout and neutral from it
+  std::optional<double> max_residual_mm;        // the carrier gate (default 2 mm, or CAL.json's)
 };
 int runAnalyze(const AnalyzeOptions& options);
 
+struct CalibrateOptions {
+  std::string static_path;
+  std::string markerset_path;
+  std::vector<std::string> functional;  // JOINT_SIDE=FILE
+  std::string output;
+  double still_tolerance_mm = 5.0;
+};
+int runCalibrate(const CalibrateOptions& options);
+
+// Files of a synthetic subject with misaligned carriers, to try calibrate and analyze on.
+struct SynthOptions {
+  std::string joint = "knee";
+  std::string side = "right";
+  double misalign_deg = 25;  // carriers turned 0.5–1.5× this off the anatomy, random axis
+  double noise_mm = 0.25;    // marker noise, 3D RMS
+  double seconds = 16;
+  bool functional =
+      false;  // hip/shoulder/knee/elbow: a functional trial instead of HJC/GH landmarks
+  unsigned seed = 1;
+  std::string output_dir;
+};
+int runSynth(const SynthOptions& options);
+
 struct AccuracyOptions {
   bool json = false;
-  double noise_mm = 0.25;
+  std::string setup = "recommended";    // recommended | paper
+  std::string noise_model = "polaris";  // polaris | white
+  std::optional<double> noise_mm;       // white: per marker per frame, 3D RMS (default 0.25)
+  double distortion_mm = 0.25;          // polaris: volumetric distortion, 3D RMS over the volume
+  double correlation_mm = 300;          // polaris: the distortion's correlation length
+  double jitter_mm = 0.08;              // polaris: frame-to-frame jitter, 3D RMS per marker
+  double jitter_tau_s = 0.1;            // polaris: jitter AR(1) time constant, 0 = white
+  double max_misalignment_deg = 2.0;
+  std::optional<std::string> calibration;  // groups A–C: none | landmarks | functional
+  double window_s = 1.0;
   int trials = 10;
   unsigned seed = 20160701;
 };

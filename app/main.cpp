@@ -35,10 +35,9 @@ int run(int argc, char** argv) {
   AnalyzeOptions an;
   auto* analyze = cli.add_subcommand("analyze", "Joint angles from a labeled TRC marker file");
   analyze->add_option("file", an.trc_path, "TRC marker file")->required();
-  analyze
-      ->add_option("--distal", an.distal,
-                   "Carrier on the moving segment (TRC labels NAME_1, NAME_2, …)")
-      ->required();
+  analyze->add_option("--distal", an.distal,
+                      "Carrier on the moving segment (TRC labels NAME_1, NAME_2, … or the marker "
+                      "set's labels); with --joint and a marker set or calibration: chosen");
   analyze->add_option("--proximal", an.proximal,
                       "Carrier on the reference segment (two-carrier mode)");
   auto* seq = analyze->add_option("--sequence", an.sequence,
@@ -50,8 +49,23 @@ int run(int argc, char** argv) {
                       "isb (ISB sequence, default) or paper (single-carrier Z-Y-X), with --joint");
   analyze->add_option("--neutral-frames", an.neutral_frames,
                       "Frames at the start averaged as the neutral pose (default: 1 s)");
-  analyze->add_option("--carriers", an.carriers_path,
-                      "Carrier definitions (JSON); default: the neutral window's marker layout");
+  analyze->add_option("--carriers,--markerset", an.carriers_path,
+                      "Carrier definitions or marker set (JSON); default: the neutral window's "
+                      "marker layout");
+  analyze->add_option("--calibration", an.calibration_path,
+                      "CAL.json from `romscope calibrate`: ISB angles between anatomical frames");
+  analyze
+      ->add_option("--zero", an.zero,
+                   "With --calibration: anatomical (default; a straight knee reads 0) or "
+                   "static (relative to the static trial's pose)")
+      ->check(CLI::IsMember({"anatomical", "static"}));
+  analyze->add_option("--neutral-from", an.neutral_from,
+                      "Static trial (TRC): the carrier layout and the neutral come from it");
+  analyze
+      ->add_option("--max-residual-mm", an.max_residual_mm,
+                   "Carrier fit residual above which a frame is invalid (default 2 mm, or the "
+                   "calibration's gate)")
+      ->check(CLI::PositiveNumber);
   analyze->add_option("--output", an.output, "Angle CSV, '-' for standard output")->required();
   analyze->add_option("--solver", an.solver, "closed-form (default) or gauss-newton");
   analyze->add_option("--noise-mm", an.noise_mm,
@@ -65,8 +79,32 @@ int run(int argc, char** argv) {
   auto* accuracy =
       cli.add_subcommand("accuracy", "The paper's protractor accuracy protocol, in simulation");
   accuracy->add_flag("--json", ac.json, "Print JSON instead of a table");
+  accuracy
+      ->add_option("--setup", ac.setup,
+                   "recommended (4-marker carrier, closed form, functional axis; default) or "
+                   "paper (its 3-marker triangle, Gauss-Newton, no calibration)")
+      ->check(CLI::IsMember({"recommended", "paper"}));
+  accuracy
+      ->add_option("--noise-model", ac.noise_model,
+                   "polaris (volumetric distortion + AR(1) jitter; default) or white")
+      ->check(CLI::IsMember({"polaris", "white"}));
   accuracy->add_option("--noise-mm", ac.noise_mm,
-                       "Marker noise, 3D RMS mm per marker and frame (default 0.25)");
+                       "white model: 3D RMS mm per marker and frame (default 0.25)");
+  accuracy->add_option("--distortion-mm", ac.distortion_mm,
+                       "polaris: distortion field, 3D RMS mm over the volume (default 0.25)");
+  accuracy->add_option("--correlation-mm", ac.correlation_mm,
+                       "polaris: the field's correlation length, mm (default 300)");
+  accuracy->add_option("--jitter-mm", ac.jitter_mm,
+                       "polaris: frame-to-frame jitter, 3D RMS mm per marker (default 0.08)");
+  accuracy->add_option("--jitter-tau-s", ac.jitter_tau_s,
+                       "polaris: jitter AR(1) time constant, s; 0 = white (default 0.1)");
+  accuracy->add_option("--max-misalignment-deg", ac.max_misalignment_deg,
+                       "Protractor axis off the carrier axis, random 0..max per trial (default 2)");
+  accuracy
+      ->add_option("--calibration", ac.calibration,
+                   "Groups A-C: none, landmarks or functional (default: the set-up's)")
+      ->check(CLI::IsMember({"none", "landmarks", "functional"}));
+  accuracy->add_option("--window-s", ac.window_s, "Still window, s (default 1)");
   accuracy->add_option("--trials", ac.trials, "Trials per group (default 10)")
       ->check(CLI::Range(1, 1000));
   accuracy->add_option("--seed", ac.seed, "Random seed");
@@ -122,6 +160,37 @@ int run(int argc, char** argv) {
   record->add_option("--tools", re.tools, "Comma-separated .rom files to track as tools");
   record->add_option("--output", re.output, "Recording file")->required();
   record->add_option("--seed", re.seed, "Emulator seed (--device sim)");
+
+  CalibrateOptions ca;
+  auto* calibrate_cmd = cli.add_subcommand(
+      "calibrate", "Anatomical calibration (CAST) from a static trial and functional trials");
+  calibrate_cmd->add_option("static", ca.static_path, "Static trial (TRC)")->required();
+  calibrate_cmd
+      ->add_option("--markerset", ca.markerset_path,
+                   "Marker set (JSON): carriers with labels, segment, side; landmarks")
+      ->required();
+  calibrate_cmd->add_option("--functional", ca.functional,
+                            "JOINT_SIDE=FILE: hip/shoulder (SCoRE centre) or knee/elbow (SARA "
+                            "axis), e.g. hip_right=circles.trc; repeatable");
+  calibrate_cmd->add_option("--still-mm", ca.still_tolerance_mm,
+                            "Static trial: a still frame keeps every marker within this of its "
+                            "median (default 5)");
+  calibrate_cmd->add_option("--output", ca.output, "CAL.json to write")->required();
+
+  SynthOptions sy;
+  auto* synth_cmd = cli.add_subcommand(
+      "synth", "Trials of a synthetic subject with misaligned carriers (to try calibrate)");
+  synth_cmd->add_option("--joint", sy.joint, "Joint (default knee)");
+  synth_cmd->add_option("--side", sy.side, "right (default) or left");
+  synth_cmd->add_option("--misalign-deg", sy.misalign_deg,
+                        "Carrier misalignment: 0.5-1.5x this, random axis (default 25)");
+  synth_cmd->add_option("--noise-mm", sy.noise_mm, "Marker noise, 3D RMS mm (default 0.25)");
+  synth_cmd->add_option("--seconds", sy.seconds, "Motion trial length (default 16)")
+      ->check(CLI::Range(1.0, 3600.0));
+  synth_cmd->add_flag("--functional", sy.functional,
+                      "Write a functional trial instead of the joint centre as a landmark");
+  synth_cmd->add_option("--seed", sy.seed, "Random seed (default 1)");
+  synth_cmd->add_option("--output-dir", sy.output_dir, "Folder to write into")->required();
 
   ExportOptions ex;
   auto* exporter =
@@ -201,6 +270,8 @@ int run(int argc, char** argv) {
   if (*measure) return runMeasure(me);
   if (*record) return runRecord(re);
   if (*exporter) return runExport(ex);
+  if (*calibrate_cmd) return runCalibrate(ca);
+  if (*synth_cmd) return runSynth(sy);
   if (*make_rom) return runMakeRom(mr);
   if (*simulator) {
     if (!si.pty && si.tcp.empty() && tcp->count() == 0) {

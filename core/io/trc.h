@@ -1,6 +1,7 @@
 #pragma once
 // TRC marker files (OpenSim's format): tab separated, five header lines, then
-// "Frame#<TAB>Time<TAB>X1<TAB>Y1<TAB>Z1…" rows; empty cells mark a missing sample.
+// "Frame#<TAB>Time<TAB>X1<TAB>Y1<TAB>Z1…" rows; empty cells, NaN and a sample of exactly
+// 0 0 0 (what converters that ignore the C3D residual write) mark a missing sample.
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -19,6 +20,7 @@ struct TrcData {
   std::vector<long> frame_numbers;  // one per frame
   std::vector<double> times_s;      // one per frame
   std::vector<double> coords_mm;    // frame-major: [frame][marker][xyz]; NaN where missing
+  std::size_t zero_gaps = 0;        // samples written as exactly 0 0 0, read as gaps
 
   std::size_t frameCount() const { return times_s.size(); }
   std::size_t markerCount() const { return labels.size(); }

@@ -361,6 +361,11 @@ class TrcParser {
         fail("marker " + inQuotes(data_.labels[m]) + " has only some of X/Y/Z (" + which +
              (n_missing == 1 ? " is" : " are") + " empty); a missing sample needs all three empty");
       }
+      // exactly (0, 0, 0) is how converters that drop the C3D residual write a gap
+      if (n_missing == 0 && xyz[0] == 0 && xyz[1] == 0 && xyz[2] == 0) {
+        xyz[0] = xyz[1] = xyz[2] = kNaN;
+        ++data_.zero_gaps;
+      }
       data_.coords_mm.insert(data_.coords_mm.end(), xyz, xyz + 3);
     }
     data_.frame_numbers.push_back(frame);

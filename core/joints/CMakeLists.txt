@@ -1,3 +1,3 @@
 romscope_library(joints
-  SOURCES catalogue.cpp
+  SOURCES catalogue.cpp segment.cpp landmark.cpp
   DEPS romscope::geometry)

@@ -1,14 +1,10 @@
 #include "core/measure/accuracy_study.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 
-#include <Eigen/Geometry>
-
-#include "core/geometry/rotation.h"
-#include "core/geometry/uncertainty.h"
-#include "core/measure/pipeline.h"
+#include "core/measure/accuracy_trial.h"
 
 namespace romscope {
 namespace {
@@ -22,141 +18,143 @@ struct GroupSpec {
 };
 
 // Clinical ranges: elbow/knee flexion to 150°, shoulder abduction to 180°, rotation ±80°.
-constexpr GroupSpec kGroups[3] = {
+constexpr GroupSpec kGroups[4] = {
     {"A", "flexion/extension (Z, angle 1)", 2, 0, 15, 150},
     {"B", "abduction/adduction (X, angle 3)", 0, 2, 18, 180},
     {"C", "internal/external rotation (Y, angle 2)", 1, 1, -80, 80},
+    {"D", "flexion, carrier strapped off the axis (Z, angle 1)", 2, 0, 15, 150},
 };
-
-double wrap180(double deg) {
-  return deg - 360.0 * std::round(deg / 360.0);
-}
 
 double targetAngle(const GroupSpec& g, int trial, int trials) {
   if (trials == 1) return g.to_deg;
   return g.from_deg + (g.to_deg - g.from_deg) * trial / (trials - 1);
 }
 
-void summarise(const std::vector<double>& abs_errors, SolverErrors* out) {
+ErrorStats summarise(const std::vector<double>& abs_errors) {
+  ErrorStats out;
   const double n = static_cast<double>(abs_errors.size());
-  double sum = 0, max = 0;
-  for (double e : abs_errors) sum += e, max = std::max(max, e);
-  out->mean_deg = sum / n;
+  double sum = 0;
+  for (double e : abs_errors) sum += e, out.max_deg = std::max(out.max_deg, e);
+  out.mean_deg = sum / n;
   double ss = 0;
-  for (double e : abs_errors) ss += (e - out->mean_deg) * (e - out->mean_deg);
-  out->variance_deg2 = n > 1 ? ss / (n - 1) : 0.0;
-  out->max_deg = max;
+  for (double e : abs_errors) ss += (e - out.mean_deg) * (e - out.mean_deg);
+  out.variance_deg2 = n > 1 ? ss / (n - 1) : 0.0;
+  return out;
 }
 
-// Marker positions of the phantom with its carrier frame at world rotation C and origin o.
-void place(const CarrierDefinition& def, const Eigen::Matrix3d& F, const Eigen::Matrix3d& C,
-           const Eigen::Vector3d& origin, std::normal_distribution<double>& noise,
-           std::mt19937& rng, CarrierObservation* obs) {
-  // world = C·Fᵀ·(m − m1) + origin: the definition frame F maps onto C
-  const Eigen::Matrix3d W = C * F.transpose();
-  obs->count = static_cast<int>(def.markers_mm.size());
-  for (std::size_t i = 0; i < def.markers_mm.size(); ++i) {
-    obs->position_mm[i] = W * (def.markers_mm[i] - def.markers_mm[0]) + origin +
-                          Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
-    obs->visible[i] = true;
+ReadingErrors readingErrors(const std::vector<AccuracyTrial>& trials, int driven, bool window) {
+  std::vector<double> d, x;
+  for (const auto& t : trials) {
+    const Eigen::Vector3d& e = window ? t.window_error_deg : t.frame_error_deg;
+    d.push_back(std::abs(e[driven]));
+    x.push_back(std::max(std::abs(e[(driven + 1) % 3]), std::abs(e[(driven + 2) % 3])));
+  }
+  return {summarise(d), summarise(x)};
+}
+
+std::string describeProtocol(const AccuracyConfig& c) {
+  char text[700];
+  std::snprintf(
+      text, sizeof text,
+      "set-up %s: carrier \"%s\" (%zu markers), %s fit, single carrier, sequence ZYX (paper "
+      "mode); neutral = mean of a %.2f s still window at %.0f Hz; each reading scored as its "
+      "first frame and as the window mean; protractor axis off the carrier axis by a random "
+      "0-%.1f deg per trial, hinge 100 mm from the carrier; groups A-C read with calibration "
+      "\"%s\"; group D strapped %.0f deg off, pointer landmarks %.1f mm RMS per point",
+      c.setup.c_str(), c.phantom.name.c_str(), c.phantom.markers_mm.size(),
+      c.solver == FitSolver::GaussNewton ? "Gauss-Newton" : "closed-form", c.window_s, c.rate_hz,
+      c.max_misalignment_deg, calibrationName(c.calibration), c.strap_offset_deg,
+      c.pointer_rms3d_mm);
+  return text;
+}
+
+// One group (or, for D, one group per calibration) over every trial.
+void runGroup(const AccuracyConfig& cfg, int g, std::span<const AccuracyCalibration> cals,
+              AccuracyReport* report) {
+  const GroupSpec& spec = kGroups[g];
+  std::vector<AccuracyGroup> out(cals.size());
+  std::vector<double> pred(cals.size()), obs(cals.size());
+  long frames = 0;
+  for (int t = 0; t < cfg.trials_per_group; ++t) {
+    accuracy::TrialSpec ts{spec.axis, spec.angle_index, targetAngle(spec, t, cfg.trials_per_group),
+                           g == 3 ? cfg.strap_offset_deg : cfg.max_misalignment_deg, g != 3};
+    // one stream per (seed, group, trial): a trial's scene does not depend on the others
+    std::seed_seq seq{cfg.seed, static_cast<std::uint32_t>(g), static_cast<std::uint32_t>(t)};
+    std::seed_seq cal_seq{cfg.seed, static_cast<std::uint32_t>(g), static_cast<std::uint32_t>(t),
+                          0xCA1u};
+    std::mt19937 rng(seq), cal_rng(cal_seq);
+    const auto o = accuracy::runTrial(cfg, ts, cals, rng, cal_rng);
+    for (std::size_t k = 0; k < cals.size(); ++k) {
+      out[k].trials.push_back(o.trials[k]);
+      pred[k] += o.predicted_var[k];
+      obs[k] += o.observed_var[k];
+    }
+    frames += o.frames;
+  }
+  for (std::size_t k = 0; k < cals.size(); ++k) {
+    AccuracyGroup& grp = out[k];
+    grp.name = spec.name;
+    grp.motion = spec.motion;
+    grp.angle_index = spec.angle_index;
+    grp.calibration = cals[k];
+    grp.single_frame = readingErrors(grp.trials, spec.angle_index, false);
+    grp.window = readingErrors(grp.trials, spec.angle_index, true);
+    grp.predicted_frame_sd_deg = std::sqrt(pred[k] / static_cast<double>(frames));
+    grp.observed_frame_sd_deg = std::sqrt(obs[k] / static_cast<double>(frames));
+    for (const auto& t : grp.trials)
+      grp.max_calibration_axis_error_deg =
+          std::max(grp.max_calibration_axis_error_deg, t.calibration_axis_error_deg);
+    report->groups.push_back(std::move(grp));
   }
 }
 
 }  // namespace
 
-CarrierDefinition AccuracyConfig::defaultPhantom() {
-  // NDI passive tool 8700339 marker layout (mm), as on the seed paper's phantom
-  return {"phantom", {{0, 0, 0}, {0, 28.59, 41.02}, {0, 0, 88.0}, {0, -44.32, 40.45}}};
+const char* calibrationName(AccuracyCalibration c) {
+  switch (c) {
+    case AccuracyCalibration::Landmarks:
+      return "landmarks";
+    case AccuracyCalibration::Functional:
+      return "functional";
+    default:
+      return "none";
+  }
+}
+
+CarrierDefinition AccuracyConfig::ndiFourMarker() {
+  // NDI passive tool 8700339 marker layout (mm), from its .rom file (ndi-combined-api.md)
+  return {"ndi-8700339", {{0, 0, 0}, {0, 28.59, 41.02}, {0, 0, 88.0}, {0, -44.32, 40.45}}};
+}
+
+CarrierDefinition AccuracyConfig::paperTriangle() {
+  // The paper's carriers hold three passive spheres; their geometry is not documented. Assumed:
+  // a scalene triangle with sides 80, 59 and 74 mm (distinct by > 5 mm, as NDI tools need).
+  return {"paper-triangle", {{0, 0, 0}, {80, 0, 0}, {28, 52, 0}}};
+}
+
+AccuracyConfig AccuracyConfig::paperSetup() {
+  AccuracyConfig c;
+  c.setup = "paper";
+  c.phantom = paperTriangle();
+  c.solver = FitSolver::GaussNewton;
+  c.calibration = AccuracyCalibration::None;
+  return c;
+}
+
+AccuracyConfig AccuracyConfig::recommendedSetup() {
+  return AccuracyConfig{};
 }
 
 AccuracyReport runAccuracyStudy(const AccuracyConfig& cfg) {
   AccuracyReport report;
   report.config = cfg;
-  const double sigma = cfg.noise_rms3d_mm / std::sqrt(3.0);
-  char model[256];
-  std::snprintf(model, sizeof model,
-                "isotropic Gaussian white noise on every marker coordinate, %.3f mm 3D RMS per "
-                "marker per frame (sigma %.4f mm per axis), independent between markers and frames",
-                cfg.noise_rms3d_mm, sigma);
-  report.noise_model = model;
-
-  std::mt19937 rng(cfg.seed);
-  std::normal_distribution<double> noise(0.0, sigma);
-  const int window = std::max(1, static_cast<int>(std::lround(cfg.rate_hz * cfg.window_s)));
-  const Eigen::Matrix3d F = *carrierFrame(cfg.phantom.markers_mm);
-  // the protractor stands in the Polaris Spectra volume, tilted toward the camera
-  const Eigen::Matrix3d mount =
-      Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 0.5).normalized()).matrix();
-  const Eigen::Vector3d origin(30, -60, -1400);
-
-  PipelineConfig pc;
-  pc.sequence = *parseEulerSequence("ZYX");
-  pc.distal = cfg.phantom;
-  pc.marker_sigma_mm = sigma;
-  PipelineConfig pg = pc;
-  pg.solver = FitSolver::GaussNewton;
-
-  for (int g = 0; g < 3; ++g) {
-    const GroupSpec& spec = kGroups[g];
-    AccuracyGroup& out = report.groups[static_cast<std::size_t>(g)];
-    out.name = spec.name;
-    out.motion = spec.motion;
-    out.angle_index = spec.angle_index;
-    std::vector<double> err_cf, err_gn;
-    double pred_var_sum = 0, obs_var_sum = 0, reading_var_sum = 0;
-    long frames = 0;
-    for (int t = 0; t < cfg.trials_per_group; ++t) {
-      const double target = targetAngle(spec, t, cfg.trials_per_group);
-      MeasurementPipeline closed(pc), gauss(pg);
-      CarrierObservation obs;
-      closed.beginNeutral();
-      gauss.beginNeutral();
-      for (int k = 0; k < window; ++k) {
-        place(cfg.phantom, F, mount, origin, noise, rng, &obs);
-        closed.addNeutral(obs);
-        gauss.addNeutral(obs);
-      }
-      closed.finishNeutral();
-      gauss.finishNeutral();
-      const Eigen::Matrix3d turned = mount * axisRotation(spec.axis, target * kRadPerDeg);
-      double sum_cf = 0, sum_gn = 0, pred_var = 0;
-      for (int k = 0; k < window; ++k) {
-        place(cfg.phantom, F, turned, origin, noise, rng, &obs);
-        const AngleFrame a = closed.process(obs, nullptr);
-        const AngleFrame b = gauss.process(obs, nullptr);
-        // angles are circular: average the wrapped difference from the target (±180° safe)
-        const double va = target + wrap180(a.raw_deg[spec.angle_index] - target);
-        const double vb = target + wrap180(b.raw_deg[spec.angle_index] - target);
-        sum_cf += va;
-        sum_gn += vb;
-        const double sd = a.raw_sd_deg[spec.angle_index];
-        pred_var += sd * sd;
-        obs_var_sum += (va - target) * (va - target);
-        out.max_solver_difference_deg = std::max(out.max_solver_difference_deg, std::abs(va - vb));
-        ++frames;
-      }
-      pred_var_sum += pred_var;
-      // a reading averages the window: its variance is the current-frame part / N plus the
-      // neutral part (already averaged); the pipeline's SD holds both, so split them here
-      const double neutral_var = [&] {
-        const Eigen::Matrix3d cov = closed.neutralDistal().covariance;
-        const auto R = axisRotation(spec.axis, target * kRadPerDeg);
-        const auto e = decomposeEuler(R, closed.sequence());
-        const double sd =
-            eulerAngleSd(closed.sequence(), e.rad, R.transpose() * cov * R)[spec.angle_index];
-        return sd * sd;
-      }();
-      reading_var_sum += (pred_var / window - neutral_var) / window + neutral_var;
-      const AccuracyTrial trial{target, sum_cf / window, sum_gn / window};
-      out.trials.push_back(trial);
-      err_cf.push_back(std::abs(trial.closed_form_deg - target));
-      err_gn.push_back(std::abs(trial.gauss_newton_deg - target));
-    }
-    summarise(err_cf, &out.closed_form);
-    summarise(err_gn, &out.gauss_newton);
-    out.predicted_frame_sd_deg = std::sqrt(pred_var_sum / static_cast<double>(frames));
-    out.observed_frame_sd_deg = std::sqrt(obs_var_sum / static_cast<double>(frames));
-    out.predicted_reading_sd_deg = std::sqrt(reading_var_sum / cfg.trials_per_group);
+  report.noise_model = cfg.noise.describe();
+  report.protocol = describeProtocol(cfg);
+  for (int g = 0; g < 3; ++g) runGroup(cfg, g, std::span(&cfg.calibration, 1), &report);
+  if (cfg.group_d) {
+    constexpr AccuracyCalibration all[3] = {
+        AccuracyCalibration::None, AccuracyCalibration::Landmarks, AccuracyCalibration::Functional};
+    runGroup(cfg, 3, all, &report);
   }
   return report;
 }

@@ -30,6 +30,7 @@ std::vector<std::string> AngleCsvWriter::columns() const {
     c.push_back("residual_proximal_mm");
     c.push_back("visible_proximal");
   }
+  c.push_back("invalid_reason");
   return c;
 }
 
@@ -80,6 +81,8 @@ void AngleCsvWriter::writeRow(long frame, double time_s, const AngleFrame& a) {
     buffer_ += ',';
     buffer_.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, a.visible_proximal).ptr);
   }
+  buffer_ += ',';
+  buffer_ += invalidReasonName(a.reason);
   buffer_ += '\n';
   if (buffer_.size() > (1 << 20) - 4096) flush();
 }

@@ -33,9 +33,55 @@ MeasurementPipeline::MeasurementPipeline(PipelineConfig config) : config_(std::m
     const auto frame = carrierFrame(d.markers_mm);
     if (!frame)
       throw std::invalid_argument("carrier \"" + d.name + "\": first three markers are collinear");
-    models_[static_cast<std::size_t>(k)].def = d;
-    models_[static_cast<std::size_t>(k)].frame_in_model = *frame;
+    CarrierModel& m = models_[static_cast<std::size_t>(k)];
+    m.def = d;
+    m.frame_in_model = *frame;
+    for (std::size_t i = 0; i < d.markers_mm.size(); ++i)
+      for (std::size_t j = 0; j < d.markers_mm.size(); ++j)
+        m.distance_mm[i][j] = (d.markers_mm[i] - d.markers_mm[j]).norm();
   }
+}
+
+const char* invalidReasonName(InvalidReason reason) {
+  switch (reason) {
+    case InvalidReason::None:
+      return "";
+    case InvalidReason::Occluded:
+      return "occluded";
+    case InvalidReason::IllConditioned:
+      return "ill_conditioned";
+    case InvalidReason::Residual:
+      return "residual";
+    case InvalidReason::Distance:
+      return "distance";
+    case InvalidReason::NoNeutral:
+      return "no_neutral";
+    case InvalidReason::Gimbal:
+      return "gimbal";
+  }
+  return "";
+}
+
+InvalidReason MeasurementPipeline::gateVerdict(int which, const CarrierObservation& obs,
+                                               const CarrierPose& pose) const {
+  if (pose.visible < 3) return InvalidReason::Occluded;
+  if (!pose.valid) return InvalidReason::IllConditioned;
+  if (!config_.gate) return InvalidReason::None;
+  if (pose.rms_mm > config_.gate->max_residual_mm) return InvalidReason::Residual;
+  const CarrierModel& m = models_[static_cast<std::size_t>(which)];
+  const int n = std::min<int>(obs.count, static_cast<int>(m.def.markers_mm.size()));
+  for (int i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!obs.visible[ui] || !obs.position_mm[ui].allFinite()) continue;
+    for (int j = i + 1; j < n; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (!obs.visible[uj] || !obs.position_mm[uj].allFinite()) continue;
+      const double d = (obs.position_mm[ui] - obs.position_mm[uj]).norm();
+      if (std::abs(d - m.distance_mm[ui][uj]) > config_.gate->max_distance_error_mm)
+        return InvalidReason::Distance;
+    }
+  }
+  return InvalidReason::None;
 }
 
 unsigned MeasurementPipeline::visibilityMask(const CarrierObservation& obs) const {
@@ -132,12 +178,21 @@ bool MeasurementPipeline::finishNeutral() {
 
 std::optional<Eigen::Matrix3d> MeasurementPipeline::jointRotation(const CarrierPose& d,
                                                                   const CarrierPose* p) const {
-  if (!hasNeutral() || !d.valid) return std::nullopt;
-  if (!twoCarrier()) return neutral_distal_.frame.transpose() * d.frame;  // C0ᵀ·C(t)
-  if (!p || !p->valid) return std::nullopt;
-  // (Cp0ᵀ·Cd0)ᵀ·(Cp(t)ᵀ·Cd(t))
-  return (neutral_proximal_.frame.transpose() * neutral_distal_.frame).transpose() *
-         (p->frame.transpose() * d.frame);
+  if ((needsNeutral() && !hasNeutral()) || !d.valid) return std::nullopt;
+  Eigen::Matrix3d R;
+  if (!twoCarrier()) {
+    R = neutral_distal_.frame.transpose() * d.frame;  // C0ᵀ·C(t)
+  } else {
+    if (!p || !p->valid) return std::nullopt;
+    R = p->frame.transpose() * d.frame;  // Cp(t)ᵀ·Cd(t)
+    if (needsNeutral())                  // (Cp0ᵀ·Cd0)ᵀ·(Cp(t)ᵀ·Cd(t))
+      R = (neutral_proximal_.frame.transpose() * neutral_distal_.frame).transpose() * R;
+  }
+  if (!config_.anatomy) return R;
+  const AnatomicalAlignment& a = *config_.anatomy;
+  // anatomical zero: (Cp·Ap)ᵀ·(Cd·Ad); neutral-relative: the same rotation about anatomical axes
+  return needsNeutral() ? Eigen::Matrix3d(a.distal.transpose() * R * a.distal)
+                        : Eigen::Matrix3d(a.proximal.transpose() * R * a.distal);
 }
 
 AngleFrame MeasurementPipeline::process(const CarrierObservation& distal,
@@ -148,24 +203,39 @@ AngleFrame MeasurementPipeline::process(const CarrierObservation& distal,
   out.visible_distal = d.visible;
   out.residual_distal_mm = d.rms_mm;
   out.ill_conditioned = d.visible >= 3 && !d.valid;
+  out.reason = gateVerdict(0, distal, d);
   CarrierPose p;
-  if (twoCarrier() && proximal) {
-    p = solve(1, *proximal);
-    out.visible_proximal = p.visible;
-    out.residual_proximal_mm = p.rms_mm;
-    out.ill_conditioned = out.ill_conditioned || (p.visible >= 3 && !p.valid);
+  if (twoCarrier()) {
+    if (proximal) {
+      p = solve(1, *proximal);
+      out.visible_proximal = p.visible;
+      out.residual_proximal_mm = p.rms_mm;
+      out.ill_conditioned = out.ill_conditioned || (p.visible >= 3 && !p.valid);
+    }
+    if (out.reason == InvalidReason::None)
+      out.reason = proximal ? gateVerdict(1, *proximal, p) : InvalidReason::Occluded;
   }
+  if (out.reason == InvalidReason::None && needsNeutral() && !hasNeutral())
+    out.reason = InvalidReason::NoNeutral;
+  if (out.reason != InvalidReason::None) return out;
   const auto R = jointRotation(d, twoCarrier() ? &p : nullptr);
   if (!R) return out;
 
-  // body-frame covariance of the joint rotation (first order, see uncertainty.h)
+  // body-frame covariance of the joint rotation (first order, see uncertainty.h), in the distal
+  // carrier's frame; a neutral adds its own uncertainty
+  const Eigen::Matrix3d Rc =
+      config_.anatomy
+          ? Eigen::Matrix3d(config_.anatomy->distal * *R * config_.anatomy->distal.transpose())
+          : *R;  // the carrier-frame rotation (neutral path)
   Eigen::Matrix3d cov = carrierCovariance(0, visibilityMask(distal));
-  cov += R->transpose() * neutral_distal_.covariance * *R;
+  if (needsNeutral()) cov += Rc.transpose() * neutral_distal_.covariance * Rc;
   if (twoCarrier()) {
     const Eigen::Matrix3d Y = p.frame.transpose() * d.frame;  // Cp(t)ᵀ·Cd(t)
-    cov += Y.transpose() *
-           (carrierCovariance(1, visibilityMask(*proximal)) + neutral_proximal_.covariance) * Y;
+    Eigen::Matrix3d prox = carrierCovariance(1, visibilityMask(*proximal));
+    if (needsNeutral()) prox += neutral_proximal_.covariance;
+    cov += Y.transpose() * prox * Y;
   }
+  if (config_.anatomy) cov = config_.anatomy->distal.transpose() * cov * config_.anatomy->distal;
 
   const bool mirror = config_.preset && config_.preset->mirror;
   const Eigen::Matrix3d Rd = mirror ? presetRotation(*config_.preset, *R) : *R;
@@ -175,6 +245,7 @@ AngleFrame MeasurementPipeline::process(const CarrierObservation& distal,
   out.gimbal_lock = e.gimbal_lock;
   out.gimbal_margin_deg = e.singularity_margin_rad * kDegPerRad;
   out.valid = true;
+  if (e.gimbal_lock) out.reason = InvalidReason::Gimbal;
 
   const auto angle_cov = eulerAngleCovariance(sequence_, e.rad, cov);
   const double inf = std::numeric_limits<double>::infinity();

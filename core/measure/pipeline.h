@@ -3,6 +3,7 @@
 // configure → capture neutral → per frame: carrier poses → joint rotation → Euler angles,
 // clinical angles, validity, gimbal flag, residuals, predicted uncertainty → ROM capture.
 #include <array>
+#include <cstdint>
 #include <optional>
 
 #include <Eigen/Core>
@@ -16,6 +17,23 @@
 
 namespace romscope {
 
+// From an anatomical calibration (CAST): each segment's anatomical axes in its carrier's frame
+// (carrierFrame() of the definition, origin marker 1). The joint rotation is then taken between
+// anatomical frames: R = (Cp·Ap)ᵀ·(Cd·Ad).
+struct AnatomicalAlignment {
+  Eigen::Matrix3d distal = Eigen::Matrix3d::Identity();    // R_AF^TF of the distal segment
+  Eigen::Matrix3d proximal = Eigen::Matrix3d::Identity();  // R_AF^TF of the proximal segment
+  // true: zero = anatomical frames aligned (a straight knee reads 0°), no neutral is needed;
+  // false: zero = the neutral (static) pose, read about the anatomical axes.
+  bool anatomical_zero = true;
+};
+
+// Frames whose carriers do not fit their definition are invalid (design: "trust every frame").
+struct FrameGate {
+  double max_residual_mm = 2.0;        // rigid-fit RMS residual of any carrier
+  double max_distance_error_mm = 3.0;  // largest inter-marker distance error against the definition
+};
+
 struct PipelineConfig {
   EulerSequence sequence;                     // used when no preset is given
   std::optional<JointPreset> preset;          // joint/side: sequence, mirroring, clinical names
@@ -23,8 +41,23 @@ struct PipelineConfig {
   std::optional<CarrierDefinition> proximal;  // set: two-carrier mode; unset: single-carrier
   FitSolver solver = FitSolver::ClosedForm;
   double marker_sigma_mm = perAxisSigmaDefault();  // per-axis noise for predicted uncertainty
+  std::optional<AnatomicalAlignment> anatomy;      // set: angles between anatomical frames
+  std::optional<FrameGate> gate;                   // set: residual / distance gate per carrier
   static double perAxisSigmaDefault() { return 0.25 / 1.7320508075688772; }  // 0.25 mm 3D RMS
 };
+
+// Why a frame is invalid (the angle CSV's invalid_reason column). Gimbal is the one reason on a
+// valid frame: the sequence is singular there and a3 was set to 0.
+enum class InvalidReason : std::uint8_t {
+  None,
+  Occluded,        // a carrier has fewer than 3 visible markers
+  IllConditioned,  // a carrier's visible markers are near collinear
+  Residual,        // a carrier's fit residual is over the gate
+  Distance,        // an inter-marker distance differs from the definition by more than the gate
+  NoNeutral,       // the reading is relative to a neutral that was never captured
+  Gimbal,          // valid, but at gimbal lock
+};
+const char* invalidReasonName(InvalidReason reason);  // "", "occluded", "residual", …
 
 // One processed frame; a fixed-size record on the hot path.
 struct AngleFrame {
@@ -41,6 +74,7 @@ struct AngleFrame {
   bool valid = false;  // every carrier has ≥ 3 markers and a neutral exists
   bool gimbal_lock = false;
   bool ill_conditioned = false;  // a carrier's visible markers are near collinear
+  InvalidReason reason = InvalidReason::None;
 };
 static_assert(sizeof(AngleFrame) <= 256, "AngleFrame is a hot-path record");
 
@@ -65,6 +99,10 @@ class MeasurementPipeline {
   const NeutralPose& neutralDistal() const { return neutral_distal_; }
   const NeutralPose& neutralProximal() const { return neutral_proximal_; }
   bool hasNeutral() const { return neutral_distal_.valid(); }
+  // Whether readings need a neutral: not two calibrated carriers read from the anatomical zero.
+  bool needsNeutral() const {
+    return !(twoCarrier() && config_.anatomy && config_.anatomy->anatomical_zero);
+  }
 
   // One frame. Valid frames also update the ROM capture.
   AngleFrame process(const CarrierObservation& distal, const CarrierObservation* proximal,
@@ -84,8 +122,12 @@ class MeasurementPipeline {
     mutable std::array<Eigen::Matrix3d, 1 << kMaxCarrierMarkers> covariance{};
     mutable std::array<bool, 1 << kMaxCarrierMarkers> cached{};
     mutable std::array<double, 1 << kMaxCarrierMarkers> conditioning{};
+    std::array<std::array<double, kMaxCarrierMarkers>, kMaxCarrierMarkers> distance_mm{};
   };
   CarrierPose solve(int which, const CarrierObservation& obs) const;
+  // The gate's verdict on a solved pose (None when it passes or no gate is set).
+  InvalidReason gateVerdict(int which, const CarrierObservation& obs,
+                            const CarrierPose& pose) const;
   const Eigen::Matrix3d& carrierCovariance(int which, unsigned mask) const;
   unsigned visibilityMask(const CarrierObservation& obs) const;
 

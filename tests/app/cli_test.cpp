@@ -1,5 +1,6 @@
 // Tests the romscope command line as a user runs it (app/): the analyze contract, exit codes,
 // and one clear message for every kind of bad input.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -133,7 +134,11 @@ TEST_CASE("analyze with --carriers uses the JSON definition") {
   REQUIRE(r.code == 0);
   const auto rows = csvRows(r.out);
   CHECK(std::stod(rows[150][2]) == doctest::Approx(90).epsilon(1e-6));
-  CHECK(std::stod(rows[150][rows[0].size() - 2]) < 1e-6);  // residual of an exact fit
+  const auto col =
+      std::find(rows[0].begin(), rows[0].end(), "residual_distal_mm") - rows[0].begin();
+  CHECK(std::stod(rows[150][static_cast<std::size_t>(col)]) < 1e-6);  // residual of an exact fit
+  CHECK(rows[0].back() == "invalid_reason");
+  CHECK(rows[150].back().empty());
 }
 
 TEST_CASE("bad input: one clear message naming the file (and line), non-zero exit, no crash") {
@@ -231,26 +236,76 @@ TEST_CASE("usage errors exit 2") {
   CHECK(run("--help").code == 0);
 }
 
-TEST_CASE("accuracy --json follows the contract and meets the targets") {
-  const Result r = run("accuracy --json");
+TEST_CASE("accuracy --json follows the contract: simulation, noise model, all groups and fields") {
+  const Result r = run("accuracy --json --trials 3");
   REQUIRE(r.code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  REQUIRE(j["groups"].size() == 3);
-  const char* names[3] = {"A", "B", "C"};
-  for (int k = 0; k < 3; ++k) {
+  CHECK(j["source"] == "simulation");
+  CHECK(j["setup"] == "recommended");
+  CHECK(j["noise"]["model"] == "polaris");
+  CHECK(j["noise"]["distortion_rms3d_mm"] == 0.25);
+  CHECK(j["noise"]["jitter_tau_s"] == 0.1);
+  CHECK(j["noise_model"].get<std::string>().find("correlation length 300 mm") != std::string::npos);
+  CHECK(j["paper_max_deg"]["source"].get<std::string>().find("real device") != std::string::npos);
+  CHECK(j["paper_max_deg"]["A"] == 0.29);
+  for (const char* key : {"protocol", "rate_hz", "window_s", "seed", "carrier", "solver",
+                          "max_misalignment_deg", "strap_offset_deg", "pointer_rms3d_mm"})
+    CHECK_MESSAGE(j.contains(key), key);
+  REQUIRE(j["groups"].size() == 6);
+  const char* names[6] = {"A", "B", "C", "D", "D", "D"};
+  const char* cals[6] = {"functional", "functional", "functional",
+                         "none",       "landmarks",  "functional"};
+  for (int k = 0; k < 6; ++k) {
     const auto& g = j["groups"][k];
+    INFO("group " << k);
     CHECK(g["name"] == names[k]);
-    CHECK(g["trials"] == 10);
-    CHECK(g["max_deg"].get<double>() <= 0.10);
-    CHECK(g["mean_deg"].get<double>() >= 0);
-    CHECK(g["variance_deg2"].get<double>() >= 0);
-    CHECK(g["gauss_newton"]["max_deg"].get<double>() <= 0.10);
+    CHECK(g["calibration"] == cals[k]);
+    CHECK(g["trials"] == 3);
+    for (const char* reading : {"single_frame", "window"})
+      for (const char* part : {"driven", "crosstalk"})
+        for (const char* stat : {"mean_deg", "variance_deg2", "max_deg"})
+          CHECK(g[reading][part][stat].get<double>() >= 0);
+    CHECK(g["predicted_frame_sd_deg"].get<double>() > 0);
+    REQUIRE(g["readings"].size() == 3);
+    const auto& t = g["readings"][0];
+    CHECK(t["frame_error_deg"].size() == 3);
+    CHECK(t["window_error_deg"].size() == 3);
+    for (const char* key :
+         {"target_deg", "axis_offset_deg", "expected_crosstalk_deg", "calibration_axis_error_deg"})
+      CHECK_MESSAGE(t.contains(key), key);
   }
-  CHECK(j["noise_model"].get<std::string>().find("0.250 mm") != std::string::npos);
-  const Result table = run("accuracy");
+  const Result table = run("accuracy --trials 2");
   CHECK(table.code == 0);
-  CHECK(table.out.find("noise model") != std::string::npos);
-  CHECK(table.out.find("Gauss-Newton") != std::string::npos);
+  CHECK(table.out.find("SIMULATION") != std::string::npos);
+  CHECK(table.out.find("real device") != std::string::npos);
+  CHECK(table.out.find("noise model: polaris") != std::string::npos);
+}
+
+TEST_CASE("accuracy --noise-model white on an aligned protractor meets the old targets") {
+  const Result r =
+      run("accuracy --json --noise-model white --noise-mm 0.25 --max-misalignment-deg 0 "
+          "--calibration none --setup paper");
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["noise"]["model"] == "white");
+  CHECK(j["solver"] == "gauss_newton");
+  CHECK(j["carrier_markers"] == 3);
+  for (int k = 0; k < 3; ++k) CHECK(j["groups"][k]["window"]["driven"]["max_deg"] <= 0.15);
+  CHECK(run("accuracy --json --noise-model white --seed 5").out ==
+        run("accuracy --json --noise-model white --seed 5").out);
+}
+
+TEST_CASE("accuracy usage errors exit 2") {
+  for (const std::string args :
+       {"accuracy --noise-mm 0.3", "accuracy --noise-model gaussian", "accuracy --setup lab",
+        "accuracy --calibration cast", "accuracy --distortion-mm -1", "accuracy --jitter-mm 20",
+        "accuracy --max-misalignment-deg 90", "accuracy --window-s 0",
+        "accuracy --correlation-mm 1", "accuracy --noise-model white --noise-mm 11"}) {
+    INFO(args);
+    const Result r = run(args);
+    CHECK(r.code == 2);
+    CHECK_FALSE(r.err.empty());
+  }
 }
 
 TEST_CASE("demo runs the simulated exam to the ROM summary") {

@@ -44,6 +44,7 @@ std::vector<std::vector<std::string>> rows(const std::string& csv) {
     std::stringstream ls(line);
     std::string c;
     while (std::getline(ls, c, ',')) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();  // an empty last cell
     out.push_back(cells);
   }
   return out;
