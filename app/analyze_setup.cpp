@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/calibrated_setup.h"
 #include "core/calibration/calibration_error.h"
-#include "core/calibration/calibration_file.h"
 #include "core/io/input_error.h"
-#include "core/measure/calibrated.h"
 
 namespace romscope::app {
 namespace {
@@ -41,17 +40,6 @@ CarrierDefinition layoutFromWindow(const TrcData& trc, const std::string& name,
   return def;
 }
 
-// Observations of a carrier at its static pose: its layout placed by the calibration.
-CarrierObservation staticObservation(const SegmentCalibration& s) {
-  CarrierObservation obs;
-  obs.count = static_cast<int>(s.layout.markers_mm.size());
-  for (std::size_t i = 0; i < s.layout.markers_mm.size(); ++i) {
-    obs.visible[i] = true;
-    obs.position_mm[i] = s.static_pose.toParent(s.layout.markers_mm[i]);
-  }
-  return obs;
-}
-
 AnalyzeSetup calibratedSetup(const AnalyzeOptions& o, const TrcData& trc, const AngleChoice& a) {
   if (!a.preset) throw UsageError("--calibration needs --joint and --side");
   if (!o.distal.empty() || o.proximal)
@@ -61,23 +49,17 @@ AnalyzeSetup calibratedSetup(const AnalyzeOptions& o, const TrcData& trc, const 
   if (o.carriers_path)
     throw UsageError("--calibration carries its own marker set: leave out --markerset");
   if (o.neutral_from) throw UsageError("--neutral-from is for analyses without --calibration");
-  const Calibration cal = loadCalibration(*o.calibration_path);
-  const bool anatomical = o.zero == "anatomical";
-  const CalibratedJoint cj = calibratedJoint(cal, *a.preset, anatomical, o.max_residual_mm);
+  const CalibratedCarriers cc =
+      loadCalibratedCarriers(*o.calibration_path, *a.preset, o.zero, o.max_residual_mm);
   AnalyzeSetup s;
-  s.config = cj.config;
+  s.config = cc.config;
   s.config.solver = FitSolver::ClosedForm;
-  MarkerSetCarrier d{cj.config.distal, cj.distal_labels, {}, {}};
-  MarkerSetCarrier p{*cj.config.proximal, cj.proximal_labels, {}, {}};
+  MarkerSetCarrier d{cc.config.distal, cc.distal_labels, {}, {}};
+  MarkerSetCarrier p{*cc.config.proximal, cc.proximal_labels, {}, {}};
   s.distal_cols = carrierColumns(trc, d, o.trc_path);
   s.proximal_cols = carrierColumns(trc, p, o.trc_path);
-  if (!anatomical)
-    s.calibrated_neutral =
-        std::pair{staticObservation(*cj.distal), staticObservation(*cj.proximal)};
-  s.description = "calibration " + *o.calibration_path + " (" + cj.proximal->carrier + " → " +
-                  cj.distal->carrier + ", " +
-                  (anatomical ? "anatomical zero" : "static-pose zero") + ", gate " +
-                  std::to_string(s.config.gate->max_residual_mm).substr(0, 4) + " mm)";
+  s.calibrated_neutral = cc.static_neutral;
+  s.description = cc.description;
   return s;
 }
 

@@ -13,18 +13,10 @@
 #include "core/io/marker_set.h"
 #include "core/io/sha256.h"
 #include "core/io/trc.h"
+#include "core/io/utc_time.h"
 
 namespace romscope::app {
 namespace {
-
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 // Static and functional trials are TRC files here (C3D comes with the interoperability work;
 // a recording can be exported to TRC with `romscope export`).
@@ -102,7 +94,7 @@ int calibrateCommand(const CalibrateOptions& o) {
   Calibration result = calibrate(in, options);
   result.sources = cal.sources;
   result.software = "romscope " ROMSCOPE_VERSION_STRING;
-  result.created_utc = utcNow();
+  result.created_utc = utcNowIso8601();
   printReport(result);
   writeCalibration(o.output, result);
   std::printf("wrote %s\n", o.output.c_str());

@@ -97,8 +97,25 @@ struct MeasureOptions {
   double replay_speed = 1.0;  // recordings: 1 real time, 0 as fast as possible
   unsigned seed = 1;          // sim
   double noise_mm = 0.25;
+  double misalign_deg = 25;   // sim: carriers strapped on this far off the anatomy (romscope sim)
+  std::optional<std::string> calibration_path;  // CAL.json: carriers, segments, anatomical frames
+  std::string zero = "anatomical";              // anatomical | static (with a calibration)
+  std::optional<double> max_residual_mm;        // the carrier gate (default CAL.json's)
 };
 int runMeasure(const MeasureOptions& options);
+
+// Pivot calibration of a pointer (stylus): its tip in a divot, the pointer rotated about it.
+struct PivotOptions {
+  std::string device;        // PATH, tcp://HOST:PORT, sim, or a recording
+  std::string pointer_path;  // pointer JSON (markers_mm; tip_mm is what this finds)
+  double seconds = 15;
+  std::string output;  // pointer JSON written with the tip
+  std::string tool;    // optional .rom: the Polaris tracks the pointer as a tool
+  double replay_speed = 0;  // recordings: 0 as fast as possible, 1 real time
+  unsigned seed = 1;        // sim
+  double noise_mm = 0.25;   // sim
+};
+int runPivot(const PivotOptions& options);
 
 struct RecordOptions {
   std::string device;
@@ -124,6 +141,8 @@ struct GuiOptions {
   std::string language = "en";  // en | zh
   std::string joint = "elbow";  // the exam it opens on
   std::string side = "right";
+  std::string calibration_path;  // CAL.json: anatomical angles from the start
+  std::string zero = "anatomical";
 };
 int runGui(const GuiOptions& options);
 

@@ -54,6 +54,12 @@ DeviceSource openDevice(const DeviceSpec& spec) {
     emu.exam.proximal = spec.sim_proximal;
     emu.exam.distal = spec.sim_distal;
     emu.exam.seed = spec.seed;
+    emu.exam.misalign_deg = spec.misalign_deg;
+    emu.exam.misalign_seed = spec.seed;
+    emu.exam.pointer = spec.sim_pointer;
+    emu.exam.pointer_tip_mm = spec.sim_pointer_tip_mm;
+    emu.exam.calibration_session = spec.sim_calibration_session;
+    emu.exam.landmark_seed = spec.seed;
     emu.exam.noise_rms3d_mm = spec.noise_mm;
     emu.seed = spec.seed;
     out.emulator = sim::EmulatorServer::startPty(emu);

@@ -3,6 +3,7 @@
 // "sim" (the built-in emulator on a pseudo-terminal, driven exactly like a real tracker), or a
 // romscope recording (FILE.rsrec) replayed through the same door.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,13 @@ struct DeviceSpec {
   Side side = Side::Right;
   CarrierDefinition sim_proximal = ExamConfig::defaultProximalCarrier();
   CarrierDefinition sim_distal = ExamConfig::defaultDistalCarrier();
-  unsigned seed = 1;
+  unsigned seed = 1;        // also draws the carriers' mounting (ExamConfig::misalign_seed)
+  double misalign_deg = 0;  // the carriers strapped on this far off the anatomy (ExamConfig)
+  std::optional<CarrierDefinition> sim_pointer;  // a pointer pivoting in a divot
+  Eigen::Vector3d sim_pointer_tip_mm = Eigen::Vector3d::Zero();
+  // the examiner calibrates with the pointer before the exam (ExamConfig::calibration_session;
+  // without sim_pointer the default stylus, its tip at the origin)
+  bool sim_calibration_session = false;
   double noise_mm = 0.25;
   double replay_speed = 1.0;
 };

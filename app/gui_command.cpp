@@ -16,6 +16,7 @@
 #include "app/gui/app.h"
 #include "app/gui/humanoid_view.h"
 #include "app/gui/window.h"
+#include "core/calibration/calibration_file.h"
 #include "render/gl/gl_context.h"
 
 namespace romscope::app {
@@ -88,6 +89,16 @@ int runGui(const GuiOptions& o) {
   a.language = o.language == "zh" ? Language::Chinese : Language::English;
   a.joint = *joint;
   a.side = *side;
+  if (!o.calibration_path.empty()) {
+    try {
+      a.calibration = std::make_shared<const Calibration>(loadCalibration(o.calibration_path));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "romscope: %s\n", e.what());
+      return kExitData;
+    }
+    a.calibration_path = o.calibration_path;
+    a.anatomical_zero = o.zero == "anatomical";
+  }
   if (o.screenshot.empty()) {
     std::unique_ptr<App> created;
     try {

@@ -29,6 +29,10 @@ int run(int argc, char** argv) {
   cli.add_option("--size", gui_size, "Window or screenshot size WxH (default 1280x720)");
   cli.add_option("--joint", gui.joint, "Joint the visualiser opens on (default elbow)");
   cli.add_option("--side", gui.side, "left or right (default right)");
+  cli.add_option("--calibration", gui.calibration_path,
+                 "CAL.json: the visualiser shows anatomical (ISB) angles from the start");
+  cli.add_option("--zero", gui.zero, "With --calibration: anatomical (default) or static")
+      ->check(CLI::IsMember({"anatomical", "static"}));
   cli.add_option("--lang", gui.language, "Interface language: en (default) or zh (简体中文)")
       ->check(CLI::IsMember({"en", "zh"}));
 
@@ -125,8 +129,19 @@ int run(int argc, char** argv) {
       ->add_option("--device", me.device,
                    "Serial path, tcp://HOST:PORT, sim (built-in emulator) or a recording")
       ->required();
-  measure->add_option("--carriers", me.carriers_path, "Carrier definitions (JSON)")->required();
-  measure->add_option("--distal", me.distal, "Carrier on the moving segment")->required();
+  measure->add_option("--carriers,--markerset", me.carriers_path,
+                      "Carrier definitions or marker set (JSON); not with --calibration");
+  measure->add_option("--distal", me.distal,
+                      "Carrier on the moving segment (required without --calibration)");
+  measure->add_option("--calibration", me.calibration_path,
+                      "CAL.json: angles between anatomical frames; its carriers for --joint");
+  measure->add_option("--zero", me.zero, "With --calibration: anatomical (default) or static")
+      ->check(CLI::IsMember({"anatomical", "static"}));
+  measure->add_option("--max-residual-mm", me.max_residual_mm,
+                      "Carrier fit gate, mm (default: the calibration's)");
+  measure->add_option("--misalign-deg", me.misalign_deg,
+                      "--device sim: carriers strapped on this far off the anatomy (default 25)")
+      ->check(CLI::Range(0.0, 90.0));
   measure->add_option("--proximal", me.proximal,
                       "Carrier on the reference segment (two-carrier mode)");
   auto* mseq = measure->add_option("--sequence", me.sequence, "Euler sequence, e.g. ZYX");
@@ -148,6 +163,25 @@ int run(int argc, char** argv) {
                    "Recordings: 1 = real time (default), 0 = as fast as possible")
       ->check(CLI::Range(0.0, 1000.0));
   measure->add_option("--seed", me.seed, "Emulator seed (--device sim)");
+
+  PivotOptions pv;
+  auto* pivot = cli.add_subcommand(
+      "pivot", "Pivot calibration of a pointer: its tip in a divot while it is rotated");
+  pivot
+      ->add_option("--device", pv.device,
+                   "Serial path, tcp://HOST:PORT, sim (built-in emulator) or a recording")
+      ->required();
+  pivot->add_option("--pointer", pv.pointer_path, "Pointer definition (JSON, markers_mm)")
+      ->required();
+  pivot->add_option("--seconds", pv.seconds, "How long to collect (default 15)")
+      ->check(CLI::Range(0.5, 3600.0));
+  pivot->add_option("--output", pv.output, "Pointer JSON to write, with tip_mm")->required();
+  pivot->add_option("--tool", pv.tool, ".rom file: the Polaris tracks the pointer as a tool");
+  pivot
+      ->add_option("--replay-speed", pv.replay_speed,
+                   "Recordings: 0 = as fast as possible (default), 1 = real time")
+      ->check(CLI::Range(0.0, 1000.0));
+  pivot->add_option("--seed", pv.seed, "Emulator seed (--device sim)");
   mseq->excludes(mjoint);
   mjoint->excludes(mseq);
   mside->needs(mjoint);
@@ -197,7 +231,8 @@ int run(int argc, char** argv) {
       cli.add_subcommand("export", "Label a recording's markers to carriers and write TRC");
   exporter->add_option("file", ex.recording, "Recording")->required();
   exporter->add_option("--trc", ex.trc, "TRC output")->required();
-  exporter->add_option("--carriers", ex.carriers_path, "Carrier definitions (JSON)")->required();
+  exporter->add_option("--carriers,--markerset", ex.carriers_path,
+                       "Carrier definitions or marker set (JSON, with markers_mm)")->required();
 
   MakeRomOptions mr;
   auto* make_rom = cli.add_subcommand(
@@ -237,6 +272,17 @@ int run(int argc, char** argv) {
   simulator->add_option("--stall-ms", si.stall_ms, "Length of a stall (default 200 ms)");
   simulator->add_option("--disconnect-after", si.disconnect_after,
                         "Drop the link this many seconds into tracking");
+  simulator->add_option("--misalign-deg", si.misalign_deg,
+                        "Carriers strapped on 0.5–1.5× this off the anatomy, random axis from "
+                        "--seed (default 25)");
+  simulator->add_option("--write-static", si.write_static,
+                        "Write DIR/markerset.json and DIR/static.trc (landmarks, 2 mm skin "
+                        "error) for romscope calibrate; serve only with --pty/--tcp");
+  simulator->add_option("--pointer", si.pointer_path,
+                        "Pointer JSON: the examiner pivots it in a divot (romscope pivot)");
+  simulator->add_flag("--calibration-session", si.calibration_session,
+                      "The examiner calibrates first: pivot, landmarks touched with the pointer, "
+                      "the functional movement, then the exam");
 
   BenchRenderOptions br;
   std::string bench_size;
@@ -268,14 +314,15 @@ int run(int argc, char** argv) {
   }
   if (*accuracy) return runAccuracy(ac);
   if (*measure) return runMeasure(me);
+  if (*pivot) return runPivot(pv);
   if (*record) return runRecord(re);
   if (*exporter) return runExport(ex);
   if (*calibrate_cmd) return runCalibrate(ca);
   if (*synth_cmd) return runSynth(sy);
   if (*make_rom) return runMakeRom(mr);
   if (*simulator) {
-    if (!si.pty && si.tcp.empty() && tcp->count() == 0) {
-      std::fprintf(stderr, "romscope sim: give --pty or --tcp HOST:PORT\n");
+    if (!si.pty && si.tcp.empty() && tcp->count() == 0 && si.write_static.empty()) {
+      std::fprintf(stderr, "romscope sim: give --pty or --tcp HOST:PORT (or --write-static DIR)\n");
       return kExitUsage;
     }
     if (tcp->count() > 0 && si.tcp.empty()) si.tcp = "127.0.0.1:8765";

@@ -1,7 +1,10 @@
 // romscope measure: live joint angles from a tracker (or the emulator, or a recording):
 // connect, track, label the strays to the carriers, take the neutral pose from the first
 // seconds of tracking, write one CSV row per tracker frame, show a live status line, stop
-// cleanly on Ctrl-C or at the end, flushing everything.
+// cleanly on Ctrl-C or at the end, flushing everything. With --calibration (CAL.json) the
+// carriers and segments come from the calibration for --joint/--side and the angles are those
+// between the anatomical frames: zero = the anatomical zero (no neutral capture, rows from the
+// first frame) or, with --zero static, the calibration's static pose.
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -12,8 +15,10 @@
 #include <unistd.h>
 
 #include "app/angle_choice.h"
+#include "app/calibrated_setup.h"
 #include "app/commands.h"
 #include "app/device_source.h"
+#include "core/calibration/calibration_error.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
 #include "core/io/recording.h"
@@ -84,17 +89,37 @@ int measure(const MeasureOptions& o) {
   if (o.seconds < 0) throw UsageError("--seconds must be ≥ 0");
   if (o.proximal && *o.proximal == o.distal)
     throw UsageError("--proximal and --distal name the same carrier");
+  if (o.max_residual_mm && !(*o.max_residual_mm > 0))
+    throw UsageError("--max-residual-mm must be positive");
 
-  // no file: the built-in emulator's carriers (the visualiser's terminal fallback)
-  const auto defs = o.carriers_path.empty()
-                        ? std::vector<CarrierDefinition>{ExamConfig::defaultProximalCarrier(),
-                                                         ExamConfig::defaultDistalCarrier()}
-                        : loadCarriersJson(o.carriers_path);
   PipelineConfig config;
-  config.sequence = angles.sequence;
-  config.preset = angles.preset;
-  config.distal = findCarrier(defs, o.distal, o.carriers_path);
-  if (o.proximal) config.proximal = findCarrier(defs, *o.proximal, o.carriers_path);
+  std::optional<CalibratedCarriers> calibrated;
+  if (o.calibration_path) {
+    if (!angles.preset) throw UsageError("--calibration needs --joint and --side");
+    if (!o.distal.empty() || o.proximal)
+      throw UsageError(
+          "with --calibration the carriers come from the calibration for --joint; "
+          "leave out --distal and --proximal");
+    if (!o.carriers_path.empty())
+      throw UsageError("--calibration carries its own marker set: leave out --carriers");
+    calibrated =
+        loadCalibratedCarriers(*o.calibration_path, *angles.preset, o.zero, o.max_residual_mm);
+    config = calibrated->config;
+  } else {
+    if (o.zero != "anatomical") throw UsageError("--zero static needs --calibration");
+    if (o.distal.empty())
+      throw UsageError("--distal is required (or --calibration CAL.json with --joint)");
+    // no file: the built-in emulator's carriers (the visualiser's terminal fallback)
+    const auto defs = o.carriers_path.empty()
+                          ? std::vector<CarrierDefinition>{ExamConfig::defaultProximalCarrier(),
+                                                           ExamConfig::defaultDistalCarrier()}
+                          : loadCarriersJson(o.carriers_path);
+    config.sequence = angles.sequence;
+    config.preset = angles.preset;
+    config.distal = findCarrier(defs, o.distal, o.carriers_path);
+    if (o.proximal) config.proximal = findCarrier(defs, *o.proximal, o.carriers_path);
+    if (o.max_residual_mm) config.gate = FrameGate{*o.max_residual_mm, 2.0 * *o.max_residual_mm};
+  }
   config.marker_sigma_mm = o.noise_mm / std::sqrt(3.0);
   for (const auto& d : {&config.distal, config.proximal ? &*config.proximal : nullptr})
     if (d)
@@ -121,6 +146,7 @@ int measure(const MeasureOptions& o) {
   spec.seed = o.seed;
   spec.noise_mm = o.noise_mm;
   spec.replay_speed = o.replay_speed;
+  spec.misalign_deg = o.misalign_deg;
   if (angles.preset) {
     spec.joint = angles.preset->joint;
     spec.side = angles.preset->side;
@@ -152,11 +178,20 @@ int measure(const MeasureOptions& o) {
   LiveStatus status(isatty(STDERR_FILENO) != 0);
   const SignalGuard signals;
   status.message("connecting to " + device.description);
+  if (calibrated) status.message(calibrated->description);
+  if (calibrated && calibrated->static_neutral) {  // the neutral is the calibration's static pose
+    pipeline.beginNeutral();
+    pipeline.addNeutral(calibrated->static_neutral->first, &calibrated->static_neutral->second);
+    if (!pipeline.finishNeutral())
+      throw InputError(*o.calibration_path, "the static pose does not place the carriers");
+  }
+  // no neutral to capture: rows from the first tracked frame
+  const bool capture_neutral = !calibrated;
   acquisition.start();
 
   std::vector<CarrierObservation> obs;
   std::vector<TrackerFrame> neutral_frames;  // written once the neutral exists
-  bool tracked = false, neutral_done = false, ended = false;
+  bool tracked = false, neutral_done = !capture_neutral, ended = false;
   std::int64_t t0 = 0;
   long rows = 0, valid = 0;
   AngleFrame last;
@@ -206,7 +241,14 @@ int measure(const MeasureOptions& o) {
         tracked = true;
         t0 = f.host_time_ns;
         rate_t = t0;
-        pipeline.beginNeutral();
+        if (capture_neutral) {
+          pipeline.beginNeutral();
+        } else {
+          status.message(std::string(calibrated->static_neutral
+                                         ? "zero = the calibration's static pose"
+                                         : "zero = the anatomical zero") +
+                         ": no neutral capture, reading at once");
+        }
         if (!o.record.empty())
           recorder = std::make_unique<RecordingWriter>(
               o.record, RecordingHeader{device.description, "", 60, ""});
@@ -307,7 +349,7 @@ int measure(const MeasureOptions& o) {
                  device.description.c_str());
     return kExitData;
   }
-  if (tracked && !neutral_done)
+  if (tracked && !neutral_done && capture_neutral)
     std::fprintf(
         stderr,
         "romscope measure: no neutral pose: the distal carrier was never seen with 3 markers\n");
@@ -330,6 +372,9 @@ int runMeasure(const MeasureOptions& options) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "romscope measure: %s\n", e.what());
     return kExitUsage;
+  } catch (const CalibrationError& e) {
+    std::fprintf(stderr, "romscope measure: %s\n", e.what());
+    return kExitData;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "romscope measure: %s\n", e.what());
     return kExitData;

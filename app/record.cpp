@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/device_source.h"
 #include "core/io/carrier_json.h"
+#include "core/io/marker_set.h"
 #include "core/io/input_error.h"
 #include "core/io/recording.h"
 #include "core/io/trc.h"
@@ -96,16 +97,17 @@ int runRecord(const RecordOptions& o) {
 int runExport(const ExportOptions& o) {
   try {
     const Recording rec = readRecording(o.recording);
+    // a marker set's labels name the TRC columns (default NAME_1, NAME_2, …)
+    const MarkerSet set = loadMarkerSet(o.carriers_path);
     const auto defs = loadCarriersJson(o.carriers_path);
     if (defs.empty()) throw InputError(o.carriers_path, "defines no carriers");
     FrameObserver observer(defs);
     TrcData trc;
     trc.data_rate_hz = trc.camera_rate_hz = rec.header.rate_hz > 0 ? rec.header.rate_hz : 60;
     std::size_t markers = 0;
-    for (const auto& d : defs) {
-      for (std::size_t i = 0; i < d.markers_mm.size(); ++i)
-        trc.labels.push_back(d.name + "_" + std::to_string(i + 1));
-      markers += d.markers_mm.size();
+    for (const auto& c : set.carriers) {
+      for (std::size_t i = 0; i < c.def.markers_mm.size(); ++i) trc.labels.push_back(c.label(i));
+      markers += c.def.markers_mm.size();
     }
     std::vector<CarrierObservation> obs;
     const std::int64_t t0 = rec.frames.empty() ? 0 : rec.frames.front().host_time_ns;

@@ -13,6 +13,21 @@
 //   --noise-mm X         white marker noise, 3D RMS mm (default 0.25)
 //   --distortion-mm X    smooth systematic distortion amplitude, mm (default 0)
 //   --corrupt P, --line-noise P, --stall P, --stall-ms MS, --disconnect-after S   faults
+//   --misalign-deg X     each carrier strapped on 0.5–1.5·X off its segment's anatomical axes,
+//                        about a random axis drawn from --seed (default 25; 0 = aligned). The
+//                        truth stays the rotation between the anatomical frames.
+//   --write-static DIR   write DIR/markerset.json and DIR/static.trc: this subject (same --joint,
+//                        --side, --seed, --misalign-deg, --carriers) standing at the anatomical
+//                        zero with skin markers on its landmarks (2 mm palpation error), for
+//                        `romscope calibrate`; then serve if --pty/--tcp is given, else exit
+//   --pointer FILE       the examiner holds this pointer (pointer JSON), its tip (tip_mm, else
+//                        the definition's origin) in a divot, rotating it about two axes
+//   --calibration-session  before the exam the examiner calibrates with the pointer (the
+//                        default stylus, ExamConfig::defaultPointer, without --pointer): the
+//                        pivot, then the tip held 1.5 s on each landmark of the joint in
+//                        calibrationLandmarks order (2 mm palpation error), the functional
+//                        movement, then the exam (its timetable is printed to stderr); later
+//                        rounds of the repeating exam are the exam alone
 // Exit codes: 0 ok, 1 runtime failure (bad carrier file, cannot listen, …), 2 usage (bad joint,
 // side, TCP address or option value). A final counters line goes to stderr.
 #include "app/sim_command.h"
@@ -22,11 +37,18 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "app/commands.h"
+#include "core/calibration/pointer_file.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
+#include "core/io/marker_set.h"
+#include "core/io/trc.h"
 #include "core/joints/catalogue.h"
 #include "core/sim/polaris_emulator.h"
 
@@ -89,6 +111,41 @@ class StopSignals {
   struct sigaction old_term_ {};
 };
 
+void writeTextFile(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+  if (!out) throw InputError(p.string(), "cannot be written");
+}
+
+// The calibration inputs of this subject: what a static trial with landmark markers records.
+void writeStaticTrial(const ExamConfig& exam, const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "cannot be created: " + ec.message());
+  const ExamStaticTrial t = examStaticTrial(exam);
+  const std::filesystem::path d(dir);
+  writeTextFile(d / "markerset.json", markerSetToJson(t.marker_set).dump(2) + "\n");
+  writeTrc(d / "static.trc", t.trial);
+  const ExamSimulator sim(exam);
+  std::fprintf(stderr,
+               "romscope sim: wrote %s/{markerset.json,static.trc}: %zu landmarks; carriers "
+               "strapped on %.1f° (proximal) and %.1f° (distal) off the anatomy\n",
+               dir.c_str(), t.marker_set.landmarks.size(), sim.misalignmentDeg(kProximalCarrier),
+               sim.misalignmentDeg(kDistalCarrier));
+}
+
+// The calibration session's timetable, for whoever follows it by hand.
+void printSchedule(const CalibrationSchedule& s) {
+  std::fprintf(stderr,
+               "romscope sim: calibration session: pivot %.1f–%.1f s; landmarks %.1f–%.1f s:",
+               s.pivot.start_s, s.pivot.end_s(), s.landmarks.start_s, s.landmarks.end_s());
+  for (const auto& h : s.holds)
+    std::fprintf(stderr, " %s %.1f–%.1f", h.key.c_str(), h.hold.start_s, h.hold.end_s());
+  if (s.functional_joint)
+    std::fprintf(stderr, "; functional %.1f–%.1f s", s.functional.start_s, s.functional.end_s());
+  std::fprintf(stderr, "; exam %.1f–%.1f s\n", s.exam.start_s, s.exam.end_s());
+}
+
 }  // namespace
 
 int runSim(const SimOptions& o) {
@@ -109,6 +166,10 @@ int runSim(const SimOptions& o) {
       return kExitUsage;
     }
   }
+  if (!(o.misalign_deg >= 0 && o.misalign_deg <= 90)) {
+    std::fprintf(stderr, "romscope sim: --misalign-deg must be 0–90\n");
+    return kExitUsage;
+  }
   if (o.seconds < 0 || o.noise_mm < 0 || o.distortion_mm < 0 || o.stall_ms < 0 ||
       o.disconnect_after < 0 || o.corrupt < 0 || o.corrupt > 1 || o.line_noise < 0 ||
       o.line_noise > 1 || o.stall < 0 || o.stall > 1) {
@@ -123,6 +184,8 @@ int runSim(const SimOptions& o) {
   cfg.exam.side = *side;
   cfg.exam.seed = o.seed;
   cfg.exam.noise_rms3d_mm = o.noise_mm;
+  cfg.exam.misalign_deg = o.misalign_deg;
+  cfg.exam.misalign_seed = o.seed;
   cfg.seed = o.seed;
   cfg.truth_csv = o.truth_csv;
   cfg.systematic_distortion_mm = o.distortion_mm;
@@ -147,6 +210,18 @@ int runSim(const SimOptions& o) {
                          "the emulator needs carriers named \"proximal\" and \"distal\"");
       cfg.exam.proximal = *proximal;
       cfg.exam.distal = *distal;
+    }
+    if (!o.pointer_path.empty()) {
+      const PointerDefinition p = loadPointer(o.pointer_path);
+      cfg.exam.pointer = p.carrier;
+      cfg.exam.pointer_tip_mm = p.tip_mm.value_or(Eigen::Vector3d::Zero());
+    }
+    cfg.exam.calibration_session = o.calibration_session;
+    cfg.exam.landmark_seed = o.seed;
+    if (o.calibration_session) printSchedule(ExamSimulator(cfg.exam).schedule());
+    if (!o.write_static.empty()) {
+      writeStaticTrial(cfg.exam, o.write_static);
+      if (!o.pty && o.tcp.empty()) return kExitOk;
     }
     server =
         o.pty ? sim::EmulatorServer::startPty(cfg) : sim::EmulatorServer::startTcp(cfg, host, port);

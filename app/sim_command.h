@@ -18,6 +18,12 @@ struct SimOptions {
   double corrupt = 0, line_noise = 0, stall = 0;
   int stall_ms = 200;
   double disconnect_after = 0;
+  double misalign_deg = 25;  // carriers strapped on 0.5–1.5× this off the anatomy (seeded)
+  std::string write_static;  // DIR: write the subject's static trial and marker set there
+  std::string pointer_path;  // pointer JSON: the examiner pivots this pointer in a divot
+  // the examiner calibrates first (ExamConfig::calibration_session): pivot, landmarks touched
+  // with the pointer, the functional movement, then the exam
+  bool calibration_session = false;
 };
 int runSim(const SimOptions& options);
 

@@ -67,11 +67,21 @@ App::App(AppOptions options) : options_(std::move(options)) {
   ExamSettings settings = session_.settings();
   settings.joint = options_.joint;
   settings.side = options_.side;
+  settings.calibration = options_.calibration;
+  settings.calibration_path = options_.calibration_path;
+  settings.anatomical_zero = options_.anatomical_zero;
+  std::snprintf(panels_.calibration_path.data(), panels_.calibration_path.size(), "%s",
+                options_.calibration_path.c_str());
+  panels_.show_calibration = options_.calibration != nullptr;
   session_.apply(settings);
   if (options_.scripted) {
     ExamConfig exam;  // the emulator's subject, same defaults as `romscope sim`
     exam.joint = session_.settings().joint;
     exam.side = session_.settings().side;
+    if (session_.calibrated()) {  // the subject wears the calibrated carriers
+      exam.proximal = session_.settings().carriers[0];
+      exam.distal = session_.settings().carriers[1];
+    }
     scripted_.emplace(exam);
   } else {
     SourceRequest r;
@@ -135,6 +145,7 @@ void App::buildUi() {
   drawDevicePanel(ctx);
   drawExamPanel(ctx);
   drawRecordingPanel(ctx);
+  drawCalibrationPanel(ctx);
   drawAnglesPanel(ctx);
   drawMarkersPanel(ctx);
   drawPlotsPanel(ctx);

@@ -36,6 +36,9 @@ struct AppOptions {
   Language language = Language::English;
   Joint joint = Joint::Elbow;  // the exam the window opens on (the emulator's subject does it)
   Side side = Side::Right;
+  std::shared_ptr<const Calibration> calibration;  // CAL.json given on the command line
+  std::string calibration_path;
+  bool anatomical_zero = true;
 };
 
 // Where a frame's time went (milliseconds), for `romscope bench render`.

@@ -6,7 +6,9 @@
 
 #include <Eigen/Geometry>
 
+#include "core/calibration/calibration_error.h"
 #include "core/geometry/rigid_fit.h"
+#include "core/measure/calibrated.h"
 #include "core/sim/exam_model.h"
 
 namespace romscope::app {
@@ -61,14 +63,28 @@ void ExamSession::rebuild() {
   }
   if (n > 0) config.distal = settings_.carriers[static_cast<std::size_t>(settings_.distal)];
   if (two) config.proximal = settings_.carriers[static_cast<std::size_t>(settings_.proximal)];
+  calibrated_ = applyCalibration(&config);
   config.marker_sigma_mm = settings_.noise_mm / std::sqrt(3.0);
   pipeline_ = std::make_unique<MeasurementPipeline>(config);
+  const int carriers = static_cast<int>(settings_.carriers.size());
   // every carrier on the subject is labeled (so the technician sees all of them); the pipeline
   // takes the distal and proximal observations from that list
-  observer_ = std::make_unique<FrameObserver>(settings_.carriers);
+  std::vector<CarrierDefinition> observed = settings_.carriers;
+  if (settings_.pointer) observed.push_back(settings_.pointer->carrier);  // labeled last
+  observer_ = std::make_unique<FrameObserver>(observed);
   observed_carrier_.clear();
-  for (int c = 0; c < n; ++c) observed_carrier_.push_back(c);
-  obs_.assign(static_cast<std::size_t>(n), CarrierObservation{});
+  for (int c = 0; c < carriers; ++c) observed_carrier_.push_back(c);
+  obs_.assign(observed.size(), CarrierObservation{});
+  pointer_pose_.reset();
+  if (!settings_.pointer || carriers < 2) {
+    workflow_.end();
+  } else if (!workflow_.active() || workflow_.joint() != settings_.joint ||
+             workflow_.side() != settings_.side) {
+    workflow_.begin(settings_.joint, settings_.side,
+                    settings_.carriers[static_cast<std::size_t>(settings_.proximal)],
+                    settings_.carriers[static_cast<std::size_t>(settings_.distal)],
+                    *settings_.pointer);
+  }
   for (auto& s : series_) s = plot::TimeSeries(plotCapacity(settings_));
   rom_.reset();
   exam_running_ = false;
@@ -77,16 +93,63 @@ void ExamSession::rebuild() {
   window_motion_deg_ = 0;
   last_ = AngleFrame{};
   joint_rotation_.reset();
-  carrier_diag_.assign(static_cast<std::size_t>(n), CarrierDiagnostic{});
-  for (int c = 0; c < n; ++c) {
+  carrier_diag_.assign(static_cast<std::size_t>(carriers), CarrierDiagnostic{});
+  for (int c = 0; c < carriers; ++c) {
     carrier_diag_[static_cast<std::size_t>(c)].name =
         settings_.carriers[static_cast<std::size_t>(c)].name;
     carrier_diag_[static_cast<std::size_t>(c)].count =
         static_cast<int>(settings_.carriers[static_cast<std::size_t>(c)].markers_mm.size());
   }
-  residual_recent_.assign(static_cast<std::size_t>(n), {});
+  residual_recent_.assign(static_cast<std::size_t>(carriers), {});
   for (auto& r : residual_recent_) r.fill(kNan);
-  residual_head_.assign(static_cast<std::size_t>(n), 0);
+  residual_head_.assign(static_cast<std::size_t>(carriers), 0);
+  if (calibrated_) readyFromCalibration();
+}
+
+bool ExamSession::applyCalibration(PipelineConfig* config) {
+  calibration_message_.clear();
+  if (!settings_.calibration) return false;
+  if (!config->preset || settings_.mode != AngleMode::Isb) {
+    calibration_message_ = "the calibration applies to ISB presets (two carriers)";
+    return false;
+  }
+  try {
+    const CalibratedJoint cj =
+        calibratedJoint(*settings_.calibration, *config->preset, settings_.anatomical_zero);
+    *config = cj.config;
+    // the calibrated carriers are the ones on the subject
+    settings_.carriers = {*cj.config.proximal, cj.config.distal};
+    settings_.proximal = 0;
+    settings_.distal = 1;
+    settings_.two_carrier = true;
+    static_distal_ = cj.distal->static_pose;
+    static_proximal_ = cj.proximal->static_pose;
+    return true;
+  } catch (const CalibrationError& e) {
+    calibration_message_ = e.what();
+    return false;
+  }
+}
+
+// With a calibration the neutral is the anatomical zero (none to capture) or the static pose.
+void ExamSession::readyFromCalibration() {
+  if (!settings_.anatomical_zero) {
+    std::array<CarrierObservation, 2> obs;
+    const RigidFrame* poses[2] = {&static_proximal_, &static_distal_};
+    for (int c = 0; c < 2; ++c) {
+      const auto& def = settings_.carriers[static_cast<std::size_t>(c)];
+      obs[static_cast<std::size_t>(c)].count = static_cast<int>(def.markers_mm.size());
+      for (std::size_t i = 0; i < def.markers_mm.size(); ++i) {
+        obs[static_cast<std::size_t>(c)].visible[i] = true;
+        obs[static_cast<std::size_t>(c)].position_mm[i] = poses[c]->toParent(def.markers_mm[i]);
+      }
+    }
+    pipeline_->beginNeutral();
+    pipeline_->addNeutral(obs[1], &obs[0]);
+    pipeline_->finishNeutral();
+  }
+  neutral_state_ = NeutralState::Ready;
+  neutral_stillness_deg_ = 0;
 }
 
 void ExamSession::discontinuity() {
@@ -95,6 +158,7 @@ void ExamSession::discontinuity() {
 }
 
 void ExamSession::captureNeutral() {
+  if (calibrated_) return;  // the calibration fixes the zero
   neutral_state_ = NeutralState::Capturing;
   pipeline_->beginNeutral();
   window_reference_.reset();
@@ -167,6 +231,7 @@ void ExamSession::process(const TrackerFrame& frame) {
   ++frames_;
   const LabelingResult& labels = observer_->observe(frame, &obs_);
   updateDiagnostics(frame, labels);
+  if (workflow_.active()) feedWorkflow();
   if (neutral_state_ == NeutralState::Capturing) feedNeutral();
 
   const bool two = pipeline_->twoCarrier();
@@ -190,6 +255,33 @@ void ExamSession::process(const TrackerFrame& frame) {
   }
   for (int k = 0; k < 3; ++k)
     series_[static_cast<std::size_t>(k)].push(time_s_, last_.valid ? last_.clinical_deg[k] : kNan);
+}
+
+// The carriers' poses (carrier frames) and the pointer's (its definition's coordinates, where its
+// tip is given) for the live calibration.
+void ExamSession::feedWorkflow() {
+  const CarrierDefinition& prox_def =
+      settings_.carriers[static_cast<std::size_t>(settings_.proximal)];
+  const CarrierDefinition& dist_def =
+      settings_.carriers[static_cast<std::size_t>(settings_.distal)];
+  const auto fitted = [&](const CarrierDefinition& def, const CarrierObservation& obs,
+                          bool carrier_frame) -> std::optional<PoseSample> {
+    std::array<Eigen::Vector3d, kMaxCarrierMarkers> model, measured;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < def.markers_mm.size() && i < static_cast<std::size_t>(obs.count);
+         ++i)
+      if (obs.visible[i]) model[n] = def.markers_mm[i], measured[n++] = obs.position_mm[i];
+    if (n < 3) return std::nullopt;
+    const RigidFit fit = fitRigid(std::span(model.data(), n), std::span(measured.data(), n));
+    if (!fit.ok || fit.ill_conditioned) return std::nullopt;
+    if (!carrier_frame) return PoseSample{fit.R, fit.t};
+    return PoseSample{fit.R * carrierFrame(def.markers_mm).value(),
+                      fit.R * def.markers_mm[0] + fit.t};
+  };
+  const auto prox = fitted(prox_def, obs_[static_cast<std::size_t>(settings_.proximal)], true);
+  const auto dist = fitted(dist_def, obs_[static_cast<std::size_t>(settings_.distal)], true);
+  pointer_pose_ = fitted(settings_.pointer->carrier, obs_.back(), false);
+  workflow_.update(time_s_, prox, dist, pointer_pose_);
 }
 
 void ExamSession::updateDiagnostics(const TrackerFrame& frame, const LabelingResult& labels) {

@@ -13,6 +13,9 @@
 
 #include <Eigen/Core>
 
+#include "app/gui/calibration_workflow.h"
+#include "core/calibration/calibration.h"
+#include "core/calibration/pointer_file.h"
 #include "core/joints/catalogue.h"
 #include "core/measure/frame_observer.h"
 #include "core/measure/pipeline.h"
@@ -36,6 +39,12 @@ struct ExamSettings {
   double stillness_limit_deg = 1.5;              // more motion than this restarts the window
   double noise_mm = 0.25;                        // 3D RMS marker noise for the predicted SD
   double plot_seconds = 60;                      // history the plot buffers hold
+  // An anatomical calibration (CAL.json): with an ISB preset the carriers and angles come from it
+  std::shared_ptr<const Calibration> calibration;
+  std::string calibration_path;
+  bool anatomical_zero = true;  // false: zero = the calibration's static pose
+  // A pointer on the subject's side of the tracker: live calibration (Calibration panel)
+  std::optional<PointerDefinition> pointer;
 };
 ExamSettings defaultExamSettings();  // the emulator's subject: elbow, right, its two carriers
 
@@ -112,9 +121,19 @@ class ExamSession {
   // Names of the three angles as shown (clinical or "a1 (Z)" …).
   std::string angleName(int k, bool chinese) const;
   const ClinicalAngle* clinical(int k) const;  // nullptr without a preset
+  // Whether the angles shown are anatomical (a calibration applies to this joint), and why not.
+  bool calibrated() const { return calibrated_; }
+  // Live calibration with the pointer (active while ExamSettings::pointer is set).
+  CalibrationWorkflow& workflow() { return workflow_; }
+  const CalibrationWorkflow& workflow() const { return workflow_; }
+  const std::optional<PoseSample>& pointerPose() const { return pointer_pose_; }
+  const std::string& calibrationMessage() const { return calibration_message_; }
 
  private:
   void rebuild();
+  // The calibrated pipeline for the preset; false (with a message) when it does not apply.
+  bool applyCalibration(PipelineConfig* config);
+  void readyFromCalibration();
   void updateDiagnostics(const TrackerFrame& frame, const LabelingResult& labels);
   void feedNeutral();
 
@@ -146,6 +165,12 @@ class ExamSession {
   std::vector<std::array<double, 30>> residual_recent_;  // per carrier, for the slip detector
   std::vector<int> residual_head_;
   int unassigned_ = 0;
+  bool calibrated_ = false;
+  std::string calibration_message_;
+  RigidFrame static_distal_, static_proximal_;
+  CalibrationWorkflow workflow_;
+  std::optional<PoseSample> pointer_pose_;
+  void feedWorkflow();
 };
 
 }  // namespace romscope::app

@@ -9,7 +9,7 @@ namespace romscope::app {
 namespace {
 
 struct Rects {
-  float menu, left, right, plots_h, device_h, exam_h, angles_h, teaching_h;
+  float menu, left, right, plots_h, device_h, exam_h, calibration_h, angles_h, teaching_h;
 };
 
 Rects rectsFor(int width, int height) {
@@ -21,6 +21,7 @@ Rects rectsFor(int width, int height) {
   const float body = static_cast<float>(height) - r.menu;
   r.device_h = std::round(0.27f * body);
   r.exam_h = std::round(0.46f * body);
+  r.calibration_h = std::round(0.19f * body);  // taken from the Exam panel while shown
   r.angles_h = std::round(std::max(185.0f, 0.27f * body));
   r.teaching_h = std::round(std::max(135.0f, 0.19f * body));
   return r;
@@ -32,6 +33,7 @@ PanelState::PanelState() {
   std::snprintf(tcp_address.data(), tcp_address.size(), "127.0.0.1:8765");
   std::snprintf(record_path.data(), record_path.size(), "romscope-recording.rsrec");
   std::snprintf(replay_path.data(), replay_path.size(), "romscope-recording.rsrec");
+  std::snprintf(save_calibration_path.data(), save_calibration_path.size(), "calibration.json");
   plot_view.span_s = 20;
 }
 
@@ -43,11 +45,16 @@ void layoutPanels(PanelState* s, int width, int height, bool force) {
   s->scene_y = static_cast<int>(r.menu);
   s->scene_w = static_cast<int>(centre_w);
   s->scene_h = static_cast<int>(std::max(1.0f, h - r.menu - r.plots_h));
-  s->relayout = s->relayout || force;
-  const float rec_y = r.menu + r.device_h + r.exam_h;
+  s->relayout = s->relayout || force || s->layout_dirty;
+  s->layout_dirty = false;
+  const float cal_h = s->show_calibration ? r.calibration_h : 0.0f;
+  const float exam_h = r.exam_h - cal_h;
+  const float cal_y = r.menu + r.device_h + exam_h;
+  const float rec_y = cal_y + cal_h;
 
   s->rects[kDevicePanel] = {0, r.menu, r.left, r.device_h};
-  s->rects[kExamPanel] = {0, r.menu + r.device_h, r.left, r.exam_h};
+  s->rects[kExamPanel] = {0, r.menu + r.device_h, r.left, exam_h};
+  s->rects[kCalibrationPanel] = {0, cal_y, r.left, std::max(cal_h, 1.0f)};
   s->rects[kRecordingPanel] = {0, rec_y, r.left, h - rec_y};
   s->rects[kAnglesPanel] = {w - r.right, r.menu, r.right, r.angles_h};
   s->rects[kTeachingPanel] = {w - r.right, r.menu + r.angles_h, r.right, r.teaching_h};
@@ -83,6 +90,7 @@ void drawMenuBar(PanelContext& ctx, Translator* tr) {
     ImGui::MenuItem(ctx.tr("Markers"), nullptr, &s.show_markers);
     ImGui::MenuItem(ctx.tr("Recording"), nullptr, &s.show_recording);
     ImGui::MenuItem(ctx.tr("Teaching"), nullptr, &s.show_teaching);
+    if (ImGui::MenuItem(ctx.tr("Calibration"), nullptr, &s.show_calibration)) s.layout_dirty = true;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu(ctx.tr("Language"))) {

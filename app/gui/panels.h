@@ -13,6 +13,7 @@
 #include "app/gui/fonts.h"
 #include "app/gui/i18n.h"
 #include "app/gui/source_control.h"
+#include "core/sim/exam_model.h"
 #include "render/plot/marker_view.h"
 #include "render/plot/strip_chart.h"
 
@@ -28,6 +29,7 @@ enum PanelId {
   kMarkersPanel,
   kPlotsPanel,
   kTeachingPanel,
+  kCalibrationPanel,
   kPanelCount
 };
 struct PanelRect {
@@ -37,6 +39,7 @@ struct PanelRect {
 struct PanelState {
   bool show_device = true, show_exam = true, show_angles = true, show_plots = true;
   bool show_markers = true, show_recording = true, show_teaching = true;
+  bool show_calibration = false;  // shown with a calibration or from the View menu
   // Device
   int source_kind = 0;  // SourceKind
   std::vector<std::string> ports;
@@ -49,6 +52,16 @@ struct PanelState {
   bool auto_exam_started = false;  // the automatic start happened for this exam
   std::array<char, 512> carriers_path{};
   std::string carriers_message;
+  // Calibration
+  std::array<char, 512> calibration_path{};
+  std::string calibration_message;
+  std::array<char, 512> pointer_path{};
+  std::array<char, 512> save_calibration_path{};
+  std::string live_message;
+  // following the built-in emulator's examiner through its calibration session
+  bool follow_examiner = false;
+  std::uint64_t follow_from_frame = 0;
+  CalibrationSchedule follow_schedule;
   // Plots
   plot::StripChartView plot_view;
   // Markers
@@ -68,6 +81,7 @@ struct PanelState {
   // the layout: panel rects, applied on the first frame and when the size changes (relayout)
   std::array<PanelRect, kPanelCount> rects{};
   bool relayout = true;
+  bool layout_dirty = false;  // a panel was shown or hidden: lay out again next frame
   // measured by the App, shown to the user (what peers' users ask for: the rates and latency)
   double render_fps = 0;
   double queue_to_screen_ms = 0;  // the last drained tracker frame: queue → on screen
@@ -111,6 +125,9 @@ void drawPlotsPanel(PanelContext& ctx);
 void drawMarkersPanel(PanelContext& ctx);
 void drawRecordingPanel(PanelContext& ctx);
 void drawTeachingPanel(PanelContext& ctx);
+void drawCalibrationPanel(PanelContext& ctx);
+// The live part of the Calibration panel; true when it changed the settings.
+bool drawLiveCalibration(PanelContext& ctx, ExamSettings* settings);
 
 // Formatting shared by the panels.
 std::string formatDeg(double value, int decimals = 1);  // "+12.3°", "—" for NaN

@@ -79,6 +79,9 @@ void SourceControl::open(const SourceRequest& request) {
     spec.joint = request.joint;
     spec.side = request.side;
     spec.seed = request.seed;
+    spec.sim_calibration_session =
+        request.kind == SourceKind::Emulator && request.calibration_session;
+    spec.misalign_deg = request.kind == SourceKind::Emulator ? request.misalign_deg : 0;
     const auto n = static_cast<int>(request.carriers.size());
     if (request.kind == SourceKind::Emulator && n >= 2 && request.proximal >= 0 &&
         request.proximal < n && request.distal >= 0 && request.distal < n) {

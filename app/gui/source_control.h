@@ -27,6 +27,10 @@ struct SourceRequest {
   std::vector<CarrierDefinition> carriers;  // the emulator's subject wears these
   int proximal = 0, distal = 1;
   unsigned seed = 1;
+  // the emulator's examiner calibrates first (ExamConfig::calibration_session, its timetable
+  // ExamSimulator::schedule()); the pointer is ExamConfig::defaultPointer(), tip at the origin
+  bool calibration_session = false;
+  double misalign_deg = 0;  // the emulator's carriers strapped on this far off the anatomy
 };
 
 // Serial ports worth offering: /dev/serial/by-id/* first, then ttyUSB*, ttyACM*.

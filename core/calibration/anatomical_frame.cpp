@@ -32,6 +32,7 @@ class Lookup {
     return Eigen::Vector3d::Zero();
   }
   void missing(const std::string& what) { missing_.push_back(what); }
+  bool incomplete() const { return !missing_.empty(); }
   void check() const {
     if (missing_.empty()) return;
     std::string list;
@@ -132,6 +133,11 @@ AnatomicalFrame longBone(Lookup& l, const char* centre, const char* lateral, con
 // The tibial condyles' midpoint, or the femoral epicondyles' at the static pose when no condyles.
 Eigen::Vector3d tibialCondyles(Lookup& l, std::string& method, Eigen::Vector3d* lat_minus_med) {
   const bool condyles = l.has("LC") && l.has("MC");
+  if (!condyles && !(l.has("LE") && l.has("ME"))) {  // name both alternatives, not the fallback's
+    l.missing(l.key("LC") + " + " + l.key("MC") + " or " + l.key("LE") + " + " + l.key("ME"));
+    if (lat_minus_med) *lat_minus_med = Eigen::Vector3d::Zero();
+    return Eigen::Vector3d::Zero();
+  }
   const Eigen::Vector3d lc = l.get(condyles ? "LC" : "LE"), mc = l.get(condyles ? "MC" : "ME");
   method += condyles ? l.key("LC") + ", " + l.key("MC")
                      : l.key("LE") + ", " + l.key("ME") + " for the condyles";
@@ -166,6 +172,8 @@ AnatomicalFrame foot(Lookup& l) {
   std::string method = "ISB calcaneus = tibia frame at the static trial (";
   Eigen::Vector3d lat_med;
   const Eigen::Vector3d ic = tibialCondyles(l, method, &lat_med);
+  if (l.incomplete())  // the Dumas frame is the other way to build a foot: say so
+    l.missing("(or " + l.key("CAL") + " + " + l.key("MH1") + " + " + l.key("MH5") + ")");
   l.check();
   method += ", " + l.key("LM") + ", " + l.key("MM") + "; zero = the static pose)";
   const Eigen::Vector3d im = mid(lm, mm);

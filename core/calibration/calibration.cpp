@@ -61,6 +61,12 @@ std::pair<std::size_t, std::size_t> stillRun(const TrcData& trc,
     begin = f + 1;
   }
   const double seconds = static_cast<double>(best_len) / trc.data_rate_hz;
+  if ((seconds + 1e-9 < options.min_still_s || best_len < 3) && worst_label.empty())
+    // nothing moved: the trial is just short (not "marker  moved 0 mm")
+    throw CalibrationError(source + ": the static trial is too short: " + fmt("%.2f", seconds) +
+                           " s; calibration needs " + fmt("%.1f", options.min_still_s) +
+                           " s with every marker within " +
+                           fmt("%.0f", options.still_tolerance_mm) + " mm");
   if (seconds + 1e-9 < options.min_still_s || best_len < 3)
     throw CalibrationError(source + ": the static trial is not still: its longest still part is " +
                            fmt("%.2f", seconds) + " s (marker " + worst_label + " moved " +
@@ -195,44 +201,60 @@ StaticSegment* findSegment(std::vector<StaticSegment>& segs, Segment seg,
   return nullptr;
 }
 
-// Poses of the two carriers of a joint over a whole functional trial (frames where both fit).
-void functionalPoses(const CalibrationInput& in, const FunctionalTrial& t,
-                     const SegmentCalibration& prox, const SegmentCalibration& dist,
-                     std::vector<PoseSample>& p, std::vector<PoseSample>& d) {
-  const auto* cp = in.marker_set.find(prox.carrier);
-  const auto* cd = in.marker_set.find(dist.carrier);
-  const auto pp = carrierPoses(t.data, carrierColumns(t.data, *cp, t.source), prox.layout, 0,
-                               t.data.frameCount());
-  const auto dd = carrierPoses(t.data, carrierColumns(t.data, *cd, t.source), dist.layout, 0,
-                               t.data.frameCount());
-  for (std::size_t f = 0; f < pp.size(); ++f)
-    if (pp[f] && dd[f]) p.push_back(pp[f]->pose), d.push_back(dd[f]->pose);
+// The segment (and side, for a bilateral one) in a list; const or not.
+template <typename Segments>
+auto* findCalibrated(Segments& segs, Segment seg, std::optional<Side> side) {
+  decltype(&segs[0]) found = nullptr;
+  for (auto& s : segs)
+    if (s.segment == seg && (!segmentIsBilateral(seg) || s.side == side)) return &s;
+  return found;
 }
 
-std::string trialName(const FunctionalTrial& t) {
-  return std::string(jointName(t.joint)) + "_" + std::string(sideName(t.side)) + "=" + t.source;
+std::string functionalName(Joint joint, Side side, const std::string& source) {
+  return std::string(jointName(joint)) + "_" + std::string(sideName(side)) + "=" + source;
+}
+
+// Poses of the two carriers of a joint over a whole functional trial (frames where both fit).
+FunctionalPoses functionalPoses(const CalibrationInput& in, const FunctionalTrial& t,
+                                const std::vector<SegmentCalibration>& segs) {
+  const auto [ps, ds] = jointSegments(t.joint);
+  const SegmentCalibration* prox = findCalibrated(segs, ps, segmentSide(ps, t.side));
+  const SegmentCalibration* dist = findCalibrated(segs, ds, segmentSide(ds, t.side));
+  if (!prox || !dist)
+    throw CalibrationError(functionalName(t.joint, t.side, t.source) +
+                           ": the marker set has no carrier on the " +
+                           segmentTitle(prox ? ds : ps, segmentSide(prox ? ds : ps, t.side)));
+  const auto* cp = in.marker_set.find(prox->carrier);
+  const auto* cd = in.marker_set.find(dist->carrier);
+  const auto pp = carrierPoses(t.data, carrierColumns(t.data, *cp, t.source), prox->layout, 0,
+                               t.data.frameCount());
+  const auto dd = carrierPoses(t.data, carrierColumns(t.data, *cd, t.source), dist->layout, 0,
+                               t.data.frameCount());
+  FunctionalPoses out{t.joint, t.side, {}, {}, t.source};
+  for (std::size_t f = 0; f < pp.size(); ++f)
+    if (pp[f] && dd[f]) out.proximal.push_back(pp[f]->pose), out.distal.push_back(dd[f]->pose);
+  return out;
 }
 
 // SCoRE centres (hip, shoulder) into the distal segment's landmarks; SARA axes (knee, elbow)
 // for the proximal segment's frame.
-void applyFunctional(const CalibrationInput& in, std::vector<StaticSegment>& segs,
-                     std::map<const StaticSegment*, HingeAxis>& hinges,
+void applyFunctional(const std::vector<FunctionalPoses>& trials,
+                     std::vector<SegmentCalibration>& segs,
+                     std::map<const SegmentCalibration*, HingeAxis>& hinges,
                      std::vector<MethodRecord>& methods) {
-  for (const FunctionalTrial& t : in.functional) {
+  for (const FunctionalPoses& t : trials) {
     const auto [ps, ds] = jointSegments(t.joint);
-    StaticSegment* prox = findSegment(segs, ps, segmentSide(ps, t.side));
-    StaticSegment* dist = findSegment(segs, ds, segmentSide(ds, t.side));
-    const std::string name = trialName(t);
+    SegmentCalibration* prox = findCalibrated(segs, ps, segmentSide(ps, t.side));
+    SegmentCalibration* dist = findCalibrated(segs, ds, segmentSide(ds, t.side));
+    const std::string name = functionalName(t.joint, t.side, t.source);
     if (!prox || !dist)
-      throw CalibrationError(name + ": the marker set has no carrier on the " +
+      throw CalibrationError(name + ": there is no carrier on the " +
                              segmentTitle(prox ? ds : ps, segmentSide(prox ? ds : ps, t.side)));
-    std::vector<PoseSample> p, d;
-    functionalPoses(in, t, prox->cal, dist->cal, p, d);
     try {
       if (t.joint == Joint::Hip || t.joint == Joint::Shoulder) {
-        const ScoreResult r = solveScore(p, d);
+        const ScoreResult r = solveScore(t.proximal, t.distal);
         const std::string key = landmarkKey(t.joint == Joint::Hip ? "HJC" : "GH", t.side);
-        dist->cal.landmarks[key] = r.centre_distal_mm;
+        dist->landmarks[key] = r.centre_distal_mm;
         methods.push_back({key, "score",
                            "gap RMS " + fmt("%.2f", r.gap_rms_mm) + " mm (max " +
                                fmt("%.2f", r.gap_max_mm) + "), motion " +
@@ -240,7 +262,7 @@ void applyFunctional(const CalibrationInput& in, std::vector<StaticSegment>& seg
                                " frames",
                            t.source});
       } else if (t.joint == Joint::Knee || t.joint == Joint::Elbow) {
-        const SaraResult r = solveSara(p, d);
+        const SaraResult r = solveSara(t.proximal, t.distal);
         hinges[prox] = HingeAxis{r.point_proximal_mm, r.axis_proximal};
         methods.push_back(
             {std::string(sideName(t.side)) + " " + std::string(jointName(t.joint)) + " axis",
@@ -261,20 +283,19 @@ void applyFunctional(const CalibrationInput& in, std::vector<StaticSegment>& seg
 
 // Harrington 2007 for a femur without a hip centre, from the pelvic landmarks as the femur's
 // carrier saw them at the static pose.
-void harringtonHips(std::vector<StaticSegment>& segs, std::vector<MethodRecord>& methods) {
+void harringtonHips(std::vector<SegmentCalibration>& segs, std::vector<MethodRecord>& methods) {
   for (auto& s : segs) {
-    if (s.cal.segment != Segment::Femur || !s.cal.side) continue;
-    const std::string key = landmarkKey("HJC", s.cal.side);
-    if (s.cal.landmarks.count(key)) continue;
-    const LandmarkPositions& lm = s.cal.landmarks;
+    if (s.segment != Segment::Femur || !s.side) continue;
+    const std::string key = landmarkKey("HJC", s.side);
+    if (s.landmarks.count(key)) continue;
+    const LandmarkPositions& lm = s.landmarks;
     const AnatomicalFrame pelvis = [&] {
       try {
         return buildAnatomicalFrame(Segment::Pelvis, std::nullopt, lm);
       } catch (const CalibrationError& e) {
         throw CalibrationError(
-            segmentTitle(Segment::Femur, s.cal.side) + " (carrier " + s.cal.carrier + "): no " +
-            key + ": give it as a landmark, a --functional hip_" +
-            std::string(sideName(*s.cal.side)) +
+            segmentTitle(Segment::Femur, s.side) + " (carrier " + s.carrier + "): no " + key +
+            ": give it as a landmark, a --functional hip_" + std::string(sideName(*s.side)) +
             " trial, or the pelvic landmarks for Harrington 2007 (" + e.what() + ")");
       }
     }();
@@ -283,10 +304,10 @@ void harringtonHips(std::vector<StaticSegment>& segs, std::vector<MethodRecord>&
                                      ? Eigen::Vector3d(0.5 * (lm.at("PSIS_R") + lm.at("PSIS_L")))
                                      : lm.at("SACRUM");
     const double depth = (pelvis.frame.o_mm - back).norm();
-    const std::string asis = landmarkKey("ASIS", s.cal.side), mm = landmarkKey("MM", s.cal.side);
+    const std::string asis = landmarkKey("ASIS", s.side), mm = landmarkKey("MM", s.side);
     std::optional<double> leg;
     if (lm.count(mm)) leg = (lm.at(asis) - lm.at(mm)).norm();
-    s.cal.landmarks[key] = pelvis.frame.toParent(harringtonHipCentre(pw, depth, leg, *s.cal.side));
+    s.landmarks[key] = pelvis.frame.toParent(harringtonHipCentre(pw, depth, leg, *s.side));
     methods.push_back({key, leg ? "harrington2007" : "harrington2007-single",
                        "regression (PW " + fmt("%.0f", pw) + " mm, PD " + fmt("%.0f", depth) +
                            " mm" + (leg ? ", LL " + fmt("%.0f", *leg) + " mm" : std::string()) +
@@ -337,9 +358,37 @@ std::optional<Side> segmentSide(Segment segment, Side joint_side) {
   return segmentIsBilateral(segment) ? std::optional<Side>(joint_side) : std::nullopt;
 }
 
+CarrierDefinition carrierInOwnFrame(const CarrierDefinition& d) {
+  return inOwnFrame(d);
+}
+
+void completeCalibration(Calibration& cal, const std::vector<FunctionalPoses>& functional) {
+  std::map<const SegmentCalibration*, HingeAxis> hinges;
+  applyFunctional(functional, cal.segments, hinges, cal.methods);
+  harringtonHips(cal.segments, cal.methods);
+  for (auto& s : cal.segments) {
+    const auto h = hinges.find(&s);
+    try {
+      const AnatomicalFrame af =
+          buildAnatomicalFrame(s.segment, s.side, s.landmarks,
+                               h == hinges.end() ? std::nullopt : std::optional(h->second));
+      s.anatomical = af.frame;
+      s.method = af.method;
+    } catch (const CalibrationError& err) {
+      throw CalibrationError(std::string(err.what()) + " (carrier " + s.carrier + ")");
+    }
+    s.misalignment_deg =
+        rotationAngleBetween(Eigen::Matrix3d::Identity(), s.anatomical.R) * kDegPerRad;
+  }
+}
+
 Calibration calibrate(const CalibrationInput& in, const CalibrationOptions& options) {
   const TrcData& trc = in.static_trial;
   if (trc.frameCount() == 0) throw CalibrationError(in.static_source + ": has no frames");
+  for (const auto& [key, label] : in.marker_set.landmarks)  // a set built in code is unchecked
+    if (!parseLandmarkKey(key))
+      throw CalibrationError("the marker set's landmark \"" + key +
+                             "\" is not an ISB landmark key (e.g. ASIS_R, LE_L, IJ, HJC_R)");
   std::vector<std::size_t> still_cols;
   for (const auto& c : in.marker_set.carriers)
     if (c.segment)
@@ -365,25 +414,14 @@ Calibration calibrate(const CalibrationInput& in, const CalibrationOptions& opti
     if (lk->info->joint_centre && findSegment(segs, lk->info->segment, lk->side))
       cal.methods.push_back({key, "landmark", "given in the static trial as " + label, "static"});
   }
-  std::map<const StaticSegment*, HingeAxis> hinges;
-  applyFunctional(in, segs, hinges, cal.methods);
-  harringtonHips(segs, cal.methods);
   for (auto& s : segs) {
-    const auto h = hinges.find(&s);
-    try {
-      const AnatomicalFrame af =
-          buildAnatomicalFrame(s.cal.segment, s.cal.side, s.cal.landmarks,
-                               h == hinges.end() ? std::nullopt : std::optional(h->second));
-      s.cal.anatomical = af.frame;
-      s.cal.method = af.method;
-    } catch (const CalibrationError& err) {
-      throw CalibrationError(std::string(err.what()) + " (carrier " + s.cal.carrier + ")");
-    }
-    s.cal.misalignment_deg =
-        rotationAngleBetween(Eigen::Matrix3d::Identity(), s.cal.anatomical.R) * kDegPerRad;
     s.cal.static_pose = meanPose(s.poses);
     cal.segments.push_back(std::move(s.cal));
   }
+  std::vector<FunctionalPoses> functional;
+  for (const FunctionalTrial& t : in.functional)
+    functional.push_back(functionalPoses(in, t, cal.segments));
+  completeCalibration(cal, functional);
   return cal;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/calibration/anatomical_frame.h"
+#include "core/calibration/functional.h"
 #include "core/io/marker_set.h"
 #include "core/io/trc.h"
 #include "core/joints/catalogue.h"
@@ -79,6 +80,21 @@ struct CalibrationOptions {
   double still_tolerance_mm = 5.0;  // a still frame: every marker within this of its median
   double min_still_s = 0.5;         // the longest still run must last this long
 };
+
+// The poses of a joint's two carriers over a functional movement.
+struct FunctionalPoses {
+  Joint joint = Joint::Hip;
+  Side side = Side::Right;
+  std::vector<PoseSample> proximal, distal;
+  std::string source;  // the trial, for messages and the record
+};
+
+// The second half of every calibration (static trial or pointer): given segments whose layout
+// and landmarks (in their carrier's frame) are known, the joint centres (given, SCoRE, Harrington)
+// and hinge axes (SARA), then each segment's anatomical frame and misalignment; methods recorded.
+void completeCalibration(Calibration& calibration, const std::vector<FunctionalPoses>& functional);
+// A layout in its own carrier frame: marker 1 at the origin, marker 2 on +X, marker 3 in XY.
+CarrierDefinition carrierInOwnFrame(const CarrierDefinition& layout);
 
 // Throws CalibrationError (with the segment, landmark or trial it concerns) and InputError (a
 // label missing from a file); returns only a complete calibration of every carrier that names

@@ -154,8 +154,8 @@ std::string formatCalibrationJson(const Calibration& c) {
   return root.dump(2) + "\n";
 }
 
-Calibration parseCalibrationJson(std::string_view text, const std::string& source) {
-  const json root = json_text::parse(text, source);
+namespace {
+Calibration parseCalibrationRoot(const json& root, const std::string& source) {
   const Reader r(source);
   if (!root.is_object() || root.value("format", "") != "romscope-calibration")
     throw InputError(source,
@@ -189,6 +189,16 @@ Calibration parseCalibrationJson(std::string_view text, const std::string& sourc
                            m.value("source", "")});
   return c;
 }
+}  // namespace
+
+Calibration parseCalibrationJson(std::string_view text, const std::string& source) {
+  const json root = json_text::parse(text, source);
+  try {
+    return parseCalibrationRoot(root, source);
+  } catch (const json::exception& e) {  // value() on a field of the wrong type: still bad input
+    throw InputError(source, std::string("is not a valid calibration: ") + e.what());
+  }
+}
 
 Calibration loadCalibration(const std::filesystem::path& path) {
   return parseCalibrationJson(json_text::readFile(path, "a calibration file"), path.string());
@@ -211,7 +221,11 @@ void writeCalibration(const std::filesystem::path& path, const Calibration& cali
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(path.string(), "cannot be written: " + ec.message());
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);  // a failed rename must not leave the temporary behind
+    throw InputError(path.string(), "cannot be written: " + ec.message());
+  }
 }
 
 }  // namespace romscope

@@ -162,6 +162,14 @@ std::vector<std::size_t> carrierColumns(const TrcData& data, const MarkerSetCarr
   const std::string& name = carrier.def.name;
   std::vector<std::size_t> cols;
   if (!carrier.labels.empty()) {
+    // the counts the header promises, also for a marker set built in code (parse checks them)
+    const std::size_t n = carrier.labels.size();
+    if (n < 3 || n > static_cast<std::size_t>(kMaxCarrierMarkers) ||
+        (carrier.hasLayout() && n != carrier.def.markers_mm.size()))
+      throw InputError(source, "carrier \"" + name + "\" has " + std::to_string(n) +
+                                   " labels; a carrier needs at least 3 and at most " +
+                                   std::to_string(kMaxCarrierMarkers) + " markers" +
+                                   (carrier.hasLayout() ? ", one label per markers_mm entry" : ""));
     for (const auto& label : carrier.labels) {
       const auto idx = data.findLabel(label);
       if (!idx)

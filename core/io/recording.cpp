@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/input_error.h"
+#include "core/io/utc_time.h"
 
 namespace romscope {
 namespace {
@@ -17,15 +18,6 @@ constexpr char kMagic[8] = {'R', 'S', 'R', 'E', 'C', '0', '0', '1'};
 constexpr std::uint32_t kRecordMarker = 0x52464D52;  // "RMFR" little endian
 constexpr std::size_t kToolBytes = 1 + 1 + 4 + 4 + 8 * 8;
 constexpr std::size_t kStrayBytes = 3 * 4 + 1;
-
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 template <typename T>
 void put(std::vector<std::uint8_t>& out, T v) {
@@ -115,7 +107,7 @@ RecordingWriter::RecordingWriter(const std::filesystem::path& path, const Record
       {"device", header.device},
       {"firmware", header.firmware},
       {"rate_hz", header.rate_hz},
-      {"started_utc", header.started_utc.empty() ? utcNow() : header.started_utc},
+      {"started_utc", header.started_utc.empty() ? utcNowIso8601() : header.started_utc},
       {"format", 1}}.dump();
   buffer_.insert(buffer_.end(), kMagic, kMagic + 8);
   put(buffer_, static_cast<std::uint32_t>(json.size()));

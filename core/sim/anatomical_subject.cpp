@@ -122,7 +122,8 @@ AnatomicalSubject::AnatomicalSubject(const AnatomicalSubjectConfig& config)
   const Side side = config.side;
   const auto [ps, ds] = jointSegments(config.joint);
   std::mt19937 rng(config.seed);
-  const Eigen::Vector3d site_markers[4] = {{0, 0, 0}, {95, 0, 0}, {30, 75, 0}, {60, 25, 30}};
+  // asymmetric (inter-marker distances 79–138 mm, at least 6 mm apart), so labeling is unique
+  const Eigen::Vector3d site_markers[4] = {{0, 0, 0}, {125, 0, 0}, {20, 90, 0}, {85, 40, 55}};
   int index = 0;
   for (SegmentModel* m : {&proximal_, &distal_}) {
     m->segment = index == 0 ? ps : ds;
@@ -143,6 +144,7 @@ AnatomicalSubject::AnatomicalSubject(const AnatomicalSubjectConfig& config)
       m->labels.push_back(name + ".M" + std::to_string(k + 1));
     }
     c.labels = m->labels;
+    if (config.layouts_in_marker_set) c.def.markers_mm = m->carrier_markers;
     marker_set_.carriers.push_back(c);
     ++index;
   }
@@ -159,6 +161,25 @@ AnatomicalSubject::AnatomicalSubject(const AnatomicalSubjectConfig& config)
       marker_set_.landmarks[key] = "LM." + key;
     }
   }
+}
+
+JointSkeleton jointSkeleton(Joint joint, Side side, bool joint_centres) {
+  const auto [ps, ds] = jointSegments(joint);
+  const RigidFrame prox = zeroFrame(ps, side), dist = zeroFrame(ds, side);
+  JointSkeleton out;
+  out.centre_mm = mirrored(spec(ds).joint_centre_in_parent, side,
+                           segmentIsBilateral(ps) || segmentIsBilateral(ds));
+  out.distal_origin_mm = prox.fromParent(dist.o_mm);
+  for (const auto& s : skeleton()) {
+    const RigidFrame zero = zeroFrame(s.segment, side);
+    for (const auto& [abbr, p] : s.landmarks) {
+      const std::string key = parseLandmarkKey(abbr) ? std::string(abbr) : landmarkKey(abbr, side);
+      if (parseLandmarkKey(key)->info->joint_centre && !joint_centres) continue;
+      out.landmarks[key] =
+          prox.fromParent(zero.toParent(mirrored(p, side, segmentIsBilateral(s.segment))));
+    }
+  }
+  return out;
 }
 
 double AnatomicalSubject::misalignmentDeg(int which) const {

@@ -27,7 +27,20 @@ struct AnatomicalSubjectConfig {
   double rate_hz = 60.0;
   std::uint32_t seed = 1;
   bool landmark_joint_centres = true;  // write HJC/GH as static-trial landmarks
+  bool layouts_in_marker_set = false;  // give the carriers' markers_mm (else from the static trial)
 };
+
+// The skeleton at the anatomical zero as seen from the proximal segment of a joint, in that
+// segment's anatomical frame (left: mirrored where bilateral): every landmark of the skeleton (the
+// joint centres HJC and GH too when joint_centres), the joint's centre of rotation, and the distal
+// segment's frame origin (its axes equal the proximal's at zero). The emulator's subject
+// (exam_model.h) is built on it, so its static trial holds the same landmarks as synth's.
+struct JointSkeleton {
+  LandmarkPositions landmarks;
+  Eigen::Vector3d centre_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d distal_origin_mm = Eigen::Vector3d::Zero();
+};
+JointSkeleton jointSkeleton(Joint joint, Side side, bool joint_centres = true);
 
 struct SubjectTrial {
   TrcData data;

@@ -104,6 +104,9 @@ PolarisEmulator::State::State(EmulatorConfig c)
       preset(jointPreset(config.exam.joint, config.exam.side)) {
   exam_config.phantom_probability = 0;
   exam = std::make_unique<ExamSimulator>(exam_config);
+  // a calibration session brings the default pointer when none was given: PINIT can find it
+  exam_config.pointer = exam->config().pointer;
+  exam_config.pointer_tip_mm = exam->config().pointer_tip_mm;
   if (!config.truth_csv.empty()) {
     truth.open(config.truth_csv, std::ios::out | std::ios::trunc);
     if (!truth) throw std::runtime_error("cannot write the ground truth file " + config.truth_csv);

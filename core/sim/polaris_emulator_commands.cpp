@@ -285,8 +285,11 @@ void PolarisEmulator::State::dispatch(const std::string& m, std::string_view p, 
     }
     h->carrier = -1;
     double best = std::numeric_limits<double>::infinity();
-    const CarrierDefinition* carriers[2] = {&exam_config.proximal, &exam_config.distal};
-    for (int c = 0; c < 2; ++c) {
+    const CarrierDefinition* carriers[kSimCarriers] = {
+        &exam_config.proximal, &exam_config.distal,
+        exam_config.pointer ? &*exam_config.pointer : nullptr};
+    for (int c = 0; c < kSimCarriers; ++c) {
+      if (!carriers[c]) continue;
       std::vector<int> map;
       const double rms = matchGeometry(h->def.markers_mm, carriers[c]->markers_mm, &map);
       if (rms < best) {

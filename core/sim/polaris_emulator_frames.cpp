@@ -94,6 +94,7 @@ void PolarisEmulator::State::sampleExam(double t) {
     exam_round_start += exam->duration_s() + 1.0 / exam_config.rate_hz;
     ExamConfig c = exam_config;
     c.seed = exam_config.seed + static_cast<std::uint32_t>(++exam_round);
+    c.calibration_session = false;  // the examiner calibrated once, before the first exam
     exam = std::make_unique<ExamSimulator>(c);
   }
 }
@@ -113,8 +114,8 @@ const Scene& PolarisEmulator::State::currentScene() {
   scene.time_s = frame_t0 + static_cast<double>(f - frame_base) / rate();
   sampleExam(scene.time_s);
 
-  std::array<std::array<Eigen::Vector3d, kMaxCarrierMarkers>, 2> pos{};
-  for (std::size_t c = 0; c < 2; ++c)
+  std::array<std::array<Eigen::Vector3d, kMaxCarrierMarkers>, kSimCarriers> pos{};
+  for (std::size_t c = 0; c < static_cast<std::size_t>(kSimCarriers); ++c)
     for (int i = 0; i < sim.carrier_count[c]; ++i) {
       const auto k = static_cast<std::size_t>(i);
       pos[c][k] = sim.carrier_markers[c][k] +
@@ -122,7 +123,7 @@ const Scene& PolarisEmulator::State::currentScene() {
     }
   if (!anyToolEnabled()) return scene;  // illuminators off
 
-  std::array<bool, 2> claimed{false, false};
+  std::array<bool, kSimCarriers> claimed{};
   for (std::size_t h = 0; h < handles.size(); ++h) {
     const Handle& hd = handles[h];
     if (!(hd.allocated && hd.initialised && hd.enabled)) continue;
@@ -147,7 +148,7 @@ const Scene& PolarisEmulator::State::currentScene() {
     }
     scene.tools.push_back(ts);
   }
-  for (std::size_t c = 0; c < 2; ++c) {
+  for (std::size_t c = 0; c < static_cast<std::size_t>(kSimCarriers); ++c) {
     if (claimed[c]) continue;
     for (int i = 0; i < sim.carrier_count[c]; ++i) {
       const auto k = static_cast<std::size_t>(i);

@@ -77,7 +77,7 @@ struct Handle {
   bool enabled = false;
   char priority = 'D';
   CarrierDefinition def;
-  int carrier = -1;      // matched exam carrier (kProximalCarrier/kDistalCarrier), −1 none
+  int carrier = -1;      // matched exam carrier (kProximalCarrier/kDistalCarrier/…), −1 none
   std::vector<int> map;  // rom marker j → carrier marker map[j]
 };
 

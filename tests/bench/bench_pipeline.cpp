@@ -74,6 +74,48 @@ void BM_JointAngles_two_carriers(benchmark::State& state) {
   }
 }
 
+// The same chain with a calibration: the carriers' anatomical frames rebuilt every frame,
+// (Cp·Ap)ᵀ·(Cd·Ad), then the decomposition (the "two calibrated carriers → angles").
+void BM_JointAngles_calibrated(benchmark::State& state) {
+  const Frames& f = frames();
+  const auto seq = *romscope::parseEulerSequence("ZXY");
+  const Eigen::Matrix3d Ap = romscope::expSO3(Eigen::Vector3d(0.3, -0.5, 0.2));
+  const Eigen::Matrix3d Ad = romscope::expSO3(Eigen::Vector3d(-0.4, 0.1, 0.6));
+  std::size_t k = 0;
+  std::array<Eigen::Vector3d, 3> pts;
+  for (auto _ : state) {
+    for (int i = 0; i < 3; ++i) pts[i] = f.proximal[k].position_mm[i];
+    const auto p = romscope::fitRigidClosedForm(kProximal.markers_mm, pts, {}, false);
+    for (int i = 0; i < 3; ++i) pts[i] = f.distal[k].position_mm[i];
+    const auto d = romscope::fitRigidClosedForm(kDistal.markers_mm, pts, {}, false);
+    const Eigen::Matrix3d R = (p.R * Ap).transpose() * (d.R * Ad);
+    auto e = romscope::decomposeEuler(R, seq);
+    benchmark::DoNotOptimize(e);
+    k = (k + 1) & 255;
+  }
+}
+
+// The full calibrated pipeline: gate (residual and inter-marker distances), anatomical frames,
+// predicted SD, clinical angles, ROM capture; no neutral.
+void BM_Pipeline_calibrated(benchmark::State& state) {
+  const Frames& f = frames();
+  romscope::PipelineConfig cfg;
+  cfg.preset = romscope::jointPreset(romscope::Joint::Knee, romscope::Side::Left);
+  cfg.proximal = kProximal;
+  cfg.distal = kDistal;
+  cfg.anatomy =
+      romscope::AnatomicalAlignment{romscope::expSO3(Eigen::Vector3d(-0.4, 0.1, 0.6)),
+                                    romscope::expSO3(Eigen::Vector3d(0.3, -0.5, 0.2)), true};
+  cfg.gate = romscope::FrameGate{};
+  romscope::MeasurementPipeline pipeline(cfg);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto a = pipeline.process(f.distal[k], &f.proximal[k], static_cast<long>(k), 0.0);
+    benchmark::DoNotOptimize(a);
+    k = (k + 1) & 255;
+  }
+}
+
 // The full per-frame pipeline (adds predicted SD, clinical angles, ROM capture).
 void BM_Pipeline_two_carriers(benchmark::State& state) {
   const Frames& f = frames();
@@ -97,3 +139,5 @@ void BM_Pipeline_two_carriers(benchmark::State& state) {
 
 BENCHMARK(BM_JointAngles_two_carriers);
 BENCHMARK(BM_Pipeline_two_carriers);
+BENCHMARK(BM_JointAngles_calibrated);
+BENCHMARK(BM_Pipeline_calibrated);

@@ -1,0 +1,122 @@
+// Calibration panel: the anatomical calibration (CAL.json) in use, what it found per segment
+// (the carrier's misalignment, how the anatomical frame was built), the joint centres and axes
+// with their quality, and the zero the angles are read from.
+#include <cstdio>
+#include <memory>
+
+#include "app/gui/panels.h"
+#include "core/calibration/calibration_file.h"
+
+namespace romscope::app {
+namespace {
+
+std::string segmentTitle(const SegmentCalibration& s, const Translator& tr) {
+  std::string name;
+  if (s.side) name = std::string(tr(std::string(sideName(*s.side)).c_str())) + " ";
+  return name + tr(std::string(segmentName(s.segment)).c_str());
+}
+
+void loadRow(PanelContext& ctx, ExamSettings* e) {
+  PanelState& s = ctx.state;
+  const Translator& tr = ctx.tr;
+  ImGui::SetNextItemWidth(-110);
+  ImGui::InputTextWithHint("##calibration", tr("calibration file (CAL.json)"),
+                           s.calibration_path.data(), s.calibration_path.size());
+  ImGui::SameLine();
+  if (ImGui::Button(tr("Load"))) {
+    try {
+      e->calibration =
+          std::make_shared<const Calibration>(loadCalibration(s.calibration_path.data()));
+      e->calibration_path = s.calibration_path.data();
+      s.calibration_message.clear();
+    } catch (const std::exception& ex) {
+      s.calibration_message = ex.what();
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(tr("Clear"))) {
+    e->calibration.reset();
+    e->calibration_path.clear();
+    s.calibration_message.clear();
+  }
+}
+
+void segmentTable(const Calibration& cal, const Translator& tr) {
+  if (!ImGui::BeginTable("##segments", 3,
+                         ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
+    return;
+  ImGui::TableSetupColumn(tr("segment"));
+  ImGui::TableSetupColumn(tr("carrier"));
+  ImGui::TableSetupColumn(tr("misalignment"));
+  ImGui::TableHeadersRow();
+  for (const auto& seg : cal.segments) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(segmentTitle(seg, tr).c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", seg.method.c_str());
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(seg.carrier.c_str());
+    ImGui::TableNextColumn();
+    // a large misalignment is normal: the calibration removes it; it tells the technician how
+    // the carrier sits
+    ImGui::Text("%.1f\xC2\xB0", seg.misalignment_deg);
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+void drawCalibrationPanel(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  const PanelWindow window(ctx, "Calibration", "###calibration", kCalibrationPanel,
+                           &s.show_calibration);
+  if (!window) return;
+  const Translator& tr = ctx.tr;
+  ExamSession& session = ctx.session;
+  ExamSettings e = session.settings();
+  const bool had = e.calibration != nullptr;
+  const bool zero_before = e.anatomical_zero;
+  loadRow(ctx, &e);
+  if (!s.calibration_message.empty()) ImGui::TextWrapped("%s", s.calibration_message.c_str());
+  if (e.calibration) {
+    const Calibration& cal = *e.calibration;
+    ImGui::TextDisabled("%s", e.calibration_path.c_str());
+    ImGui::Text("%s %.1f s, %s %.2f mm, %s %.2f mm", tr("static"), cal.static_seconds,
+                tr("residual"), cal.static_residual_mm, tr("gate"), cal.gate_residual_mm);
+    segmentTable(cal, tr);
+    for (const auto& m : cal.methods)
+      ImGui::TextWrapped("%s: %s, %s", m.item.c_str(), m.method.c_str(), m.quality.c_str());
+    ImGui::TextUnformatted(tr("zero"));
+    ImGui::SameLine();
+    if (ImGui::RadioButton(tr("anatomical"), e.anatomical_zero)) e.anatomical_zero = true;
+    ImGui::SameLine();
+    if (ImGui::RadioButton(tr("static pose"), !e.anatomical_zero)) e.anatomical_zero = false;
+    if (session.calibrated())
+      ImGui::TextColored(ImVec4(0.4f, 0.85f, 0.4f, 1), "%s",
+                         tr("angles: anatomical (ISB), calibrated"));
+    else
+      ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s: %s", tr("not applied"),
+                         session.calibrationMessage().c_str());
+  } else {
+    ImGui::PushTextWrapPos();
+    ImGui::TextDisabled("%s", tr("No calibration: angles are read on the carriers' own axes, "
+                                 "relative to the neutral. Make one with romscope calibrate."));
+    ImGui::PopTextWrapPos();
+  }
+  const bool live_changed = drawLiveCalibration(ctx, &e);
+  if (live_changed || had != (e.calibration != nullptr) || zero_before != e.anatomical_zero ||
+      (e.calibration && e.calibration_path != session.settings().calibration_path)) {
+    const std::vector<CarrierDefinition> before = session.settings().carriers;
+    session.apply(e);
+    s.auto_exam_started = false;
+    // the built-in emulator's subject wears the calibrated carriers (when they changed)
+    const auto& after = session.settings().carriers;
+    bool same = before.size() == after.size();
+    for (std::size_t i = 0; same && i < after.size(); ++i)
+      same = before[i].markers_mm == after[i].markers_mm;
+    if (!same && ctx.source.request().kind == SourceKind::Emulator && !s.pending_source)
+      s.pending_source = ctx.source.request();
+  }
+}
+
+}  // namespace romscope::app

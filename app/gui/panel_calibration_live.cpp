@@ -1,0 +1,187 @@
+// Calibration panel, live part: pivot the pointer, digitise the joint's landmarks (guided), record
+// the functional movement, compute and save CAL.json (app/gui/calibration_workflow.h).
+#include <cstdio>
+#include <memory>
+
+#include "app/gui/panels.h"
+#include "core/calibration/calibration_file.h"
+#include "core/joints/landmark.h"
+
+namespace romscope::app {
+namespace {
+
+void pointerRow(PanelContext& ctx, ExamSettings* e, bool* changed) {
+  PanelState& s = ctx.state;
+  ImGui::SetNextItemWidth(-110);
+  ImGui::InputTextWithHint("##pointer", ctx.tr("pointer file (JSON)"), s.pointer_path.data(),
+                           s.pointer_path.size());
+  ImGui::SameLine();
+  if (ImGui::Button(ctx.tr("Use"))) {
+    try {
+      e->pointer = loadPointer(s.pointer_path.data());
+      s.live_message.clear();
+      *changed = true;
+    } catch (const std::exception& ex) {
+      s.live_message = ex.what();
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(ctx.tr("Stop")) && e->pointer) {
+    e->pointer.reset();
+    *changed = true;
+  }
+}
+
+void pivotRow(PanelContext& ctx, CalibrationWorkflow& w) {
+  PanelState& s = ctx.state;
+  if (!w.pivoting()) {
+    if (ImGui::Button(ctx.tr(w.live() ? "Pivot again" : "Pivot the pointer"))) w.startPivot();
+  } else {
+    if (ImGui::Button(ctx.tr("Finish pivot"))) s.live_message = w.finishPivot();
+    ImGui::SameLine();
+    ImGui::Text("%d %s", w.pivotFrames(), ctx.tr("frames"));
+  }
+  helpMarker(ctx.tr("Rest the tip in a divot and turn the pointer about two axes for 15 s."));
+}
+
+void landmarkTable(PanelContext& ctx, CalibrationWorkflow& w) {
+  LiveCalibration& live = *w.live();
+  if (!ImGui::BeginTable("##landmarks", 3,
+                         ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
+    return;
+  for (const auto& key : w.landmarks()) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    const bool armed = live.armed() && *live.armed() == key;
+    if (ImGui::Selectable(key.c_str(), armed)) w.arm(key);
+    if (const auto k = parseLandmarkKey(key); k && ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s", std::string(k->info->description).c_str());
+    ImGui::TableNextColumn();
+    if (const auto it = live.landmarks().find(key); it != live.landmarks().end()) {
+      ImGui::Text("\xE2\x9C\x93 %.1f mm", it->second.spread_mm);  // ✓ and the spread
+    } else if (armed) {
+      ImGui::ProgressBar(static_cast<float>(live.holdProgress()), ImVec2(-1, 0),
+                         ctx.tr("hold still"));
+    } else {
+      ImGui::TextDisabled("\xE2\x80\x94");
+    }
+    ImGui::TableNextColumn();
+    if (armed)
+      if (const auto tip = live.tipIn(w.live()->markerSet().carriers[1].def.name))
+        ImGui::TextDisabled("%.0f %.0f %.0f", tip->x(), tip->y(), tip->z());
+  }
+  ImGui::EndTable();
+  // 'D' on the keyboard: ImGui 1.86 indexes keys by the GLFW backend's codes (ASCII for letters)
+  const bool key = !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('D', false);
+  if (ImGui::Button(ctx.tr("Digitise now")) || key) live.digitiseNow();
+  ImGui::SameLine();
+  ImGui::Checkbox(ctx.tr("guided"), &w.guided);
+}
+
+void functionalRow(PanelContext& ctx, CalibrationWorkflow& w) {
+  if (!w.hasFunctional()) return;
+  LiveCalibration& live = *w.live();
+  if (!live.recordingFunctional()) {
+    if (ImGui::Button(ctx.tr("Record functional movement")))
+      live.startFunctional(w.joint(), w.side());
+    helpMarker(
+        ctx.tr("Hip, shoulder: circles of the limb (hip centre by SCoRE). Knee, elbow: "
+               "flexion and extension (axis by SARA). At least 20° of motion, 45° is better."));
+  } else {
+    if (ImGui::Button(ctx.tr("Stop recording##functional"))) live.stopFunctional();
+    ImGui::SameLine();
+    const double span = live.functionalSpanDeg();
+    char text[48];
+    std::snprintf(text, sizeof text, "%.0f\xC2\xB0 / 45\xC2\xB0", span);
+    ImGui::ProgressBar(static_cast<float>(std::min(1.0, span / 45.0)), ImVec2(-1, 0), text);
+  }
+}
+
+// The built-in emulator's examiner calibrates (pivot, landmarks in calibrationLandmarks order,
+// the functional movement, then the exam); the workflow follows its timetable.
+void followExaminerButton(PanelContext& ctx, ExamSettings* e, bool* changed) {
+  PanelState& s = ctx.state;
+  if (ctx.source.request().kind != SourceKind::Emulator) return;
+  if (!ImGui::Button(ctx.tr("Emulator: the examiner calibrates"))) return;
+  ExamConfig exam;
+  exam.joint = e->joint;
+  exam.side = e->side;
+  exam.calibration_session = true;
+  s.follow_schedule = ExamSimulator(exam).schedule();
+  e->pointer = PointerDefinition{ExamConfig::defaultPointer(), std::nullopt, std::nullopt};
+  e->calibration.reset();
+  *changed = true;
+  SourceRequest r = ctx.source.request();
+  r.calibration_session = true;
+  r.misalign_deg = 25;  // as `romscope sim`: the carriers are strapped on off the anatomy
+  s.pending_source = r;
+  s.follow_examiner = true;
+  s.follow_from_frame = ctx.session.frames() + 2;  // after the emulator restarts
+  s.live_message = ctx.tr("following the examiner: pivot, landmarks, functional movement");
+}
+
+void followExaminer(PanelContext& ctx, ExamSettings* e, bool* changed) {
+  PanelState& s = ctx.state;
+  CalibrationWorkflow& w = ctx.session.workflow();
+  if (!s.follow_examiner || !w.active() || ctx.session.frames() < s.follow_from_frame) return;
+  std::string message;
+  const bool exam_begun = ctx.session.timeS() > s.follow_schedule.exam.start_s + 0.5;
+  if (auto cal = w.follow(s.follow_schedule, ctx.session.timeS(), &message)) {
+    e->calibration = std::make_shared<const Calibration>(std::move(*cal));
+    e->calibration_path = "(live)";
+    *changed = true;
+  }
+  if (!message.empty()) s.live_message = ctx.tr(message.c_str());
+  if (exam_begun) s.follow_examiner = false;
+}
+
+}  // namespace
+
+bool drawLiveCalibration(PanelContext& ctx, ExamSettings* e) {
+  PanelState& s = ctx.state;
+  bool changed = false;
+  followExaminer(ctx, e, &changed);  // also while the section is folded
+  if (!ImGui::CollapsingHeader(ctx.tr("Calibrate with a pointer"))) return changed;
+  pointerRow(ctx, e, &changed);
+  followExaminerButton(ctx, e, &changed);
+  CalibrationWorkflow& w = ctx.session.workflow();
+  if (w.active()) {
+    ImGui::TextColored(
+        ctx.session.pointerPose() ? ImVec4(0.4f, 0.85f, 0.4f, 1) : ImVec4(1, 0.6f, 0.2f, 1), "%s",
+        ctx.tr(ctx.session.pointerPose() ? "pointer seen" : "pointer not seen"));
+    pivotRow(ctx, w);
+    if (w.live()) {
+      landmarkTable(ctx, w);
+      functionalRow(ctx, w);
+      if (ImGui::Button(ctx.tr("Compute calibration"))) {
+        std::string error;
+        if (auto cal = w.compute(&error)) {
+          e->calibration = std::make_shared<const Calibration>(std::move(*cal));
+          e->calibration_path = "(live)";
+          changed = true;
+          s.live_message = ctx.tr("calibration computed and applied");
+        } else {
+          s.live_message = error;
+        }
+      }
+    }
+  }
+  if (!s.live_message.empty()) ImGui::TextWrapped("%s", s.live_message.c_str());
+  if (e->calibration) {
+    ImGui::SetNextItemWidth(-110);
+    ImGui::InputTextWithHint("##save_cal", ctx.tr("save as (CAL.json)"),
+                             s.save_calibration_path.data(), s.save_calibration_path.size());
+    ImGui::SameLine();
+    if (ImGui::Button(ctx.tr("Save"))) {
+      try {
+        writeCalibration(s.save_calibration_path.data(), *e->calibration);
+        s.live_message = std::string(ctx.tr("saved")) + " " + s.save_calibration_path.data();
+      } catch (const std::exception& ex) {
+        s.live_message = ex.what();
+      }
+    }
+  }
+  return changed;
+}
+
+}  // namespace romscope::app

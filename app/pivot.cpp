@@ -1,0 +1,174 @@
+// romscope pivot: pivot calibration of a pointer (stylus), anatomical-calibration.md §5.1. The
+// pointer's tip rests in a divot while it is rotated about two axes; each tracked frame gives the
+// pointer's pose (its markers labeled from the strays by its layout, as measure does, or a tool
+// the Polaris tracks from --tool FILE.rom); solvePivot finds the tip in the pointer's definition
+// coordinates and the divot. Prints the RMS (the QC figure), the largest residual, the frames and
+// the rotation, and writes the pointer JSON with tip_mm and a "pivot" record.
+#include "core/calibration/pivot.h"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <thread>
+#include <vector>
+
+#include "app/angle_choice.h"
+#include "app/commands.h"
+#include "app/device_source.h"
+#include "core/acquisition/acquisition.h"
+#include "core/calibration/calibration_error.h"
+#include "core/calibration/pointer_file.h"
+#include "core/geometry/rigid_fit.h"
+#include "core/io/input_error.h"
+#include "core/io/utc_time.h"
+#include "core/measure/frame_observer.h"
+#include "core/ndi/rom_file.h"
+
+namespace romscope::app {
+namespace {
+
+constexpr double kMaxFitRmsMm = 1.0;  // a frame whose markers fit the layout worse is dropped
+
+volatile std::sig_atomic_t g_pivot_stop = 0;
+extern "C" void onPivotSignal(int) {
+  g_pivot_stop = 1;
+}
+
+struct Collected {
+  std::vector<PoseSample> poses;
+  long frames = 0, unseen = 0, poor_fit = 0;
+  bool tracked = false;
+};
+
+Collected collect(const PivotOptions& o, const PointerDefinition& pointer) {
+  std::vector<int> tool_of = {-1};
+  DeviceSpec spec;
+  spec.device = o.device;
+  if (!o.tool.empty()) {
+    const CarrierDefinition rom = ndi::loadRom(o.tool);
+    if (rom.markers_mm.size() != pointer.carrier.markers_mm.size())
+      throw InputError(o.tool, "has " + std::to_string(rom.markers_mm.size()) +
+                                   " markers but the pointer has " +
+                                   std::to_string(pointer.carrier.markers_mm.size()));
+    spec.tool_roms = {o.tool};
+    tool_of = {0};
+  }
+  spec.seed = o.seed;
+  spec.noise_mm = o.noise_mm;
+  spec.replay_speed = o.replay_speed;
+  // the emulator's examiner holds this pointer; its true tip is the file's tip_mm, else the
+  // definition's origin
+  spec.sim_pointer = pointer.carrier;
+  spec.sim_pointer_tip_mm = pointer.tip_mm.value_or(Eigen::Vector3d::Zero());
+  DeviceSource device = openDevice(spec);
+  FrameObserver observer({pointer.carrier}, tool_of);
+  AcquisitionThread acquisition(device.factory);
+  g_pivot_stop = 0;
+  auto old_int = std::signal(SIGINT, onPivotSignal);
+  auto old_term = std::signal(SIGTERM, onPivotSignal);
+  std::fprintf(stderr,
+               "romscope pivot: connecting to %s; keep the tip in the divot and rotate "
+               "the pointer about two axes\n",
+               device.description.c_str());
+  acquisition.start();
+  Collected c;
+  std::int64_t t0 = 0;
+  std::vector<CarrierObservation> obs;
+  std::vector<Eigen::Vector3d> model, measured;
+  bool done = false;
+  while (!done) {
+    AcquisitionEvent e;
+    while (acquisition.pollEvent(&e)) {
+      std::fprintf(stderr, "romscope pivot: %s\n", e.text.c_str());
+      if (e.kind == AcquisitionEvent::Kind::Error && !c.tracked) done = true;
+    }
+    TrackerFrame f;
+    while (!done && acquisition.tryPop(&f)) {
+      if (!c.tracked) {
+        c.tracked = true;
+        t0 = f.host_time_ns;
+      }
+      if (static_cast<double>(f.host_time_ns - t0) * 1e-9 > o.seconds) {
+        done = true;
+        break;
+      }
+      ++c.frames;
+      observer.observe(f, &obs);
+      model.clear();
+      measured.clear();
+      for (int i = 0; i < obs[0].count; ++i)
+        if (obs[0].visible[static_cast<std::size_t>(i)]) {
+          model.push_back(pointer.carrier.markers_mm[static_cast<std::size_t>(i)]);
+          measured.push_back(obs[0].position_mm[static_cast<std::size_t>(i)]);
+        }
+      if (model.size() < 3) {
+        ++c.unseen;
+        continue;
+      }
+      const RigidFit fit = fitRigidClosedForm(model, measured, {}, false);
+      if (!fit.ok || fit.rms_mm > kMaxFitRmsMm) {
+        ++c.poor_fit;
+        continue;
+      }
+      c.poses.push_back({fit.R, fit.t});  // definition coordinates → tracker
+    }
+    if (g_pivot_stop) done = true;
+    if (device.replay && acquisition.state() == AcquisitionState::Finished &&
+        acquisition.queued() == 0)
+      done = true;
+    if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  acquisition.stop();
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  if (!c.tracked) throw InputError(o.device, "no frame was received");
+  return c;
+}
+
+int pivot(const PivotOptions& o) {
+  if (!(o.seconds > 0)) throw UsageError("--seconds must be positive");
+  PointerDefinition pointer = loadPointer(o.pointer_path);
+  const Collected c = collect(o, pointer);
+  std::fprintf(stderr,
+               "romscope pivot: %ld frames, %zu with the pointer (%ld without 3 of its markers, "
+               "%ld fitting its layout worse than %.1f mm)\n",
+               c.frames, c.poses.size(), c.unseen, c.poor_fit, kMaxFitRmsMm);
+  const PivotResult r = solvePivot(c.poses);
+  std::printf("pivot RMS %.3f mm, max %.3f mm, %d frames (%d rejected), rotation %.1f°\n", r.rms_mm,
+              r.max_mm, r.frames, r.rejected, r.rotation_deg);
+  std::printf(
+      "tip [%.3f, %.3f, %.3f] mm in the pointer's coordinates, %.1f mm from its first "
+      "marker; divot [%.2f, %.2f, %.2f] mm\n",
+      r.tip_mm.x(), r.tip_mm.y(), r.tip_mm.z(), (r.tip_mm - pointer.carrier.markers_mm[0]).norm(),
+      r.pivot_mm.x(), r.pivot_mm.y(), r.pivot_mm.z());
+  if (pointer.tip_mm)
+    std::printf("previous tip_mm was %.3f mm away\n", (*pointer.tip_mm - r.tip_mm).norm());
+  pointer.tip_mm = r.tip_mm;
+  pointer.pivot =
+      PivotRecord{r.rms_mm, r.max_mm,        r.rotation_deg,
+                  r.frames, utcNowIso8601(), std::string("romscope ") + ROMSCOPE_VERSION_STRING};
+  writePointer(o.output, pointer);
+  std::fprintf(stderr, "romscope pivot: wrote %s\n", o.output.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+int runPivot(const PivotOptions& options) {
+  try {
+    return pivot(options);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "romscope pivot: %s\n", e.what());
+    return kExitUsage;
+  } catch (const CalibrationError& e) {
+    std::fprintf(stderr, "romscope pivot: refused: %s\n", e.what());
+    return kExitData;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "romscope pivot: %s\n", e.what());
+    return kExitData;
+  }
+}
+
+}  // namespace romscope::app

@@ -1,0 +1,104 @@
+// romscope pivot: the pivot calibration of a pointer against the emulator's examiner, who holds
+// the tip in a divot and rotates the pointer about two axes, and its refusals on bad data.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <doctest/doctest.h>
+
+#include "core/calibration/pointer_file.h"
+#include "core/io/recording.h"
+#include "core/sim/exam_model.h"
+#include "run_romscope.h"
+
+namespace fs = std::filesystem;
+using romscope::test::Result;
+using romscope::test::scratchDir;
+using romscope::test::spit;
+
+namespace {
+
+Result run(const std::string& args) {
+  return romscope::test::runRomscope(args);
+}
+
+// The emulator's pointer, with a chosen true tip written into its file.
+std::string pointerFile(const fs::path& path, const Eigen::Vector3d* tip) {
+  romscope::PointerDefinition p;
+  p.carrier = romscope::ExamConfig::defaultPointer();
+  if (tip) p.tip_mm = *tip;
+  romscope::writePointer(path, p);
+  return path.string();
+}
+
+// A recording of the pointer standing still (no rotation) for `frames` frames.
+std::string stillRecording(const fs::path& path, int frames) {
+  romscope::RecordingWriter w(path, {"test", "", 60, ""});
+  const auto def = romscope::ExamConfig::defaultPointer();
+  for (int i = 0; i < frames; ++i) {
+    romscope::TrackerFrame f;
+    f.device_frame = static_cast<std::uint32_t>(i + 1);
+    f.host_time_ns = static_cast<std::int64_t>(i) * 16'666'667;
+    for (const auto& m : def.markers_mm) {
+      auto& s = f.strays[f.stray_count++];
+      s.x_mm = static_cast<float>(m.x() + 10);
+      s.y_mm = static_cast<float>(m.y() - 20);
+      s.z_mm = static_cast<float>(m.z() - 1400);
+    }
+    w.append(f);
+  }
+  w.flush();
+  return path.string();
+}
+
+}  // namespace
+
+TEST_CASE("pivot --device sim: RMS under 0.3 mm, the tip within 0.5 mm of the emulator's") {
+  const fs::path dir = scratchDir() / "pivot";
+  fs::create_directories(dir);
+  // the emulator's examiner holds the pointer of the file; its true tip is the file's tip_mm
+  const Eigen::Vector3d truth(1.5, -2.0, 0.5);
+  const std::string in = pointerFile(dir / "pointer.json", &truth);
+  const std::string out = (dir / "calibrated.json").string();
+  const Result r = run("pivot --device sim --pointer " + in + " --seconds 6 --output " + out);
+  REQUIRE(r.code == 0);
+  double rms = 0, max = 0;
+  int frames = 0;
+  REQUIRE(std::sscanf(r.out.c_str(), "pivot RMS %lf mm, max %lf mm, %d frames", &rms, &max,
+                      &frames) == 3);
+  const romscope::PointerDefinition p = romscope::loadPointer(out);
+  REQUIRE(p.tip_mm);
+  REQUIRE(p.pivot);
+  MESSAGE("pivot RMS " << rms << " mm, max " << max << " mm, " << frames << " frames, tip error "
+                       << (*p.tip_mm - truth).norm() << " mm");
+  CHECK(rms < 0.3);
+  CHECK(frames > 200);
+  CHECK((*p.tip_mm - truth).norm() < 0.5);
+  CHECK(p.pivot->rms_mm == doctest::Approx(rms).epsilon(0.01));
+  CHECK(r.out.find("previous tip_mm was") != std::string::npos);
+  CHECK(p.carrier.markers_mm.size() == 5);
+}
+
+TEST_CASE("pivot refuses too little rotation, too few frames, bad files") {
+  const fs::path dir = scratchDir() / "pivot_errors";
+  fs::create_directories(dir);
+  const std::string ptr = pointerFile(dir / "pointer.json", nullptr);
+  const std::string out = (dir / "out.json").string();
+  Result r = run("pivot --device " + stillRecording(dir / "still.rsrec", 200) + " --pointer " +
+                 ptr + " --output " + out);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("refused") != std::string::npos);
+  CHECK(r.err.find("rotation") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  r = run("pivot --device " + stillRecording(dir / "short.rsrec", 10) + " --pointer " + ptr +
+          " --output " + out);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("frames") != std::string::npos);
+  spit(dir / "bad.json", R"({"markers_mm": [[0, 0, 0], [1, 0, 0]]})");
+  r = run("pivot --device sim --pointer " + (dir / "bad.json").string() + " --output " + out);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("bad.json") != std::string::npos);
+  r = run("pivot --device sim --pointer " + ptr);
+  CHECK(r.code == 2);
+}
