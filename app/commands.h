@@ -97,7 +97,7 @@ struct MeasureOptions {
   double replay_speed = 1.0;  // recordings: 1 real time, 0 as fast as possible
   unsigned seed = 1;          // sim
   double noise_mm = 0.25;
-  double misalign_deg = 25;   // sim: carriers strapped on this far off the anatomy (romscope sim)
+  double misalign_deg = 25;  // sim: carriers strapped on this far off the anatomy (romscope sim)
   std::optional<std::string> calibration_path;  // CAL.json: carriers, segments, anatomical frames
   std::string zero = "anatomical";              // anatomical | static (with a calibration)
   std::optional<double> max_residual_mm;        // the carrier gate (default CAL.json's)
@@ -109,8 +109,8 @@ struct PivotOptions {
   std::string device;        // PATH, tcp://HOST:PORT, sim, or a recording
   std::string pointer_path;  // pointer JSON (markers_mm; tip_mm is what this finds)
   double seconds = 15;
-  std::string output;  // pointer JSON written with the tip
-  std::string tool;    // optional .rom: the Polaris tracks the pointer as a tool
+  std::string output;       // pointer JSON written with the tip
+  std::string tool;         // optional .rom: the Polaris tracks the pointer as a tool
   double replay_speed = 0;  // recordings: 0 as fast as possible, 1 real time
   unsigned seed = 1;        // sim
   double noise_mm = 0.25;   // sim
@@ -143,6 +143,7 @@ struct GuiOptions {
   std::string side = "right";
   std::string calibration_path;  // CAL.json: anatomical angles from the start
   std::string zero = "anatomical";
+  bool examiner_calibrates = false;  // the built-in emulator's examiner calibrates first
 };
 int runGui(const GuiOptions& options);
 

@@ -89,6 +89,13 @@ int runGui(const GuiOptions& o) {
   a.language = o.language == "zh" ? Language::Chinese : Language::English;
   a.joint = *joint;
   a.side = *side;
+  a.examiner_calibrates = o.examiner_calibrates;
+  if (o.examiner_calibrates && !o.calibration_path.empty()) {
+    std::fprintf(stderr,
+                 "romscope: --examiner-calibrates makes its own calibration; leave out "
+                 "--calibration\n");
+    return kExitUsage;
+  }
   if (!o.calibration_path.empty()) {
     try {
       a.calibration = std::make_shared<const Calibration>(loadCalibration(o.calibration_path));

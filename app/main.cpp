@@ -31,6 +31,9 @@ int run(int argc, char** argv) {
   cli.add_option("--side", gui.side, "left or right (default right)");
   cli.add_option("--calibration", gui.calibration_path,
                  "CAL.json: the visualiser shows anatomical (ISB) angles from the start");
+  cli.add_flag("--examiner-calibrates", gui.examiner_calibrates,
+               "The built-in emulator's examiner calibrates first (pivot, landmarks, functional "
+               "movement; carriers strapped on 25° off), then examines: anatomical angles");
   cli.add_option("--zero", gui.zero, "With --calibration: anatomical (default) or static")
       ->check(CLI::IsMember({"anatomical", "static"}));
   cli.add_option("--lang", gui.language, "Interface language: en (default) or zh (简体中文)")
@@ -139,8 +142,9 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"anatomical", "static"}));
   measure->add_option("--max-residual-mm", me.max_residual_mm,
                       "Carrier fit gate, mm (default: the calibration's)");
-  measure->add_option("--misalign-deg", me.misalign_deg,
-                      "--device sim: carriers strapped on this far off the anatomy (default 25)")
+  measure
+      ->add_option("--misalign-deg", me.misalign_deg,
+                   "--device sim: carriers strapped on this far off the anatomy (default 25)")
       ->check(CLI::Range(0.0, 90.0));
   measure->add_option("--proximal", me.proximal,
                       "Carrier on the reference segment (two-carrier mode)");
@@ -231,8 +235,10 @@ int run(int argc, char** argv) {
       cli.add_subcommand("export", "Label a recording's markers to carriers and write TRC");
   exporter->add_option("file", ex.recording, "Recording")->required();
   exporter->add_option("--trc", ex.trc, "TRC output")->required();
-  exporter->add_option("--carriers,--markerset", ex.carriers_path,
-                       "Carrier definitions or marker set (JSON, with markers_mm)")->required();
+  exporter
+      ->add_option("--carriers,--markerset", ex.carriers_path,
+                   "Carrier definitions or marker set (JSON, with markers_mm)")
+      ->required();
 
   MakeRomOptions mr;
   auto* make_rom = cli.add_subcommand(

@@ -73,11 +73,26 @@ App::App(AppOptions options) : options_(std::move(options)) {
   std::snprintf(panels_.calibration_path.data(), panels_.calibration_path.size(), "%s",
                 options_.calibration_path.c_str());
   panels_.show_calibration = options_.calibration != nullptr;
+  if (options_.examiner_calibrates) {  // the emulator's examiner calibrates, the panels follow
+    ExamConfig session_plan;
+    session_plan.joint = options_.joint;
+    session_plan.side = options_.side;
+    session_plan.calibration_session = true;
+    panels_.follow_schedule = ExamSimulator(session_plan).schedule();
+    panels_.follow_examiner = true;
+    panels_.show_calibration = true;
+    settings.calibration.reset();
+    settings.pointer = PointerDefinition{ExamConfig::defaultPointer(), std::nullopt, std::nullopt};
+  }
   session_.apply(settings);
   if (options_.scripted) {
     ExamConfig exam;  // the emulator's subject, same defaults as `romscope sim`
     exam.joint = session_.settings().joint;
     exam.side = session_.settings().side;
+    if (options_.examiner_calibrates) {
+      exam.calibration_session = true;
+      exam.misalign_deg = kExaminerMisalignDeg;
+    }
     if (session_.calibrated()) {  // the subject wears the calibrated carriers
       exam.proximal = session_.settings().carriers[0];
       exam.distal = session_.settings().carriers[1];
@@ -91,6 +106,8 @@ App::App(AppOptions options) : options_(std::move(options)) {
     r.distal = session_.settings().distal;
     r.joint = settings.joint;
     r.side = settings.side;
+    r.calibration_session = options_.examiner_calibrates;
+    r.misalign_deg = options_.examiner_calibrates ? kExaminerMisalignDeg : 0;
     source_.open(r);
   }
   last_frame_ns_ = steadyNowNs();
@@ -141,6 +158,7 @@ void App::handleCamera() {
 
 void App::buildUi() {
   PanelContext ctx{session_, source_, *humanoid_, tr_, fonts_, panels_, session_.timeS()};
+  followExaminer(ctx);
   drawMenuBar(ctx, &tr_);
   drawDevicePanel(ctx);
   drawExamPanel(ctx);

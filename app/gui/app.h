@@ -39,7 +39,11 @@ struct AppOptions {
   std::shared_ptr<const Calibration> calibration;  // CAL.json given on the command line
   std::string calibration_path;
   bool anatomical_zero = true;
+  // the built-in emulator's examiner calibrates first (pointer, landmarks, functional movement)
+  // with its carriers strapped on kExaminerMisalignDeg off the anatomy; the panels follow
+  bool examiner_calibrates = false;
 };
+inline constexpr double kExaminerMisalignDeg = 25.0;  // as `romscope sim`
 
 // Where a frame's time went (milliseconds), for `romscope bench render`.
 struct FrameTiming {

@@ -201,6 +201,7 @@ constexpr std::array kTable = {
     Pair{"Emulator: the examiner calibrates", "仿真器：由检查者完成标定"},
     Pair{"following the examiner: pivot, landmarks, functional movement",
          "跟随检查者：枢轴标定、采集解剖标志点、功能运动"},
+    Pair{"pointer landmarks", "探针采集的标志点"},
 };
 
 const std::array<Pair, kTable.size()>& sortedTable() {

@@ -81,8 +81,11 @@ void drawCalibrationPanel(PanelContext& ctx) {
   if (e.calibration) {
     const Calibration& cal = *e.calibration;
     ImGui::TextDisabled("%s", e.calibration_path.c_str());
-    ImGui::Text("%s %.1f s, %s %.2f mm, %s %.2f mm", tr("static"), cal.static_seconds,
-                tr("residual"), cal.static_residual_mm, tr("gate"), cal.gate_residual_mm);
+    if (cal.static_seconds > 0)  // from a static trial
+      ImGui::Text("%s %.1f s, %s %.2f mm, %s %.2f mm", tr("static"), cal.static_seconds,
+                  tr("residual"), cal.static_residual_mm, tr("gate"), cal.gate_residual_mm);
+    else  // with the pointer
+      ImGui::Text("%s, %s %.2f mm", tr("pointer landmarks"), tr("gate"), cal.gate_residual_mm);
     segmentTable(cal, tr);
     for (const auto& m : cal.methods)
       ImGui::TextWrapped("%s: %s, %s", m.item.c_str(), m.method.c_str(), m.quality.c_str());

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "app/gui/app.h"
 #include "app/gui/panels.h"
 #include "core/calibration/calibration_file.h"
 #include "core/joints/landmark.h"
@@ -113,26 +114,11 @@ void followExaminerButton(PanelContext& ctx, ExamSettings* e, bool* changed) {
   *changed = true;
   SourceRequest r = ctx.source.request();
   r.calibration_session = true;
-  r.misalign_deg = 25;  // as `romscope sim`: the carriers are strapped on off the anatomy
+  r.misalign_deg = kExaminerMisalignDeg;  // the carriers are strapped on off the anatomy
   s.pending_source = r;
   s.follow_examiner = true;
   s.follow_from_frame = ctx.session.frames() + 2;  // after the emulator restarts
   s.live_message = ctx.tr("following the examiner: pivot, landmarks, functional movement");
-}
-
-void followExaminer(PanelContext& ctx, ExamSettings* e, bool* changed) {
-  PanelState& s = ctx.state;
-  CalibrationWorkflow& w = ctx.session.workflow();
-  if (!s.follow_examiner || !w.active() || ctx.session.frames() < s.follow_from_frame) return;
-  std::string message;
-  const bool exam_begun = ctx.session.timeS() > s.follow_schedule.exam.start_s + 0.5;
-  if (auto cal = w.follow(s.follow_schedule, ctx.session.timeS(), &message)) {
-    e->calibration = std::make_shared<const Calibration>(std::move(*cal));
-    e->calibration_path = "(live)";
-    *changed = true;
-  }
-  if (!message.empty()) s.live_message = ctx.tr(message.c_str());
-  if (exam_begun) s.follow_examiner = false;
 }
 
 }  // namespace
@@ -140,7 +126,6 @@ void followExaminer(PanelContext& ctx, ExamSettings* e, bool* changed) {
 bool drawLiveCalibration(PanelContext& ctx, ExamSettings* e) {
   PanelState& s = ctx.state;
   bool changed = false;
-  followExaminer(ctx, e, &changed);  // also while the section is folded
   if (!ImGui::CollapsingHeader(ctx.tr("Calibrate with a pointer"))) return changed;
   pointerRow(ctx, e, &changed);
   followExaminerButton(ctx, e, &changed);
@@ -182,6 +167,24 @@ bool drawLiveCalibration(PanelContext& ctx, ExamSettings* e) {
     }
   }
   return changed;
+}
+
+void followExaminer(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  ExamSession& session = ctx.session;
+  CalibrationWorkflow& w = session.workflow();
+  if (!s.follow_examiner || !w.active() || session.frames() < s.follow_from_frame) return;
+  std::string message;
+  const bool exam_begun = session.timeS() > s.follow_schedule.exam.start_s + 0.5;
+  if (auto cal = w.follow(s.follow_schedule, session.timeS(), &message)) {
+    ExamSettings e = session.settings();
+    e.calibration = std::make_shared<const Calibration>(std::move(*cal));
+    e.calibration_path = "(live)";
+    session.apply(e);  // the same carriers: the source goes on
+    s.auto_exam_started = false;
+  }
+  if (!message.empty()) s.live_message = ctx.tr(message.c_str());
+  if (exam_begun) s.follow_examiner = false;
 }
 
 }  // namespace romscope::app

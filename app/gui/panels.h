@@ -128,6 +128,9 @@ void drawTeachingPanel(PanelContext& ctx);
 void drawCalibrationPanel(PanelContext& ctx);
 // The live part of the Calibration panel; true when it changed the settings.
 bool drawLiveCalibration(PanelContext& ctx, ExamSettings* settings);
+// While the built-in emulator's examiner calibrates: follow its timetable (every frame, whether
+// or not the Calibration panel is shown), and apply the calibration once its exam begins.
+void followExaminer(PanelContext& ctx);
 
 // Formatting shared by the panels.
 std::string formatDeg(double value, int decimals = 1);  // "+12.3°", "—" for NaN
