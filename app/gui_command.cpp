@@ -48,6 +48,14 @@ int terminalFallback(const std::string& why, const GuiOptions& o) {
   m.joint = o.joint;
   m.side = o.side;
   m.output = "";  // the live status line only
+  // the carriers sit along the anatomy here: the examiner's calibration with the pointer
+  // (--examiner-calibrates) needs the visualiser; without it misaligned carriers would only show
+  // their cross-talk
+  m.misalign_deg = 0;
+  if (o.examiner_calibrates)
+    std::fprintf(stderr,
+                 "romscope: the examiner's calibration session runs in the visualiser; here the "
+                 "emulator's carriers are strapped on along the anatomy\n");
   return runMeasure(m);
 }
 
