@@ -92,8 +92,10 @@ TEST_CASE("calibration workflow: pivot, guided landmarks, compute") {
 // pointer, touches the landmarks (2 mm off), moves the joint, then examines it; the session
 // follows the timetable, computes the calibration, and reads the exam against the truth.
 TEST_CASE("the exam session follows the emulator's examiner and then reads anatomical angles") {
-  for (const auto& [joint, side] :
-       {std::pair{Joint::Knee, Side::Right}, {Joint::Elbow, Side::Left}}) {
+  for (const auto& joint_side : {std::pair{Joint::Knee, Side::Right}, {Joint::Elbow, Side::Left}}) {
+    // copies: clang 14 cannot capture structured bindings (CAPTURE is a lambda)
+    const Joint joint = joint_side.first;
+    const Side side = joint_side.second;
     CAPTURE(jointName(joint));
     ExamConfig exam;
     exam.joint = joint;

@@ -394,7 +394,10 @@ TEST_CASE("calibration session: the pointer's strays never take a carrier's labe
 // joint in its middle, and the knee's malleoli and pelvis (the hip's epicondyles) lie outside it;
 // on the right elbow a few pointer markers leave it for a moment.
 TEST_CASE("calibration session: the pointer stays in the tracker's measurement volume (elbow)") {
-  for (const auto& [joint, side] : {std::pair{Joint::Elbow, Side::Left}}) {
+  for (const auto& joint_side : {std::pair{Joint::Elbow, Side::Left}}) {
+    // copies: clang 14 cannot capture structured bindings (CAPTURE is a lambda)
+    const Joint joint = joint_side.first;
+    const Side side = joint_side.second;
     CAPTURE(jointName(joint));
     ExamSimulator sim(sessionConfig(joint, side));
     SimFrame f;

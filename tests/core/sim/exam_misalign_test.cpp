@@ -97,8 +97,11 @@ TEST_CASE("misaligned carriers: turned 0.5–1.5× misalign_deg off the anatomy;
 }
 
 TEST_CASE("examStaticTrial calibrates the emulator's subject: angles between anatomical frames") {
-  for (const auto& [joint, side] :
+  for (const auto& joint_side :
        {std::pair{Joint::Elbow, Side::Right}, std::pair{Joint::Knee, Side::Left}}) {
+    // copies: clang 14 cannot capture structured bindings (CAPTURE is a lambda)
+    const Joint joint = joint_side.first;
+    const Side side = joint_side.second;
     CAPTURE(jointName(joint));
     ExamConfig cfg;
     cfg.joint = joint;
