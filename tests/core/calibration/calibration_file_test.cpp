@@ -13,22 +13,14 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/input_error.h"
+#include "core/io/input_error_capture.h"
 
 using namespace romscope;
 using nlohmann::json;
 
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("<wrong exception type> ") + e.what();
-  }
-  return "<no exception>";
-}
+using romscope::test::errorOf;
 
 bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
