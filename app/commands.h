@@ -101,6 +101,16 @@ struct MeasureOptions {
   std::optional<std::string> calibration_path;  // CAL.json: carriers, segments, anatomical frames
   std::string zero = "anatomical";              // anatomical | static (with a calibration)
   std::optional<double> max_residual_mm;        // the carrier gate (default CAL.json's)
+  double stillness_deg = 1.5;  // the neutral window restarts on more motion than this
+  // the exam kept in the store (--subject): a new one, or another side added to --exam ID
+  std::string subject;
+  std::optional<long long> exam_id;
+  bool passive = false;
+  std::string muscle;      // DIR=M4,DIR=M5
+  std::string directions;  // comma-separated; empty: every direction of the joint
+  std::string protocol = "unilateral";
+  std::string examiner;
+  std::string db;
 };
 int runMeasure(const MeasureOptions& options);
 
@@ -144,6 +154,8 @@ struct GuiOptions {
   std::string calibration_path;  // CAL.json: anatomical angles from the start
   std::string zero = "anatomical";
   bool examiner_calibrates = false;  // the built-in emulator's examiner calibrates first
+  std::string db;       // the store (SubjectDesk); empty: $ROMSCOPE_DB or the default file
+  std::string subject;  // opens the Subject panel on this subject
 };
 int runGui(const GuiOptions& options);
 
@@ -163,5 +175,51 @@ struct MakeRomOptions {
   std::string output;
 };
 int runMakeRom(const MakeRomOptions& options);
+
+}  // namespace romscope::app
+
+namespace romscope::app {
+
+// The subject/exam store's commands (app/records_commands.cpp). db: --db PATH or
+// postgresql://USER@HOST:PORT/DBNAME; empty: $ROMSCOPE_DB, else the default SQLite file.
+struct SubjectOptions {
+  std::string action;  // add | list | delete
+  std::string id;
+  std::optional<std::string> name;
+  std::optional<std::string> sex;
+  std::optional<int> birth_year;
+  std::string notes;
+  bool json = false;
+  std::string db;
+};
+int runSubject(const SubjectOptions& options);
+
+struct ExamOptions {
+  std::string action;  // list | show | export
+  long long id = 0;
+  std::optional<std::string> subject;
+  bool json = false;
+  bool csv = false;
+  std::string output = "-";
+  std::string db;
+};
+int runExam(const ExamOptions& options);
+
+struct HistoryOptions {
+  std::string subject;
+  std::string joint;
+  std::string side;
+  bool json = false;
+  std::string plot;  // PNG of each direction's ROM over sessions
+  std::string db;
+};
+int runHistory(const HistoryOptions& options);
+
+struct DbOptions {
+  std::string action;  // verify | info
+  bool json = false;
+  std::string db;
+};
+int runDb(const DbOptions& options);
 
 }  // namespace romscope::app

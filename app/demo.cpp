@@ -1,48 +1,85 @@
-// romscope demo: a simulated exam (core/sim) analysed live through the same labeling and
-// measurement pipeline a tracker feeds, printed as a table and ending with the ROM summary.
+// romscope demo: a simulated exam (core/sim) analysed live through the same labeling and exam
+// model (core/exam) a tracker feeds: the neutral under the one stillness rule, then one trial of
+// every direction, printed as a table and ending with the ROM summary.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <thread>
 
 #include "app/commands.h"
-#include "core/measure/pipeline.h"
+#include "core/exam/exam_run.h"
 #include "core/sim/exam_model.h"
 #include "core/tracking/labeling.h"
 
 namespace romscope::app {
 namespace {
 
-void printSummary(const MeasurementPipeline& pipeline, const JointPreset& preset, long frames,
-                  long valid, double worst_error, double worst_sigma) {
+struct Truth {
+  long frames = 0, valid = 0;
+  double worst_error = 0, worst_sigma = 0;  // largest difference from the simulator's truth
+};
+
+std::string reached(const ClinicalAngle& angle, const Direction& d, const Measurement& m) {
+  const double normal = d.sign > 0 ? angle.normal.positive_deg : angle.normal.negative_deg;
+  if (m.confined) return "confined to the other side of neutral";
+  if (!(normal > 0)) return "";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.0f %% of normal %s", 100.0 * m.rom_deg / normal,
+                d.name.c_str());
+  return buf;
+}
+
+void printSummary(const ExamRun& run, const std::vector<Measurement>& ms, const Truth& t) {
+  const JointPreset& preset = run.preset();
   std::printf("\nROM summary, %s (%s, two carriers, %ld of %ld frames valid)\n",
-              preset.name.c_str(), pipeline.sequence().name().c_str(), valid, frames);
-  std::printf("  %-28s %10s %10s   %-26s %s\n", "motion", "min", "max", "normal (−/+)", "reached");
-  const auto& ext = pipeline.rom().extents();
-  for (std::size_t k = 0; k < 3; ++k) {
-    const ClinicalAngle& a = preset.angles[k];
-    const RomExtent& e = ext[k];
-    char normal[64] = "—";
-    if (a.normal.positive_deg > 0 || a.normal.negative_deg > 0)
-      std::snprintf(normal, sizeof normal, "%s %.0f° / %s %.0f°", a.negative.c_str(),
-                    a.normal.negative_deg, a.positive.c_str(), a.normal.positive_deg);
-    char reached[96] = "";
-    if (!e.empty() && a.normal.positive_deg > 0)
-      std::snprintf(reached, sizeof reached, "%.0f %% of normal %s", percentOfNormal(a, e.max_deg),
-                    a.positive.c_str());
-    if (!e.empty() && a.normal.negative_deg > 0 && e.min_deg < 0)
-      std::snprintf(reached + std::strlen(reached), sizeof reached - std::strlen(reached),
-                    "%s%.0f %% of normal %s", reached[0] ? ", " : "", percentOfNormal(a, e.min_deg),
-                    a.negative.c_str());
-    std::printf("  %-28s %9.1f° %9.1f°   %-26s %s\n", a.name.c_str(), e.min_deg, e.max_deg, normal,
-                reached);
+              preset.name.c_str(), run.pipeline().sequence().name().c_str(), t.valid, t.frames);
+  std::printf("  %-26s %8s %8s   %-18s %8s %7s %8s   %s\n", "angle", "min", "max", "direction",
+              "ROM", "SD", "normal", "reached");
+  int shown = -1;
+  for (const Measurement& m : ms) {
+    const Direction d = findDirection(preset, m.direction).value();
+    const ClinicalAngle& a = preset.angles[static_cast<std::size_t>(d.angle)];
+    const double normal = d.sign > 0 ? a.normal.positive_deg : a.normal.negative_deg;
+    if (d.angle != shown)
+      std::printf("  %-26s %7.1f° %7.1f°", a.name.c_str(), m.min_deg, m.max_deg);
+    else
+      std::printf("  %-26s %8s %8s", "", "", "");
+    shown = d.angle;
+    std::printf("   %-18s %7.1f°  ±%4.2f %7.0f°   %s\n", d.name.c_str(), m.rom_deg, m.sd_deg, normal,
+                reached(a, d, m).c_str());
   }
   std::printf(
       "  largest difference from the simulator's ground truth: %.2f° (%.1f × the predicted SD of "
       "that frame)\n",
-      worst_error, worst_sigma);
+      t.worst_error, t.worst_sigma);
+}
+
+void printRow(const SimFrame& frame, const AngleFrame& a, const ExamConfig& exam) {
+  std::printf("  %5.2fs  %d+%d/%d+%d ", frame.time_s, a.visible_proximal, a.visible_distal,
+              static_cast<int>(exam.proximal.markers_mm.size()),
+              static_cast<int>(exam.distal.markers_mm.size()));
+  for (int k = 0; k < 3; ++k) {
+    if (a.valid)
+      std::printf("  %+9.1f° ±%-5.2f     ", a.clinical_deg[k], a.sd_deg[k]);
+    else
+      std::printf("  %22s", "—");
+  }
+  std::printf("  %.2f mm%s\n", std::max(a.residual_distal_mm, a.residual_proximal_mm),
+              a.valid ? "" : "  (a carrier has fewer than 3 markers)");
+  std::fflush(stdout);
+}
+
+void compareTruth(const SimFrame& frame, const AngleFrame& a, Truth* t) {
+  ++t->frames;
+  if (!a.valid) return;
+  ++t->valid;
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(a.sd_deg[k])) continue;
+    const double err = std::abs(a.clinical_deg[k] - frame.truth_clinical_deg[k]);
+    t->worst_error = std::max(t->worst_error, err);
+    t->worst_sigma = std::max(t->worst_sigma, err / a.sd_deg[k]);
+  }
 }
 
 }  // namespace
@@ -60,29 +97,28 @@ int runDemo(const DemoOptions& o) {
   exam.side = *side;
   exam.seed = o.seed;
   ExamSimulator sim(exam);
-  const JointPreset preset = jointPreset(*joint, *side);
   PipelineConfig config;
-  config.preset = preset;
+  config.preset = jointPreset(*joint, *side);
   config.proximal = exam.proximal;
   config.distal = exam.distal;
-  MeasurementPipeline pipeline(config);
+  ExamRun run(config);
   StrayLabeler labeler({exam.proximal, exam.distal});
 
   std::printf(
       "romscope demo: simulated %s exam, %.0f s at %.0f Hz, two carriers, 0.25 mm marker noise\n",
-      preset.name.c_str(), sim.duration_s(), exam.rate_hz);
-  std::printf("(hold still for the neutral pose: the first %.1f s)\n\n", exam.neutral_hold_s);
+      run.preset().name.c_str(), sim.duration_s(), exam.rate_hz);
+  std::printf(
+      "(the neutral pose: the first %.1f s held within %.1f°; the subject holds %.1f s)\n\n",
+      run.stillnessRule().window_s, run.stillnessRule().limit_deg, exam.neutral_hold_s);
   std::printf("  %6s  %-8s", "time", "markers");
-  for (const auto& a : preset.angles) std::printf("  %22s", a.name.c_str());
+  for (const auto& a : run.preset().angles) std::printf("  %22s", a.name.c_str());
   std::printf("  %s\n", "residual");
 
   const auto start = std::chrono::steady_clock::now();
-  const long neutral_frames = std::lround(exam.neutral_hold_s * exam.rate_hz) - 6;
   const long print_every = std::max(1L, std::lround(exam.rate_hz / o.print_hz));
   SimFrame frame;
-  long valid = 0;
-  double worst = 0, worst_sigma = 0;
-  pipeline.beginNeutral();
+  Truth truth;
+  run.captureNeutral();
   while (sim.next(&frame)) {
     if (o.speed > 0)
       std::this_thread::sleep_until(start + std::chrono::duration<double>(frame.time_s / o.speed));
@@ -91,36 +127,25 @@ int runDemo(const DemoOptions& o) {
     const LabelingResult labels = labeler.label(strays);
     const CarrierObservation prox = labeler.observation(labels, 0, strays);
     const CarrierObservation dist = labeler.observation(labels, 1, strays);
-    if (frame.frame <= neutral_frames) {
-      pipeline.addNeutral(dist, &prox);
-      if (frame.frame == neutral_frames) pipeline.finishNeutral();
+    const bool trial = run.trialRunning();
+    const AngleFrame& a = run.process(dist, &prox, frame.frame, frame.time_s);
+    if (!trial) {
+      // the neutral completed on this frame: the trial of every direction starts with the next
+      TrialSpec spec;
+      spec.side = *side;
+      if (run.phase() == ExamPhase::Ready && run.startTrial(spec))
+        std::printf("  %5.2fs  neutral pose ready (%d frames, stillness %.2f°)\n", frame.time_s,
+                    run.pipeline().neutralFrames(), run.pipeline().neutralDistal().stillness_deg);
       continue;
     }
-    const AngleFrame a = pipeline.process(dist, &prox, frame.frame, frame.time_s);
-    if (a.valid) {
-      ++valid;
-      for (int k = 0; k < 3; ++k) {
-        if (!std::isfinite(a.sd_deg[k])) continue;
-        const double err = std::abs(a.clinical_deg[k] - frame.truth_clinical_deg[k]);
-        worst = std::max(worst, err);
-        worst_sigma = std::max(worst_sigma, err / a.sd_deg[k]);
-      }
-    }
-    if (frame.frame % print_every != 0) continue;
-    std::printf("  %5.2fs  %d+%d/%d+%d ", frame.time_s, a.visible_proximal, a.visible_distal,
-                static_cast<int>(exam.proximal.markers_mm.size()),
-                static_cast<int>(exam.distal.markers_mm.size()));
-    for (int k = 0; k < 3; ++k) {
-      if (a.valid)
-        std::printf("  %+9.1f° ±%-5.2f     ", a.clinical_deg[k], a.sd_deg[k]);
-      else
-        std::printf("  %22s", "—");
-    }
-    std::printf("  %.2f mm%s\n", std::max(a.residual_distal_mm, a.residual_proximal_mm),
-                a.valid ? "" : "  (a carrier has fewer than 3 markers)");
-    std::fflush(stdout);
+    compareTruth(frame, a, &truth);
+    if (frame.frame % print_every == 0) printRow(frame, a, exam);
   }
-  printSummary(pipeline, preset, sim.frameCount() - neutral_frames, valid, worst, worst_sigma);
+  if (!run.trialRunning()) {
+    std::fprintf(stderr, "romscope demo: the subject never held still for the neutral pose\n");
+    return kExitData;
+  }
+  printSummary(run, run.stopTrial(), truth);
   return kExitOk;
 }
 

@@ -98,6 +98,8 @@ int runGui(const GuiOptions& o) {
   a.joint = *joint;
   a.side = *side;
   a.examiner_calibrates = o.examiner_calibrates;
+  a.db = o.db;
+  a.subject = o.subject;
   if (o.examiner_calibrates && !o.calibration_path.empty()) {
     std::fprintf(stderr,
                  "romscope: --examiner-calibrates makes its own calibration; leave out "

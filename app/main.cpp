@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/records_cli.h"
 #include "app/sim_command.h"
 
 namespace {
@@ -36,6 +37,8 @@ int run(int argc, char** argv) {
                "movement; carriers strapped on 25° off), then examines: anatomical angles");
   cli.add_option("--zero", gui.zero, "With --calibration: anatomical (default) or static")
       ->check(CLI::IsMember({"anatomical", "static"}));
+  cli.add_option("--db", gui.db, "The subject/exam store (SQLite file or postgresql://…)");
+  cli.add_option("--subject", gui.subject, "Open the Subject panel on this subject");
   cli.add_option("--lang", gui.language, "Interface language: en (default) or zh (简体中文)")
       ->check(CLI::IsMember({"en", "zh"}));
 
@@ -167,6 +170,10 @@ int run(int argc, char** argv) {
                    "Recordings: 1 = real time (default), 0 = as fast as possible")
       ->check(CLI::Range(0.0, 1000.0));
   measure->add_option("--seed", me.seed, "Emulator seed (--device sim)");
+
+  addMeasureRecordOptions(measure, &me);
+  RecordsCli records;
+  addRecordsCommands(cli, &records);
 
   PivotOptions pv;
   auto* pivot = cli.add_subcommand(
@@ -318,6 +325,7 @@ int run(int argc, char** argv) {
     }
     return runAnalyze(an);
   }
+  if (const auto code = runRecordsCommand(records)) return *code;
   if (*accuracy) return runAccuracy(ac);
   if (*measure) return runMeasure(me);
   if (*pivot) return runPivot(pv);

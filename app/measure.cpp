@@ -1,7 +1,8 @@
 // romscope measure: live joint angles from a tracker (or the emulator, or a recording):
-// connect, track, label the strays to the carriers, take the neutral pose from the first
-// seconds of tracking, write one CSV row per tracker frame, show a live status line, stop
-// cleanly on Ctrl-C or at the end, flushing everything. With --calibration (CAL.json) the
+// connect, track, label the strays to the carriers, take the neutral pose from the first still
+// window (core/exam's one stillness rule), write one CSV row per tracker frame, show a live
+// status line, stop cleanly on Ctrl-C or at the end, flushing everything; with --subject the
+// trial's ROM per direction is kept in the store. With --calibration (CAL.json) the
 // carriers and segments come from the calibration for --joint/--side and the angles are those
 // between the anatomical frames: zero = the anatomical zero (no neutral capture, rows from the
 // first frame) or, with --zero static, the calibration's static pose.
@@ -18,10 +19,14 @@
 #include "app/calibrated_setup.h"
 #include "app/commands.h"
 #include "app/device_source.h"
+#include "app/measure_exam.h"
 #include "core/calibration/calibration_error.h"
+#include "core/exam/exam_run.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
 #include "core/io/recording.h"
+#include "core/io/sha256.h"
+#include "core/io/utc_time.h"
 #include "core/measure/angle_csv.h"
 #include "core/measure/frame_observer.h"
 #include "core/measure/pipeline.h"
@@ -83,17 +88,11 @@ class LiveStatus {
   bool shown_ = false;
 };
 
-int measure(const MeasureOptions& o) {
-  const AngleChoice angles = chooseAngles(o.sequence, o.joint, o.side, o.mode);
-  if (o.neutral_seconds <= 0) throw UsageError("--neutral-seconds must be positive");
-  if (o.seconds < 0) throw UsageError("--seconds must be ≥ 0");
-  if (o.proximal && *o.proximal == o.distal)
-    throw UsageError("--proximal and --distal name the same carrier");
-  if (o.max_residual_mm && !(*o.max_residual_mm > 0))
-    throw UsageError("--max-residual-mm must be positive");
-
+// The pipeline's configuration from the options: carriers from a calibration or a carriers file.
+PipelineConfig measureConfig(const MeasureOptions& o, const AngleChoice& angles,
+                             std::optional<CalibratedCarriers>* calibrated,
+                             std::string* carriers_json) {
   PipelineConfig config;
-  std::optional<CalibratedCarriers> calibrated;
   if (o.calibration_path) {
     if (!angles.preset) throw UsageError("--calibration needs --joint and --side");
     if (!o.distal.empty() || o.proximal)
@@ -102,22 +101,26 @@ int measure(const MeasureOptions& o) {
           "leave out --distal and --proximal");
     if (!o.carriers_path.empty())
       throw UsageError("--calibration carries its own marker set: leave out --carriers");
-    calibrated =
+    *calibrated =
         loadCalibratedCarriers(*o.calibration_path, *angles.preset, o.zero, o.max_residual_mm);
-    config = calibrated->config;
+    config = (*calibrated)->config;
   } else {
     if (o.zero != "anatomical") throw UsageError("--zero static needs --calibration");
-    if (o.distal.empty())
-      throw UsageError("--distal is required (or --calibration CAL.json with --joint)");
-    // no file: the built-in emulator's carriers (the visualiser's terminal fallback)
-    const auto defs = o.carriers_path.empty()
+    if (o.distal.empty() && !o.carriers_path.empty())
+      throw UsageError("--distal is required with --carriers (or --calibration CAL.json)");
+    // no file: the built-in emulator's carriers, "proximal" and "distal" (assets/carriers)
+    const bool built_in = o.carriers_path.empty();
+    const auto defs = built_in
                           ? std::vector<CarrierDefinition>{ExamConfig::defaultProximalCarrier(),
                                                            ExamConfig::defaultDistalCarrier()}
                           : loadCarriersJson(o.carriers_path);
+    *carriers_json = formatCarriersJson(defs);
     config.sequence = angles.sequence;
     config.preset = angles.preset;
-    config.distal = findCarrier(defs, o.distal, o.carriers_path);
-    if (o.proximal) config.proximal = findCarrier(defs, *o.proximal, o.carriers_path);
+    const bool defaults = built_in && o.distal.empty();
+    config.distal = findCarrier(defs, defaults ? defs[1].name : o.distal, o.carriers_path);
+    if (o.proximal || defaults)
+      config.proximal = findCarrier(defs, defaults ? defs[0].name : *o.proximal, o.carriers_path);
     if (o.max_residual_mm) config.gate = FrameGate{*o.max_residual_mm, 2.0 * *o.max_residual_mm};
   }
   config.marker_sigma_mm = o.noise_mm / std::sqrt(3.0);
@@ -125,11 +128,36 @@ int measure(const MeasureOptions& o) {
     if (d)
       for (const auto& w : checkCarrierDefinition(*d))
         std::fprintf(stderr, "romscope measure: warning: %s\n", w.c_str());
+  return config;
+}
 
-  // observations in the order distal, proximal; --tools binds tools to them in that order
-  std::vector<CarrierDefinition> observed = {config.distal};
-  if (config.proximal) observed.push_back(*config.proximal);
-  const std::vector<std::string> tools = splitList(o.tools);
+// The device to open: --device, the tools bound to the observed carriers, the emulator's subject.
+DeviceSpec measureDevice(const MeasureOptions& o, const PipelineConfig& config,
+                         const std::optional<JointPreset>& preset,
+                         const std::vector<std::string>& tools) {
+  DeviceSpec spec;
+  spec.device = o.device;
+  spec.tool_roms = tools;
+  spec.seed = o.seed;
+  spec.noise_mm = o.noise_mm;
+  spec.replay_speed = o.replay_speed;
+  spec.misalign_deg = o.misalign_deg;
+  if (preset) {
+    spec.joint = preset->joint;
+    spec.side = preset->side;
+  }
+  // the emulator's subject wears the carriers being measured
+  spec.sim_distal = config.distal;
+  spec.sim_distal.name = "distal";
+  if (config.proximal) {
+    spec.sim_proximal = *config.proximal;
+    spec.sim_proximal.name = "proximal";
+  }
+  return spec;
+}
+
+std::vector<int> bindTools(const std::vector<std::string>& tools,
+                           const std::vector<CarrierDefinition>& observed) {
   std::vector<int> tool_of(observed.size(), -1);
   for (std::size_t k = 0; k < tools.size() && k < observed.size(); ++k) {
     const CarrierDefinition rom = ndi::loadRom(tools[k]);
@@ -139,25 +167,78 @@ int measure(const MeasureOptions& o) {
                                      std::to_string(observed[k].markers_mm.size()));
     tool_of[k] = static_cast<int>(k);
   }
+  return tool_of;
+}
 
-  DeviceSpec spec;
-  spec.device = o.device;
-  spec.tool_roms = tools;
-  spec.seed = o.seed;
-  spec.noise_mm = o.noise_mm;
-  spec.replay_speed = o.replay_speed;
-  spec.misalign_deg = o.misalign_deg;
-  if (angles.preset) {
-    spec.joint = angles.preset->joint;
-    spec.side = angles.preset->side;
+std::string statusLine(const AcquisitionThread& acquisition, double rate, int markers,
+                       const ExamRun& run) {
+  const AcquisitionCounters c = acquisition.counters();
+  std::string angles_text;
+  if (run.phase() == ExamPhase::NeedsNeutral || run.phase() == ExamPhase::CapturingNeutral) {
+    char a[96];
+    std::snprintf(a, sizeof a, "neutral: hold still… %3.0f%% (motion %.1f°)",
+                  100 * run.neutralProgress(), run.neutralMotionDeg());
+    angles_text = a;
+  } else if (run.last().valid) {
+    for (int k = 0; k < 3; ++k) {
+      const auto& ext = run.trialExtents()[static_cast<std::size_t>(k)].extent;
+      char a[96];
+      std::snprintf(a, sizeof a, " %+7.1f° [%+.0f, %+.0f]", run.last().clinical_deg[k],
+                    ext.empty() ? 0.0 : ext.min_deg, ext.empty() ? 0.0 : ext.max_deg);
+      angles_text += a;
+    }
+  } else {
+    angles_text = "carrier not visible";
   }
-  // the emulator's subject wears the carriers being measured
-  spec.sim_distal = config.distal;
-  spec.sim_distal.name = "distal";
-  if (config.proximal) {
-    spec.sim_proximal = *config.proximal;
-    spec.sim_proximal.name = "proximal";
+  char line[512];
+  std::snprintf(
+      line, sizeof line, "%s %4.1f Hz  markers %2d  %s | crc %llu to %llu drop %llu rc %llu",
+      stateName(acquisition.state()), rate, markers, angles_text.c_str(),
+      static_cast<unsigned long long>(c.crc_errors), static_cast<unsigned long long>(c.timeouts),
+      static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.reconnects));
+  return line;
+}
+
+void printSummary(const ExamRun& run, const std::optional<JointPreset>& preset,
+                  const std::vector<Measurement>& measurements) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto& e = run.trialExtents()[k].extent;
+    const std::string name = preset ? preset->angles[k].name : "angle" + std::to_string(k + 1);
+    if (!e.empty())
+      std::fprintf(stderr, "  %-28s min %8.2f° (frame %ld)   max %8.2f° (frame %ld)\n",
+                   name.c_str(), e.min_deg, e.min_frame, e.max_deg, e.max_frame);
   }
+  for (const auto& m : measurements)
+    std::fprintf(stderr, "  %-24s %s ROM %6.1f° ±%.1f%s\n", m.direction.c_str(),
+                 examModeName(m.mode).data(), m.rom_deg, m.sd_deg,
+                 m.confined ? "  (confined: never reached this side of neutral)" : "");
+}
+
+int measure(const MeasureOptions& o) {
+  const AngleChoice angles = chooseAngles(o.sequence, o.joint, o.side, o.mode);
+  if (o.neutral_seconds <= 0) throw UsageError("--neutral-seconds must be positive");
+  if (o.seconds < 0) throw UsageError("--seconds must be ≥ 0");
+  if (o.proximal && *o.proximal == o.distal)
+    throw UsageError("--proximal and --distal name the same carrier");
+  if (o.max_residual_mm && !(*o.max_residual_mm > 0))
+    throw UsageError("--max-residual-mm must be positive");
+  if (!o.subject.empty() && !angles.preset)
+    throw UsageError("--subject needs --joint and --side (the exam is of one joint)");
+  if (!o.directions.empty() && !angles.preset) throw UsageError("--directions needs --joint");
+
+  std::optional<CalibratedCarriers> calibrated;
+  std::string carriers_json;
+  const PipelineConfig config = measureConfig(o, angles, &calibrated, &carriers_json);
+  // observations in the order distal, proximal; --tools binds tools to them in that order
+  std::vector<CarrierDefinition> observed = {config.distal};
+  if (config.proximal) observed.push_back(*config.proximal);
+  const std::vector<std::string> tools = splitList(o.tools);
+  const std::vector<int> tool_of = bindTools(tools, observed);
+  // the store, the subject and the trial are checked before the device is touched
+  std::optional<ExamKeeper> keeper;
+  if (!o.subject.empty()) keeper.emplace(o, *angles.preset);
+  const TrialSpec trial_spec = angles.preset ? measureTrialSpec(o, *angles.preset) : TrialSpec{};
+  const std::string record_path = keeper ? keeper->recordingPath() : o.record;
 
   std::FILE* out = stdout;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, &std::fclose);
@@ -168,9 +249,10 @@ int measure(const MeasureOptions& o) {
     out = file.get();
   }
 
-  DeviceSource device = openDevice(spec);
+  DeviceSource device = openDevice(measureDevice(o, config, angles.preset, tools));
   std::unique_ptr<RecordingWriter> recorder;
-  MeasurementPipeline pipeline(config);
+  long recorded = 0;
+  ExamRun run(config, StillnessRule{o.neutral_seconds, o.stillness_deg});
   FrameObserver observer(observed, tool_of);
   AngleCsvWriter csv(out, angles.preset ? &*angles.preset : nullptr, config.proximal.has_value());
   csv.writeHeader();
@@ -179,22 +261,20 @@ int measure(const MeasureOptions& o) {
   const SignalGuard signals;
   status.message("connecting to " + device.description);
   if (calibrated) status.message(calibrated->description);
-  if (calibrated && calibrated->static_neutral) {  // the neutral is the calibration's static pose
-    pipeline.beginNeutral();
-    pipeline.addNeutral(calibrated->static_neutral->first, &calibrated->static_neutral->second);
-    if (!pipeline.finishNeutral())
-      throw InputError(*o.calibration_path, "the static pose does not place the carriers");
-  }
-  // no neutral to capture: rows from the first tracked frame
-  const bool capture_neutral = !calibrated;
+  if (keeper)
+    status.message("the exam will be kept for subject " + o.subject + " in " +
+                   keeper->storeDescription());
+  if (calibrated && calibrated->static_neutral)  // the neutral is the calibration's static pose
+    run.setNeutral(calibrated->static_neutral->first, &calibrated->static_neutral->second);
   acquisition.start();
 
   std::vector<CarrierObservation> obs;
   std::vector<TrackerFrame> neutral_frames;  // written once the neutral exists
-  bool tracked = false, neutral_done = !capture_neutral, ended = false;
+  bool tracked = false, ended = false;
+  SourceIdentity identity;
+  std::string started_at;
   std::int64_t t0 = 0;
   long rows = 0, valid = 0;
-  AngleFrame last;
   int last_markers = 0;
   double rate = 0;
   std::int64_t rate_t = 0, last_host_ns = 0;
@@ -202,15 +282,45 @@ int measure(const MeasureOptions& o) {
   auto next_status = std::chrono::steady_clock::now();
   int exit_code = kExitOk;
 
+  const auto timeOf = [&](const TrackerFrame& f) {
+    return static_cast<double>(f.host_time_ns - t0) * 1e-9;
+  };
   const auto process = [&](const TrackerFrame& f) {
     observer.observe(f, &obs);
-    const double t = static_cast<double>(f.host_time_ns - t0) * 1e-9;
-    const CarrierObservation* prox = config.proximal ? &obs[1] : nullptr;
-    const AngleFrame a = pipeline.process(obs[0], prox, f.device_frame, t);
-    csv.writeRow(f.device_frame, t, a);
+    const AngleFrame& a =
+        run.process(obs[0], config.proximal ? &obs[1] : nullptr, f.device_frame, timeOf(f));
+    csv.writeRow(f.device_frame, timeOf(f), a);
     ++rows;
     valid += a.valid ? 1 : 0;
-    last = a;
+  };
+  // the neutral is ready: the trial starts and the frames held back are written
+  const auto beginTrial = [&] {
+    TrialSpec spec = trial_spec;
+    spec.started_at = started_at;
+    run.startTrial(spec);
+    observer.reset();
+    for (const auto& nf : neutral_frames) process(nf);
+    neutral_frames.clear();
+  };
+  const auto takeFrame = [&](const TrackerFrame& f) {
+    if (recorder) {
+      recorder->append(f);
+      ++recorded;
+    }
+    if (run.phase() == ExamPhase::CapturingNeutral) {
+      observer.observe(f, &obs);
+      run.process(obs[0], config.proximal ? &obs[1] : nullptr, f.device_frame, timeOf(f));
+      neutral_frames.push_back(f);
+      if (run.phase() == ExamPhase::Ready) {
+        status.message("neutral pose from " + std::to_string(run.pipeline().neutralFrames()) +
+                       " still frames, stillness " +
+                       std::to_string(run.pipeline().neutralDistal().stillness_deg).substr(0, 5) +
+                       "°");
+        beginTrial();
+      }
+      return;
+    }
+    process(f);
   };
 
   while (!ended) {
@@ -219,6 +329,7 @@ int measure(const MeasureOptions& o) {
       switch (event.kind) {
         case AcquisitionEvent::Kind::Connected:
           status.message("tracking: " + event.text);
+          identity = event.identity;
           break;
         case AcquisitionEvent::Kind::Lost:
           status.message("link lost (" + event.text + "); reconnecting");
@@ -241,43 +352,28 @@ int measure(const MeasureOptions& o) {
         tracked = true;
         t0 = f.host_time_ns;
         rate_t = t0;
-        if (capture_neutral) {
-          pipeline.beginNeutral();
+        started_at = utcNowIso8601();
+        if (!record_path.empty())
+          recorder = std::make_unique<RecordingWriter>(
+              record_path, RecordingHeader{device.description, identity.firmware, 60, ""});
+        if (run.phase() == ExamPhase::NeedsNeutral) {
+          run.captureNeutral();
         } else {
-          status.message(std::string(calibrated->static_neutral
+          status.message(std::string(calibrated && calibrated->static_neutral
                                          ? "zero = the calibration's static pose"
                                          : "zero = the anatomical zero") +
                          ": no neutral capture, reading at once");
+          beginTrial();
         }
-        if (!o.record.empty())
-          recorder = std::make_unique<RecordingWriter>(
-              o.record, RecordingHeader{device.description, "", 60, ""});
       }
-      if (recorder) recorder->append(f);
       last_markers = f.stray_count;
       last_host_ns = f.host_time_ns;
       ++rate_n;
-      const double t = static_cast<double>(f.host_time_ns - t0) * 1e-9;
-      if (!neutral_done) {
-        observer.observe(f, &obs);
-        pipeline.addNeutral(obs[0], config.proximal ? &obs[1] : nullptr);
-        neutral_frames.push_back(f);
-        if (t >= o.neutral_seconds && pipeline.finishNeutral()) {
-          neutral_done = true;
-          status.message("neutral pose from " + std::to_string(pipeline.neutralFrames()) +
-                         " frames, stillness " +
-                         std::to_string(pipeline.neutralDistal().stillness_deg).substr(0, 5) + "°");
-          observer.reset();
-          for (const auto& nf : neutral_frames) process(nf);
-          neutral_frames.clear();
-        }
-        continue;
-      }
-      if (o.seconds > 0 && t > o.seconds) {
+      if (o.seconds > 0 && timeOf(f) > o.seconds) {
         ended = true;
         break;
       }
-      process(f);
+      takeFrame(f);
     }
     if (g_stop_requested) ended = true;
     if (device.replay && acquisition.state() == AcquisitionState::Finished &&
@@ -295,41 +391,16 @@ int measure(const MeasureOptions& o) {
           rate_n = 1;
         }
       }
-      const AcquisitionCounters c = acquisition.counters();
-      char line[512];
-      std::string angles_text = neutral_done ? "" : "capturing neutral…";
-      if (neutral_done && last.valid)
-        for (int k = 0; k < 3; ++k) {
-          const auto& ext = pipeline.rom().extents()[static_cast<std::size_t>(k)];
-          char a[96];
-          std::snprintf(a, sizeof a, " %+7.1f° [%+.0f, %+.0f]", last.clinical_deg[k], ext.min_deg,
-                        ext.max_deg);
-          angles_text += a;
-        }
-      else if (neutral_done)
-        angles_text = "carrier not visible";
-      std::snprintf(
-          line, sizeof line, "%s %4.1f Hz  markers %2d  %s | crc %llu to %llu drop %llu rc %llu",
-          stateName(acquisition.state()), rate, last_markers, angles_text.c_str(),
-          static_cast<unsigned long long>(c.crc_errors),
-          static_cast<unsigned long long>(c.timeouts), static_cast<unsigned long long>(c.dropped),
-          static_cast<unsigned long long>(c.reconnects));
-      status.show(line);
+      status.show(statusLine(acquisition, rate, last_markers, run));
     }
     if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   acquisition.stop();
   // whatever arrived before the stop is written too
   TrackerFrame f;
-  while (neutral_done && acquisition.tryPop(&f)) {
-    const double t = static_cast<double>(f.host_time_ns - t0) * 1e-9;
-    if (o.seconds > 0 && t > o.seconds) break;
-    if (recorder) recorder->append(f);
-    process(f);
-  }
-  if (!neutral_done && !neutral_frames.empty() && pipeline.finishNeutral()) {
-    neutral_done = true;
-    for (const auto& nf : neutral_frames) process(nf);
+  while (tracked && acquisition.tryPop(&f)) {
+    if (o.seconds > 0 && timeOf(f) > o.seconds) break;
+    takeFrame(f);
   }
   status.end();
   if (recorder) recorder->flush();
@@ -339,8 +410,7 @@ int measure(const MeasureOptions& o) {
   std::fprintf(
       stderr,
       "romscope measure: %ld frames written, %ld valid; %llu received, %llu dropped, %llu CRC "
-      "errors, "
-      "%llu timeouts, %llu reconnects\n",
+      "errors, %llu timeouts, %llu reconnects\n",
       rows, valid, static_cast<unsigned long long>(c.frames),
       static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.crc_errors),
       static_cast<unsigned long long>(c.timeouts), static_cast<unsigned long long>(c.reconnects));
@@ -349,17 +419,25 @@ int measure(const MeasureOptions& o) {
                  device.description.c_str());
     return kExitData;
   }
-  if (tracked && !neutral_done && capture_neutral)
-    std::fprintf(
-        stderr,
-        "romscope measure: no neutral pose: the distal carrier was never seen with 3 markers\n");
-  for (std::size_t k = 0; k < 3; ++k) {
-    const auto& e = pipeline.rom().extents()[k];
-    const std::string name =
-        angles.preset ? angles.preset->angles[k].name : "angle" + std::to_string(k + 1);
-    if (!e.empty())
-      std::fprintf(stderr, "  %-28s min %8.2f° (frame %ld)   max %8.2f° (frame %ld)\n",
-                   name.c_str(), e.min_deg, e.min_frame, e.max_deg, e.max_frame);
+  if (tracked && run.phase() == ExamPhase::CapturingNeutral)
+    std::fprintf(stderr,
+                 "romscope measure: no neutral pose: the joint was never held within %.1f° for "
+                 "%.1f s with every carrier visible (%zu frames not written)\n",
+                 o.stillness_deg, o.neutral_seconds, neutral_frames.size());
+  const std::vector<Measurement> trial =
+      run.trialRunning() ? run.stopTrial() : std::vector<Measurement>{};
+  printSummary(run, angles.preset, trial);
+  if (keeper) {
+    if (trial.empty()) {
+      std::fprintf(stderr, "romscope measure: nothing measured, no exam saved\n");
+      return exit_code == kExitOk ? kExitData : exit_code;
+    }
+    std::optional<RecordingRef> recording;
+    if (recorder) recording = RecordingRef{record_path, sha256File(record_path), recorded};
+    const std::int64_t id = keeper->save(trial, identity, o.device == "sim", started_at,
+                                         utcNowIso8601(), recording, carriers_json);
+    std::fprintf(stderr, "romscope measure: exam %lld saved for subject %s (%zu directions)\n",
+                 static_cast<long long>(id), o.subject.c_str(), trial.size());
   }
   return exit_code;
 }
@@ -372,6 +450,9 @@ int runMeasure(const MeasureOptions& options) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "romscope measure: %s\n", e.what());
     return kExitUsage;
+  } catch (const StoreError& e) {
+    std::fprintf(stderr, "romscope measure: %s\n", e.what());
+    return kExitData;
   } catch (const CalibrationError& e) {
     std::fprintf(stderr, "romscope measure: %s\n", e.what());
     return kExitData;

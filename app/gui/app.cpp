@@ -73,6 +73,13 @@ App::App(AppOptions options) : options_(std::move(options)) {
   std::snprintf(panels_.calibration_path.data(), panels_.calibration_path.size(), "%s",
                 options_.calibration_path.c_str());
   panels_.show_calibration = options_.calibration != nullptr;
+  panels_.desk = SubjectDesk(options_.db);
+  if (!options_.subject.empty()) {
+    std::snprintf(panels_.subject_id.data(), panels_.subject_id.size(), "%s",
+                  options_.subject.c_str());
+    panels_.show_subject = true;
+    panels_.desk.find(options_.subject);
+  }
   if (options_.examiner_calibrates) {  // the emulator's examiner calibrates, the panels follow
     ExamConfig session_plan;
     session_plan.joint = options_.joint;
@@ -168,6 +175,8 @@ void App::buildUi() {
   drawMarkersPanel(ctx);
   drawPlotsPanel(ctx);
   drawTeachingPanel(ctx);
+  drawSubjectPanel(ctx);
+  drawHistoryPanel(ctx);
   panels_.relayout = false;
   handleCamera();
 }

@@ -42,6 +42,8 @@ struct AppOptions {
   // the built-in emulator's examiner calibrates first (pointer, landmarks, functional movement)
   // with its carriers strapped on kExaminerMisalignDeg off the anatomy; the panels follow
   bool examiner_calibrates = false;
+  std::string db;       // the subject/exam store (--db)
+  std::string subject;  // the Subject panel opens on this subject (--subject)
 };
 inline constexpr double kExaminerMisalignDeg = 25.0;  // as `romscope sim`
 

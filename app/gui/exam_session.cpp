@@ -14,13 +14,7 @@
 namespace romscope::app {
 namespace {
 
-constexpr double kRadToDeg = 57.29577951308232;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-
-double rotationAngleDeg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  const double c = std::clamp(((a.transpose() * b).trace() - 1.0) / 2.0, -1.0, 1.0);
-  return std::acos(c) * kRadToDeg;
-}
 
 std::size_t plotCapacity(const ExamSettings& s) {
   return static_cast<std::size_t>(std::max(1.0, s.plot_seconds) * 130.0);  // ≥ 120 Hz trackers
@@ -65,7 +59,8 @@ void ExamSession::rebuild() {
   if (two) config.proximal = settings_.carriers[static_cast<std::size_t>(settings_.proximal)];
   calibrated_ = applyCalibration(&config);
   config.marker_sigma_mm = settings_.noise_mm / std::sqrt(3.0);
-  pipeline_ = std::make_unique<MeasurementPipeline>(config);
+  run_ = std::make_unique<ExamRun>(
+      config, StillnessRule{settings_.neutral_seconds, settings_.stillness_limit_deg});
   const int carriers = static_cast<int>(settings_.carriers.size());
   // every carrier on the subject is labeled (so the technician sees all of them); the pipeline
   // takes the distal and proximal observations from that list
@@ -87,10 +82,7 @@ void ExamSession::rebuild() {
   }
   for (auto& s : series_) s = plot::TimeSeries(plotCapacity(settings_));
   rom_.reset();
-  exam_running_ = false;
-  neutral_state_ = NeutralState::None;
-  window_reference_.reset();
-  window_motion_deg_ = 0;
+  neutral_stillness_deg_ = 0;
   last_ = AngleFrame{};
   joint_rotation_.reset();
   carrier_diag_.assign(static_cast<std::size_t>(carriers), CarrierDiagnostic{});
@@ -144,11 +136,8 @@ void ExamSession::readyFromCalibration() {
         obs[static_cast<std::size_t>(c)].position_mm[i] = poses[c]->toParent(def.markers_mm[i]);
       }
     }
-    pipeline_->beginNeutral();
-    pipeline_->addNeutral(obs[1], &obs[0]);
-    pipeline_->finishNeutral();
+    run_->setNeutral(obs[1], &obs[0]);
   }
-  neutral_state_ = NeutralState::Ready;
   neutral_stillness_deg_ = 0;
 }
 
@@ -159,29 +148,32 @@ void ExamSession::discontinuity() {
 
 void ExamSession::captureNeutral() {
   if (calibrated_) return;  // the calibration fixes the zero
-  neutral_state_ = NeutralState::Capturing;
-  pipeline_->beginNeutral();
-  window_reference_.reset();
-  window_motion_deg_ = 0;
-  window_start_s_ = time_s_;
+  run_->captureNeutral();   // drops a running trial
   rom_.reset();
-  exam_running_ = false;
 }
 
-double ExamSession::neutralProgress() const {
-  if (neutral_state_ == NeutralState::Ready) return 1.0;
-  if (neutral_state_ != NeutralState::Capturing || !window_reference_) return 0.0;
-  return std::clamp((time_s_ - window_start_s_) / settings_.neutral_seconds, 0.0, 1.0);
+NeutralState ExamSession::neutralState() const {
+  switch (run_->phase()) {
+    case ExamPhase::NeedsNeutral:
+      return NeutralState::None;
+    case ExamPhase::CapturingNeutral:
+      return NeutralState::Capturing;
+    case ExamPhase::Ready:
+    case ExamPhase::Trial:
+      return NeutralState::Ready;
+  }
+  return NeutralState::None;
 }
 
 void ExamSession::startExam() {
-  if (neutral_state_ != NeutralState::Ready) return;
-  rom_.reset();
-  exam_running_ = true;
+  TrialSpec spec;
+  spec.side = settings_.side;
+  spec.mode = trial_mode_;
+  if (run_->startTrial(std::move(spec))) rom_.reset();
 }
 
 void ExamSession::stopExam() {
-  exam_running_ = false;
+  if (run_->trialRunning()) appendTrial(&measurements_, run_->stopTrial());
 }
 
 const ClinicalAngle* ExamSession::clinical(int k) const {
@@ -194,36 +186,6 @@ std::string ExamSession::angleName(int k, bool chinese) const {
   return std::string("a") + char('1' + k) + " (" + axis + ")";
 }
 
-void ExamSession::feedNeutral() {
-  const bool two = pipeline_->twoCarrier();
-  const CarrierObservation& dist = obs_[static_cast<std::size_t>(settings_.distal)];
-  const CarrierObservation* prox =
-      two ? &obs_[static_cast<std::size_t>(settings_.proximal)] : nullptr;
-  const CarrierPose pd = pipeline_->solveDistal(dist);
-  const CarrierPose pp = prox ? pipeline_->solveProximal(*prox) : CarrierPose{};
-  if (!pd.valid || (prox && !pp.valid)) return;
-  // stillness of what the neutral stands for: the joint (two carriers) or the distal carrier
-  const Eigen::Matrix3d current =
-      prox ? Eigen::Matrix3d(pp.frame.transpose() * pd.frame) : pd.frame;
-  if (!window_reference_) {
-    window_reference_ = current;
-    window_start_s_ = time_s_;
-    pipeline_->beginNeutral();
-  }
-  window_motion_deg_ = rotationAngleDeg(*window_reference_, current);
-  if (window_motion_deg_ > settings_.stillness_limit_deg) {  // moved: start the window again
-    window_reference_ = current;
-    window_start_s_ = time_s_;
-    window_motion_deg_ = 0;
-    pipeline_->beginNeutral();
-  }
-  pipeline_->addNeutral(dist, prox);
-  if (time_s_ - window_start_s_ >= settings_.neutral_seconds && pipeline_->finishNeutral()) {
-    neutral_state_ = NeutralState::Ready;
-    neutral_stillness_deg_ = pipeline_->neutralDistal().stillness_deg;
-  }
-}
-
 void ExamSession::process(const TrackerFrame& frame) {
   if (t0_ns_ < 0) t0_ns_ = frame.host_time_ns;
   time_s_ = static_cast<double>(frame.host_time_ns - t0_ns_) * 1e-9;
@@ -232,26 +194,22 @@ void ExamSession::process(const TrackerFrame& frame) {
   const LabelingResult& labels = observer_->observe(frame, &obs_);
   updateDiagnostics(frame, labels);
   if (workflow_.active()) feedWorkflow();
-  if (neutral_state_ == NeutralState::Capturing) feedNeutral();
 
-  const bool two = pipeline_->twoCarrier();
+  const MeasurementPipeline& pipeline = run_->pipeline();
+  const bool two = pipeline.twoCarrier();
   const CarrierObservation& dist = obs_[static_cast<std::size_t>(settings_.distal)];
   const CarrierObservation* prox =
       two ? &obs_[static_cast<std::size_t>(settings_.proximal)] : nullptr;
   joint_rotation_.reset();
-  if (neutral_state_ != NeutralState::Ready) {
-    last_ = AngleFrame{};
-    last_.visible_distal = dist.visibleCount();
-    last_.visible_proximal = prox ? prox->visibleCount() : 0;
-    for (auto& s : series_) s.push(time_s_, kNan);
-    return;
-  }
-  last_ = pipeline_->process(dist, prox, frame.device_frame, time_s_);
+  const bool capturing = run_->phase() == ExamPhase::CapturingNeutral;
+  last_ = run_->process(dist, prox, frame.device_frame, time_s_);
+  if (capturing && run_->phase() == ExamPhase::Ready)
+    neutral_stillness_deg_ = pipeline.neutralDistal().stillness_deg;
   if (last_.valid) {
-    const CarrierPose pd = pipeline_->solveDistal(dist);
-    const CarrierPose pp = prox ? pipeline_->solveProximal(*prox) : CarrierPose{};
-    joint_rotation_ = pipeline_->jointRotation(pd, prox ? &pp : nullptr);
-    if (exam_running_) rom_.add(last_.clinical_deg, frame.device_frame, time_s_);
+    const CarrierPose pd = pipeline.solveDistal(dist);
+    const CarrierPose pp = prox ? pipeline.solveProximal(*prox) : CarrierPose{};
+    joint_rotation_ = pipeline.jointRotation(pd, prox ? &pp : nullptr);
+    if (run_->trialRunning()) rom_.add(last_.clinical_deg, frame.device_frame, time_s_);
   }
   for (int k = 0; k < 3; ++k)
     series_[static_cast<std::size_t>(k)].push(time_s_, last_.valid ? last_.clinical_deg[k] : kNan);

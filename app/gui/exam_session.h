@@ -1,7 +1,7 @@
 #pragma once
 // The visualiser's model of one exam, fed frame by frame from the frame loop: label → fit →
-// joint rotation → angles, the neutral capture with its stillness check, the ROM of a started
-// exam, the plot buffers and the technician's marker diagnostics. No window, GL or ImGui here,
+// the core exam (core/exam: the neutral under the one stillness rule, trials per direction) →
+// angles, the plot buffers and the technician's marker diagnostics. No window, GL or ImGui here,
 // so the same object is driven by the GUI, the screenshot run and the tests.
 #include <array>
 #include <cstdint>
@@ -16,6 +16,7 @@
 #include "app/gui/calibration_workflow.h"
 #include "core/calibration/calibration.h"
 #include "core/calibration/pointer_file.h"
+#include "core/exam/exam_run.h"
 #include "core/joints/catalogue.h"
 #include "core/measure/frame_observer.h"
 #include "core/measure/pipeline.h"
@@ -35,10 +36,12 @@ struct ExamSettings {
   std::vector<CarrierDefinition> carriers;       // the carriers on the subject
   int distal = 1;                                // index into carriers
   int proximal = 0;                              // index into carriers (two-carrier mode)
-  double neutral_seconds = 2.0;                  // still time the neutral pose averages
-  double stillness_limit_deg = 1.5;              // more motion than this restarts the window
-  double noise_mm = 0.25;                        // 3D RMS marker noise for the predicted SD
-  double plot_seconds = 60;                      // history the plot buffers hold
+  // the stillness rule of the neutral (core/exam/stillness.h): still time it averages, and
+  // the motion that restarts the window
+  double neutral_seconds = StillnessRule{}.window_s;
+  double stillness_limit_deg = StillnessRule{}.limit_deg;
+  double noise_mm = 0.25;    // 3D RMS marker noise for the predicted SD
+  double plot_seconds = 60;  // history the plot buffers hold
   // An anatomical calibration (CAL.json): with an ISB preset the carriers and angles come from it
   std::shared_ptr<const Calibration> calibration;
   std::string calibration_path;
@@ -82,7 +85,7 @@ class ExamSession {
   void apply(ExamSettings settings);  // rebuild everything; drops the neutral and the ROM
   const ExamSettings& settings() const { return settings_; }
   const std::optional<JointPreset>& preset() const { return preset_; }
-  const EulerSequence& sequence() const { return pipeline_->sequence(); }
+  const EulerSequence& sequence() const { return run_->pipeline().sequence(); }
   // the ISB preset of the joint (posing, teaching), whatever angles are shown
   const JointPreset& isbPreset() const { return isb_preset_; }
 
@@ -94,16 +97,23 @@ class ExamSession {
 
   // Neutral capture: restarts while the subject moves, finishes after neutral_seconds still.
   void captureNeutral();
-  NeutralState neutralState() const { return neutral_state_; }
-  double neutralProgress() const;  // 0..1 of the still window
-  double neutralMotionDeg() const { return window_motion_deg_; }
+  NeutralState neutralState() const;
+  double neutralProgress() const { return run_->neutralProgress(); }  // 0..1 of the still window
+  double neutralMotionDeg() const { return run_->neutralMotionDeg(); }
   double neutralStillnessDeg() const { return neutral_stillness_deg_; }
 
-  // The exam: the ROM table fills between start and stop (needs a neutral).
+  // The exam: a trial of every direction between start and stop (needs a neutral); the ROM
+  // table fills while it runs and holds after. Each stopped trial adds its measurements (one
+  // per direction, of settings().side in trialMode()), kept across apply() until cleared.
   void startExam();
   void stopExam();
-  bool examRunning() const { return exam_running_; }
+  bool examRunning() const { return run_->trialRunning(); }
   const RomCapture& rom() const { return rom_; }
+  ExamMode trialMode() const { return trial_mode_; }
+  void setTrialMode(ExamMode mode) { trial_mode_ = mode; }
+  const std::vector<Measurement>& measurements() const { return measurements_; }
+  void clearMeasurements() { measurements_.clear(); }
+  const ExamRun& run() const { return *run_; }
 
   // Latest results.
   const AngleFrame& last() const { return last_; }
@@ -135,26 +145,21 @@ class ExamSession {
   bool applyCalibration(PipelineConfig* config);
   void readyFromCalibration();
   void updateDiagnostics(const TrackerFrame& frame, const LabelingResult& labels);
-  void feedNeutral();
 
   ExamSettings settings_;
   std::optional<JointPreset> preset_;
   JointPreset isb_preset_;
-  std::unique_ptr<MeasurementPipeline> pipeline_;
+  std::unique_ptr<ExamRun> run_;  // the pipeline, the neutral and the trial
   std::unique_ptr<FrameObserver> observer_;
   std::vector<int> observed_carrier_;  // observation index → carrier index
   std::vector<CarrierObservation> obs_;
   AngleFrame last_;
   std::optional<Eigen::Matrix3d> joint_rotation_;
   std::array<plot::TimeSeries, 3> series_;
-  RomCapture rom_;
-  bool exam_running_ = false;
-
-  NeutralState neutral_state_ = NeutralState::None;
-  double window_start_s_ = 0;
-  double window_motion_deg_ = 0;
+  RomCapture rom_;  // the shown table: the clinical angles over the latest trial
+  ExamMode trial_mode_ = ExamMode::Active;
+  std::vector<Measurement> measurements_;
   double neutral_stillness_deg_ = 0;
-  std::optional<Eigen::Matrix3d> window_reference_;
 
   std::int64_t t0_ns_ = -1;
   double time_s_ = 0;

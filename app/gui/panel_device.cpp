@@ -49,7 +49,7 @@ void drawDevicePanel(PanelContext& ctx) {
   const SourceStatus& st = ctx.source.status();
   ImGui::TextColored(stateColour(st.state), "\xE2\x97\x8F %s", stateText(tr, st.state));
   ImGui::SameLine();
-  ImGui::TextWrapped("%s", st.description.c_str());
+  ImGui::TextWrapped("%s", tr(st.description.c_str()));  // a path stays as it is
   if (ImGui::BeginTable("device_counters", 4, ImGuiTableFlags_SizingStretchSame)) {
     const AcquisitionCounters& c = st.counters;
     ImGui::TableNextColumn();

@@ -61,6 +61,9 @@ void layoutPanels(PanelState* s, int width, int height, bool force) {
   const float markers_y = r.menu + r.angles_h + r.teaching_h;
   s->rects[kMarkersPanel] = {w - r.right, markers_y, r.right, h - markers_y};
   s->rects[kPlotsPanel] = {r.left, h - r.plots_h, centre_w, r.plots_h};
+  // the store's panels cover the scene (Subject) and the plots (History) while shown
+  s->rects[kSubjectPanel] = {r.left, r.menu, centre_w, h - r.menu - r.plots_h};
+  s->rects[kHistoryPanel] = {r.left, h - r.plots_h, centre_w, r.plots_h};
 }
 
 PanelWindow::PanelWindow(PanelContext& ctx, const char* english_title, const char* id, int which,
@@ -91,6 +94,8 @@ void drawMenuBar(PanelContext& ctx, Translator* tr) {
     ImGui::MenuItem(ctx.tr("Recording"), nullptr, &s.show_recording);
     ImGui::MenuItem(ctx.tr("Teaching"), nullptr, &s.show_teaching);
     if (ImGui::MenuItem(ctx.tr("Calibration"), nullptr, &s.show_calibration)) s.layout_dirty = true;
+    if (ImGui::MenuItem(ctx.tr("Subject"), nullptr, &s.show_subject)) s.layout_dirty = true;
+    if (ImGui::MenuItem(ctx.tr("History"), nullptr, &s.show_history)) s.layout_dirty = true;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu(ctx.tr("Language"))) {

@@ -13,6 +13,7 @@
 #include "app/gui/fonts.h"
 #include "app/gui/i18n.h"
 #include "app/gui/source_control.h"
+#include "app/gui/subject_desk.h"
 #include "core/sim/exam_model.h"
 #include "render/plot/marker_view.h"
 #include "render/plot/strip_chart.h"
@@ -30,6 +31,8 @@ enum PanelId {
   kPlotsPanel,
   kTeachingPanel,
   kCalibrationPanel,
+  kSubjectPanel,
+  kHistoryPanel,
   kPanelCount
 };
 struct PanelRect {
@@ -40,6 +43,7 @@ struct PanelState {
   bool show_device = true, show_exam = true, show_angles = true, show_plots = true;
   bool show_markers = true, show_recording = true, show_teaching = true;
   bool show_calibration = false;  // shown with a calibration or from the View menu
+  bool show_subject = false, show_history = false;  // the store: from the View menu
   // Device
   int source_kind = 0;  // SourceKind
   std::vector<std::string> ports;
@@ -62,6 +66,12 @@ struct PanelState {
   bool follow_examiner = false;
   std::uint64_t follow_from_frame = 0;
   CalibrationSchedule follow_schedule;
+  // Subject and History: the store (opened on first use) and the subject's fields
+  SubjectDesk desk;
+  std::array<char, 65> subject_id{};
+  std::array<char, 128> subject_name{};
+  int subject_sex = 0;  // 0 not given, 1 F, 2 M
+  int subject_birth_year = 0;
   // Plots
   plot::StripChartView plot_view;
   // Markers
@@ -126,6 +136,8 @@ void drawMarkersPanel(PanelContext& ctx);
 void drawRecordingPanel(PanelContext& ctx);
 void drawTeachingPanel(PanelContext& ctx);
 void drawCalibrationPanel(PanelContext& ctx);
+void drawSubjectPanel(PanelContext& ctx);
+void drawHistoryPanel(PanelContext& ctx);
 // The live part of the Calibration panel; true when it changed the settings.
 bool drawLiveCalibration(PanelContext& ctx, ExamSettings* settings);
 // While the built-in emulator's examiner calibrates: follow its timetable (every frame, whether

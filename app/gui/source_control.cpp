@@ -55,6 +55,8 @@ void SourceControl::open(const SourceRequest& request) {
       if (replay.recording.frames.empty())
         throw std::runtime_error(request.address + ": the recording holds no frames");
       status_.description = "recording " + request.address;
+      status_.identity = {"recording of " + replay.recording.header.device, "",
+                          replay.recording.header.firmware};
       replay_ = std::move(replay);
       replay_paused_ = false;
       status_.state = AcquisitionState::Tracking;
@@ -116,6 +118,7 @@ void SourceControl::countRate(std::int64_t host_ns) {
 void SourceControl::showExternal(const std::string& description, std::uint64_t frames,
                                  double rate_hz) {
   status_.description = description;
+  status_.identity = {"romscope emulator (scripted, in-process)", "", ""};
   status_.state = AcquisitionState::Tracking;
   status_.counters.frames = frames;
   status_.rate_hz = rate_hz;
@@ -153,6 +156,9 @@ int SourceControl::drain(ExamSession* session, double dt_s) {
     switch (event.kind) {
       case AcquisitionEvent::Kind::Connected:
         note("tracking: " + event.text);
+        status_.identity = event.identity;
+        if (request_.kind == SourceKind::Emulator)
+          status_.identity.model = "romscope emulator (" + status_.identity.model + ")";
         break;
       case AcquisitionEvent::Kind::Lost:
         note("link lost (" + event.text + "); reconnecting");

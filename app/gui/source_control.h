@@ -42,6 +42,7 @@ struct SourceStatus {
   AcquisitionCounters counters;
   double rate_hz = 0;           // frames per second actually received
   std::string last_message;     // the latest event (connected, lost, error)
+  SourceIdentity identity;      // the device connected to (kept with a saved exam)
   std::deque<std::string> log;  // recent events, newest last
 };
 

@@ -86,10 +86,11 @@ double AcquisitionThread::cpuSeconds() const {
   return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
 
-void AcquisitionThread::publish(AcquisitionEvent::Kind kind, std::string text) {
+void AcquisitionThread::publish(AcquisitionEvent::Kind kind, std::string text,
+                                SourceIdentity identity) {
   std::lock_guard lock(events_mutex_);
   if (events_.size() >= 256) events_.pop_front();  // a small channel: keep the newest
-  events_.push_back({kind, std::move(text)});
+  events_.push_back({kind, std::move(text), std::move(identity)});
 }
 
 bool AcquisitionThread::waitFor(double seconds) {
@@ -123,7 +124,7 @@ void AcquisitionThread::run() {
     first = false;
     backoff = options_.reconnect_initial_s;
     state_.store(AcquisitionState::Tracking);
-    publish(AcquisitionEvent::Kind::Connected, source->describe());
+    publish(AcquisitionEvent::Kind::Connected, source->describe(), source->identity());
     try {
       TrackerFrame frame;
       while (!stop_.load(std::memory_order_acquire)) {

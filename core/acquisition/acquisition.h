@@ -21,6 +21,14 @@ class ReaderWriterQueue;
 
 namespace romscope {
 
+// Which device a source is (kept with every exam): the VER reply's first line, serial number and
+// freeze tag for a tracker; "recording" and its header for a replay.
+struct SourceIdentity {
+  std::string model;
+  std::string serial;
+  std::string firmware;
+};
+
 // What the producer reads frames from: a tracker session, a replayed recording, a test source.
 class FrameSource {
  public:
@@ -31,6 +39,7 @@ class FrameSource {
   virtual bool poll(TrackerFrame* frame) = 0;
   virtual void close() = 0;
   virtual std::string describe() const = 0;
+  virtual SourceIdentity identity() const { return {}; }  // valid after open()
   // Counters the source keeps (CRC errors …), copied into AcquisitionCounters on each frame.
   virtual void sourceCounters(std::uint64_t* crc_errors, std::uint64_t* timeouts,
                               std::uint64_t* resyncs) const = 0;
@@ -49,6 +58,7 @@ struct AcquisitionCounters {
 struct AcquisitionEvent {
   enum class Kind { Connected, Lost, Error, Finished } kind = Kind::Connected;
   std::string text;
+  SourceIdentity identity;  // Connected: the device connected to
 };
 
 struct AcquisitionOptions {
@@ -82,7 +92,7 @@ class AcquisitionThread {
 
  private:
   void run();
-  void publish(AcquisitionEvent::Kind kind, std::string text);
+  void publish(AcquisitionEvent::Kind kind, std::string text, SourceIdentity identity = {});
   bool waitFor(double seconds);  // false when stopping
 
   SourceFactory factory_;

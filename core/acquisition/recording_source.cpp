@@ -27,6 +27,10 @@ bool RecordingSource::poll(TrackerFrame* frame) {
   return true;
 }
 
+SourceIdentity RecordingSource::identity() const {
+  return {"recording of " + recording_.header.device, "", recording_.header.firmware};
+}
+
 void RecordingSource::sourceCounters(std::uint64_t* crc, std::uint64_t* timeouts,
                                      std::uint64_t* resyncs) const {
   *crc = recording_.corrupt;

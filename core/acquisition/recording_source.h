@@ -17,6 +17,8 @@ class RecordingSource : public FrameSource {
   bool finished() const override { return opened_ && next_ >= recording_.frames.size(); }
   void close() override {}
   std::string describe() const override { return path_.string(); }
+  // "recording of <device>", the recorded serial and freeze tag
+  SourceIdentity identity() const override;
   void sourceCounters(std::uint64_t* crc, std::uint64_t* timeouts,
                       std::uint64_t* resyncs) const override;
   const Recording& recording() const { return recording_; }

@@ -30,6 +30,11 @@ std::string SessionSource::describe() const {
   return session_.describe();
 }
 
+SourceIdentity SessionSource::identity() const {
+  const ndi::VersionInfo& v = session_.version();
+  return {v.firmware, v.serial, v.freeze_tag};
+}
+
 void SessionSource::sourceCounters(std::uint64_t* crc, std::uint64_t* timeouts,
                                    std::uint64_t* resyncs) const {
   *crc = session_.counters().crc_errors;

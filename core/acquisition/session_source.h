@@ -15,6 +15,7 @@ class SessionSource : public FrameSource {
   bool poll(TrackerFrame* frame) override;
   void close() override;
   std::string describe() const override;
+  SourceIdentity identity() const override;
   void sourceCounters(std::uint64_t* crc_errors, std::uint64_t* timeouts,
                       std::uint64_t* resyncs) const override;
   const ndi::Session& session() const { return session_; }

@@ -139,7 +139,8 @@ TEST_CASE("measure --calibration and --markerset: usage and data errors") {
   r = run("measure --device sim --zero static --distal distal --sequence ZXY --output -");
   CHECK(r.code == 2);
   CHECK(r.err.find("--zero static needs --calibration") != std::string::npos);
-  r = run("measure --device sim --joint elbow --side right --output -");
+  r = run("measure --device sim --carriers " + std::string(ROMSCOPE_ASSETS_DIR) +
+          "/carriers/default.json --joint elbow --side right --output -");
   CHECK(r.code == 2);
   CHECK(r.err.find("--distal is required") != std::string::npos);
   r = run("measure --device sim --calibration " + cal + " --joint knee --side right --output -");

@@ -1,0 +1,195 @@
+// Subject: find or create the subject, the protocol (one side or both, active and passive, three
+// trials each) as a checklist, the trials recorded into the exam with both sides side by side,
+// and save. The store is the one the command line uses (SubjectDesk, core/records).
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "app/gui/panels.h"
+#include "core/exam/protocol.h"
+
+namespace romscope::app {
+namespace {
+
+void subjectFinder(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  const Translator& tr = ctx.tr;
+  SubjectDesk& desk = s.desk;
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
+  const bool enter =
+      ImGui::InputTextWithHint("##subject", tr("subject ID"), s.subject_id.data(),
+                               s.subject_id.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if (ImGui::Button(tr("Find")) || enter) desk.find(s.subject_id.data());
+  ImGui::SameLine();
+  if (ImGui::Button(tr("Create"))) {
+    SubjectRecord r;
+    r.id = s.subject_id.data();
+    if (s.subject_name[0]) r.name = std::string(s.subject_name.data());
+    if (s.subject_sex > 0) r.sex = s.subject_sex == 1 ? 'F' : 'M';
+    if (s.subject_birth_year > 0) r.birth_year = s.subject_birth_year;
+    desk.create(r);
+  }
+  if (ImGui::TreeNode(tr("optional personal data"))) {
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
+    ImGui::InputText(tr("name"), s.subject_name.data(), s.subject_name.size());
+    const char* sexes[] = {"\xE2\x80\x94", "F", "M"};
+    ImGui::SetNextItemWidth(80);
+    ImGui::Combo(tr("sex"), &s.subject_sex, sexes, 3);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110);
+    ImGui::InputInt(tr("birth year"), &s.subject_birth_year, 0);
+    ImGui::TreePop();
+  }
+  if (const auto& subject = desk.subject()) {
+    ImGui::Text("%s: %s", tr("subject"), subject->id.c_str());
+    if (subject->name) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("%s", subject->name->c_str());
+    }
+  }
+}
+
+void protocolChoice(PanelContext& ctx) {
+  const Translator& tr = ctx.tr;
+  SubjectDesk& desk = ctx.state.desk;
+  ExamSession& session = ctx.session;
+  int protocol = desk.protocol == Protocol::Bilateral ? 1 : 0;
+  ImGui::BeginDisabled(desk.examId().has_value());  // fixed once the exam is saved
+  if (ImGui::RadioButton(tr("one side"), &protocol, 0)) desk.protocol = Protocol::Unilateral;
+  ImGui::SameLine();
+  if (ImGui::RadioButton(tr("both sides (injured first)"), &protocol, 1))
+    desk.protocol = Protocol::Bilateral;
+  ImGui::EndDisabled();
+  int mode = session.trialMode() == ExamMode::Passive ? 1 : 0;
+  if (ImGui::RadioButton(tr("active"), &mode, 0)) session.setTrialMode(ExamMode::Active);
+  ImGui::SameLine();
+  if (ImGui::RadioButton(tr("passive"), &mode, 1)) session.setTrialMode(ExamMode::Passive);
+  ImGui::SameLine();
+  helpMarker(
+      tr("Active: the subject moves. Passive: the examiner moves the relaxed limb "
+         "(CN-2016 grades passive ROM). Start and stop the exam for each trial; the "
+         "side is the Exam panel's."));
+}
+
+// Best trial per direction and mode, the injured (or only) side next to the other one.
+void resultsTable(PanelContext& ctx, const ProtocolSpec& spec) {
+  const Translator& tr = ctx.tr;
+  const auto& measurements = ctx.session.measurements();
+  const Side first = spec.side;
+  const Side second = first == Side::Right ? Side::Left : Side::Right;
+  const bool both = spec.protocol == Protocol::Bilateral;
+  if (!ImGui::BeginTable("results", both ? 5 : 3,
+                         ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
+                             ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY))
+    return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn(tr("direction"), ImGuiTableColumnFlags_WidthStretch, 2.0f);
+  ImGui::TableSetupColumn(tr("mode"), ImGuiTableColumnFlags_WidthStretch, 1.0f);
+  ImGui::TableSetupColumn(tr(std::string(sideName(first)).c_str()),
+                          ImGuiTableColumnFlags_WidthStretch, 1.6f);
+  if (both) {
+    ImGui::TableSetupColumn(tr(std::string(sideName(second)).c_str()),
+                            ImGuiTableColumnFlags_WidthStretch, 1.6f);
+    ImGui::TableSetupColumn(tr("difference"), ImGuiTableColumnFlags_WidthStretch, 1.1f);
+  }
+  ImGui::TableHeadersRow();
+  for (const auto& item : protocolChecklist(spec, measurements)) {
+    if (item.side != first) continue;  // one row per direction and mode
+    const auto a = bestTrial(measurements, first, item.direction.slug, item.mode);
+    const auto b = bestTrial(measurements, second, item.direction.slug, item.mode);
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(tr(item.direction.name.c_str()));
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(tr(std::string(examModeName(item.mode)).c_str()));
+    for (const auto* best : {&a, both ? &b : nullptr}) {
+      if (!best) continue;
+      ImGui::TableNextColumn();
+      if (!*best) {
+        ImGui::TextDisabled("\xE2\x80\x94");
+        continue;
+      }
+      ImGui::Text("%.1f\xC2\xB0%s", (*best)->rom_deg, (*best)->confined ? " *" : "");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s %d, \xC2\xB1%.1f\xC2\xB0 (%s)%s%s", tr("best of trials:"),
+                          (*best)->trial, (*best)->sd_deg, tr("predicted SD"),
+                          (*best)->confined ? "\n" : "",
+                          (*best)->confined ? tr("* confined to the other side of neutral") : "");
+    }
+    if (both) {
+      ImGui::TableNextColumn();
+      if (a && b)
+        ImGui::TextUnformatted(formatDeg(a->rom_deg - b->rom_deg).c_str());
+      else
+        ImGui::TextDisabled("\xE2\x80\x94");
+    }
+  }
+  ImGui::EndTable();
+}
+
+void missingLine(PanelContext& ctx, const ProtocolSpec& spec) {
+  const Translator& tr = ctx.tr;
+  const auto missing = protocolMissing(spec, ctx.session.measurements());
+  if (missing.empty()) {
+    ImGui::TextColored(ImVec4(0.5f, 0.9f, 0.5f, 1), "%s", tr("protocol complete"));
+    return;
+  }
+  int trials = 0;
+  for (const auto& m : missing) trials += m.required - m.done;
+  ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1), "%s %d (%zu %s)", tr("trials still missing:"),
+                     trials, missing.size(), tr("items"));
+  if (ImGui::IsItemHovered()) {
+    std::string list;
+    for (const auto& m : missing)
+      list += std::string(tr(std::string(sideName(m.side)).c_str())) + " " +
+              tr(m.direction.name.c_str()) + " " + tr(std::string(examModeName(m.mode)).c_str()) +
+              " " + std::to_string(m.done) + "/" + std::to_string(m.required) + "\n";
+    ImGui::SetTooltip("%s", list.c_str());
+  }
+}
+
+}  // namespace
+
+void drawSubjectPanel(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  const Translator& tr = ctx.tr;
+  const PanelWindow window(ctx, "Subject", "###subject", kSubjectPanel, &s.show_subject);
+  if (!window) return;
+  SubjectDesk& desk = s.desk;
+  if (!desk.open()) {
+    ImGui::TextWrapped("%s %s", tr(desk.messageKey().c_str()), desk.messageDetail().c_str());
+    return;
+  }
+  subjectFinder(ctx);
+  ImGui::Separator();
+  protocolChoice(ctx);
+  ProtocolSpec spec;
+  spec.joint = ctx.session.settings().joint;
+  spec.side = desk.examSide().value_or(ctx.session.settings().side);
+  spec.protocol = desk.protocol;
+  missingLine(ctx, spec);
+  const float footer = ImGui::GetFrameHeightWithSpacing() * 2 + 4;
+  ImGui::BeginChild("results", ImVec2(0, -footer));
+  resultsTable(ctx, spec);
+  ImGui::EndChild();
+  ImGui::BeginDisabled(!desk.subject() || ctx.session.measurements().empty());
+  if (ImGui::Button(desk.examId() ? tr("Save (update the exam)") : tr("Save exam"))) {
+    const char* user = std::getenv("USER");
+    desk.save(ctx.session, ctx.source.status().identity, user ? user : "");
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button(tr("New exam"))) {
+    desk.newExam();
+    ctx.session.clearMeasurements();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(tr("History"))) {
+    s.show_history = !s.show_history;
+    s.layout_dirty = true;
+  }
+  ImGui::TextDisabled("%s %s", tr(desk.messageKey().c_str()), desk.messageDetail().c_str());
+}
+
+}  // namespace romscope::app

@@ -1,0 +1,140 @@
+#include "app/measure_exam.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <pwd.h>
+#include <unistd.h>
+
+#include "app/angle_choice.h"
+#include "app/device_source.h"
+#include "core/exam/direction.h"
+#include "core/io/json_text.h"
+#include "core/io/sha256.h"
+#include "core/io/utc_time.h"
+
+namespace romscope::app {
+namespace {
+
+std::string loginName() {
+  if (const char* u = std::getenv("USER"); u && *u) return u;
+  if (const passwd* p = getpwuid(getuid())) return p->pw_name;
+  return "";
+}
+
+std::string directionList(const JointPreset& preset) {
+  std::string names;
+  for (const auto& d : jointDirections(preset)) names += (names.empty() ? "" : ", ") + d.slug;
+  return names;
+}
+
+Direction directionOf(const JointPreset& preset, const std::string& text) {
+  const auto d = findDirection(preset, text);
+  if (!d)
+    throw UsageError("the " + preset.name + " has no direction \"" + text +
+                     "\" (directions: " + directionList(preset) + ")");
+  return *d;
+}
+
+// Recordings of the default SQLite store sit beside it; otherwise in the data folder.
+std::filesystem::path recordingFolder(const StoreLocation& location) {
+  if (location.kind == StoreLocation::Kind::Sqlite)
+    return std::filesystem::path(location.path_or_dsn).parent_path() / "recordings";
+  const char* xdg = std::getenv("XDG_DATA_HOME");
+  const char* home = std::getenv("HOME");
+  const std::filesystem::path base =
+      xdg && *xdg ? std::filesystem::path(xdg)
+                  : std::filesystem::path(home ? home : ".") / ".local/share";
+  return base / "romscope" / "recordings";
+}
+
+}  // namespace
+
+TrialSpec measureTrialSpec(const MeasureOptions& o, const JointPreset& preset) {
+  TrialSpec spec;
+  spec.side = preset.side;
+  spec.mode = o.passive ? ExamMode::Passive : ExamMode::Active;
+  for (const auto& name : splitList(o.directions))
+    spec.directions.push_back(directionOf(preset, name));
+  for (const auto& item : splitList(o.muscle)) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw UsageError("--muscle wants DIRECTION=GRADE, e.g. flexion=M4 (got \"" + item + "\")");
+    const Direction d = directionOf(preset, item.substr(0, eq));
+    const auto grade = parseMuscleGrade(item.substr(eq + 1));
+    if (!grade) throw UsageError("--muscle " + item + ": the grade is M0 to M5");
+    spec.muscle[d.slug] = *grade;
+  }
+  return spec;
+}
+
+ExamKeeper::ExamKeeper(const MeasureOptions& o, const JointPreset& preset)
+    : options_(o), preset_(preset) {
+  measureTrialSpec(o, preset);  // usage errors first
+  const StoreLocation location = resolveStoreLocation(o.db);
+  store_ = Store::open(location, o.examiner.empty() ? loginName() : o.examiner);
+  description_ = store_->description();
+  if (!store_->subject(o.subject))
+    throw StoreError("no subject \"" + o.subject + "\" in " + description_ +
+                     " (add it with `romscope subject add " + o.subject + "`)");
+  if (o.exam_id) {
+    existing_ = store_->exam(*o.exam_id);
+    if (!existing_)
+      throw StoreError("no exam " + std::to_string(*o.exam_id) + " in " + description_);
+    if (existing_->subject != o.subject)
+      throw UsageError("exam " + std::to_string(*o.exam_id) + " is of subject \"" +
+                       existing_->subject + "\", not \"" + o.subject + "\"");
+    if (existing_->joint != preset.joint)
+      throw UsageError("exam " + std::to_string(*o.exam_id) + " is of the " +
+                       std::string(jointName(existing_->joint)) + ", not the " +
+                       std::string(jointName(preset.joint)));
+  }
+  if (o.record.empty()) {
+    const auto folder = recordingFolder(location);
+    std::filesystem::create_directories(folder);
+    std::string stamp = utcNowIso8601();
+    for (char& c : stamp)
+      if (c == ':') c = '-';
+    recording_path_ = (folder / (o.subject + "-" + std::string(jointName(preset.joint)) + "-" +
+                                 std::string(sideName(preset.side)) + "-" + stamp + ".rsrec"))
+                          .string();
+  } else {
+    recording_path_ = o.record;
+  }
+}
+
+std::int64_t ExamKeeper::save(std::vector<Measurement> trial, const SourceIdentity& device,
+                              bool emulator, const std::string& started_at,
+                              const std::string& ended_at,
+                              const std::optional<RecordingRef>& recording,
+                              const std::string& carriers_json) {
+  ExamRecord exam;
+  if (existing_) {
+    exam = *existing_;
+    if (preset_.side != exam.side) exam.protocol = Protocol::Bilateral;
+  } else {
+    exam.subject = options_.subject;
+    exam.started_at = started_at;
+    exam.examiner = options_.examiner.empty() ? loginName() : options_.examiner;
+    exam.joint = preset_.joint;
+    exam.side = preset_.side;
+    exam.protocol = *parseProtocol(options_.protocol);
+    exam.device = {emulator ? "romscope emulator (" + device.model + ")" : device.model,
+                   device.serial, device.firmware};
+    exam.software_version = ROMSCOPE_VERSION_STRING;
+    if (options_.calibration_path) {
+      exam.calibration_json = json_text::readFile(*options_.calibration_path, "calibration");
+      exam.calibration_sha256 = sha256Hex(exam.calibration_json);
+    }
+    exam.carriers_json = carriers_json;
+  }
+  exam.ended_at = ended_at;
+  appendTrial(&exam.measurements, std::move(trial));
+  if (recording) exam.recordings.push_back(*recording);
+  if (existing_) {
+    store_->updateExam(exam);
+    return exam.id;
+  }
+  return store_->saveExam(exam);
+}
+
+}  // namespace romscope::app

@@ -1,0 +1,41 @@
+#pragma once
+// What `measure --subject` keeps: checked before the device is touched (the store opens, the
+// subject exists, --exam fits, --muscle and --directions name this joint's directions), saved in
+// one transaction when the measurement ends, Ctrl-C included.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/commands.h"
+#include "core/acquisition/acquisition.h"
+#include "core/exam/exam_run.h"
+#include "core/records/store.h"
+
+namespace romscope::app {
+
+// The trial a measure run performs: its side and mode, the directions it covers, muscle grades.
+// Throws UsageError for a direction the joint does not have or a bad grade.
+TrialSpec measureTrialSpec(const MeasureOptions& options, const JointPreset& preset);
+
+class ExamKeeper {
+ public:
+  // Throws UsageError / StoreError (exit 2 / 1) before anything is written.
+  ExamKeeper(const MeasureOptions& options, const JointPreset& preset);
+  // Where the raw frames go when --record is not given: next to the store, one file per run.
+  std::string recordingPath() const { return recording_path_; }
+  // Saves (a new exam, or this side added to --exam); returns the exam ID.
+  std::int64_t save(std::vector<Measurement> trial, const SourceIdentity& device, bool emulator,
+                    const std::string& started_at, const std::string& ended_at,
+                    const std::optional<RecordingRef>& recording, const std::string& carriers_json);
+  const std::string& storeDescription() const { return description_; }
+
+ private:
+  const MeasureOptions& options_;
+  JointPreset preset_;
+  std::unique_ptr<Store> store_;
+  std::optional<ExamRecord> existing_;
+  std::string recording_path_;
+  std::string description_;
+};
+
+}  // namespace romscope::app

@@ -1,0 +1,169 @@
+// romscope subject / exam / history / db: the subject/exam store from the command line
+// (core/records). Bad input (an unknown subject or exam, a malformed DSN, a store written by a
+// newer romscope) gets a message and exit 1 with nothing written.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <memory>
+#include <string>
+
+#include "app/angle_choice.h"
+#include "app/commands.h"
+#include "app/exam_text.h"
+#include "core/exam/exam_json.h"
+#include "core/io/input_error.h"
+#include "core/io/utc_time.h"
+#include "core/records/store.h"
+#include "render/report/history_plot.h"
+
+namespace romscope::app {
+namespace {
+
+std::unique_ptr<Store> openStore(const std::string& db) {
+  return Store::open(resolveStoreLocation(db));
+}
+
+// Writes text to standard output or a file; throws InputError when the file cannot be written.
+void writeOut(const std::string& text, const std::string& path) {
+  if (path == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return;
+  }
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!f || std::fwrite(text.data(), 1, text.size(), f.get()) != text.size())
+    throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+}
+
+int currentYear() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  return tm.tm_year + 1900;
+}
+
+int subjectCommand(const SubjectOptions& o) {
+  auto store = openStore(o.db);
+  if (o.action == "add") {
+    SubjectRecord s;
+    s.id = o.id;
+    s.name = o.name;
+    if (o.sex) {
+      if (*o.sex != "F" && *o.sex != "M" && *o.sex != "f" && *o.sex != "m")
+        throw UsageError("--sex is F or M (got \"" + *o.sex + "\")");
+      s.sex = static_cast<char>(std::toupper(static_cast<unsigned char>((*o.sex)[0])));
+    }
+    if (o.birth_year && (*o.birth_year < 1880 || *o.birth_year > currentYear()))
+      throw UsageError("--birth-year " + std::to_string(*o.birth_year) +
+                       " is not between 1880 and " + std::to_string(currentYear()));
+    s.birth_year = o.birth_year;
+    s.notes = o.notes;
+    s.created_at = utcNowIso8601();
+    store->addSubject(s);
+    std::fprintf(stderr, "romscope subject: added %s to %s\n", s.id.c_str(),
+                 store->description().c_str());
+    return kExitOk;
+  }
+  if (o.action == "list") {
+    const auto subjects = store->subjects();
+    writeOut(o.json ? subjectListJson(subjects) : subjectListText(subjects), "-");
+    return kExitOk;
+  }
+  // delete
+  if (!store->subject(o.id))
+    throw StoreError("no subject \"" + o.id + "\" in " + store->description());
+  store->removeSubject(o.id);
+  std::fprintf(stderr,
+               "romscope subject: %s: name, sex, birth year, notes and recordings removed; the "
+               "pseudonymous ID, its exams and the audit entry remain\n",
+               o.id.c_str());
+  return kExitOk;
+}
+
+int examCommand(const ExamOptions& o) {
+  auto store = openStore(o.db);
+  if (o.action == "list") {
+    if (o.subject && !store->subject(*o.subject))
+      throw StoreError("no subject \"" + *o.subject + "\" in " + store->description());
+    const auto exams = store->exams(o.subject);
+    writeOut(o.json ? examListJson(exams) : examListText(exams), "-");
+    return kExitOk;
+  }
+  const auto exam = store->exam(o.id);
+  if (!exam)
+    throw StoreError("no exam " + std::to_string(o.id) + " in " + store->description() +
+                     " (romscope exam list shows them)");
+  if (o.action == "show") {
+    writeOut(o.json ? examToJson(*exam) : examText(*exam), o.output);
+    return kExitOk;
+  }
+  // export
+  if (o.json == o.csv) throw UsageError("exam export: give --json or --csv");
+  writeOut(o.json ? examToJson(*exam, 2, true) : examToCsv(*exam), o.output);
+  return kExitOk;
+}
+
+int historyCommand(const HistoryOptions& o) {
+  const auto joint = parseJoint(o.joint);
+  const auto side = parseSide(o.side);
+  if (!joint) throw UsageError("--joint: unknown joint \"" + o.joint + "\"");
+  if (!side) throw UsageError("--side is left or right (got \"" + o.side + "\")");
+  auto store = openStore(o.db);
+  if (!store->subject(o.subject))
+    throw StoreError("no subject \"" + o.subject + "\" in " + store->description());
+  const auto points = store->history(o.subject, *joint, *side);
+  writeOut(o.json ? historyJson(o.subject, *joint, *side, points)
+                  : historyText(o.subject, *joint, *side, points),
+           "-");
+  if (!o.plot.empty()) {
+    report::writeHistoryPlot(o.plot, o.subject, jointPreset(*joint, *side), points);
+    std::fprintf(stderr, "romscope history: plot written to %s\n", o.plot.c_str());
+  }
+  return kExitOk;
+}
+
+int dbCommand(const DbOptions& o) {
+  auto store = openStore(o.db);
+  if (o.action == "info") {
+    std::printf("%s\nschema version %d\n%zu subjects, %zu exams\n", store->description().c_str(),
+                store->schemaVersion(), store->subjects().size(),
+                store->exams(std::nullopt).size());
+    return kExitOk;
+  }
+  const VerifyReport r = store->verify();
+  for (const auto& p : r.problems) std::printf("problem: %s\n", p.c_str());
+  std::printf("%s: schema %d, %ld audit entries, %ld rows checked: %s\n",
+              store->description().c_str(), store->schemaVersion(), r.audit_entries, r.checked_rows,
+              r.ok ? "OK" : "FAILED");
+  return r.ok ? kExitOk : kExitData;
+}
+
+template <typename Options>
+int guarded(const char* name, int (*body)(const Options&), const Options& o) {
+  try {
+    return body(o);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "romscope %s: %s\n", name, e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "romscope %s: %s\n", name, e.what());
+    return kExitData;
+  }
+}
+
+}  // namespace
+
+int runSubject(const SubjectOptions& o) {
+  return guarded("subject", subjectCommand, o);
+}
+int runExam(const ExamOptions& o) {
+  return guarded("exam", examCommand, o);
+}
+int runHistory(const HistoryOptions& o) {
+  return guarded("history", historyCommand, o);
+}
+int runDb(const DbOptions& o) {
+  return guarded("db", dbCommand, o);
+}
+
+}  // namespace romscope::app

@@ -1,0 +1,100 @@
+#include "core/exam/exam_json.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+namespace romscope {
+namespace {
+
+using nlohmann::ordered_json;
+
+// Degrees to 0.001° in files: far below what the tracker resolves, and stable to read back.
+double rounded(double v, double scale = 1000.0) {
+  return std::isfinite(v) ? std::round(v * scale) / scale : 0.0;
+}
+
+ordered_json measurementJson(const Measurement& m) {
+  ordered_json j;
+  j["side"] = std::string(sideName(m.side));
+  j["direction"] = m.direction;
+  j["mode"] = std::string(examModeName(m.mode));
+  j["trial"] = m.trial;
+  j["min_deg"] = rounded(m.min_deg);
+  j["max_deg"] = rounded(m.max_deg);
+  j["rom_deg"] = rounded(m.rom_deg);
+  j["confined"] = m.confined;
+  j["sd_deg"] = rounded(m.sd_deg);
+  j["muscle"] = m.muscle ? ordered_json(muscleGradeName(*m.muscle)) : ordered_json(nullptr);
+  j["valid_fraction"] = rounded(m.valid_fraction, 10000.0);
+  j["frames"] = m.frames;
+  j["started_at"] = m.started_at;
+  j["duration_s"] = rounded(m.duration_s);
+  return j;
+}
+
+// A text field that holds JSON, as JSON again (null when empty, the text when it does not parse).
+ordered_json embedded(const std::string& text) {
+  if (text.empty()) return nullptr;
+  ordered_json j = ordered_json::parse(text, nullptr, false);
+  return j.is_discarded() ? ordered_json(text) : j;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string examToJson(const ExamRecord& e, int indent, bool full) {
+  ordered_json j;
+  j["id"] = e.id;
+  j["subject"] = e.subject;
+  j["started_at"] = e.started_at;
+  j["ended_at"] = e.ended_at;
+  j["examiner"] = e.examiner;
+  j["joint"] = std::string(jointName(e.joint));
+  j["side"] = std::string(sideName(e.side));
+  j["protocol"] = std::string(protocolName(e.protocol));
+  j["device"] = {
+      {"model", e.device.model}, {"serial", e.device.serial}, {"firmware", e.device.firmware}};
+  j["software_version"] = e.software_version;
+  if (e.calibration_json.empty()) {
+    j["calibration"] = nullptr;
+  } else {
+    j["calibration"] = {{"sha256", e.calibration_sha256}};
+    if (full) j["calibration"]["content"] = embedded(e.calibration_json);
+  }
+  if (full) j["carriers"] = embedded(e.carriers_json);
+  j["notes"] = e.notes;
+  j["measurements"] = ordered_json::array();
+  for (const auto& m : e.measurements) j["measurements"].push_back(measurementJson(m));
+  j["recordings"] = ordered_json::array();
+  for (const auto& r : e.recordings)
+    j["recordings"].push_back({{"path", r.path}, {"sha256", r.sha256}, {"frames", r.frames}});
+  return j.dump(indent) + "\n";
+}
+
+std::string examToCsv(const ExamRecord& e) {
+  std::string out =
+      "exam,subject,started_at,joint,side,direction,mode,trial,min_deg,max_deg,rom_deg,confined,"
+      "sd_deg,muscle,valid_fraction,frames\n";
+  for (const auto& m : e.measurements) {
+    char numbers[192];
+    std::snprintf(numbers, sizeof numbers, "%d,%.3f,%.3f,%.3f,%d,%.3f,", m.trial, m.min_deg,
+                  m.max_deg, m.rom_deg, m.confined ? 1 : 0, m.sd_deg);
+    char tail[64];
+    std::snprintf(tail, sizeof tail, ",%.4f,%ld\n", m.valid_fraction, m.frames);
+    out += std::to_string(e.id) + "," + csvField(e.subject) + "," + e.started_at + "," +
+           std::string(jointName(e.joint)) + "," + std::string(sideName(m.side)) + "," +
+           csvField(m.direction) + "," + std::string(examModeName(m.mode)) + "," + numbers +
+           (m.muscle ? muscleGradeName(*m.muscle) : std::string()) + tail;
+  }
+  return out;
+}
+
+}  // namespace romscope

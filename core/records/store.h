@@ -1,0 +1,106 @@
+#pragma once
+// The subject/exam store: one data-access layer with two back ends through SOCI — an SQLite file
+// (default $XDG_DATA_HOME/romscope/romscope.db, WAL, created 0600) and a shared PostgreSQL server
+// (postgresql://USER@HOST:PORT/DBNAME; the tables live in the user's own schema, the first of its
+// search_path). The schema is versioned and migrated forward on open; every change is one
+// transaction and appends to a hash-chained audit log, so an edit behind the store's back is
+// found by verify().
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/exam/exam_record.h"
+
+namespace romscope {
+
+// A store that cannot be opened or used (bad DSN, newer schema, I/O); the message says which.
+class StoreError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SubjectRecord {
+  std::string id;  // pseudonymous ID, 1–64 of [A-Za-z0-9._-]
+  std::optional<std::string> name;
+  std::optional<char> sex;  // 'F' or 'M'
+  std::optional<int> birth_year;
+  std::string notes;
+  std::string created_at;  // ISO 8601 UTC
+  bool deleted = false;    // personal fields and recordings removed; the ID and exams remain
+};
+
+struct ExamSummary {
+  std::int64_t id = 0;
+  std::string subject;
+  std::string started_at;
+  Joint joint = Joint::Elbow;
+  Side side = Side::Right;
+  Protocol protocol = Protocol::Unilateral;
+  int measurements = 0;
+};
+
+// One session's ROM in one direction (the best trial) for history().
+struct HistoryPoint {
+  std::int64_t exam = 0;
+  std::string started_at;
+  std::string direction;
+  ExamMode mode = ExamMode::Active;
+  double rom_deg = 0;
+  double sd_deg = 0;
+  int trials = 0;
+};
+
+struct VerifyReport {
+  bool ok = true;
+  long audit_entries = 0;
+  long checked_rows = 0;
+  std::vector<std::string> problems;  // "audit entry 17: hash does not match", "exam 4: …"
+};
+
+struct StoreLocation {
+  enum class Kind { Sqlite, Postgresql } kind = Kind::Sqlite;
+  std::string path_or_dsn;
+};
+// --db PATH or postgresql://USER@HOST:PORT/DBNAME; empty: $ROMSCOPE_DB, else
+// $XDG_DATA_HOME/romscope/romscope.db (~/.local/share when unset). Throws StoreError when
+// malformed.
+StoreLocation resolveStoreLocation(const std::string& option);
+
+class Store {
+ public:
+  static constexpr int kSchemaVersion = 2;
+
+  // Opens (creating the file and its folder for SQLite) and migrates to kSchemaVersion. A store
+  // of a newer version is refused before anything is written.
+  static std::unique_ptr<Store> open(const StoreLocation& location, const std::string& actor = "");
+  // For tests: open without migrating past `version` (a store as an older romscope left it).
+  static std::unique_ptr<Store> openAtVersion(const StoreLocation& location, int version);
+  virtual ~Store() = default;
+
+  virtual int schemaVersion() = 0;
+  virtual std::string description() const = 0;  // "SQLite /path/romscope.db" (no password)
+
+  // Subjects. add: StoreError if the ID exists. remove: clears name, sex, birth year, notes and
+  // the subject's recordings (files are not touched), keeps the ID, exams and an audit entry.
+  virtual void addSubject(const SubjectRecord& subject) = 0;
+  virtual std::optional<SubjectRecord> subject(const std::string& id) = 0;
+  virtual std::vector<SubjectRecord> subjects() = 0;
+  virtual void removeSubject(const std::string& id) = 0;
+
+  // Exams. save: one transaction (exam, measurements, recordings, audit); returns the new ID.
+  // The subject must exist. update: replaces measurements and recordings of an existing exam
+  // (a second side added to a bilateral exam), audited the same way.
+  virtual std::int64_t saveExam(const ExamRecord& exam) = 0;
+  virtual void updateExam(const ExamRecord& exam) = 0;
+  virtual std::optional<ExamRecord> exam(std::int64_t id) = 0;
+  virtual std::vector<ExamSummary> exams(const std::optional<std::string>& subject) = 0;
+  virtual std::vector<HistoryPoint> history(const std::string& subject, Joint joint, Side side) = 0;
+
+  // Integrity check of the database plus the audit chain and every row's recorded digest.
+  virtual VerifyReport verify() = 0;
+};
+
+}  // namespace romscope

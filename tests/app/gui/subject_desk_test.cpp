@@ -1,0 +1,89 @@
+// The Subject panel's model: a subject created in the store, the session's trials saved as an
+// exam, the other side added to the same exam, and the subject's history read back.
+#include "app/gui/subject_desk.h"
+
+#include <filesystem>
+#include <unistd.h>
+
+#include <doctest/doctest.h>
+
+#include "app/gui/exam_session.h"
+#include "app/gui/scripted_exam.h"
+
+using namespace romscope;
+using namespace romscope::app;
+
+namespace {
+
+std::string scratchDb() {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("romscope_desk_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return (dir / "romscope.db").string();
+}
+
+void trial(ExamSession* session, ScriptedExam* script, double from_s, double to_s) {
+  session->captureNeutral();
+  script->feedUntil(from_s, session);
+  REQUIRE(session->neutralState() == NeutralState::Ready);
+  session->startExam();
+  script->feedUntil(to_s, session);
+  session->stopExam();
+}
+
+}  // namespace
+
+TEST_CASE("the Subject panel saves both sides of a bilateral exam and reads the history") {
+  const std::string db = scratchDb();
+  SubjectDesk desk(db);
+  CHECK_FALSE(desk.find("S-1"));  // not there yet
+  SubjectRecord subject;
+  subject.id = "S-1";
+  subject.sex = 'M';
+  REQUIRE_MESSAGE(desk.create(subject), desk.message());
+  REQUIRE(desk.subject());
+  CHECK(desk.subject()->sex == 'M');
+  CHECK_FALSE(desk.create(subject));  // the ID exists
+  CHECK(desk.message().find("S-1") != std::string::npos);
+
+  ExamSession session;
+  CHECK_FALSE(desk.save(session, {}, "tester"));  // no trial yet
+  ExamConfig right;
+  right.seed = 3;
+  ScriptedExam script_right(right);
+  trial(&session, &script_right, 2.1, 14.0);
+  desk.protocol = Protocol::Bilateral;
+  REQUIRE_MESSAGE(desk.save(session, {"Polaris Vega", "P9-1", "007"}, "tester"), desk.message());
+  REQUIRE(desk.examId());
+  const std::int64_t id = *desk.examId();
+
+  ExamSettings left = session.settings();
+  left.side = Side::Left;
+  session.apply(left);
+  ExamConfig left_exam = right;
+  left_exam.side = Side::Left;
+  ScriptedExam script_left(left_exam);
+  trial(&session, &script_left, 2.1, 14.0);
+  REQUIRE(desk.save(session, {"Polaris Vega", "P9-1", "007"}, "tester"));
+  CHECK(*desk.examId() == id);  // the same exam, updated
+
+  const auto store = Store::open(resolveStoreLocation(db));
+  const auto exam = store->exam(id);
+  REQUIRE(exam);
+  CHECK(exam->protocol == Protocol::Bilateral);
+  CHECK(exam->side == Side::Right);
+  CHECK(exam->device.serial == "P9-1");
+  CHECK(exam->examiner == "tester");
+  REQUIRE(exam->measurements.size() == 8);
+  int left_count = 0;
+  for (const auto& m : exam->measurements) left_count += m.side == Side::Left;
+  CHECK(left_count == 4);
+  CHECK(exam->measurements[0].rom_deg == doctest::Approx(135).epsilon(0.03));
+  CHECK(store->verify().ok);
+
+  const auto& history = desk.history(Joint::Elbow, Side::Left, true);
+  REQUIRE_FALSE(history.empty());
+  CHECK(history.front().exam == id);
+  desk.newExam();
+  CHECK_FALSE(desk.examId());
+}

@@ -1,0 +1,149 @@
+// The subject/exam store from the command line, as a clinic uses it: a subject is added, the
+// right elbow measured on the emulator (active, a muscle grade given), the left one added to the
+// same exam (passive), the exam found again, shown side by side, exported, followed over
+// sessions, verified, and the subject's personal data deleted. Bad input changes nothing.
+#include <filesystem>
+#include <string>
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_romscope.h"
+
+namespace fs = std::filesystem;
+using romscope::test::Result;
+using romscope::test::scratchDir;
+using romscope::test::slurp;
+
+namespace {
+
+const fs::path& db() {
+  static const fs::path path = [] {
+    const fs::path p = scratchDir() / "records" / "romscope.db";
+    fs::remove_all(p.parent_path());
+    return p;
+  }();
+  return path;
+}
+
+Result run(const std::string& args) {
+  return romscope::test::runRomscope(args + " --db " + db().string());
+}
+
+Result measureElbow(const std::string& side, const std::string& extra,
+                    const std::string& subject = "P-001") {
+  const auto csv = scratchDir() / ("records_" + side + ".csv");
+  return run("measure --device sim --joint elbow --side " + side +
+             " --neutral-seconds 1 --seconds 6 --output " + csv.string() + " --subject " + subject +
+             " " + extra);
+}
+
+const nlohmann::json* findMeasurement(const nlohmann::json& exam, const std::string& side,
+                                      const std::string& direction, const std::string& mode) {
+  for (const auto& m : exam["measurements"])
+    if (m["side"] == side && m["direction"] == direction && m["mode"] == mode) return &m;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("a subject measured on both sides, found again, compared and followed") {
+  Result r = run("subject add P-001 --name \"Test Person\" --sex F --birth-year 1980");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  const auto mode = fs::status(db()).permissions() & fs::perms::all;
+  CHECK(mode == (fs::perms::owner_read | fs::perms::owner_write));
+  r = run("subject add P-001");
+  CHECK(r.code == 1);
+  CHECK(r.err.find("P-001") != std::string::npos);
+  CHECK(run("subject add \"bad id!\"").code != 0);
+
+  r = measureElbow("right", "--muscle flexion=M4,extension=M5");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(r.err.find("exam 1 saved") != std::string::npos);
+  r = measureElbow("left", "--exam 1 --passive");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+
+  r = run("exam show 1 --json");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  const auto exam = nlohmann::json::parse(r.out);
+  CHECK(exam["subject"] == "P-001");
+  CHECK(exam["joint"] == "elbow");
+  CHECK(exam["side"] == "right");
+  CHECK(exam["protocol"] == "bilateral");
+  CHECK(exam["device"]["model"].get<std::string>().find("emulator") != std::string::npos);
+  const auto* right_flexion = findMeasurement(exam, "right", "flexion", "active");
+  const auto* left_flexion = findMeasurement(exam, "left", "flexion", "passive");
+  REQUIRE(right_flexion != nullptr);
+  REQUIRE(left_flexion != nullptr);
+  CHECK((*right_flexion)["rom_deg"].get<double>() > 90);  // the emulator flexes past 120° by 6 s
+  CHECK((*left_flexion)["rom_deg"].get<double>() > 90);
+  CHECK((*right_flexion)["muscle"] == "M4");
+  CHECK((*right_flexion)["sd_deg"].get<double>() > 0);
+  CHECK((*right_flexion)["valid_fraction"].get<double>() > 0.9);
+  CHECK((*right_flexion)["trial"] == 1);
+  CHECK(findMeasurement(exam, "right", "extension", "active") != nullptr);
+  CHECK(exam["recordings"].size() == 2);
+  for (const auto& rec : exam["recordings"]) CHECK(fs::exists(rec["path"].get<std::string>()));
+
+  r = run("exam show 1");
+  CHECK(r.code == 0);
+  CHECK(r.out.find("difference") != std::string::npos);
+  CHECK(r.out.find("still missing") != std::string::npos);  // 3 trials each, 1 taken
+  r = run("exam export 1 --csv");
+  CHECK(r.code == 0);
+  CHECK(r.out.rfind("exam,subject,started_at,joint,side,direction,mode,trial,", 0) == 0);
+  r = run("exam export 1 --json");
+  CHECK(r.code == 0);
+  CHECK(nlohmann::json::parse(r.out).contains("carriers"));
+  r = run("exam list --subject P-001 --json");
+  CHECK(r.code == 0);
+  CHECK(nlohmann::json::parse(r.out).size() == 1);
+
+  // a second session, then the history of the right elbow
+  REQUIRE(measureElbow("right", "").code == 0);
+  const auto png = scratchDir() / "history.png";
+  r = run("history --subject P-001 --joint elbow --side right --json --plot " + png.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  const auto history = nlohmann::json::parse(r.out);
+  int flexion_points = 0;
+  for (const auto& p : history["points"])
+    flexion_points += p["direction"] == "flexion" && p["mode"] == "active";
+  CHECK(flexion_points == 2);
+  CHECK(slurp(png).rfind("\x89PNG", 0) == 0);
+
+  r = run("db verify");
+  CHECK_MESSAGE(r.code == 0, r.out);
+  CHECK(r.out.find("OK") != std::string::npos);
+
+  r = run("subject delete P-001");
+  CHECK(r.code == 0);
+  r = run("subject list --json");
+  const auto subjects = nlohmann::json::parse(r.out);
+  REQUIRE(subjects.size() == 1);
+  CHECK(subjects[0]["deleted"] == true);
+  CHECK(subjects[0]["name"].is_null());
+  CHECK(run("exam show 1 --json").code == 0);  // the exam stays, pseudonymous
+  CHECK(run("db verify").code == 0);
+}
+
+TEST_CASE("bad input to the store changes nothing") {
+  REQUIRE(run("subject add P-002").code == 0);
+  const std::string before = run("exam list --json").out;
+  Result r = measureElbow("right", "", "NOPE");
+  CHECK(r.code == 1);
+  CHECK(r.err.find("no subject \"NOPE\"") != std::string::npos);
+  r =
+      run("measure --device sim --joint elbow --side right --seconds 1 --output - --subject "
+          "P-002 --muscle flexion=M9");
+  CHECK(r.code == 2);
+  r =
+      run("measure --device sim --joint elbow --side right --seconds 1 --output - --subject "
+          "P-002 --directions abduction");
+  CHECK(r.code == 2);
+  CHECK(r.err.find("flexion") != std::string::npos);  // names the directions it has
+  CHECK(run("exam list --json").out == before);
+  CHECK(run("exam show 999").code == 1);
+  r = romscope::test::runRomscope("subject list --db postgresql://nobody@host:notaport/x");
+  CHECK(r.code == 1);
+  CHECK(r.err.find("port") != std::string::npos);
+}

@@ -1,0 +1,91 @@
+// The exam record as JSON and CSV: the README contract's fields, muscle grades as "M4" or null,
+// the calibration and carriers embedded only in the full export, CSV quoting.
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/exam/exam_json.h"
+
+using namespace romscope;
+
+namespace {
+
+ExamRecord sample() {
+  ExamRecord e;
+  e.id = 7;
+  e.subject = "P,1";
+  e.started_at = "2026-12-15T10:00:00Z";
+  e.ended_at = "2026-12-15T10:20:00Z";
+  e.joint = Joint::Wrist;
+  e.side = Side::Left;
+  e.protocol = Protocol::Bilateral;
+  e.device = {"Polaris Vega", "P9-1", "007"};
+  e.calibration_json = R"({"version": 1})";
+  e.calibration_sha256 = "ab";
+  e.carriers_json = R"({"carriers": []})";
+  Measurement m;
+  m.side = Side::Left;
+  m.direction = "flexion";
+  m.mode = ExamMode::Passive;
+  m.trial = 2;
+  m.min_deg = 10.00049;
+  m.max_deg = 50;
+  m.rom_deg = 40;
+  m.sd_deg = 0.31;
+  m.muscle = 4;
+  m.valid_fraction = 0.98765;
+  m.frames = 600;
+  e.measurements.push_back(m);
+  m.direction = "extension";
+  m.rom_deg = 0;
+  m.confined = true;
+  m.muscle.reset();
+  e.measurements.push_back(m);
+  e.recordings.push_back({"/data/a.rsrec", "cd", 600});
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("exam JSON carries the contract's fields") {
+  const auto j = nlohmann::json::parse(examToJson(sample()));
+  CHECK(j["id"] == 7);
+  CHECK(j["subject"] == "P,1");
+  CHECK(j["joint"] == "wrist");
+  CHECK(j["side"] == "left");
+  CHECK(j["protocol"] == "bilateral");
+  CHECK(j["device"]["serial"] == "P9-1");
+  CHECK(j["calibration"]["sha256"] == "ab");
+  CHECK_FALSE(j["calibration"].contains("content"));
+  CHECK_FALSE(j.contains("carriers"));
+  REQUIRE(j["measurements"].size() == 2);
+  const auto& m = j["measurements"][0];
+  CHECK(m["direction"] == "flexion");
+  CHECK(m["mode"] == "passive");
+  CHECK(m["trial"] == 2);
+  CHECK(m["min_deg"].get<double>() == doctest::Approx(10.0));  // 0.001° in files
+  CHECK(m["rom_deg"].get<double>() == 40);
+  CHECK(m["muscle"] == "M4");
+  CHECK(j["measurements"][1]["muscle"].is_null());
+  CHECK(j["measurements"][1]["confined"] == true);
+  CHECK(j["recordings"][0]["frames"] == 600);
+}
+
+TEST_CASE("the full export embeds the calibration and the carriers") {
+  const auto j = nlohmann::json::parse(examToJson(sample(), 2, true));
+  CHECK(j["calibration"]["content"]["version"] == 1);
+  CHECK(j["carriers"].contains("carriers"));
+  ExamRecord none = sample();
+  none.calibration_json.clear();
+  CHECK(nlohmann::json::parse(examToJson(none))["calibration"].is_null());
+}
+
+TEST_CASE("exam CSV: one row per measurement, quoted where needed") {
+  const std::string csv = examToCsv(sample());
+  CHECK(csv.rfind("exam,subject,started_at,joint,side,direction,mode,trial,min_deg,max_deg,"
+                  "rom_deg,confined,sd_deg,muscle,valid_fraction,frames\n",
+                  0) == 0);
+  CHECK(csv.find("7,\"P,1\",2026-12-15T10:00:00Z,wrist,left,flexion,passive,2,10.000,50.000,"
+                 "40.000,0,0.310,M4,0.9877,600\n") != std::string::npos);
+  CHECK(csv.find(",extension,passive,2,10.000,50.000,0.000,1,0.310,,0.9877,600\n") !=
+        std::string::npos);
+}
