@@ -45,6 +45,7 @@ trap 'exit 130' INT
 trap 'exit 143' TERM
 # and should this script be killed outright (SIGKILL: no trap runs), a watchdog outside its
 # process group stops the server once the script is gone
+# shellcheck disable=SC2016  # expanded by the watchdog's own shell
 setsid bash -c 'while kill -0 "$1" 2>/dev/null; do sleep 2; done
   [ -f "$2/data/postmaster.pid" ] && "${@:3}" -D "$2/data" -m immediate stop
   rm -rf "$2"' watchdog $$ "$work" "${as[@]}" "$bindir/pg_ctl" </dev/null >/dev/null 2>&1 &
@@ -85,8 +86,15 @@ psql=("${as[@]}" "$bindir/psql" -X -q -v ON_ERROR_STOP=1 -h "$work" -p "$port" -
   -c "CREATE SCHEMA AUTHORIZATION romscope_test"
 
 export ROMSCOPE_TEST_PG="postgresql://romscope_test:$password@127.0.0.1:$port/romscope_test"
+# in the background so that a signal to this script is handled at once (and passed on)
+"$@" &
+child=$!
+for signal in HUP INT TERM; do
+  # shellcheck disable=SC2064  # the child's PID now
+  trap "kill -$signal $child 2>/dev/null; exit 1" "$signal"
+done
 set +e
-"$@"
+wait "$child"
 status=$?
 set -e
 exit "$status"
