@@ -70,6 +70,9 @@ endif()
 if(TARGET romscope_test_app)
   target_compile_definitions(romscope_test_app PRIVATE ROMSCOPE_EXE="$<TARGET_FILE:romscope>")
   add_dependencies(romscope_test_app romscope)
+  # the romscope it runs draws with cairo, whose fontconfig caches outlive the process's end
+  set_tests_properties(app PROPERTIES ENVIRONMENT
+                       "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
 
 # scipy as a live oracle for the Euler decomposition, when Debian's python3-scipy is present
