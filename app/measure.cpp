@@ -402,6 +402,17 @@ int measure(const MeasureOptions& o) {
     if (o.seconds > 0 && timeOf(f) > o.seconds) break;
     takeFrame(f);
   }
+  // no neutral ever came: the frames held back are still rows (invalid, reason no_neutral)
+  if (run.phase() == ExamPhase::CapturingNeutral) {
+    observer.reset();
+    for (const auto& nf : neutral_frames) {
+      observer.observe(nf, &obs);
+      const AngleFrame a = run.pipeline().process(obs[0], config.proximal ? &obs[1] : nullptr,
+                                                  nf.device_frame, timeOf(nf));
+      csv.writeRow(nf.device_frame, timeOf(nf), a);
+      ++rows;
+    }
+  }
   status.end();
   if (recorder) recorder->flush();
   if (!csv.flush())
@@ -422,7 +433,8 @@ int measure(const MeasureOptions& o) {
   if (tracked && run.phase() == ExamPhase::CapturingNeutral)
     std::fprintf(stderr,
                  "romscope measure: no neutral pose: the joint was never held within %.1f° for "
-                 "%.1f s with every carrier visible (%zu frames not written)\n",
+                 "%.1f s with every carrier visible (its %zu frames written as invalid; "
+                 "--stillness-deg allows more motion)\n",
                  o.stillness_deg, o.neutral_seconds, neutral_frames.size());
   const std::vector<Measurement> trial =
       run.trialRunning() ? run.stopTrial() : std::vector<Measurement>{};

@@ -183,3 +183,27 @@ TEST_CASE("Ctrl-C stops measure cleanly with everything flushed") {
   CHECK(t.size() > 60);
   CHECK(t.back().size() == t.front().size());  // the last row is complete
 }
+
+TEST_CASE("measure: a subject never still enough for the neutral still gets every row, invalid") {
+  // one carrier on the swaying emulator: the forearm alone never stays within 1.5° for 1 s
+  const fs::path csv = dir() / "never_still.csv";
+  const Result r = run("measure --device sim --carriers " + kCarriers +
+                       " --distal distal --joint elbow --side right --mode paper "
+                       "--neutral-seconds 1 --seconds 2 --output " +
+                       csv.string());
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find("no neutral pose") != std::string::npos);
+  const auto table = rows(slurp(csv));
+  REQUIRE(table.size() > 100);  // 2 s at 60 Hz, every frame a row
+  const auto& header = table.front();
+  std::size_t valid = 0, reason = 0;
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    if (header[k] == "valid") valid = k;
+    if (header[k] == "invalid_reason") reason = k;
+  }
+  REQUIRE(reason > 0);
+  for (std::size_t i = 1; i < table.size(); ++i) {
+    CHECK(table[i][valid] == "0");
+    CHECK(table[i][reason] == "no_neutral");
+  }
+}
