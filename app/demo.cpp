@@ -20,8 +20,8 @@ struct Truth {
   double worst_error = 0, worst_sigma = 0;  // largest difference from the simulator's truth
 };
 
-std::string reached(const ClinicalAngle& angle, const Direction& d, const Measurement& m) {
-  const double normal = d.sign > 0 ? angle.normal.positive_deg : angle.normal.negative_deg;
+std::string reached(const Direction& d, const Measurement& m) {
+  const double normal = d.normal_deg;
   if (m.confined) return "confined to the other side of neutral";
   if (!(normal > 0)) return "";
   char buf[96];
@@ -40,14 +40,14 @@ void printSummary(const ExamRun& run, const std::vector<Measurement>& ms, const 
   for (const Measurement& m : ms) {
     const Direction d = findDirection(preset, m.direction).value();
     const ClinicalAngle& a = preset.angles[static_cast<std::size_t>(d.angle)];
-    const double normal = d.sign > 0 ? a.normal.positive_deg : a.normal.negative_deg;
+    const double normal = d.normal_deg;
     if (d.angle != shown)
       std::printf("  %-26s %7.1f° %7.1f°", a.name.c_str(), m.min_deg, m.max_deg);
     else
       std::printf("  %-26s %8s %8s", "", "", "");
     shown = d.angle;
-    std::printf("   %-18s %7.1f°  ±%4.2f %7.0f°   %s\n", d.name.c_str(), m.rom_deg, m.sd_deg, normal,
-                reached(a, d, m).c_str());
+    std::printf("   %-18s %7.1f°  ±%4.2f %7.0f°   %s\n", d.name.c_str(), m.rom_deg, m.sd_deg,
+                normal, reached(d, m).c_str());
   }
   std::printf(
       "  largest difference from the simulator's ground truth: %.2f° (%.1f × the predicted SD of "

@@ -27,8 +27,7 @@ std::vector<Course> coursesOf(const JointPreset& preset, const std::vector<Histo
       c.direction = p.direction;
       c.mode = p.mode;
       if (const auto d = findDirection(preset, p.direction)) {
-        const auto& n = preset.angles[static_cast<std::size_t>(d->angle)].normal;
-        c.normal_deg = d->sign > 0 ? n.positive_deg : n.negative_deg;
+        c.normal_deg = d->normal_deg;
         c.direction = d->name;
       }
       index[key] = out.size();

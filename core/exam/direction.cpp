@@ -12,7 +12,51 @@ bool sagittal(const ClinicalAngle& angle) {
   return angle.name.find("flexion/") != std::string::npos;
 }
 
+// The ISB shoulder's plane of elevation: 0° the abduction plane, 90° the flexion plane, −90°
+// behind the abduction plane (extension), ±180° across the front of the body (adduction).
+bool isbShoulder(const JointPreset& preset) {
+  return preset.joint == Joint::Shoulder && preset.mode == AngleMode::Isb &&
+         preset.angles[0].column == "plane_of_elevation_deg";
+}
+
+std::vector<Direction> shoulderDirections(const JointPreset& preset) {
+  const ClinicalAngle& rotation = preset.angles[2];
+  const JointPreset planar = jointPreset(Joint::Shoulder, preset.side, AngleMode::Paper);
+  const auto normal = [&](std::string_view motion) {
+    for (const ClinicalAngle& a : planar.angles) {
+      if (a.positive == motion) return a.normal.positive_deg;
+      if (a.negative == motion) return a.normal.negative_deg;
+    }
+    return 0.0;
+  };
+  struct Quadrant {
+    const char* name;
+    double from, to;
+  };
+  const Quadrant quadrants[] = {{"flexion", 45, 135},
+                                {"extension", -135, -45},
+                                {"abduction", -45, 45},
+                                {"adduction", 135, -135}};
+  std::vector<Direction> out;
+  for (const Quadrant& q : quadrants) {
+    Direction d{1, 1, directionSlug(q.name), q.name, normal(q.name), 0, q.from, q.to};
+    out.push_back(std::move(d));
+  }
+  out.push_back(
+      {2, 1, directionSlug(rotation.positive), rotation.positive, rotation.normal.positive_deg});
+  out.push_back(
+      {2, -1, directionSlug(rotation.negative), rotation.negative, rotation.normal.negative_deg});
+  return out;
+}
+
 }  // namespace
+
+bool Direction::inPlane(double plane_deg) const {
+  if (!std::isfinite(plane_deg)) return false;
+  if (plane_from_deg <= plane_to_deg)
+    return plane_deg >= plane_from_deg && plane_deg < plane_to_deg;
+  return plane_deg >= plane_from_deg || plane_deg < plane_to_deg;  // wraps past 180°
+}
 
 std::string directionSlug(std::string_view name) {
   std::string out(name);
@@ -26,6 +70,7 @@ std::string directionSlug(std::string_view name) {
 // Order: the sagittal angle first, then the preset's order; positive before negative. A motion
 // without a name (the shoulder's elevation has no negative) gives no direction.
 std::vector<Direction> jointDirections(const JointPreset& preset) {
+  if (isbShoulder(preset)) return shoulderDirections(preset);
   std::vector<int> order = {0, 1, 2};
   std::stable_partition(order.begin(), order.end(), [&](int k) {
     return sagittal(preset.angles[static_cast<std::size_t>(k)]);
@@ -37,7 +82,8 @@ std::vector<Direction> jointDirections(const JointPreset& preset) {
     for (int sign : {1, -1}) {
       const std::string& name = sign > 0 ? a.positive : a.negative;
       if (name.empty()) continue;
-      out.push_back({k, sign, directionSlug(name), name});
+      out.push_back({k, sign, directionSlug(name), name,
+                     sign > 0 ? a.normal.positive_deg : a.normal.negative_deg});
     }
   }
   return out;

@@ -11,6 +11,18 @@ namespace {
 
 // The SD of a direction's ROM: that of the extreme it is read at, or of both extremes when the
 // motion stayed past neutral on the direction's side (ROM = max − min).
+void widen(TrialExtent* t, double v, double sd, long frame_number, double time_s) {
+  RomExtent& e = t->extent;
+  if (e.empty() || v < e.min_deg) {
+    e.min_deg = v, e.min_frame = frame_number, e.min_time_s = time_s;
+    t->sd_at_min_deg = sd;
+  }
+  if (e.max_frame < 0 || v > e.max_deg) {
+    e.max_deg = v, e.max_frame = frame_number, e.max_time_s = time_s;
+    t->sd_at_max_deg = sd;
+  }
+}
+
 double romSd(const Direction& d, const TrialExtent& t) {
   const RomExtent& e = t.extent;
   const bool positive = d.sign > 0;
@@ -113,28 +125,26 @@ void ExamRun::addToTrial(const AngleFrame& frame, long frame_number, double time
   for (std::size_t k = 0; k < 3; ++k) {
     const auto ki = static_cast<Eigen::Index>(k);
     const double v = frame.clinical_deg[ki];
-    if (!std::isfinite(v)) continue;
-    TrialExtent& t = extents_[k];
-    RomExtent& e = t.extent;
-    if (e.empty() || v < e.min_deg) {
-      e.min_deg = v, e.min_frame = frame_number, e.min_time_s = time_s;
-      t.sd_at_min_deg = frame.sd_deg[ki];
-    }
-    if (e.max_frame < 0 || v > e.max_deg) {
-      e.max_deg = v, e.max_frame = frame_number, e.max_time_s = time_s;
-      t.sd_at_max_deg = frame.sd_deg[ki];
-    }
+    if (std::isfinite(v)) widen(&extents_[k], v, frame.sd_deg[ki], frame_number, time_s);
+  }
+  for (std::size_t i = 0; i < trial_.directions.size(); ++i) {
+    const Direction& d = trial_.directions[i];
+    if (d.plane_angle < 0 || !d.inPlane(frame.clinical_deg[d.plane_angle])) continue;
+    const double v = frame.clinical_deg[d.angle];
+    if (std::isfinite(v)) widen(&plane_extents_[i], v, frame.sd_deg[d.angle], frame_number, time_s);
   }
 }
 
 bool ExamRun::startTrial(TrialSpec spec) {
   if (phase_ != ExamPhase::Ready) return false;
   for (const Direction& d : spec.directions)
-    if (d.angle < 0 || d.angle > 2) throw std::invalid_argument("direction \"" + d.slug + "\"");
+    if (d.angle < 0 || d.angle > 2 || d.plane_angle < -1 || d.plane_angle > 2)
+      throw std::invalid_argument("direction \"" + d.slug + "\"");
   if (spec.directions.empty()) spec.directions = directions_;
   if (spec.started_at.empty()) spec.started_at = utcNowIso8601();
   trial_ = std::move(spec);
   extents_ = {};
+  plane_extents_.assign(trial_.directions.size(), TrialExtent{});
   trial_frames_ = trial_valid_ = 0;
   // a trial started between frames runs from the last one; before any frame, from its first
   trial_clock_ = frames_seen_ > 0;
@@ -147,8 +157,10 @@ std::vector<Measurement> ExamRun::stopTrial() {
   if (phase_ != ExamPhase::Trial) return {};
   phase_ = ExamPhase::Ready;
   std::vector<Measurement> out;
-  for (const Direction& d : trial_.directions) {
-    const TrialExtent& t = extents_[static_cast<std::size_t>(d.angle)];
+  for (std::size_t i = 0; i < trial_.directions.size(); ++i) {
+    const Direction& d = trial_.directions[i];
+    const bool planar = d.plane_angle >= 0;
+    const TrialExtent& t = planar ? plane_extents_[i] : extents_[static_cast<std::size_t>(d.angle)];
     Measurement m;
     m.side = trial_.side;
     m.direction = d.slug;
@@ -156,10 +168,15 @@ std::vector<Measurement> ExamRun::stopTrial() {
     if (!t.extent.empty()) {
       m.min_deg = t.extent.min_deg;
       m.max_deg = t.extent.max_deg;
-      const DirectionRom rom = directionRom(d, m.min_deg, m.max_deg);
-      m.rom_deg = rom.rom_deg;
-      m.confined = rom.confined;
-      m.sd_deg = romSd(d, t);
+      if (planar) {  // the largest elevation in the plane, from neutral (elevation 0)
+        m.rom_deg = std::max(0.0, m.max_deg);
+        m.sd_deg = t.sd_at_max_deg;
+      } else {
+        const DirectionRom rom = directionRom(d, m.min_deg, m.max_deg);
+        m.rom_deg = rom.rom_deg;
+        m.confined = rom.confined;
+        m.sd_deg = romSd(d, t);
+      }
     }
     if (const auto it = trial_.muscle.find(d.slug); it != trial_.muscle.end())
       m.muscle = it->second;

@@ -88,6 +88,7 @@ class ExamRun {
   long frames_seen_ = 0;
   TrialSpec trial_;
   std::array<TrialExtent, 3> extents_{};
+  std::vector<TrialExtent> plane_extents_;  // per trial direction; used by those read in a plane
   long trial_frames_ = 0, trial_valid_ = 0;
   double trial_start_s_ = 0, trial_end_s_ = 0;
   bool trial_clock_ = false;  // trial_start_s_ is set (else the trial's first frame sets it)

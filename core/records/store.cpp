@@ -198,7 +198,12 @@ std::unique_ptr<Store> openStore(const StoreLocation& location, int target,
                                  const std::string& actor) {
   std::unique_ptr<Db> db = records::connect(location);
   // refused before anything is written: the journal mode is set only for a store we can read
-  const int version = records::readSchemaVersion(*db);
+  int version = 0;
+  {  // one snapshot for the two catalogue reads: another process may be creating the store now
+    records::Transaction tx(*db, records::Transaction::Kind::Read);
+    version = records::readSchemaVersion(*db);
+    tx.commit();
+  }
   records::refuseNewer(*db, version, target);
   if (db->dialect == records::Dialect::Sqlite) records::setUpSqliteJournal(*db);
   if (version < target)

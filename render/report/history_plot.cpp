@@ -57,8 +57,7 @@ std::vector<Series> seriesOf(const JointPreset& preset, const std::vector<Histor
       s.label = key;
       s.passive = p.mode == ExamMode::Passive;
       if (const auto d = findDirection(preset, p.direction)) {
-        const auto& normal = preset.angles[static_cast<std::size_t>(d->angle)].normal;
-        s.normal_deg = d->sign > 0 ? normal.positive_deg : normal.negative_deg;
+        s.normal_deg = d->normal_deg;
         s.label = d->name + (s.passive ? " (passive)" : "");
       }
       index[key] = out.size();

@@ -37,8 +37,8 @@ TEST_CASE("every joint's directions: the sagittal motion first, both signs of ea
   for (Joint j : {Joint::Neck, Joint::Waist})
     CHECK(slugs(j) == V{"flexion", "extension", "right_lateral_flexion", "left_lateral_flexion",
                         "right_rotation", "left_rotation"});
-  // ISB Y-X-Y: the plane of elevation leads (no sagittal angle); elevation has no negative
-  CHECK(slugs(Joint::Shoulder) == V{"toward_flexion_plane", "behind_abduction_plane", "elevation",
+  // ISB Y-X-Y: the six graded directions, four of them the elevation in a quadrant of planes
+  CHECK(slugs(Joint::Shoulder) == V{"flexion", "extension", "abduction", "adduction",
                                     "internal_rotation", "external_rotation"});
   CHECK(slugs(Joint::Shoulder, Side::Right, AngleMode::Paper) ==
         V{"flexion", "extension", "internal_rotation", "external_rotation", "adduction",
@@ -118,4 +118,35 @@ TEST_CASE("directionRom: from neutral, and the standard's motion confined to one
   r = directionRom(flexion, RomExtent{}.min_deg, RomExtent{}.max_deg);
   CHECK(r.rom_deg == 0);
   CHECK_FALSE(r.confined);
+}
+
+TEST_CASE("the ISB shoulder's directions: elevation in a quadrant of planes, their own normals") {
+  const JointPreset p = jointPreset(Joint::Shoulder, Side::Left);
+  const auto flexion = findDirection(p, "flexion").value();
+  CHECK(flexion.angle == 1);
+  CHECK(flexion.plane_angle == 0);
+  CHECK(flexion.normal_deg == 180);
+  CHECK(flexion.inPlane(90));
+  CHECK(flexion.inPlane(45));
+  CHECK_FALSE(flexion.inPlane(135));
+  CHECK_FALSE(flexion.inPlane(0));
+  CHECK(findDirection(p, "extension")->normal_deg == 60);
+  CHECK(findDirection(p, "abduction")->normal_deg == 180);
+  CHECK(findDirection(p, "abduction")->inPlane(-10));
+  const auto adduction = findDirection(p, "adduction").value();
+  CHECK(adduction.normal_deg == 45);
+  CHECK(adduction.inPlane(180));  // the interval wraps past ±180°
+  CHECK(adduction.inPlane(-170));
+  CHECK(adduction.inPlane(135));
+  CHECK_FALSE(adduction.inPlane(-135));
+  CHECK_FALSE(adduction.inPlane(std::nan("")));
+  const auto rotation = findDirection(p, "external_rotation").value();
+  CHECK(rotation.plane_angle == -1);
+  CHECK(rotation.angle == 2);
+  CHECK(rotation.sign == -1);
+  CHECK(rotation.normal_deg == 90);
+  // every other joint's normal is its angle's
+  const auto knee = findDirection(jointPreset(Joint::Knee, Side::Right), "flexion").value();
+  CHECK(knee.normal_deg == 135);
+  CHECK(knee.plane_angle == -1);
 }

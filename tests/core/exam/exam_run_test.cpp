@@ -244,3 +244,39 @@ TEST_CASE("appendTrial numbers trials per side, direction and mode; all are kept
   appendTrial(&exam, trial(Side::Right, ExamMode::Active, 110));
   CHECK(exam.back().trial == 4);
 }
+
+TEST_CASE("the ISB shoulder: flexion, extension, abduction and adduction read in their planes") {
+  struct Motion {
+    int axis;
+    double deg;
+    const char* slug;
+  };
+  // +Z swings the arm forward, −X out to the side (ISB axes, right side)
+  const Motion motions[] = {
+      {2, 150, "flexion"}, {2, -50, "extension"}, {0, -160, "abduction"}, {0, 30, "adduction"}};
+  for (Side side : {Side::Right, Side::Left}) {
+    for (const Motion& motion : motions) {
+      CAPTURE(motion.slug);
+      Clock clock;
+      ExamRun run(twoCarrierConfig(Joint::Shoulder, side));
+      run.captureNeutral();
+      for (int i = 0; i <= 128; ++i) feed(&run, &clock, Eigen::Matrix3d::Identity());
+      REQUIRE(run.phase() == ExamPhase::Ready);
+      REQUIRE(run.startTrial({}));
+      const double mirror = side == Side::Left && motion.axis == 0 ? -1 : 1;
+      for (int i = 0; i <= 100; ++i)
+        feed(&run, &clock, about(motion.axis, mirror * motion.deg * i / 100.0));
+      const std::vector<Measurement> ms = run.stopTrial();
+      REQUIRE(ms.size() == 6);
+      for (const Measurement& m : ms) {
+        CAPTURE(m.direction);
+        if (m.direction == motion.slug) {
+          CHECK(m.rom_deg == doctest::Approx(std::abs(motion.deg)).epsilon(1e-6));
+          CHECK(m.sd_deg > 0);
+        } else {
+          CHECK(m.rom_deg < 1e-6);
+        }
+      }
+    }
+  }
+}
