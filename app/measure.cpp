@@ -258,6 +258,7 @@ int measure(const MeasureOptions& o) {
   csv.writeHeader();
   AcquisitionThread acquisition(device.factory);
   LiveStatus status(isatty(STDERR_FILENO) != 0);
+  bool csv_ok = true;  // false after a write error: the exam is still saved, the exit is 1
   const SignalGuard signals;
   status.message("connecting to " + device.description);
   if (calibrated) status.message(calibrated->description);
@@ -383,6 +384,12 @@ int measure(const MeasureOptions& o) {
     const auto now = std::chrono::steady_clock::now();
     if (now >= next_status) {
       next_status = now + std::chrono::milliseconds(500);
+      // the rows reach the file twice a second: a crash or SIGKILL loses at most that much
+      if (csv_ok && !csv.flush()) {
+        csv_ok = false;
+        status.message("cannot write " + o.output + ": " + std::strerror(errno) +
+                       "; the exam goes on");
+      }
       if (rate_n > 1 && tracked) {
         const double span = static_cast<double>(last_host_ns - rate_t) * 1e-9;
         if (span > 0.5) {
@@ -415,8 +422,11 @@ int measure(const MeasureOptions& o) {
   }
   status.end();
   if (recorder) recorder->flush();
-  if (!csv.flush())
-    throw InputError(o.output, std::string("write failed: ") + std::strerror(errno));
+  if (!csv.flush() || !csv_ok) {  // the exam below is still saved
+    std::fprintf(stderr, "romscope measure: %s: write failed: %s\n", o.output.c_str(),
+                 std::strerror(errno));
+    csv_ok = false;
+  }
   const AcquisitionCounters c = acquisition.counters();
   std::fprintf(
       stderr,
@@ -451,7 +461,7 @@ int measure(const MeasureOptions& o) {
     std::fprintf(stderr, "romscope measure: exam %lld saved for subject %s (%zu directions)\n",
                  static_cast<long long>(id), o.subject.c_str(), trial.size());
   }
-  return exit_code;
+  return csv_ok ? exit_code : kExitData;
 }
 
 }  // namespace

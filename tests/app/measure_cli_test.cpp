@@ -14,6 +14,7 @@
 
 #include <doctest/doctest.h>
 
+#include "core/io/recording.h"
 #include "run_romscope.h"
 
 namespace fs = std::filesystem;
@@ -206,4 +207,37 @@ TEST_CASE("measure: a subject never still enough for the neutral still gets ever
     CHECK(table[i][valid] == "0");
     CHECK(table[i][reason] == "no_neutral");
   }
+}
+
+TEST_CASE("measure killed with SIGKILL: the angle rows and the recording reach their files") {
+  const fs::path csv = dir() / "sigkill.csv", rec = dir() / "sigkill.rsrec",
+                 pid = dir() / "sigkill.pid";
+  const std::string cmd = std::string(ROMSCOPE_EXE) + " measure --device sim" + kElbow +
+                          " --neutral-seconds 1 --output " + csv.string() + " --record " +
+                          rec.string() + " 2>/dev/null & echo $! >" + pid.string();
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(4000));
+  const std::string p = slurp(pid);
+  REQUIRE(!p.empty());
+  REQUIRE(std::system(("kill -KILL " + p).c_str()) == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // ~4 s at 60 Hz went by, less start-up (under ASan, seconds); at most 0.5 s of rows is lost
+  const auto t = rows(slurp(csv));
+  CHECK(t.size() > 60);
+  const romscope::Recording recording =
+      romscope::readRecording(rec);  // opens whole up to its last flushed frame
+  CHECK(recording.frames.size() > 60);
+}
+
+TEST_CASE("measure: the angle file failing mid-run still saves the exam, and exits 1") {
+  if (!fs::exists("/dev/full")) return;
+  const fs::path db = dir() / "full.db";
+  REQUIRE(run("subject add FULL-1 --db " + db.string()).code == 0);
+  const Result r = run("measure --device sim" + kElbow +
+                       " --neutral-seconds 1 --seconds 3 --subject FULL-1 --db " + db.string() +
+                       " --output /dev/full");
+  CHECK(r.code == 1);
+  CHECK(r.err.find("/dev/full") != std::string::npos);
+  CHECK(r.err.find("exam 1 saved") != std::string::npos);
+  CHECK(run("exam show 1 --db " + db.string()).code == 0);
 }
