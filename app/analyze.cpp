@@ -15,6 +15,7 @@
 #include "core/calibration/calibration_error.h"
 #include "core/geometry/rotation.h"
 #include "core/io/input_error.h"
+#include "core/io/marker_file.h"
 #include "core/io/trc.h"
 #include "core/measure/angle_csv.h"
 #include "core/measure/pipeline.h"
@@ -106,7 +107,7 @@ int analyze(const AnalyzeOptions& o) {
   if (o.proximal && *o.proximal == o.distal)
     throw UsageError("--proximal and --distal name the same carrier");
 
-  const TrcData trc = readTrc(o.trc_path);
+  const TrcData trc = readMarkerFile(o.trc_path);
   const std::string& src = o.trc_path;
   if (trc.frameCount() == 0) throw InputError(src, "has no data rows");
   AnalyzeSetup setup = setupAnalyze(o, trc, angles);

@@ -6,6 +6,7 @@
 #include "app/calibrated_setup.h"
 #include "core/calibration/calibration_error.h"
 #include "core/io/input_error.h"
+#include "core/io/marker_file.h"
 
 namespace romscope::app {
 namespace {
@@ -132,7 +133,7 @@ AnalyzeSetup setupAnalyze(const AnalyzeOptions& o, const TrcData& trc, const Ang
   const TrcData* neutral = &trc;
   std::string neutral_source = o.trc_path;
   if (o.neutral_from) {
-    s.static_trial = readTrc(*o.neutral_from);
+    s.static_trial = readMarkerFile(*o.neutral_from);
     neutral = &*s.static_trial;
     neutral_source = *o.neutral_from;
     if (neutral->frameCount() == 0) throw InputError(neutral_source, "has no data rows");

@@ -10,6 +10,7 @@
 #include "core/calibration/calibration_error.h"
 #include "core/calibration/calibration_file.h"
 #include "core/io/input_error.h"
+#include "core/io/marker_file.h"
 #include "core/io/marker_set.h"
 #include "core/io/sha256.h"
 #include "core/io/trc.h"
@@ -18,18 +19,15 @@
 namespace romscope::app {
 namespace {
 
-// Static and functional trials are TRC files here (C3D comes with the interoperability work;
-// a recording can be exported to TRC with `romscope export`).
+// Static and functional trials are TRC or C3D files (a recording is converted first).
 TrcData readTrial(const std::string& path) {
   const auto dot = path.rfind('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
-  if (ext == ".c3d" || ext == ".rsrec")
-    throw InputError(path, "this build reads calibration trials as TRC only: convert it first (" +
-                               std::string(ext == ".rsrec" ? "romscope export FILE.rsrec --trc "
-                                                             "OUT.trc --carriers SET.json"
-                                                           : "C3D support is not built yet") +
-                               ")");
-  return readTrc(path);
+  if (ext == ".rsrec")
+    throw InputError(path,
+                     "calibration trials are TRC or C3D files: convert it first (romscope "
+                     "convert FILE.rsrec OUT.trc --markerset SET.json)");
+  return readMarkerFile(path);
 }
 
 FunctionalTrial parseFunctional(const std::string& arg) {

@@ -138,10 +138,20 @@ int runRecord(const RecordOptions& options);
 
 struct ExportOptions {
   std::string recording;
-  std::string trc;
+  std::string trc;  // the marker file written: .trc or .c3d
   std::string carriers_path;
+  std::string command = "export";  // names the command in messages (convert reuses export)
 };
 int runExport(const ExportOptions& options);
+
+// Marker files by extension: .c3d <-> .trc, and a recording (.rsrec) to either with the carriers
+// (export's path).
+struct ConvertOptions {
+  std::string input;
+  std::string output;
+  std::string carriers_path;  // required for a recording, refused otherwise
+};
+int runConvert(const ConvertOptions& options);
 
 // The visualiser (app/gui): the window, a screenshot run, and the render benchmark.
 struct GuiOptions {
@@ -221,5 +231,17 @@ struct DbOptions {
   std::string db;
 };
 int runDb(const DbOptions& options);
+
+// romscope grade (app/grade.cpp): CN-2016 C.7 loss or % of normal for one joint, from readings
+// (--joint, --rom DIR=DEG,…) or from a stored exam's passive trials (--exam ID).
+struct GradeOptions {
+  std::string standard = "cn2016";  // cn2016 | aaos
+  std::string joint;
+  std::vector<std::string> rom, muscle, contralateral, sd;  // DIR=VALUE, comma-separated
+  std::optional<long long> exam_id;
+  std::string db;
+  bool json = false;
+};
+int runGrade(const GradeOptions& options);
 
 }  // namespace romscope::app

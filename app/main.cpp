@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/grade_cli.h"
 #include "app/records_cli.h"
 #include "app/sim_command.h"
 
@@ -43,8 +44,9 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"en", "zh"}));
 
   AnalyzeOptions an;
-  auto* analyze = cli.add_subcommand("analyze", "Joint angles from a labeled TRC marker file");
-  analyze->add_option("file", an.trc_path, "TRC marker file")->required();
+  auto* analyze =
+      cli.add_subcommand("analyze", "Joint angles from a labeled TRC or C3D marker file");
+  analyze->add_option("file", an.trc_path, "TRC or C3D marker file")->required();
   analyze->add_option("--distal", an.distal,
                       "Carrier on the moving segment (TRC labels NAME_1, NAME_2, … or the marker "
                       "set's labels); with --joint and a marker set or calibration: chosen");
@@ -70,7 +72,7 @@ int run(int argc, char** argv) {
                    "static (relative to the static trial's pose)")
       ->check(CLI::IsMember({"anatomical", "static"}));
   analyze->add_option("--neutral-from", an.neutral_from,
-                      "Static trial (TRC): the carrier layout and the neutral come from it");
+                      "Static trial (TRC or C3D): the carrier layout and the neutral come from it");
   analyze
       ->add_option("--max-residual-mm", an.max_residual_mm,
                    "Carrier fit residual above which a frame is invalid (default 2 mm, or the "
@@ -174,6 +176,8 @@ int run(int argc, char** argv) {
   addMeasureRecordOptions(measure, &me);
   RecordsCli records;
   addRecordsCommands(cli, &records);
+  GradeOptions grade_options;
+  auto* grade = addGradeCommand(cli, &grade_options);
 
   PivotOptions pv;
   auto* pivot = cli.add_subcommand(
@@ -209,7 +213,7 @@ int run(int argc, char** argv) {
   CalibrateOptions ca;
   auto* calibrate_cmd = cli.add_subcommand(
       "calibrate", "Anatomical calibration (CAST) from a static trial and functional trials");
-  calibrate_cmd->add_option("static", ca.static_path, "Static trial (TRC)")->required();
+  calibrate_cmd->add_option("static", ca.static_path, "Static trial (TRC or C3D)")->required();
   calibrate_cmd
       ->add_option("--markerset", ca.markerset_path,
                    "Marker set (JSON): carriers with labels, segment, side; landmarks")
@@ -239,13 +243,22 @@ int run(int argc, char** argv) {
 
   ExportOptions ex;
   auto* exporter =
-      cli.add_subcommand("export", "Label a recording's markers to carriers and write TRC");
+      cli.add_subcommand("export", "Label a recording's markers to carriers and write TRC or C3D");
   exporter->add_option("file", ex.recording, "Recording")->required();
-  exporter->add_option("--trc", ex.trc, "TRC output")->required();
+  exporter->add_option("--trc", ex.trc, "Marker file output (.trc or .c3d)")->required();
   exporter
       ->add_option("--carriers,--markerset", ex.carriers_path,
                    "Carrier definitions or marker set (JSON, with markers_mm)")
       ->required();
+
+  ConvertOptions cv;
+  auto* convert = cli.add_subcommand(
+      "convert", "Convert marker files by extension: C3D <-> TRC, or a recording to either");
+  convert->add_option("input", cv.input, "Input: .c3d, .trc or .rsrec")->required();
+  convert->add_option("output", cv.output, "Output: .trc or .c3d")->required();
+  convert->add_option("--carriers,--markerset", cv.carriers_path,
+                      "With a recording: carrier definitions or marker set (JSON, with "
+                      "markers_mm), as export takes");
 
   MakeRomOptions mr;
   auto* make_rom = cli.add_subcommand(
@@ -326,11 +339,13 @@ int run(int argc, char** argv) {
     return runAnalyze(an);
   }
   if (const auto code = runRecordsCommand(records)) return *code;
+  if (*grade) return runGrade(grade_options);
   if (*accuracy) return runAccuracy(ac);
   if (*measure) return runMeasure(me);
   if (*pivot) return runPivot(pv);
   if (*record) return runRecord(re);
   if (*exporter) return runExport(ex);
+  if (*convert) return runConvert(cv);
   if (*calibrate_cmd) return runCalibrate(ca);
   if (*synth_cmd) return runSynth(sy);
   if (*make_rom) return runMakeRom(mr);

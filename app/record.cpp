@@ -9,8 +9,9 @@
 #include "app/commands.h"
 #include "app/device_source.h"
 #include "core/io/carrier_json.h"
-#include "core/io/marker_set.h"
 #include "core/io/input_error.h"
+#include "core/io/marker_file.h"
+#include "core/io/marker_set.h"
 #include "core/io/recording.h"
 #include "core/io/trc.h"
 #include "core/measure/frame_observer.h"
@@ -124,13 +125,16 @@ int runExport(const ExportOptions& o) {
           for (int k = 0; k < 3; ++k)
             trc.coords_mm.push_back(obs[c].visible[i] ? obs[c].position_mm[i][k] : std::nan(""));
     }
-    writeTrc(o.trc, trc);
-    std::fprintf(stderr, "romscope export: %zu frames, %zu markers of %zu carriers → %s%s\n",
-                 trc.frameCount(), markers, defs.size(), o.trc.c_str(),
+    if (isMarkerFile(o.trc))
+      writeMarkerFile(o.trc, trc);  // .trc or .c3d
+    else
+      writeTrc(o.trc, trc);
+    std::fprintf(stderr, "romscope %s: %zu frames, %zu markers of %zu carriers → %s%s\n",
+                 o.command.c_str(), trc.frameCount(), markers, defs.size(), o.trc.c_str(),
                  rec.truncated ? " (the recording was truncated; every complete frame is in)" : "");
     return kExitOk;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "romscope export: %s\n", e.what());
+    std::fprintf(stderr, "romscope %s: %s\n", o.command.c_str(), e.what());
     return kExitData;
   }
 }

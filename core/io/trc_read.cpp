@@ -151,6 +151,24 @@ std::string fieldDescription(std::size_t markers) {
          (markers == 1 ? " marker" : " markers");
 }
 
+// OpenSim writes and reads header fields separated by one or more tabs: when the lines pair up
+// only without their empty fields, pair them that way; otherwise by position, so that a value
+// left empty under its key is still reported as missing.
+void alignHeaderFields(std::vector<std::string_view>& keys, std::vector<std::string_view>& values) {
+  auto compact = [](const std::vector<std::string_view>& fields) {
+    std::vector<std::string_view> out;
+    for (std::string_view f : fields) {
+      if (!isBlank(f)) out.push_back(f);
+    }
+    return out;
+  };
+  std::vector<std::string_view> k = compact(keys), v = compact(values);
+  if (k.size() == v.size() && (k.size() != keys.size() || v.size() != values.size())) {
+    keys = std::move(k);
+    values = std::move(v);
+  }
+}
+
 class TrcParser {
  public:
   TrcParser(std::string_view text, const std::string& source) : lines_(text), source_(source) {
@@ -191,10 +209,11 @@ class TrcParser {
     }
 
     // lines 2 and 3: header keys and their values
-    const std::vector<std::string_view> keys = splitTabs(headerLine("header keys"));
+    std::vector<std::string_view> keys = splitTabs(headerLine("header keys"));
     const std::size_t keys_line = lines_.lineNumber();
-    const std::vector<std::string_view> values = splitTabs(headerLine("header values"));
+    std::vector<std::string_view> values = splitTabs(headerLine("header values"));
     const std::size_t values_line = lines_.lineNumber();
+    alignHeaderFields(keys, values);
     auto value = [&](std::string_view key, bool required) -> std::string_view {
       for (std::size_t i = 0; i < keys.size(); ++i) {
         if (trim(keys[i]) != key) continue;

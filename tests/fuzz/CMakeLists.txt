@@ -31,3 +31,21 @@ add_test(NAME fuzz_replies_short
                  ${fuzz_work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(fuzz_replies_short PROPERTIES TIMEOUT 120 LABELS fuzz)
+
+# The C3D reader: the io sources it needs, compiled with the fuzzer flags. `ctest -R
+# fuzz_c3d_short` runs it 10 s on tests/fuzz/corpus_c3d (files written by romscope's writer).
+set(io_dir ${PROJECT_SOURCE_DIR}/core/io)
+add_executable(romscope_fuzz_c3d
+  fuzz_c3d.cpp ${io_dir}/c3d_read.cpp ${io_dir}/c3d_params.cpp ${io_dir}/c3d_write.cpp)
+target_include_directories(romscope_fuzz_c3d PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(romscope_fuzz_c3d PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
+target_link_options(romscope_fuzz_c3d PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
+romscope_warnings(romscope_fuzz_c3d)
+set(fuzz_c3d_work ${CMAKE_CURRENT_BINARY_DIR}/corpus_c3d_work)
+file(MAKE_DIRECTORY ${fuzz_c3d_work})
+add_test(NAME fuzz_c3d_short
+         COMMAND romscope_fuzz_c3d -max_total_time=10 -timeout=10 -rss_limit_mb=2048
+                 -max_len=65536 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/
+                 -print_final_stats=1 ${fuzz_c3d_work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus_c3d
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(fuzz_c3d_short PROPERTIES TIMEOUT 120 LABELS fuzz)
