@@ -131,8 +131,10 @@ inline constexpr std::uint16_t kReplyStrays = 0x1000;
 //   (between header CRC and body CRC). tool_count, stray_count, strays_dropped and
 //   system_status are reset first; on failure *frame is left partly filled. error may be null.
 // - options: the reply options that were requested. 0x0001, 0x0002 (tool/marker information,
-//   skipped), 0x0800 and 0x1000 are understood, in BX also 0x0008 (per-tool markers, skipped);
-//   0x0004 (single active stray, whose layout the sources dispute) is refused.
+//   skipped), 0x0004 (single active stray, skipped: TX `MISSING`/`DISABLED`/21 characters or
+//   IGSTK's 2 hex + 21; BX a status byte + 3 float32, which ndicapi leaves out after status 0x00
+//   and IGSTK never does; both readings are tried, §9 item 5), 0x0800 and 0x1000 are
+//   understood, in BX also 0x0008 (per-tool markers, skipped).
 // - handle status: valid 0x01 (transform, port status, frame), missing 0x02 (port status and
 //   frame only), disabled 0x04 (nothing more in BX; in TX `DISABLED` with or without 8 + 8 hex
 //   characters of port status and frame, §9 item 2). Any other BX status is read like missing.
@@ -155,12 +157,18 @@ std::string formatAsciiReply(std::string_view text);  // text + CRC + CR
 // with 0x0800), the TX stray count in hex. Handles with status 0x04 come out as `DISABLED` + LF
 // in TX (nothing after it) and as handle + status in BX; other non-valid handles as `MISSING`.
 // With 0x0002 the tool and marker information is all zeros; with BX 0x0008 each handle reports
-// 0 markers; 0x0004 is not produced. TX fields are rounded and clamped to their widths.
+// 0 markers. With 0x0004 (after 0x0002, before 0x0008) each non-disabled handle reports no
+// active stray, as a passive tool does: TX `MISSING` (ndicapi's form; IGSTK reads it as status
+// 0), BX status 0x02 (missing) + 3 float32 zeros (read alike by ndicapi, which reads the floats
+// for any non-zero status, and IGSTK, which always reads them). TX fields are rounded and
+// clamped to their widths.
 //
-// Out-of-volume bits: the fact sheet's sources do not say which bit is which marker. romscope
-// uses LSB first, both ways: stray i is bit (i mod 4) of hex digit i / 4 in TX (digits in
-// marker order; IGSTK's GetTXPassiveStrayOutOfVolume reads them the same way) and bit (i mod 8)
-// of byte i / 8 in BX. Three strays with the first out of volume → TX digit `1`, BX byte 0x01.
+// Out-of-volume bits: the fact sheet's sources do not document which bit is which marker, and
+// ndicapi stores the bits without a getter to decode them. The one decoder found is IGSTK's
+// (igstkNDICommandInterpreter.cxx): GetTXPassiveStrayOutOfVolume takes bit (i & 3) of hex digit
+// i >> 2, GetBXPassiveStrayOutOfVolume bit (i & 7) of byte i >> 3, i.e. LSB first, digits and
+// bytes in marker order. romscope does the same both ways. Three strays with the first out of
+// volume → TX digit `1`, BX byte 0x01.
 std::string formatTx(const TrackerFrame& frame, std::uint16_t options);
 std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t options);
 

@@ -1,38 +1,25 @@
-// TX text (fact sheet §4) and BX binary (§5) tracking replies: parsers for the driver and
-// formatters for the emulator. Parsers never read past their input; the stray-marker section is
-// decoded by length where the sources disagree (§9 items 3 and 4).
+// TX text (fact sheet §4) tracking replies: the parser for the driver and the formatter for the
+// emulator (BX is in codec_bx.cpp). The parser never reads past its input; the stray-marker
+// section is decoded by length where the sources disagree (§9 items 3 and 4).
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
-#include <cstring>
 
 #include "core/ndi/codec.h"
+#include "core/ndi/codec_tracking_detail.h"
 #include "core/ndi/crc.h"
 
 namespace romscope::ndi {
 namespace {
 
-constexpr std::uint16_t kReplyToolInfo = 0x0002;
-constexpr std::uint16_t kReplySingleStray = 0x0004;
-constexpr std::uint16_t kReplyToolMarkers = 0x0008;
-constexpr std::uint8_t kHandleValid = 0x01;
-constexpr std::uint8_t kHandleMissing = 0x02;
-constexpr std::uint8_t kHandleDisabled = 0x04;
-
-// Only called on failure, so the formatting cost stays off the hot path.
-[[gnu::format(printf, 2, 3)]] bool fail(std::string* error, const char* fmt, ...) {
-  if (error) {
-    char buf[256];
-    va_list args;
-    va_start(args, fmt);
-    std::vsnprintf(buf, sizeof buf, fmt, args);
-    va_end(args);
-    *error = buf;
-  }
-  return false;
-}
+using detail::fail;
+using detail::kHandleDisabled;
+using detail::kHandleMissing;
+using detail::kHandleValid;
+using detail::kReplySingleStray;
+using detail::kReplyToolInfo;
+using detail::kReplyToolMarkers;
+using detail::resetFrame;
 
 // ---- TX helpers ------------------------------------------------------------------------------
 
@@ -93,6 +80,31 @@ void addStray(TrackerFrame* frame, long x, long y, long z, bool oov) {
   }
 }
 
+// Option 0x0004 (single active stray), after 0x0002: ndicapi's ndiTXHelper reads `MISSING`,
+// `DISABLED` or a 21-character position; IGSTK's HelperForTX reads 2 hex status characters and
+// then the position unless the status is 00 or 02. Any of those forms is skipped. The emulator
+// sends `MISSING`, which IGSTK reads as status 0 (its hex conversion stops at 'M') and then
+// skips to the LF, so both read the record alike.
+bool skipTxSingleStray(std::string_view* rec) {
+  auto position = [](std::string_view s) {
+    long v = 0;
+    return signedField(s, 0, 7, &v) && signedField(s, 7, 7, &v) && signedField(s, 14, 7, &v);
+  };
+  if (startsWith(*rec, "MISSING")) {
+    rec->remove_prefix(7);
+  } else if (startsWith(*rec, "DISABLED")) {
+    rec->remove_prefix(8);
+  } else if (position(*rec)) {
+    rec->remove_prefix(21);
+  } else if (hexField(*rec, 0, 2, nullptr)) {
+    rec->remove_prefix(2);
+    if (position(*rec)) rec->remove_prefix(21);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 // s: from the stray count up to (not including) the system status
 bool parseTxStrays(std::string_view s, std::uint16_t options, TrackerFrame* frame,
                    std::string* error) {
@@ -149,37 +161,6 @@ bool parseTxStrays(std::string_view s, std::uint16_t options, TrackerFrame* fram
               "its stray count '%c%c'",
               s.size(), s[0], s[1]);
 }
-
-// ---- BX helpers ------------------------------------------------------------------------------
-
-struct Reader {
-  const std::uint8_t* p;
-  std::size_t left;
-  std::uint8_t u8() {
-    --left;
-    return *p++;
-  }
-  std::uint16_t u16() {
-    const std::uint16_t v = static_cast<std::uint16_t>(p[0] | (p[1] << 8));
-    p += 2;
-    left -= 2;
-    return v;
-  }
-  std::uint32_t u32() {
-    const std::uint32_t v =
-        static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
-        (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
-    p += 4;
-    left -= 4;
-    return v;
-  }
-  float f32() { return std::bit_cast<float>(u32()); }
-  void skip(std::size_t n) {
-    p += n;
-    left -= n;
-  }
-};
-
 // ---- formatting helpers ----------------------------------------------------------------------
 
 constexpr char kHexDigits[] = "0123456789ABCDEF";
@@ -206,29 +187,6 @@ void appendSigned(std::string& out, double value, double scale, int digits) {
   out.append(buf);
 }
 
-void putU16(std::vector<std::uint8_t>& out, std::uint16_t v) {
-  out.push_back(static_cast<std::uint8_t>(v & 0xFF));
-  out.push_back(static_cast<std::uint8_t>(v >> 8));
-}
-
-void putU32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
-}
-
-void putF32(std::vector<std::uint8_t>& out, float v) {
-  putU32(out, std::bit_cast<std::uint32_t>(v));
-}
-void putF32(std::vector<std::uint8_t>& out, double v) {
-  putF32(out, static_cast<float>(v));
-}
-
-void resetFrame(TrackerFrame* frame) {
-  frame->tool_count = 0;
-  frame->stray_count = 0;
-  frame->strays_dropped = 0;
-  frame->system_status = 0;
-}
-
 }  // namespace
 
 // ---- TX --------------------------------------------------------------------------------------
@@ -236,9 +194,6 @@ void resetFrame(TrackerFrame* frame) {
 bool parseTx(std::string_view text, std::uint16_t options, TrackerFrame* frame,
              std::string* error) {
   resetFrame(frame);
-  if (options & kReplySingleStray) {
-    return fail(error, "TX reply option 0x0004 (single active stray marker) is not supported");
-  }
   if (options & kReplyToolMarkers) {
     return fail(error, "TX reply option 0x0008 (tool marker positions) is not supported");
   }
@@ -293,6 +248,9 @@ bool parseTx(std::string_view text, std::uint16_t options, TrackerFrame* frame,
       }
     }
     if ((options & kReplyToolInfo) && rec.size() >= 22) rec.remove_prefix(22);  // not kept
+    if ((options & kReplySingleStray) && !rec.empty() && !skipTxSingleStray(&rec)) {
+      return fail(error, "TX handle %u: malformed single active stray (option 0x0004)", h);
+    }
     if (!rec.empty()) {
       return fail(error, "TX handle %u: %zu unexpected characters at the end of its record", h,
                   rec.size());
@@ -353,6 +311,7 @@ std::string formatTx(const TrackerFrame& frame, std::uint16_t options) {
       }
     }
     if ((options & kReplyToolInfo) && !disabled) out.append(22, '0');
+    if ((options & kReplySingleStray) && !disabled) out.append("MISSING");  // no active stray
     out.push_back('\n');
   }
   if (options & kReplyStrays) {
@@ -374,189 +333,6 @@ std::string formatTx(const TrackerFrame& frame, std::uint16_t options) {
   appendHex(out, frame.system_status, 4);
   out.append(crcHex(crc16(out)));
   out.push_back('\r');
-  return out;
-}
-
-// ---- BX --------------------------------------------------------------------------------------
-
-bool parseBx(std::span<const std::uint8_t> body, std::uint16_t options, TrackerFrame* frame,
-             std::string* error) {
-  resetFrame(frame);
-  if (options & kReplySingleStray) {
-    return fail(error, "BX reply option 0x0004 (single active stray marker) is not supported");
-  }
-  Reader r{body.data(), body.size()};
-  if (r.left < 1) return fail(error, "BX body is empty (needs 1 byte for the handle count)");
-  const unsigned handles = r.u8();
-  bool have_frame = false;
-  for (unsigned h = 1; h <= handles; ++h) {
-    if (r.left < 2) {
-      return fail(error, "BX body ends inside handle %u's header (needs 2 bytes, %zu left)", h,
-                  r.left);
-    }
-    TrackedTool tool;
-    tool.handle = r.u8();
-    tool.status = r.u8();
-    bool reported_frame = false;
-    if (tool.status != kHandleDisabled) {
-      if (options & kReplyTransforms) {
-        if (tool.status == kHandleValid) {
-          if (r.left < 32) {
-            return fail(error,
-                        "BX body ends inside handle %u's transform (needs 32 bytes, %zu left)", h,
-                        r.left);
-          }
-          for (double& q : tool.q) q = r.f32();
-          for (double& t : tool.t_mm) t = r.f32();
-          tool.error_mm = r.f32();
-        }
-        if (r.left < 8) {
-          return fail(error,
-                      "BX body ends inside handle %u's port status and frame number (needs 8 "
-                      "bytes, %zu left)",
-                      h, r.left);
-        }
-        tool.port_status = r.u32();
-        tool.frame = r.u32();
-        reported_frame = true;
-      }
-      if (options & kReplyToolInfo) {
-        if (r.left < 11) {
-          return fail(error,
-                      "BX body ends inside handle %u's tool and marker information (needs 11 "
-                      "bytes, %zu left)",
-                      h, r.left);
-        }
-        r.skip(11);
-      }
-      if (options & kReplyToolMarkers) {
-        if (r.left < 1) {
-          return fail(error, "BX body ends before handle %u's marker count (needs 1 byte, 0 left)",
-                      h);
-        }
-        const std::size_t m = r.u8();
-        const std::size_t need = (m + 7) / 8 + 12 * m;
-        if (r.left < need) {
-          return fail(error,
-                      "BX body ends inside handle %u's %zu marker positions (needs %zu bytes, %zu "
-                      "left)",
-                      h, m, need, r.left);
-        }
-        r.skip(need);  // not kept
-      }
-    }
-    if (frame->tool_count < kMaxTools) frame->tools[frame->tool_count++] = tool;
-    if (reported_frame && !have_frame) {
-      frame->device_frame = tool.frame;
-      have_frame = true;
-    }
-  }
-
-  if (options & kReplyStrays) {
-    if (r.left < 1)
-      return fail(error, "BX body ends before the stray count (needs 1 byte, 0 left)");
-    const int n = r.u8();
-    const std::size_t oov_bytes = static_cast<std::size_t>(n + 7) / 8;
-    if (r.left < oov_bytes + 2) {
-      return fail(error,
-                  "BX body ends inside the out-of-volume bits of %d strays (needs %zu bytes and "
-                  "2 for the system status, %zu left)",
-                  n, oov_bytes, r.left);
-    }
-    const std::uint8_t* oov = r.p;
-    r.skip(oov_bytes);
-    int inside = 0;
-    for (int i = 0; i < n; ++i) inside += ((oov[i / 8] >> (i % 8)) & 1u) ? 0 : 1;
-    const std::size_t pos_bytes = r.left - 2;
-    bool all;
-    if (pos_bytes == 12 * static_cast<std::size_t>(n) &&
-        (n != inside || (options & kReplyOutOfVolume))) {
-      all = true;
-    } else if (pos_bytes == 12 * static_cast<std::size_t>(inside)) {
-      all = false;  // IGSTK: only markers inside the volume carry positions
-    } else {
-      return fail(error,
-                  "BX stray section has %zu bytes of positions, which fits neither all %d strays "
-                  "(%zu bytes) nor the %d inside the volume (%zu bytes)",
-                  pos_bytes, n, 12 * static_cast<std::size_t>(n), inside,
-                  12 * static_cast<std::size_t>(inside));
-    }
-    for (int i = 0; i < n; ++i) {
-      const bool out = ((oov[i / 8] >> (i % 8)) & 1u) != 0;
-      if (!all && out) continue;
-      if (frame->stray_count < kMaxStrays) {
-        StrayMarker& m = frame->strays[frame->stray_count++];
-        m.x_mm = r.f32();
-        m.y_mm = r.f32();
-        m.z_mm = r.f32();
-        m.out_of_volume = out;
-      } else {
-        r.skip(12);
-        ++frame->strays_dropped;
-      }
-    }
-  }
-  if (r.left < 2) {
-    return fail(error, "BX body ends before the system status (needs 2 bytes, %zu left)", r.left);
-  }
-  frame->system_status = r.u16();
-  if (r.left != 0) {
-    return fail(error, "BX body has %zu unexpected bytes after the system status", r.left);
-  }
-  return true;
-}
-
-std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t options) {
-  const int tools = std::min<int>(frame.tool_count, kMaxTools);
-  const int strays = std::min<int>(frame.stray_count, kMaxStrays);
-  std::vector<std::uint8_t> out;
-  out.reserve(6 + 1 + 54 * static_cast<std::size_t>(tools) + 8 +
-              12 * static_cast<std::size_t>(strays) + 4);
-  out.insert(out.end(), {0xC4, 0xA5, 0, 0, 0, 0});  // length and header CRC filled in below
-  out.push_back(static_cast<std::uint8_t>(tools));
-  for (int i = 0; i < tools; ++i) {
-    const TrackedTool& t = frame.tools[static_cast<std::size_t>(i)];
-    out.push_back(t.handle);
-    out.push_back(t.status);
-    if (t.status == kHandleDisabled) continue;
-    if (options & kReplyTransforms) {
-      if (t.valid()) {
-        for (const double q : t.q) putF32(out, q);
-        for (const double v : t.t_mm) putF32(out, v);
-        putF32(out, t.error_mm);
-      }
-      putU32(out, t.port_status);
-      putU32(out, t.frame);
-    }
-    if (options & kReplyToolInfo) out.insert(out.end(), 11, 0);
-    if (options & kReplyToolMarkers) out.push_back(0);  // no marker positions
-  }
-  if (options & kReplyStrays) {
-    out.push_back(static_cast<std::uint8_t>(strays));
-    for (int byte = 0; byte < (strays + 7) / 8; ++byte) {
-      std::uint8_t bits = 0;
-      for (int b = 0; b < 8 && 8 * byte + b < strays; ++b) {
-        if (frame.strays[static_cast<std::size_t>(8 * byte + b)].out_of_volume) {
-          bits = static_cast<std::uint8_t>(bits | (1u << b));
-        }
-      }
-      out.push_back(bits);
-    }
-    for (int i = 0; i < strays; ++i) {
-      const StrayMarker& m = frame.strays[static_cast<std::size_t>(i)];
-      putF32(out, m.x_mm);
-      putF32(out, m.y_mm);
-      putF32(out, m.z_mm);
-    }
-  }
-  putU16(out, frame.system_status);
-  const std::size_t len = out.size() - 6;
-  out[2] = static_cast<std::uint8_t>(len & 0xFF);
-  out[3] = static_cast<std::uint8_t>((len >> 8) & 0xFF);
-  const std::uint16_t header_crc = crc16(std::span<const std::uint8_t>(out.data(), 4));
-  out[4] = static_cast<std::uint8_t>(header_crc & 0xFF);
-  out[5] = static_cast<std::uint8_t>(header_crc >> 8);
-  putU16(out, crc16(std::span<const std::uint8_t>(out.data() + 6, len)));
   return out;
 }
 

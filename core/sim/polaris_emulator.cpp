@@ -20,13 +20,20 @@
 //   valid .rom) and matches its geometry to the exam's carriers; PENA (D/S/B), PDIS, PHF, PHSR,
 //   PHINF (modes 0001–0040).
 //   TSTART / TSTART:80 (zeroes the frame counter), TSTOP, TX:oooo / BX:oooo (any option bits are
-//   accepted; the codec's formatters decide what each produces).
-// Frame counter. Advances at the illuminator rate (20/30/60 Hz; 20 Hz after reset) in emulated
-// time, only while tracking; TX/BX report the latest frame, so polling twice within one frame
-// repeats the frame number and the data. A rate change keeps the count and continues at the new
-// rate.
-// Subject. The exam clock runs while tracking (it does not restart with TSTART:80); each frame
-// samples the exam frame nearest to its start time; at the end the exam starts over (seed + 1,
+//   accepted; the codec's formatters decide what each produces; 0x0004 reports "no active
+//   stray" per handle, as for a passive tool). GX, PSTAT, SSTAT, IRCHK, DSTART, DSTOP: the
+//   legacy layouts ndicapi parses (polaris_emulator_legacy.cpp); GX outside tracking → ERROR0C.
+// Frame counter. Counts 60 Hz ticks of emulated time whatever the illuminator rate (fact sheet
+// §4/§6, the API guide as quoted by sks: "incremented by 1 at a constant rate of 60 Hz"); a
+// frame is taken every 60/rate ticks (20/30/60 Hz; 20 Hz after reset), so at 20 Hz consecutive
+// frames differ by 3. It runs in every mode from a reset on, tracking or not (a free-running
+// camera clock: no source ties it to tracking mode, and TSTART:80 would be pointless if TSTART
+// zeroed it anyway); only TSTART:80 and a reset zero it. TX/BX/GX report the latest frame, so
+// polling twice within one frame repeats the frame number and the data. A rate change keeps the
+// count and continues at the new rate.
+// Subject. The exam clock runs only while tracking (it does not restart with TSTART:80); each
+// frame samples the exam frame nearest to its start time; at the end the exam starts over (seed +
+// 1,
 // + 2, …) when repeat_exam, else the last pose holds. The exam's own phantoms are switched off;
 // the emulator adds Poisson phantoms at phantom_rate_hz near the distal carrier instead.
 // Tools. A .rom whose inter-marker distances (and chirality) match a carrier of the exam within
@@ -60,9 +67,9 @@
 // The implementation is split by feature, around the private State in polaris_emulator_state.h:
 // here the public methods, State's lifecycle (construction, reset) and its device state (port
 // handles, the user parameter table); polaris_emulator_commands.cpp: command parsing and the
-// replies; polaris_emulator_frames.cpp: the frame counter, the subject, the volume, distortion,
-// phantoms and the TX/BX data; polaris_emulator_faults.cpp: replies on their way out and the
-// faults put into them.
+// replies; polaris_emulator_legacy.cpp: GX, PSTAT, SSTAT and IRCHK; polaris_emulator_frames.cpp:
+// the frame counter, the subject, the volume, distortion, phantoms and the TX/BX data;
+// polaris_emulator_faults.cpp: replies on their way out and the faults put into them.
 #include "core/sim/polaris_emulator.h"
 
 #include <cmath>

@@ -105,14 +105,16 @@ void PolarisEmulator::State::dispatch(const std::string& m, std::string_view p, 
                                                       "TSTART", "TSTOP", "TX",   "BX"};
   const bool known = m == "INIT" || m == "RESET" || m == "COMM" || m == "VER" || m == "APIREV" ||
                      m == "BEEP" || m == "GET" || m == "SET" || m == "GETINFO" || m == "IRATE" ||
-                     m == "VSEL" || m == "SFLIST" ||
+                     m == "VSEL" || m == "SFLIST" || detail::isLegacyCommand(m) ||
                      std::find(needs_init.begin(), needs_init.end(), m) != needs_init.end();
   if (!known) {
     ++counters.unknown;
     return err(0x01);
   }
-  if (!initialised && std::find(needs_init.begin(), needs_init.end(), m) != needs_init.end())
+  if (!initialised && (detail::isLegacyCommand(m) ||
+                       std::find(needs_init.begin(), needs_init.end(), m) != needs_init.end()))
     return err(0x10);
+  if (detail::isLegacyCommand(m)) return legacyCommand(m, p, now, out);
 
   if (m == "INIT") {
     tracking = false;

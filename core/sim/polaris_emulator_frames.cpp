@@ -57,25 +57,35 @@ void PolarisEmulator::State::tick(double now) {
     last_now = now;
   }
   const double dt = std::max(0.0, now - last_now);
+  device_time += dt;
   if (tracking) track_time += dt;
   last_now = std::max(last_now, now);
 }
 
-std::uint32_t PolarisEmulator::State::frameNumber() const {
+// The frame counter counts 60 Hz ticks in every mode (fact sheet §4, §6: "incremented by 1 at a
+// constant rate of 60 Hz"); a frame is taken every 60 / rate ticks, so at 20 Hz the reported
+// numbers step by 3. It runs outside tracking too, like a free-running camera clock: only
+// TSTART:80 and a reset zero it.
+std::uint64_t PolarisEmulator::State::illumination() const {
   // a millionth of a frame of slack for the rounding of summed time steps
-  const double n = std::floor((track_time - frame_t0) * rate() + 1e-6);
-  return frame_base + static_cast<std::uint32_t>(std::max(0.0, n));
+  const double n = std::floor((device_time - frame_t0) * rate() + 1e-6);
+  return static_cast<std::uint64_t>(std::max(0.0, n));
+}
+
+std::uint32_t PolarisEmulator::State::frameNumber() const {
+  const std::uint64_t ticks = illumination() * static_cast<std::uint64_t>(ticksPerFrame());
+  return frame_base + static_cast<std::uint32_t>(ticks & 0xFFFFFFFFu);
 }
 
 void PolarisEmulator::State::setRate(int index) {
   frame_base = frameNumber();
-  frame_t0 = track_time;
+  frame_t0 = device_time;
   rate_index = index;
 }
 
 void PolarisEmulator::State::zeroFrameCounter() {
   frame_base = 0;
-  frame_t0 = track_time;
+  frame_t0 = device_time;
   scene.valid = false;
 }
 
@@ -111,7 +121,9 @@ const Scene& PolarisEmulator::State::currentScene() {
   scene = Scene{};
   scene.valid = true;
   scene.frame = f;
-  scene.time_s = frame_t0 + static_cast<double>(f - frame_base) / rate();
+  // the exam clock (tracking time) at the start of this frame
+  const double frame_start = frame_t0 + static_cast<double>(illumination()) / rate();
+  scene.time_s = std::max(0.0, track_time - (device_time - frame_start));
   sampleExam(scene.time_s);
 
   std::array<std::array<Eigen::Vector3d, kMaxCarrierMarkers>, kSimCarriers> pos{};

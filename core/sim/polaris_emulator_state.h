@@ -31,6 +31,7 @@ constexpr std::uint8_t kFirstHandle = 0x02;
 constexpr std::size_t kSromBytes = 1024;
 constexpr std::size_t kMaxLine = 1024;
 constexpr double kRatesHz[3] = {20.0, 30.0, 60.0};
+constexpr int kTicksPerFrame[3] = {3, 2, 1};  // 60 Hz frame-counter ticks per frame
 constexpr double kMatchToleranceMm = 0.5;
 constexpr std::uint32_t kPortOccupied = 0x01, kPortInitialised = 0x10, kPortEnabled = 0x20;
 constexpr std::uint32_t kPortOutOfVolume = 0x40, kPortPartlyOutOfVolume = 0x80;
@@ -109,6 +110,8 @@ struct Param {
   std::function<int(std::string_view)> set;  // → 0 OK or an error code
 };
 
+bool isLegacyCommand(std::string_view mnemonic);  // GX, PSTAT, SSTAT, IRCHK, DSTART, DSTOP
+
 }  // namespace detail
 
 struct PolarisEmulator::State {
@@ -133,7 +136,8 @@ struct PolarisEmulator::State {
   std::array<detail::Handle, detail::kMaxHandles> handles;
   bool have_now = false;
   double last_now = 0;
-  double track_time = 0;  // emulated seconds spent tracking
+  double device_time = 0;  // emulated seconds since the first call (the frame counter's clock)
+  double track_time = 0;   // emulated seconds spent tracking (the exam clock)
   std::uint32_t frame_base = 0;
   double frame_t0 = 0;
   double armed_at = 0;
@@ -152,8 +156,10 @@ struct PolarisEmulator::State {
   // ---- time, frame counter, subject (polaris_emulator_frames.cpp) -----------------------------
 
   double rate() const { return detail::kRatesHz[rate_index]; }
+  int ticksPerFrame() const { return detail::kTicksPerFrame[rate_index]; }
 
   void tick(double now);
+  std::uint64_t illumination() const;  // frames taken since frame_t0
   std::uint32_t frameNumber() const;
   void setRate(int index);
   void zeroFrameCounter();
@@ -185,6 +191,14 @@ struct PolarisEmulator::State {
   // ---- commands (polaris_emulator_commands.cpp) -----------------------------------------------
 
   void processLine(std::string_view text, double now, std::vector<std::uint8_t>* out);
+  // ---- legacy commands GX, PSTAT, SSTAT, IRCHK, DSTART, DSTOP (polaris_emulator_legacy.cpp) --
+
+  void legacyCommand(const std::string& m, std::string_view p, double now,
+                     std::vector<std::uint8_t>* out);
+  std::vector<const detail::Handle*> passivePorts() const;  // allocated handles → ports A, B, …
+  std::string gxReply(std::uint32_t mode);
+  std::string pstatReply(std::uint32_t mode) const;
+
   void dispatch(const std::string& m, std::string_view p, double now,
                 std::vector<std::uint8_t>* out);
 };

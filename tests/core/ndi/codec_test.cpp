@@ -599,7 +599,8 @@ TEST_CASE("TX malformed replies fail with a clear error and never read past the 
   CHECK(txError("010A+1000x+00000+00000+00000+001234-005678-150000+015000000003100000065\n0000",
                 0x0801)
             .find("transform") != std::string::npos);
-  CHECK(txError(textOf(kTx0801), 0x0805).find("0x0004") != std::string::npos);
+  CHECK(txError("010A" + kHandleA.substr(2, kHandleA.size() - 3) + "Q\n0000", 0x0805)
+            .find("single active stray") != std::string::npos);
   // every prefix of valid replies: no crash, and no prefix shorter than the whole parses
   for (const std::string* reply : {&kTx0801, &kTxMissing, &kTx1801}) {
     const std::string_view full = textOf(*reply);
@@ -789,7 +790,8 @@ TEST_CASE("BX malformed bodies fail with a clear error") {
   CHECK(bxError({0, 0, 0, 0, 0}, 0x0801).find("2 unexpected bytes") != std::string::npos);
   CHECK(bxError({0, 9, 0, 0}, 0x1801).find("out-of-volume") != std::string::npos);
   CHECK(bxError({0}, 0x1801).find("stray count") != std::string::npos);
-  CHECK(bxError({0, 0, 0}, 0x0805).find("0x0004") != std::string::npos);
+  CHECK(bxError({1, 0x0A, 0x02, 0, 0, 0, 0, 0, 0, 0, 0, 0x02, 0, 0, 0, 0, 0, 0}, 0x0805)
+            .find("single active stray") != std::string::npos);
 
   // every proper prefix of a body with tools and in-volume strays fails, never reads past it
   TrackerFrame s = stateThreeStrays();

@@ -276,7 +276,7 @@ TEST_CASE("tools: no enabled tool → no strays; unknown geometry → MISSING; e
   CHECK(h.text("PHSR", "00") == "00");
 }
 
-TEST_CASE("frame counter: the illuminator rate in emulated time, repeats within a frame") {
+TEST_CASE("frame counter: 60 Hz ticks in emulated time, repeats within a frame") {
   Host h;
   REQUIRE(h.text("INIT") == "OKAY");
   h.loadTool(kBeacon);
@@ -295,23 +295,27 @@ TEST_CASE("frame counter: the illuminator rate in emulated time, repeats within 
   h.t = 13.0;
   CHECK(frameNumber(h) == 180);
 
-  SUBCASE("the counter stops with TSTOP and TSTART:80 zeroes it") {
+  SUBCASE("the counter runs on outside tracking; TSTART:80 zeroes it") {
     REQUIRE(h.text("TSTOP") == "OKAY");
     h.t = 20;
     REQUIRE(h.text("TSTART") == "OKAY");
-    CHECK(frameNumber(h) == 180);
+    CHECK(frameNumber(h) == 600);  // 7 s stopped: 420 ticks more
     h.t = 20.5;
-    CHECK(frameNumber(h) == 210);
+    CHECK(frameNumber(h) == 630);
     REQUIRE(h.text("TSTART", "80") == "OKAY");
     CHECK(frameNumber(h) == 0);
   }
-  SUBCASE("IRATE changes the rate and keeps the count") {
-    REQUIRE(h.text("IRATE", "0") == "OKAY");  // 20 Hz
+  SUBCASE("IRATE changes the frame rate, not the 60 Hz count; the count is kept") {
+    REQUIRE(h.text("IRATE", "0") == "OKAY");  // 20 Hz: steps of 3
     h.t = 14.0;
-    CHECK(frameNumber(h) == 200);
-    REQUIRE(h.text("IRATE", "1") == "OKAY");  // 30 Hz
-    h.t = 15.0;
-    CHECK(frameNumber(h) == 230);
+    CHECK(frameNumber(h) == 240);
+    h.t = 14.06;
+    CHECK(frameNumber(h) == 243);
+    REQUIRE(h.text("IRATE", "1") == "OKAY");  // 30 Hz: steps of 2
+    h.t = 15.06;
+    CHECK(frameNumber(h) == 303);
+    h.t = 15.1;
+    CHECK(frameNumber(h) == 305);
   }
 }
 
