@@ -244,4 +244,22 @@ struct GradeOptions {
 };
 int runGrade(const GradeOptions& options);
 
+// romscope report (app/report.cpp): a stored exam as an A4 PDF, graded, with its audit block.
+struct ReportOptions {
+  std::vector<long long> exam_ids;  // of one subject: one section per exam (joint)
+  std::string lang = "en";          // en | zh
+  std::string standard = "cn2016";  // cn2016 | aaos
+  std::string output;
+  std::string settings;  // institution and examiner; empty: ~/.config/romscope/report.json
+  std::string db;
+};
+int runReport(const ReportOptions& options);
+
+// romscope verify FILE.pdf: the report's stamp against the store and the recordings.
+struct VerifyOptions {
+  std::string pdf;
+  std::string db;
+};
+int runVerify(const VerifyOptions& options);
+
 }  // namespace romscope::app

@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/grade_cli.h"
+#include "app/report_cli.h"
 #include "app/records_cli.h"
 #include "app/sim_command.h"
 
@@ -178,6 +179,10 @@ int run(int argc, char** argv) {
   addRecordsCommands(cli, &records);
   GradeOptions grade_options;
   auto* grade = addGradeCommand(cli, &grade_options);
+  ReportOptions report_options;
+  auto* report = addReportCommand(cli, &report_options);
+  VerifyOptions verify_options;
+  auto* verify = addVerifyCommand(cli, &verify_options);
 
   PivotOptions pv;
   auto* pivot = cli.add_subcommand(
@@ -340,6 +345,8 @@ int run(int argc, char** argv) {
   }
   if (const auto code = runRecordsCommand(records)) return *code;
   if (*grade) return runGrade(grade_options);
+  if (*report) return runReport(report_options);
+  if (*verify) return runVerify(verify_options);
   if (*accuracy) return runAccuracy(ac);
   if (*measure) return runMeasure(me);
   if (*pivot) return runPivot(pv);

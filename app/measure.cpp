@@ -11,6 +11,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <thread>
 #include <unistd.h>
@@ -455,7 +456,9 @@ int measure(const MeasureOptions& o) {
       return exit_code == kExitOk ? kExitData : exit_code;
     }
     std::optional<RecordingRef> recording;
-    if (recorder) recording = RecordingRef{record_path, sha256File(record_path), recorded};
+    if (recorder)  // an absolute path: verify and replay find it from anywhere
+      recording = RecordingRef{std::filesystem::absolute(record_path).lexically_normal().string(),
+                               sha256File(record_path), recorded};
     const std::int64_t id = keeper->save(trial, identity, o.device == "sim", started_at,
                                          utcNowIso8601(), recording, carriers_json);
     std::fprintf(stderr, "romscope measure: exam %lld saved for subject %s (%zu directions)\n",

@@ -5,6 +5,7 @@
 #include <pwd.h>
 #include <unistd.h>
 
+#include "core/io/sha256.h"
 #include "core/io/utc_time.h"
 #include "core/records/audit.h"
 #include "core/records/rows.h"
@@ -214,6 +215,16 @@ std::unique_ptr<Store> openStore(const StoreLocation& location, int target,
 }
 
 }  // namespace
+
+std::string reportDataDigest(const std::vector<ExamRecord>& exams) {
+  std::string text = "romscope report data v1";
+  for (const ExamRecord& exam : exams) {
+    text += "\nexam " + std::to_string(exam.id) + " " +
+            records::examDigest(exam, Store::kSchemaVersion);
+    for (const RecordingRef& r : exam.recordings) text += "\nrecording " + r.sha256;
+  }
+  return sha256Hex(text);
+}
 
 std::unique_ptr<Store> Store::open(const StoreLocation& location, const std::string& actor) {
   return openStore(location, kSchemaVersion, actor);

@@ -103,4 +103,9 @@ class Store {
   virtual VerifyReport verify() = 0;
 };
 
+// What a report is stamped with: the SHA-256 over its exams' canonical content (as the audit
+// log digests it: every measurement, the device, the calibration and carriers used) and their
+// recordings' SHA-256s as stored, in order. `romscope verify` recomputes it from the store.
+std::string reportDataDigest(const std::vector<ExamRecord>& exams);
+
 }  // namespace romscope

@@ -1,0 +1,62 @@
+#pragma once
+// The signed-off exam report (romscope report): an A4 PDF drawn with cairo and pango, fonts
+// embedded (a CJK subset for 中文), in Chinese or English, one section per exam (joint). The
+// caller assembles what it shows (ReportInput); this draws it. The PDF carries a stamp in its
+// Keywords — the exam IDs and the SHA-256 of the report's data — that `romscope verify` reads
+// back and recomputes.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/exam/exam_record.h"
+#include "core/grading/grade.h"
+#include "core/records/store.h"
+
+namespace romscope::report {
+
+enum class Lang { En, Zh };
+
+// From the settings file (institution, examiner; `report --settings`).
+struct ReportSettings {
+  std::string institution;
+  std::string department;
+  std::string address;
+  std::string examiner;  // overrides the exam's examiner where given
+  std::string reviewer;
+};
+
+// One exam (one joint, one or both sides) of the report, with its grading.
+struct ReportExam {
+  ExamRecord exam;
+  std::optional<GradeResult> cn2016;  // with Standard::Cn2016, when the exam could be graded
+  std::optional<AaosResult> aaos;     // with Standard::Aaos
+  std::string grade_error;            // why there is no grading (missing passive trials …)
+  std::vector<std::string> method;    // lines: carriers, calibration, sequence, neutral
+};
+
+struct ReportInput {
+  Lang lang = Lang::En;
+  Standard standard = Standard::Cn2016;
+  ReportSettings settings;
+  SubjectRecord subject;
+  std::vector<ReportExam> exams;  // of the one subject, each joint in its own section
+  std::string generated_at;       // ISO 8601 UTC
+  std::string software_version;
+  std::string data_sha256;  // reportDataDigest(the exams)
+};
+
+// The stamp in the PDF's Keywords: "romscope-report exam=ID[,ID…] data-sha256=HEX".
+struct ReportStamp {
+  std::vector<std::int64_t> exam_ids;
+  std::string data_sha256;
+};
+std::string formatStamp(const ReportStamp& stamp);
+// Reads the stamp back from a PDF that romscope wrote; nullopt when there is none. Throws
+// InputError naming the file when it cannot be read or is not a PDF.
+std::optional<ReportStamp> readStamp(const std::string& pdf_path);
+
+// Throws InputError naming the file when it cannot be written.
+void writeExamReport(const ReportInput& input, const std::string& pdf_path);
+
+}  // namespace romscope::report

@@ -1,0 +1,291 @@
+// The report as an assessor uses it: two stored bilateral exams of one subject (elbow, knee) →
+// `romscope report` in English and Chinese → the PDF read back with poppler (pdftotext,
+// pdffonts, pdfinfo, pdftoppm) → `romscope verify`, which must catch an edited recording and an
+// edited exam. Bad input gets a message and the documented exit code.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include "core/grading/exam_grading.h"
+#include "core/io/sha256.h"
+#include "core/records/store.h"
+#include "run_romscope.h"
+
+namespace fs = std::filesystem;
+using namespace romscope;
+using romscope::test::Result;
+using romscope::test::scratchDir;
+using romscope::test::slurp;
+using romscope::test::spit;
+
+namespace {
+
+const fs::path& dir() {
+  static const fs::path path = [] {
+    const fs::path p = scratchDir() / "report";
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+  }();
+  return path;
+}
+
+fs::path db() {
+  return dir() / "report.db";
+}
+
+Result run(const std::string& args) {
+  return romscope::test::runRomscope(args + " --db " + db().string());
+}
+
+// A shell command's standard output (poppler's tools).
+std::string tool(const std::string& command) {
+  const fs::path out = dir() / "tool.txt";
+  const int status = std::system((command + " >" + out.string() + " 2>&1").c_str());
+  REQUIRE_MESSAGE(status == 0, command << " failed (poppler-utils is installed by "
+                                          "install-debian-packages.sh --test): "
+                                       << slurp(out));
+  return slurp(out);
+}
+
+Measurement trial(Side side, const char* direction, double min_deg, double max_deg,
+                  double rom_deg) {
+  Measurement m;
+  m.side = side;
+  m.direction = direction;
+  m.mode = ExamMode::Passive;
+  m.min_deg = min_deg, m.max_deg = max_deg, m.rom_deg = rom_deg;
+  m.sd_deg = 0.3;
+  m.valid_fraction = 0.98;
+  m.frames = 600;
+  m.started_at = "2026-12-15T10:00:00Z";
+  m.duration_s = 10;
+  return m;
+}
+
+ExamRecord bilateral(Joint joint, Side injured, double flexion, double contra_flexion,
+                     const fs::path& recording) {
+  ExamRecord e;
+  e.subject = "R-001";
+  e.started_at = "2026-12-15T10:00:00Z";
+  e.ended_at = "2026-12-15T10:20:00Z";
+  e.examiner = "Dr. Zhou";
+  e.joint = joint;
+  e.side = injured;
+  e.protocol = Protocol::Bilateral;
+  e.device = {"Polaris Spectra", "P6-01234", "Polaris Spectra Rev 007.000"};
+  e.software_version = "0.1.0";
+  e.carriers_json = R"({"carriers": [{"name": "thigh", "markers_mm": [[0,0,0],[80,0,0],[0,60,0]]},
+                                     {"name": "shank", "markers_mm": [[0,0,0],[70,0,0],[0,50,0]]}]})";
+  const Side other = injured == Side::Right ? Side::Left : Side::Right;
+  for (const auto& [side, flex] : {std::pair{injured, flexion}, std::pair{other, contra_flexion}}) {
+    Measurement f = trial(side, "flexion", -3, flex, flex);
+    if (side == injured) f.muscle = 4;
+    e.measurements.push_back(f);
+    e.measurements.push_back(trial(side, "extension", -3, flex, 3));
+  }
+  spit(recording, "romscope recording of " + recording.filename().string());
+  e.recordings.push_back({recording.string(), sha256File(recording), 600});
+  return e;
+}
+
+struct Exams {
+  std::int64_t elbow = 0, knee = 0, other_subject = 0, ungraded = 0;
+  fs::path elbow_recording;
+};
+
+const Exams& exams() {
+  static const Exams ids = [] {
+    Exams out;
+    auto store = Store::open(StoreLocation{StoreLocation::Kind::Sqlite, db().string()});
+    SubjectRecord s;
+    s.id = "R-001";
+    s.name = "王五";
+    s.sex = 'M';
+    s.birth_year = 1975;
+    store->addSubject(s);
+    s.id = "R-002";
+    s.name.reset();
+    store->addSubject(s);
+    out.elbow_recording = dir() / "elbow.rsrec";
+    out.elbow =
+        store->saveExam(bilateral(Joint::Elbow, Side::Right, 121, 146, out.elbow_recording));
+    out.knee = store->saveExam(bilateral(Joint::Knee, Side::Left, 95, 140, dir() / "knee.rsrec"));
+    ExamRecord other = bilateral(Joint::Elbow, Side::Left, 140, 140, dir() / "other.rsrec");
+    other.subject = "R-002";
+    out.other_subject = store->saveExam(other);
+    ExamRecord active = bilateral(Joint::Elbow, Side::Left, 140, 140, dir() / "active.rsrec");
+    for (Measurement& m : active.measurements) m.mode = ExamMode::Active;
+    out.ungraded = store->saveExam(active);
+    return out;
+  }();
+  return ids;
+}
+
+std::string pct(double v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.0f %%", v);
+  return buf;
+}
+
+// The fraction of dark pixels of page 1 rendered in grey (a PGM from pdftoppm).
+double inkOfPageOne(const fs::path& pdf) {
+  const fs::path stem = dir() / "page";
+  tool("pdftoppm -r 30 -gray -f 1 -l 1 -singlefile " + pdf.string() + " " + stem.string());
+  std::ifstream in(stem.string() + ".pgm", std::ios::binary);
+  std::string magic;
+  int w = 0, h = 0, max = 0;
+  in >> magic >> w >> h >> max;
+  in.get();
+  REQUIRE(magic == "P5");
+  std::vector<unsigned char> px(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  in.read(reinterpret_cast<char*>(px.data()), static_cast<std::streamsize>(px.size()));
+  std::size_t dark = 0;
+  for (unsigned char p : px) dark += p < 160 ? 1 : 0;
+  return static_cast<double>(dark) / static_cast<double>(px.size());
+}
+
+}  // namespace
+
+TEST_CASE("report: two bilateral joints in English and Chinese, the numbers, fonts embedded, A4") {
+  const Exams& ids = exams();
+  const std::string both = std::to_string(ids.elbow) + " " + std::to_string(ids.knee);
+  const fs::path en = dir() / "en.pdf", zh = dir() / "zh.pdf", settings = dir() / "settings.json";
+  spit(settings,
+       R"({"institution": "华东司法鉴定中心", "examiner": "周医生", "reviewer": "Dr. Wang"})");
+  Result r =
+      run("report " + both + " --output " + en.string() + " --settings " + settings.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  r = run("report " + both + " --lang zh --output " + zh.string() + " --settings " +
+          settings.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+
+  // what the grading gives is what the page says
+  auto store = Store::open(StoreLocation{StoreLocation::Kind::Sqlite, db().string()});
+  const GradeResult elbow =
+      gradeCn2016(gradeRequestFromExam(*store->exam(ids.elbow), Standard::Cn2016));
+  const GradeResult knee =
+      gradeCn2016(gradeRequestFromExam(*store->exam(ids.knee), Standard::Cn2016));
+  REQUIRE(elbow.net_loss_pct > 0);
+
+  const std::string text = tool("pdftotext -layout " + en.string() + " -");
+  for (const std::string& s :
+       {std::string("Joint range-of-motion examination report"), std::string("R-001"),
+        std::string("王五"), std::string("121.0"), std::string("146.0"), std::string("95.0"),
+        std::string("elbow"), std::string("knee"), std::string("Net loss"), std::string("P6-01234"),
+        pct(elbow.net_loss_pct), pct(knee.injured.joint_loss_pct), std::string("周医生"),
+        std::string("Dr. Wang"), std::string("华东司法鉴定中心"), std::string("Data SHA-256"),
+        sha256File(ids.elbow_recording)})
+    CHECK_MESSAGE(text.find(s) != std::string::npos, "missing: " << s);
+  const std::string zh_text = tool("pdftotext -layout " + zh.string() + " -");
+  for (const char* s : {"关节活动度检查报告", "王五", "肘关节", "膝关节", "屈曲", "伸展",
+                        "关节功能丧失", "净丧失", "伤侧", "健侧", "签名", "121.0"})
+    CHECK_MESSAGE(zh_text.find(s) != std::string::npos, "missing: " << s);
+
+  for (const fs::path& pdf : {en, zh}) {
+    CAPTURE(pdf.string());
+    std::istringstream fonts(tool("pdffonts " + pdf.string()));
+    std::string line;
+    int rows = 0;
+    for (int n = 0; std::getline(fonts, line); ++n) {
+      if (n < 2 || line.empty()) continue;  // the header and its rule
+      std::istringstream words(line);
+      std::vector<std::string> w;
+      for (std::string t; words >> t;) w.push_back(t);
+      REQUIRE(w.size() >= 6);
+      CHECK_MESSAGE(w[w.size() - 5] == "yes", "not embedded: " << line);  // emb
+      CHECK_MESSAGE(w[w.size() - 4] == "yes", "not a subset: " << line);  // sub
+      CHECK_MESSAGE(w[w.size() - 3] == "yes", "no ToUnicode: " << line);  // uni
+      ++rows;
+    }
+    CHECK(rows >= 2);
+    const std::string info = tool("pdfinfo " + pdf.string());
+    CHECK(info.find("595.276 x 841.89 pts (A4)") != std::string::npos);
+    CHECK(info.find("romscope-report exam=" + std::to_string(ids.elbow) + "," +
+                    std::to_string(ids.knee)) != std::string::npos);
+    CHECK(fs::file_size(pdf) < 1024 * 1024);
+    const double ink = inkOfPageOne(pdf);
+    CHECK(ink > 0.02);  // text, tables and the chart are on the page
+    CHECK(ink < 0.5);
+  }
+  CHECK(zh_text.find("Dr. Wang") != std::string::npos);
+}
+
+TEST_CASE("verify: a report matches until a recording or the exam is edited") {
+  const Exams& ids = exams();
+  const fs::path pdf = dir() / "verify.pdf";
+  REQUIRE(run("report " + std::to_string(ids.elbow) + " --output " + pdf.string()).code == 0);
+  Result r = run("verify " + pdf.string());
+  CHECK_MESSAGE(r.code == 0, r.out);
+  CHECK(r.out.find("VERIFIED") != std::string::npos);
+
+  const std::string original = slurp(ids.elbow_recording);
+  spit(ids.elbow_recording, original + "x");
+  r = run("verify " + pdf.string());
+  CHECK(r.code == 1);
+  CHECK(r.out.find("CHANGED (SHA-256 now") != std::string::npos);
+  CHECK(r.out.find("DOES NOT MATCH") != std::string::npos);
+  spit(ids.elbow_recording, original);
+  CHECK(run("verify " + pdf.string()).code == 0);
+
+  {  // a measurement changed through the store (audited, but no longer what was reported)
+    auto store = Store::open(StoreLocation{StoreLocation::Kind::Sqlite, db().string()});
+    ExamRecord e = *store->exam(ids.elbow);
+    e.measurements.front().rom_deg += 5;
+    store->updateExam(e);
+  }
+  r = run("verify " + pdf.string());
+  CHECK(r.code == 1);
+  CHECK(r.out.find("CHANGED since the report was made") != std::string::npos);
+}
+
+TEST_CASE("report and verify: bad input gets a message and the exit code") {
+  const Exams& ids = exams();
+  const std::string elbow = std::to_string(ids.elbow);
+  const fs::path out = dir() / "bad.pdf";
+  Result r = run("report 999 --output " + out.string());
+  CHECK(r.code == 1);
+  CHECK(r.err.find("no exam 999") != std::string::npos);
+  r = run("report " + elbow + " --lang fr --output " + out.string());
+  CHECK(r.code == 2);
+  CHECK(r.err.find("--lang") != std::string::npos);
+  CHECK(run("report " + elbow + " --standard ama --output " + out.string()).code == 2);
+  r = run("report " + elbow + " " + std::to_string(ids.other_subject) + " --output " +
+          out.string());
+  CHECK(r.code == 2);
+  CHECK(r.err.find("one subject") != std::string::npos);
+  CHECK(run("report " + elbow + " " + elbow + " --output " + out.string()).code == 2);
+  r = run("report " + elbow + " --output " + (dir() / "missing" / "x.pdf").string());
+  CHECK(r.code == 1);
+  CHECK(r.err.find("cannot be written") != std::string::npos);
+  const fs::path settings = dir() / "bad_settings.json";
+  spit(settings, R"({"institution": "X", "signature": "Y"})");
+  r = run("report " + elbow + " --settings " + settings.string() + " --output " + out.string());
+  CHECK(r.code == 1);
+  CHECK(r.err.find("unknown field \"signature\"") != std::string::npos);
+  spit(settings, R"({"institution": 3})");
+  CHECK(run("report " + elbow + " --settings " + settings.string() + " --output " + out.string())
+            .code == 1);
+
+  // active trials only: no passive ROM to grade; the report is still made and says why
+  r = run("report " + std::to_string(ids.ungraded) + " --output " + out.string());
+  CHECK(r.code == 0);
+  CHECK(r.err.find("not graded") != std::string::npos);
+  CHECK(tool("pdftotext " + out.string() + " -").find("Not graded") != std::string::npos);
+
+  const fs::path not_pdf = dir() / "not.pdf", plain = dir() / "plain.pdf";
+  spit(not_pdf, "hello");
+  r = run("verify " + not_pdf.string());
+  CHECK(r.code == 1);
+  CHECK(r.err.find("is not a PDF") != std::string::npos);
+  spit(plain, "%PDF-1.4\n%%EOF\n");
+  r = run("verify " + plain.string());
+  CHECK(r.code == 1);
+  CHECK(r.err.find("no romscope report stamp") != std::string::npos);
+  CHECK(run("verify " + (dir() / "absent.pdf").string()).code == 1);
+}
