@@ -246,6 +246,10 @@ constexpr std::array kTable = {
     Pair{"no trial yet: start and stop the exam first", "尚无试次：请先开始并停止检查"},
     Pair{"store error:", "数据库错误："},
     Pair{"exam saved:", "检查已保存："},
+    Pair{"Report (PDF)", "报告（PDF）"},
+    Pair{"report written:", "报告已生成："},
+    Pair{"report failed:", "报告生成失败："},
+    Pair{"save the exam first", "请先保存检查"},
     Pair{"built-in emulator's subject, in-process on a virtual clock", "内置仿真器的受检者（进程内，虚拟时钟）"},
 };
 

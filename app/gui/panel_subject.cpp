@@ -185,6 +185,10 @@ void drawSubjectPanel(PanelContext& ctx) {
     ctx.session.clearMeasurements();
   }
   ImGui::SameLine();
+  ImGui::BeginDisabled(!desk.examId());
+  if (ImGui::Button(tr("Report (PDF)"))) desk.writeReport(tr.chinese());
+  ImGui::EndDisabled();
+  ImGui::SameLine();
   if (ImGui::Button(tr("History"))) {
     s.show_history = !s.show_history;
     s.layout_dirty = true;

@@ -1,11 +1,15 @@
 #include "app/gui/subject_desk.h"
 
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
 
 #include "core/calibration/calibration_file.h"
 #include "core/io/carrier_json.h"
 #include "core/io/sha256.h"
 #include "core/io/utc_time.h"
+#include "render/report/exam_report.h"
+#include "render/report/report_assembly.h"
 
 namespace romscope::app {
 
@@ -126,11 +130,46 @@ bool SubjectDesk::save(const ExamSession& session, const SourceIdentity& device,
       exam_side_ = exam.side;
     }
     history_key_.reset();
-    say("exam saved:", std::to_string(*exam_id_) + " (" +
-                           std::to_string(exam.measurements.size()) + ")");
+    say("exam saved:",
+        std::to_string(*exam_id_) + " (" + std::to_string(exam.measurements.size()) + ")");
     return true;
   } catch (const std::exception& e) {
     say("store error:", e.what());
+    return false;
+  }
+}
+
+std::string SubjectDesk::reportDir() const {
+  if (!report_dir.empty()) return report_dir;
+  const char* xdg = std::getenv("XDG_DATA_HOME");
+  const char* home = std::getenv("HOME");
+  const std::filesystem::path base = xdg && *xdg ? std::filesystem::path(xdg)
+                                     : home      ? std::filesystem::path(home) / ".local/share"
+                                                 : std::filesystem::temp_directory_path();
+  return (base / "romscope" / "reports").string();
+}
+
+bool SubjectDesk::writeReport(bool chinese) {
+  if (!exam_id_ || !open()) {
+    say("save the exam first", "");
+    return false;
+  }
+  try {
+    report::ReportRequest request;
+    request.exam_ids = {*exam_id_};
+    request.lang = chinese ? report::Lang::Zh : report::Lang::En;
+    request.settings = report::loadReportSettings("");
+    request.software_version = ROMSCOPE_VERSION_STRING;
+    const report::ReportInput input = report::assembleReport(*store_, request);
+    const std::filesystem::path dir = reportDir();
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path path = dir / report::defaultReportName(request.exam_ids);
+    report::writeExamReport(input, path.string());
+    last_report_ = path.string();
+    say("report written:", last_report_);
+    return true;
+  } catch (const std::exception& e) {
+    say("report failed:", e.what());
     return false;
   }
 }

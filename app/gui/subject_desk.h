@@ -41,6 +41,12 @@ class SubjectDesk {
   // Saves the session's trials as the exam (a new one, or the one saved before updated).
   bool save(const ExamSession& session, const SourceIdentity& device, const std::string& examiner);
   void newExam();  // the next save starts a new exam
+  // The saved exam as a PDF report (render/report, as `romscope report`), in the reports folder
+  // ($XDG_DATA_HOME/romscope/reports, or reportDir()) as exam-ID.pdf; the path in message().
+  bool writeReport(bool chinese);
+  std::string reportDir() const;
+  std::string report_dir;  // empty: the default above
+  const std::string& lastReport() const { return last_report_; }
 
   // The subject's best ROM per direction and session for joint/side (cached until refresh).
   const std::vector<HistoryPoint>& history(Joint joint, Side side, bool refresh = false);
@@ -54,6 +60,7 @@ class SubjectDesk {
   std::optional<std::int64_t> exam_id_;
   std::optional<Side> exam_side_;
   std::string exam_started_at_;
+  std::string last_report_;
   std::vector<HistoryPoint> history_;
   std::optional<std::pair<Joint, Side>> history_key_;
 };

@@ -1,5 +1,6 @@
 // The Subject panel's model: a subject created in the store, the session's trials saved as an
-// exam, the other side added to the same exam, and the subject's history read back.
+// exam, the other side added to the same exam, the subject's history read back, and the exam's
+// PDF report written.
 #include "app/gui/subject_desk.h"
 
 #include <filesystem>
@@ -9,6 +10,7 @@
 
 #include "app/gui/exam_session.h"
 #include "app/gui/scripted_exam.h"
+#include "render/report/exam_report.h"
 
 using namespace romscope;
 using namespace romscope::app;
@@ -84,6 +86,18 @@ TEST_CASE("the Subject panel saves both sides of a bilateral exam and reads the 
   const auto& history = desk.history(Joint::Elbow, Side::Left, true);
   REQUIRE_FALSE(history.empty());
   CHECK(history.front().exam == id);
+
+  // the Report button: the saved exam as a PDF in the reports folder, stamped with its ID
+  desk.report_dir = (std::filesystem::path(db).parent_path() / "reports").string();
+  REQUIRE_MESSAGE(desk.writeReport(true), desk.message());
+  CHECK(desk.lastReport() == desk.report_dir + "/exam-" + std::to_string(id) + ".pdf");
+  const auto stamp = report::readStamp(desk.lastReport());
+  REQUIRE(stamp);
+  CHECK(stamp->exam_ids == std::vector<std::int64_t>{id});
+  CHECK(stamp->data_sha256 == reportDataDigest({*exam}));
+  CHECK(desk.message().find(desk.lastReport()) != std::string::npos);
+
   desk.newExam();
   CHECK_FALSE(desk.examId());
+  CHECK_FALSE(desk.writeReport(false));  // nothing saved in this exam yet
 }
