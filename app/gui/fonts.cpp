@@ -35,8 +35,10 @@ void loadUiFonts(UiFonts* out, float scale) {
   }
   if (!fonts.text) fonts.text = io.Fonts->AddFontDefault();
   if (cjk) {
-    // only the glyphs the translations and the joint catalogue use: a small atlas, fast to build
+    // the glyphs the translations and the joint catalogue use, and the ~3500 common hanzi that
+    // subjects' and examiners' names are written in
     ImFontGlyphRangesBuilder builder;
+    builder.AddRanges(io.Fonts->GetGlyphRangesChineseSimplifiedCommon());
     for (const auto& [en, zh] : translationTable())
       builder.AddText(zh.data(), zh.data() + zh.size());
     for (Joint j : allJoints())
@@ -53,7 +55,8 @@ void loadUiFonts(UiFonts* out, float scale) {
     fonts.message =
         "no CJK font found (apt-get install fonts-wqy-microhei): 简体中文 text shows as boxes";
   if (latin) {
-    static const ImWchar number_ranges[] = {0x0020, 0x007F, 0x00B0, 0x00B1, 0x2212, 0x2212, 0};
+    static const ImWchar number_ranges[] = {0x0020, 0x007F, 0x00B0, 0x00B1, 0x2014,
+                                            0x2014, 0x2212, 0x2212, 0};  // — for "no reading"
     fonts.large = io.Fonts->AddFontFromFileTTF(latin, 34.0f * scale, nullptr, number_ranges);
   } else {
     if (!fonts.message.empty()) fonts.message += "; ";
