@@ -83,13 +83,14 @@ std::pair<MarkerSetCarrier, std::optional<MarkerSetCarrier>> chooseCarriers(
         "--distal is required (or --joint with a marker set whose carriers name "
         "their segments, or --calibration)");
   const auto seg = [&](const std::string& name) {
-    const auto segment = parseSegment(name).value();
-    const auto side = segmentIsBilateral(segment) ? std::optional(a.preset->side) : std::nullopt;
-    const MarkerSetCarrier* c = set->forSegment(segment, side);
-    if (!c)
-      throw InputError(*o.carriers_path, "no carrier on the " +
-                                             (side ? std::string(sideName(*side)) + " " : "") +
-                                             name + " for the " + a.preset->name);
+    const MarkerSetCarrier* c = set->forJointSegment(name, a.preset->side);
+    if (!c) {
+      const bool bilateral = segmentIsBilateral(parseSegment(name).value());
+      throw InputError(*o.carriers_path,
+                       "no carrier on the " +
+                           (bilateral ? std::string(sideName(a.preset->side)) + " " : "") + name +
+                           " for the " + a.preset->name);
+    }
     return *c;
   };
   std::optional<MarkerSetCarrier> prox;

@@ -164,8 +164,9 @@ struct GuiOptions {
   std::string calibration_path;  // CAL.json: anatomical angles from the start
   std::string zero = "anatomical";
   bool examiner_calibrates = false;  // the built-in emulator's examiner calibrates first
-  std::string db;       // the store (SubjectDesk); empty: $ROMSCOPE_DB or the default file
-  std::string subject;  // opens the Subject panel on this subject
+  std::string db;             // the store (SubjectDesk); empty: $ROMSCOPE_DB or the default file
+  std::string subject;        // opens the Subject panel on this subject
+  std::string carriers_path;  // carriers JSON or marker set: the carriers the subject wears
 };
 int runGui(const GuiOptions& options);
 

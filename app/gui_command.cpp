@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@
 #include "app/gui/humanoid_view.h"
 #include "app/gui/window.h"
 #include "core/calibration/calibration_file.h"
+#include "core/io/carrier_json.h"
+#include "core/io/input_error.h"
+#include "core/io/marker_set.h"
 #include "render/gl/gl_context.h"
 
 namespace romscope::app {
@@ -57,6 +61,35 @@ int terminalFallback(const std::string& why, const GuiOptions& o) {
                  "romscope: the examiner's calibration session runs in the visualiser; here the "
                  "emulator's carriers are strapped on along the anatomy\n");
   return runMeasure(m);
+}
+
+// --carriers / --markerset: the carriers the subject wears; a marker set's segment and side pick
+// the joint's proximal and distal ones, else the first two as the Exam panel's Load does.
+void chooseCarriers(const std::string& path, Joint joint, Side side, AppOptions* a) {
+  std::vector<CarrierDefinition> defs = loadCarriersJson(path);
+  if (defs.size() < 2)
+    throw InputError(path,
+                     "needs two carriers for a joint (it has " + std::to_string(defs.size()) + ")");
+  if (defs.size() > static_cast<std::size_t>(kMaxCarriers))
+    throw InputError(path, std::to_string(defs.size()) + " carriers; at most " +
+                               std::to_string(kMaxCarriers) + " can be labeled at once");
+  const MarkerSet set = loadMarkerSet(path);
+  const JointPreset preset = jointPreset(joint, side);
+  const auto indexOf = [&](const std::string& segment_name) -> std::optional<int> {
+    const MarkerSetCarrier* c = set.forJointSegment(segment_name, side);
+    if (!c) return std::nullopt;
+    for (std::size_t k = 0; k < defs.size(); ++k)
+      if (defs[k].name == c->def.name) return static_cast<int>(k);
+    return std::nullopt;
+  };
+  const auto proximal = indexOf(preset.proximal_segment);
+  const auto distal = indexOf(preset.distal_segment);
+  a->proximal = proximal.value_or(0);
+  a->distal = distal.value_or(proximal.value_or(0) == 1 ? 0 : 1);
+  if (a->proximal == a->distal)
+    throw InputError(path, "the " + preset.name + "'s proximal and distal carriers are the same");
+  a->carriers = std::move(defs);
+  a->carriers_path = path;
 }
 
 }  // namespace
@@ -105,6 +138,14 @@ int runGui(const GuiOptions& o) {
                  "romscope: --examiner-calibrates makes its own calibration; leave out "
                  "--calibration\n");
     return kExitUsage;
+  }
+  if (!o.carriers_path.empty()) {
+    try {
+      chooseCarriers(o.carriers_path, *joint, *side, &a);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "romscope: %s\n", e.what());
+      return kExitData;
+    }
   }
   if (!o.calibration_path.empty()) {
     try {

@@ -7,8 +7,8 @@
 
 #include "app/commands.h"
 #include "app/grade_cli.h"
-#include "app/report_cli.h"
 #include "app/records_cli.h"
+#include "app/report_cli.h"
 #include "app/sim_command.h"
 
 namespace {
@@ -41,6 +41,9 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"anatomical", "static"}));
   cli.add_option("--db", gui.db, "The subject/exam store (SQLite file or postgresql://…)");
   cli.add_option("--subject", gui.subject, "Open the Subject panel on this subject");
+  cli.add_option("--carriers,--markerset", gui.carriers_path,
+                 "Carriers JSON or marker set: the carriers on the subject (a marker set's "
+                 "segment and side pick the joint's proximal and distal carriers)");
   cli.add_option("--lang", gui.language, "Interface language: en (default) or zh (简体中文)")
       ->check(CLI::IsMember({"en", "zh"}));
 

@@ -70,6 +70,13 @@ App::App(AppOptions options) : options_(std::move(options)) {
   settings.calibration = options_.calibration;
   settings.calibration_path = options_.calibration_path;
   settings.anatomical_zero = options_.anatomical_zero;
+  if (!options_.carriers.empty()) {
+    settings.carriers = options_.carriers;
+    settings.proximal = options_.proximal;
+    settings.distal = options_.distal;
+    std::snprintf(panels_.carriers_path.data(), panels_.carriers_path.size(), "%s",
+                  options_.carriers_path.c_str());
+  }
   std::snprintf(panels_.calibration_path.data(), panels_.calibration_path.size(), "%s",
                 options_.calibration_path.c_str());
   panels_.show_calibration = options_.calibration != nullptr;
@@ -103,6 +110,10 @@ App::App(AppOptions options) : options_(std::move(options)) {
     if (session_.calibrated()) {  // the subject wears the calibrated carriers
       exam.proximal = session_.settings().carriers[0];
       exam.distal = session_.settings().carriers[1];
+    } else if (!options_.carriers.empty()) {  // or those given on the command line
+      const auto& c = session_.settings().carriers;
+      exam.proximal = c[static_cast<std::size_t>(session_.settings().proximal)];
+      exam.distal = c[static_cast<std::size_t>(session_.settings().distal)];
     }
     scripted_.emplace(exam);
   } else {

@@ -44,6 +44,10 @@ struct AppOptions {
   bool examiner_calibrates = false;
   std::string db;       // the subject/exam store (--db)
   std::string subject;  // the Subject panel opens on this subject (--subject)
+  // --carriers / --markerset: the carriers on the subject, the joint's two among them
+  std::vector<CarrierDefinition> carriers;
+  int proximal = 0, distal = 1;
+  std::string carriers_path;
 };
 inline constexpr double kExaminerMisalignDeg = 25.0;  // as `romscope sim`
 

@@ -220,6 +220,14 @@ const MarkerSetCarrier* MarkerSet::forSegment(Segment segment, std::optional<Sid
   return nullptr;
 }
 
+const MarkerSetCarrier* MarkerSet::forJointSegment(std::string_view segment_name,
+                                                   Side joint_side) const {
+  const auto segment = parseSegment(segment_name);
+  if (!segment) return nullptr;
+  return forSegment(*segment,
+                    segmentIsBilateral(*segment) ? std::optional(joint_side) : std::nullopt);
+}
+
 MarkerSet parseMarkerSetJson(std::string_view text, const std::string& source) {
   const nlohmann::json root = json_text::parse(text, source);
   if (!root.is_object())

@@ -38,6 +38,9 @@ struct MarkerSet {
   const MarkerSetCarrier* find(std::string_view name) const;
   // The carrier strapped to a segment (and side, for a bilateral one); nullptr when none.
   const MarkerSetCarrier* forSegment(Segment segment, std::optional<Side> side) const;
+  // The same for a joint preset's segment name ("humerus") on the joint's side: how analyze and
+  // the visualiser pick a joint's proximal and distal carriers.
+  const MarkerSetCarrier* forJointSegment(std::string_view segment_name, Side joint_side) const;
 };
 
 // Throws InputError naming the source for everything parseCarriersJson refuses, plus: labels that

@@ -115,6 +115,30 @@ TEST_CASE("romscope --screenshot writes the PNG and exits 0") {
   CHECK(bad.err.find("--size") != std::string::npos);
 }
 
+TEST_CASE("romscope --markerset: the subject wears the set's carriers, picked by segment") {
+  // forearm listed first: the elbow's proximal (humerus) and distal (forearm) come by segment
+  const auto set = test::scratchDir() / "arm_set.json";
+  test::spit(set, R"({"carriers": [
+    {"name": "fore", "segment": "forearm", "side": "right",
+     "markers_mm": [[0, 0, 0], [80, 0, 0], [20, 60, 0], [50, 20, 35]]},
+    {"name": "upper", "segment": "humerus", "side": "right",
+     "markers_mm": [[0, 0, 0], [0, 70, 0], [-40, 20, 30], [30, 40, 10]]}]})");
+  const auto png = test::scratchDir() / "markerset.png";
+  const test::Result r = test::runRomscope(
+      "--screenshot " + png.string() + " --frames 60 --size 640x400 --markerset " + set.string());
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(std::filesystem::exists(png));
+  const auto one = test::scratchDir() / "one_carrier.json";
+  test::spit(one, R"({"carriers": [{"name": "a", "markers_mm": [[0,0,0],[50,0,0],[0,40,0]]}]})");
+  const test::Result single = test::runRomscope("--screenshot x.png --carriers " + one.string());
+  CHECK(single.code == 1);
+  CHECK(single.err.find("needs two carriers") != std::string::npos);
+  const test::Result missing = test::runRomscope("--screenshot x.png --carriers /nonexistent.json");
+  CHECK(missing.code == 1);
+  CHECK(missing.err.find("/nonexistent.json") != std::string::npos);
+}
+
 TEST_CASE("romscope bench render prints the figures as JSON") {
   const test::Result r = test::runRomscope("bench render --frames 30 --size 640x400 --json");
   INFO(r.err);

@@ -112,6 +112,12 @@ TEST_CASE("labels, segment, side and landmarks are read") {
   CHECK(set.forSegment(Segment::Femur, Side::Left) == nullptr);
   CHECK(set.forSegment(Segment::Pelvis, std::nullopt) == &set.carriers[1]);
   CHECK(set.forSegment(Segment::Tibia, Side::Left) == &set.carriers[2]);
+  // by a preset's segment name on the joint's side; a midline segment ignores the side
+  CHECK(set.forJointSegment("femur", Side::Right) == &set.carriers[0]);
+  CHECK(set.forJointSegment("femur", Side::Left) == nullptr);
+  CHECK(set.forJointSegment("pelvis", Side::Left) == &set.carriers[1]);
+  CHECK(set.forJointSegment("tibia", Side::Left) == &set.carriers[2]);
+  CHECK(set.forJointSegment("wing", Side::Left) == nullptr);
   // the carriers reader refuses a carrier without a layout, by name
   const std::string e = errorOf([] {
     parseCarriersJson(R"({"carriers": [{"name": "thigh_r", "labels": ["a", "b", "c"]}]})",
