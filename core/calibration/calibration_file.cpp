@@ -161,11 +161,13 @@ Calibration parseCalibrationRoot(const json& root, const std::string& source) {
     throw InputError(source,
                      "is not a romscope calibration (no \"format\": \"romscope-calibration\")");
   Calibration c;
-  c.version = static_cast<int>(r.num(root, "version", "the file"));
-  if (c.version < 1 || c.version > kCalibrationVersion)
-    throw InputError(source, "is calibration version " + std::to_string(c.version) +
+  // compared before the cast to int: a version like 1e10 does not fit one
+  const double version = r.num(root, "version", "the file");
+  if (!(version >= 1 && version < kCalibrationVersion + 1))
+    throw InputError(source, "is calibration version " + json_text::describe(root.at("version")) +
                                  "; this romscope reads versions 1 to " +
                                  std::to_string(kCalibrationVersion));
+  c.version = static_cast<int>(version);
   c.software = root.value("software", "");
   c.created_utc = root.value("created_utc", "");
   c.marker_set =

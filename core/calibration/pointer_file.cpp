@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -62,7 +63,11 @@ PointerDefinition parsePointerJson(std::string_view text, const std::string& sou
     r.rms_mm = number("rms_mm");
     r.max_mm = number("max_mm");
     r.rotation_deg = number("rotation_deg");
-    r.frames = static_cast<int>(number("frames"));
+    const double frames = number("frames");
+    if (!(frames >= 0 && frames <= std::numeric_limits<int>::max()))  // before the cast to int
+      throw InputError(source, "\"pivot\" \"frames\" must be a frame count, not " +
+                                   json_text::describe(v["frames"]));
+    r.frames = static_cast<int>(frames);
     if (v.contains("created_utc") && v["created_utc"].is_string())
       r.created_utc = v["created_utc"].get<std::string>();
     if (v.contains("software") && v["software"].is_string())

@@ -152,14 +152,18 @@ Recording readRecording(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "cannot be opened");
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+  return parseRecording(bytes, path.string());
+}
+
+Recording parseRecording(std::span<const std::uint8_t> bytes, const std::string& source) {
   if (bytes.size() < 12 || std::memcmp(bytes.data(), kMagic, 8) != 0)
-    throw InputError(path.string(), "is not a romscope recording (no RSREC001 header)");
+    throw InputError(source, "is not a romscope recording (no RSREC001 header)");
   const std::uint8_t* p = bytes.data() + 8;
   const std::uint8_t* end = bytes.data() + bytes.size();
   std::uint32_t header_len = 0;
   get(p, end, &header_len);
   if (header_len > static_cast<std::size_t>(end - p))
-    throw InputError(path.string(), "is truncated inside its header");
+    throw InputError(source, "is truncated inside its header");
   Recording rec;
   try {
     const auto j = nlohmann::json::parse(p, p + header_len);
@@ -168,7 +172,7 @@ Recording readRecording(const std::filesystem::path& path) {
     rec.header.rate_hz = j.value("rate_hz", 60.0);
     rec.header.started_utc = j.value("started_utc", "");
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string(), std::string("has a malformed header: ") + e.what());
+    throw InputError(source, std::string("has a malformed header: ") + e.what());
   }
   p += header_len;
   // the next record marker at or after q (end when there is none)

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -51,5 +52,7 @@ struct Recording {
 
 // Throws InputError naming the file when it is not a romscope recording or cannot be read.
 Recording readRecording(const std::filesystem::path& path);
+// The same from the file's bytes in memory; source names it in errors (InputError).
+Recording parseRecording(std::span<const std::uint8_t> bytes, const std::string& source);
 
 }  // namespace romscope

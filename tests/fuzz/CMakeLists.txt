@@ -12,7 +12,7 @@ set(ndi_dir ${PROJECT_SOURCE_DIR}/core/ndi)
 add_executable(romscope_fuzz_replies
   fuzz_replies.cpp
   ${ndi_dir}/crc.cpp ${ndi_dir}/codec_command.cpp ${ndi_dir}/codec_framer.cpp
-  ${ndi_dir}/codec_replies.cpp ${ndi_dir}/codec_tracking.cpp)
+  ${ndi_dir}/codec_replies.cpp ${ndi_dir}/codec_tracking.cpp ${ndi_dir}/codec_bx.cpp)
 target_include_directories(romscope_fuzz_replies PRIVATE ${PROJECT_SOURCE_DIR})
 # tracker_frame.h includes carrier.h, which includes Eigen (header only, nothing compiled)
 target_link_libraries(romscope_fuzz_replies PRIVATE Eigen3::Eigen)
@@ -49,3 +49,39 @@ add_test(NAME fuzz_c3d_short
                  -print_final_stats=1 ${fuzz_c3d_work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus_c3d
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(fuzz_c3d_short PROPERTIES TIMEOUT 120 LABELS fuzz)
+
+# --- the file parsers ------------------------------------------------------------------------
+# TRC, carriers / marker sets, calibration and pointer files, recordings and .rom tool
+# definitions. The parser sources they share are compiled once, with the fuzzer's coverage and
+# the sanitizers, into romscope_fuzz_parsers; each target adds its own LLVMFuzzerTestOneInput.
+# `ctest -R fuzz_` runs each 8 s on its seed corpus tests/fuzz/corpus_<name> (valid files).
+set(cal_dir ${PROJECT_SOURCE_DIR}/core/calibration)
+set(core_dir ${PROJECT_SOURCE_DIR}/core)
+add_library(romscope_fuzz_parsers OBJECT
+  ${io_dir}/trc_read.cpp ${io_dir}/trc_write.cpp ${io_dir}/json_text.cpp ${io_dir}/marker_set.cpp
+  ${io_dir}/carrier_json.cpp ${io_dir}/recording.cpp ${io_dir}/utc_time.cpp
+  ${cal_dir}/calibration_file.cpp ${cal_dir}/pointer_file.cpp ${ndi_dir}/rom_file.cpp
+  ${core_dir}/tracking/carrier.cpp ${core_dir}/joints/segment.cpp ${core_dir}/joints/landmark.cpp
+  ${core_dir}/joints/catalogue.cpp ${core_dir}/geometry/euler.cpp)
+target_include_directories(romscope_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(romscope_fuzz_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_options(romscope_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+romscope_warnings(romscope_fuzz_parsers)
+
+foreach(name trc carriers calibration recording rom)
+  add_executable(romscope_fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(romscope_fuzz_${name} PRIVATE romscope_fuzz_parsers)
+  target_compile_options(romscope_fuzz_${name} PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
+  target_link_options(romscope_fuzz_${name} PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
+  romscope_warnings(romscope_fuzz_${name})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name}_work)
+  add_test(NAME fuzz_${name}_short
+           COMMAND romscope_fuzz_${name} -max_total_time=8 -timeout=10 -rss_limit_mb=2048
+                   -malloc_limit_mb=1024 -max_len=65536
+                   -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- -print_final_stats=1
+                   ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name}_work
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus_${name}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(fuzz_${name}_short PROPERTIES TIMEOUT 120 LABELS fuzz)
+endforeach()

@@ -230,6 +230,16 @@ TEST_CASE("refused: a newer version (and a version below 1)") {
   CHECK(contains(parseError(j), "\"version\" must be a finite number"));
 }
 
+TEST_CASE("refused: a version too large for an int (found by fuzz_calibration: UB in the cast)") {
+  json j = sampleJson();
+  j["version"] = 1e10;
+  CHECK(contains(parseError(j), "is calibration version 10000000000.0;"));
+  j["version"] = -3e9;
+  CHECK(contains(parseError(j), "is calibration version -3000000000.0;"));
+  j["version"] = 1.5;  // as before: read as version 1
+  CHECK(parseCalibrationJson(j.dump(), "CAL.json").version == 1);
+}
+
 TEST_CASE("refused: missing fields, each named with where it was expected") {
   const auto without = [](const std::function<void(json&)>& edit) {
     json j = sampleJson();

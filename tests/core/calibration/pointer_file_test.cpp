@@ -74,3 +74,13 @@ TEST_CASE("pointer JSON errors name the file and what is wrong") {
     CHECK(std::string(e.what()).find("/nonexistent/probe.json") != std::string::npos);
   }
 }
+
+TEST_CASE(
+    "pointer JSON: a pivot frame count that is no int is refused (found by fuzz_calibration)") {
+  const std::string head =
+      R"({"markers_mm": [[0,0,0],[50,0,0],[0,40,0]], "pivot": {"rms_mm": 0.1, "max_mm": 0.2,
+          "rotation_deg": 40, "frames": )";
+  CHECK(errorOf(head + "1e10}}").find("\"frames\" must be a frame count") != std::string::npos);
+  CHECK(errorOf(head + "-1}}").find("\"frames\" must be a frame count") != std::string::npos);
+  CHECK(parsePointerJson(head + "2147483647}}", "probe.json").pivot->frames == 2147483647);
+}

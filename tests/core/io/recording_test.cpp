@@ -143,3 +143,23 @@ TEST_CASE("not a recording, missing file, cut header: one clear error naming the
           RecordingWriter w("/nonexistent/x.rsrec", {});
         }).find("/nonexistent/x.rsrec") != std::string::npos);
 }
+
+TEST_CASE("parseRecording reads a file's bytes in memory as readRecording reads the file") {
+  const fs::path p = temp("memory.rsrec");
+  {
+    RecordingWriter w(p, {"sim", "024.002", 20, "2026-12-13T09:00:00Z"});
+    for (std::uint32_t n = 1; n <= 20; ++n) w.append(makeFrame(n));
+  }
+  auto b = bytesOf(p);
+  b.resize(b.size() - 3);
+  const std::vector<std::uint8_t> bytes(b.begin(), b.end());
+  const Recording r = parseRecording(bytes, "in memory");
+  CHECK(r.header.firmware == "024.002");
+  CHECK(r.header.rate_hz == 20);
+  CHECK(r.truncated);
+  REQUIRE(r.frames.size() == 19);
+  for (std::uint32_t n = 1; n <= 19; ++n) CHECK(same(r.frames[n - 1], makeFrame(n)));
+  CHECK(test::errorOf([&] {
+          parseRecording(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + 11), "cut");
+        }) == "cut: is not a romscope recording (no RSREC001 header)");
+}
