@@ -280,11 +280,14 @@ int run(int argc, char** argv) {
       cli.add_subcommand("sim", "The built-in Polaris emulator on a pseudo-terminal or TCP");
   auto* pty = simulator->add_flag("--pty", si.pty,
                                   "Serve on a pseudo-terminal (its path is the first output line)");
-  auto* tcp = simulator
-                  ->add_option("--tcp", si.tcp,
-                               "Serve on TCP HOST:PORT (default 127.0.0.1:8765; port 0 picks one)")
-                  ->expected(0, 1)
-                  ->default_str("127.0.0.1:8765");
+  auto* tcp =
+      simulator
+          ->add_option("--tcp", si.tcp,
+                       "Serve on TCP HOST:PORT (default 127.0.0.1:8765, loopback only: name "
+                       "0.0.0.0:PORT or an interface's address to serve the network; port "
+                       "0 picks one)")
+          ->expected(0, 1)
+          ->default_str("127.0.0.1:8765");
   pty->excludes(tcp);
   simulator->add_option("--joint", si.joint, "Joint the subject exercises (default elbow)");
   simulator->add_option("--side", si.side, "left or right (default right)");
