@@ -21,6 +21,7 @@
 #include "app/commands.h"
 #include "app/device_source.h"
 #include "app/measure_exam.h"
+#include "core/acquisition/recording_source.h"
 #include "core/calibration/calibration_error.h"
 #include "core/exam/exam_run.h"
 #include "core/io/carrier_json.h"
@@ -357,7 +358,7 @@ int measure(const MeasureOptions& o) {
         started_at = utcNowIso8601();
         if (!record_path.empty())
           recorder = std::make_unique<RecordingWriter>(
-              record_path, RecordingHeader{device.description, identity.firmware, 60, ""});
+              record_path, recordingHeaderFor(device.description, identity));
         if (run.phase() == ExamPhase::NeedsNeutral) {
           run.captureNeutral();
         } else {

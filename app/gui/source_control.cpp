@@ -192,9 +192,9 @@ int SourceControl::drain(ExamSession* session, double dt_s) {
 }
 
 void SourceControl::startRecording(const std::string& path) {
-  recorder_ = std::make_unique<RecordingWriter>(
-      path,
-      RecordingHeader{status_.description, "", status_.rate_hz > 0 ? status_.rate_hz : 60, ""});
+  SourceIdentity id = status_.identity;
+  if (status_.rate_hz > 0) id.rate_hz = status_.rate_hz;  // the rate measured here
+  recorder_ = std::make_unique<RecordingWriter>(path, recordingHeaderFor(status_.description, id));
   recording_path_ = path;
   note("recording to " + path);
 }

@@ -13,6 +13,7 @@
 #include "app/device_source.h"
 #include "app/gui/exam_session.h"
 #include "core/acquisition/acquisition.h"
+#include "core/acquisition/recording_source.h"
 #include "core/io/recording.h"
 
 namespace romscope::app {

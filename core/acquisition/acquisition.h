@@ -27,6 +27,8 @@ struct SourceIdentity {
   std::string model;
   std::string serial;
   std::string firmware;
+  double rate_hz =
+      0;  // the frame rate the source runs at (the rate set on the tracker); 0: unknown
 };
 
 // What the producer reads frames from: a tracker session, a replayed recording, a test source.

@@ -27,8 +27,20 @@ bool RecordingSource::poll(TrackerFrame* frame) {
   return true;
 }
 
+RecordingHeader recordingHeaderFor(const std::string& description, const SourceIdentity& id) {
+  RecordingHeader h;
+  h.device = description;
+  if (!id.model.empty()) h.device += " (" + id.model;
+  if (!id.serial.empty()) h.device += (id.model.empty() ? " (S/N " : ", S/N ") + id.serial;
+  if (!id.model.empty() || !id.serial.empty()) h.device += ")";
+  h.firmware = id.firmware;
+  h.rate_hz = id.rate_hz > 0 ? id.rate_hz : 60;
+  return h;
+}
+
 SourceIdentity RecordingSource::identity() const {
-  return {"recording of " + recording_.header.device, "", recording_.header.firmware};
+  return {"recording of " + recording_.header.device, "", recording_.header.firmware,
+          recording_.header.rate_hz};
 }
 
 void RecordingSource::sourceCounters(std::uint64_t* crc, std::uint64_t* timeouts,

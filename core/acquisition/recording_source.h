@@ -9,6 +9,10 @@
 
 namespace romscope {
 
+// A recording's header for frames from a source: the device as VER named it (model, serial
+// number), its firmware and the rate the tracker was set to (60 where unknown).
+RecordingHeader recordingHeaderFor(const std::string& description, const SourceIdentity& id);
+
 class RecordingSource : public FrameSource {
  public:
   RecordingSource(std::filesystem::path path, double speed);  // speed 1 = real time, 0 = fast

@@ -32,7 +32,7 @@ std::string SessionSource::describe() const {
 
 SourceIdentity SessionSource::identity() const {
   const ndi::VersionInfo& v = session_.version();
-  return {v.firmware, v.serial, v.freeze_tag};
+  return {v.firmware, v.serial, v.freeze_tag, 1.0 / period_s_};
 }
 
 void SessionSource::sourceCounters(std::uint64_t* crc, std::uint64_t* timeouts,

@@ -227,6 +227,10 @@ TEST_CASE("measure killed with SIGKILL: the angle rows and the recording reach t
   const romscope::Recording recording =
       romscope::readRecording(rec);  // opens whole up to its last flushed frame
   CHECK(recording.frames.size() > 60);
+  // the header names the device as VER did, and the rate set on it
+  CHECK(recording.header.device.find("S/N P6-") != std::string::npos);
+  CHECK(recording.header.firmware.find("Polaris") != std::string::npos);
+  CHECK(recording.header.rate_hz == 60);
 }
 
 TEST_CASE("measure: the angle file failing mid-run still saves the exam, and exits 1") {

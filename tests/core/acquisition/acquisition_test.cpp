@@ -9,6 +9,8 @@
 
 #include <doctest/doctest.h>
 
+#include "core/acquisition/recording_source.h"
+
 using namespace romscope;
 using namespace std::chrono_literals;
 
@@ -175,4 +177,17 @@ TEST_CASE("a device that cannot be opened is retried until stop, which joins pro
   REQUIRE(acq.pollEvent(&e));
   CHECK(e.kind == AcquisitionEvent::Kind::Error);
   CHECK(e.text == "no device");
+}
+
+TEST_CASE("a recording's header names the device as VER did and the rate set on it") {
+  const RecordingHeader h = recordingHeaderFor(
+      "/dev/ttyUSB0 at 115200 baud",
+      {"Polaris Spectra Control Firmware", "P6-01234", "Polaris Spectra Rev 007.000", 20});
+  CHECK(h.device == "/dev/ttyUSB0 at 115200 baud (Polaris Spectra Control Firmware, S/N P6-01234)");
+  CHECK(h.firmware == "Polaris Spectra Rev 007.000");
+  CHECK(h.rate_hz == 20);
+  const RecordingHeader unknown = recordingHeaderFor("a test source", {});
+  CHECK(unknown.device == "a test source");
+  CHECK(unknown.rate_hz == 60);
+  CHECK(recordingHeaderFor("x", {"", "S1", "", 0}).device == "x (S/N S1)");
 }
