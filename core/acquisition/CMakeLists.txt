@@ -1,3 +1,3 @@
-romscope_library(
-    acquisition SOURCES acquisition.cpp session_source.cpp recording_source.cpp DEPS
-        romscope::ndi romscope::io readerwriterqueue::readerwriterqueue Threads::Threads)
+romscope_library(acquisition
+  SOURCES acquisition.cpp session_source.cpp recording_source.cpp
+  DEPS romscope::ndi romscope::io readerwriterqueue::readerwriterqueue Threads::Threads)
