@@ -102,6 +102,9 @@ bool AcquisitionThread::waitFor(double seconds) {
   return !stop_.load(std::memory_order_acquire);
 }
 
+// frames a link must deliver (a second at 60 Hz) before a loss restarts the backoff
+constexpr std::uint64_t kHealthyLinkFrames = 60;
+
 void AcquisitionThread::run() {
   double backoff = options_.reconnect_initial_s;
   std::uint64_t crc_base = 0, timeout_base = 0, resync_base = 0;  // counters of earlier links
@@ -122,7 +125,7 @@ void AcquisitionThread::run() {
     }
     if (!first) reconnects_.fetch_add(1, std::memory_order_relaxed);
     first = false;
-    backoff = options_.reconnect_initial_s;
+    const std::uint64_t frames_at_connect = frames_.load(std::memory_order_relaxed);
     state_.store(AcquisitionState::Tracking);
     publish(AcquisitionEvent::Kind::Connected, source->describe(), source->identity());
     try {
@@ -165,14 +168,18 @@ void AcquisitionThread::run() {
       publish(AcquisitionEvent::Kind::Lost, e.what());
       state_.store(AcquisitionState::Lost);
       if (!options_.reconnect) {
-        state_.store(AcquisitionState::Finished);
         publish(AcquisitionEvent::Kind::Finished, "link lost");
-        running_.store(false, std::memory_order_release);
-        return;
+        break;
       }
+      // a link that delivered a second of frames starts the backoff over; one that dies at once
+      // (a device that answers the setup and then fails) backs off further each time
+      const std::uint64_t delivered = frames_.load(std::memory_order_relaxed) - frames_at_connect;
+      if (delivered >= kHealthyLinkFrames) backoff = options_.reconnect_initial_s;
       if (!waitFor(backoff)) break;
+      backoff = std::min(backoff * 2, options_.reconnect_max_s);
     }
   }
+  // the one exit: running_ stays set until stop() has joined the thread
   state_.store(stop_.load() ? AcquisitionState::Stopped : AcquisitionState::Finished);
 }
 

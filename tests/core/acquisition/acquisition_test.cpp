@@ -191,3 +191,54 @@ TEST_CASE("a recording's header names the device as VER did and the rate set on 
   CHECK(unknown.rate_hz == 60);
   CHECK(recordingHeaderFor("x", {"", "S1", "", 0}).device == "x (S/N S1)");
 }
+
+TEST_CASE("a link that dies at once backs off further each time") {
+  std::atomic<int> opens{0};
+  AcquisitionOptions opt;
+  opt.reconnect_initial_s = 0.02;
+  opt.reconnect_max_s = 0.16;
+  AcquisitionThread acq(
+      [&] {
+        auto s = std::make_unique<TestSource>();
+        s->fail_after = 0;  // opens, then fails on its first frame
+        s->opens = &opens;
+        return s;
+      },
+      opt);
+  acq.start();
+  std::this_thread::sleep_for(600ms);
+  acq.stop();
+  // 0.02 + 0.04 + 0.08 + 0.16 + 0.16 … s: about 6 opens in 0.6 s; without the backoff, ~30
+  CHECK(opens.load() >= 3);
+  CHECK(opens.load() <= 10);
+  CHECK(acq.state() == AcquisitionState::Stopped);
+}
+
+TEST_CASE("a link lost without reconnecting ends in Finished; the thread runs until stop") {
+  AcquisitionOptions opt;
+  opt.reconnect = false;
+  std::atomic<int> opens{0};
+  AcquisitionThread acq(
+      [&] {
+        auto s = std::make_unique<TestSource>();
+        s->fail_after = 5;
+        s->opens = &opens;
+        return s;
+      },
+      opt);
+  acq.start();
+  const auto t0 = std::chrono::steady_clock::now();
+  while (acq.state() != AcquisitionState::Finished && std::chrono::steady_clock::now() - t0 < 5s)
+    std::this_thread::sleep_for(2ms);
+  CHECK(acq.state() == AcquisitionState::Finished);
+  CHECK(acq.running());  // until stop() joins it: a second start() is not a second thread
+  acq.start();
+  CHECK(opens.load() == 1);
+  acq.stop();
+  CHECK_FALSE(acq.running());
+  acq.start();  // after stop, a new thread and a new link
+  while (opens.load() < 2 && std::chrono::steady_clock::now() - t0 < 5s)
+    std::this_thread::sleep_for(2ms);
+  acq.stop();
+  CHECK(opens.load() == 2);
+}
