@@ -5,7 +5,7 @@ romscope_library(gui SOURCES
   panel_recording.cpp panel_teaching.cpp panel_calibration.cpp panel_calibration_live.cpp calibration_workflow.cpp scripted_exam.cpp source_control.cpp window.cpp
   subject_desk.cpp panel_subject.cpp panel_history.cpp
   ../device_source.cpp
-  DEPS romscope::core romscope::render romscope::report romscope::plot romscope::humanoid PkgConfig::IMGUI glfw
+  DEPS romscope::core romscope::render romscope::report romscope::plot romscope::humanoid PkgConfig::IMGUI PkgConfig::FONTCONFIG glfw
        OpenGL::GL)
 target_compile_definitions(romscope_gui PRIVATE
   ROMSCOPE_SOURCE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"

@@ -1,31 +1,60 @@
 #include "app/gui/fonts.h"
 
 #include <filesystem>
+#include <fontconfig/fontconfig.h>
 #include <imgui.h>
 #include <initializer_list>
+#include <string>
 
 #include "app/gui/i18n.h"
 #include "core/joints/catalogue.h"
 
 namespace romscope::app {
-namespace {
 
-const char* firstExisting(std::initializer_list<const char*> paths) {
+// The file of the first family fontconfig has, asked by name. fontconfig substitutes a family it
+// lacks with whatever is near, so a match of another family is not taken; then the Debian paths.
+std::string findFontFile(std::initializer_list<const char*> families,
+                         std::initializer_list<const char*> debian_paths) {
+  if (FcInit()) {
+    for (const char* family : families) {
+      FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(family));
+      if (!pattern) continue;
+      FcConfigSubstitute(nullptr, pattern, FcMatchPattern);
+      FcDefaultSubstitute(pattern);
+      FcResult result = FcResultNoMatch;
+      FcPattern* match = FcFontMatch(nullptr, pattern, &result);
+      std::string path;
+      bool same_family = false;  // a font has its family in several languages: any of them
+      FcChar8* name = nullptr;
+      for (int n = 0; match && FcPatternGetString(match, FC_FAMILY, n, &name) == FcResultMatch; ++n)
+        same_family =
+            same_family || FcStrCmpIgnoreCase(name, reinterpret_cast<const FcChar8*>(family)) == 0;
+      FcChar8* file = nullptr;
+      if (same_family && FcPatternGetString(match, FC_FILE, 0, &file) == FcResultMatch)
+        path = reinterpret_cast<const char*>(file);
+      if (match) FcPatternDestroy(match);
+      FcPatternDestroy(pattern);
+      if (!path.empty()) return path;
+    }
+  }
   std::error_code ec;
-  for (const char* p : paths)
+  for (const char* p : debian_paths)
     if (std::filesystem::is_regular_file(p, ec)) return p;
-  return nullptr;
+  return "";
 }
-
-}  // namespace
 
 void loadUiFonts(UiFonts* out, float scale) {
   ImGuiIO& io = ImGui::GetIO();
   UiFonts& fonts = *out;
-  const char* latin = firstExisting({"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"});
-  const char* cjk = firstExisting({"/usr/share/fonts/truetype/wqy/wqy-microhei.ttc",
-                                   "/usr/share/fonts/truetype/wqy/wqy-zenhei.ttc",
-                                   "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc"});
+  const std::string latin_file =
+      findFontFile({"DejaVu Sans"}, {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"});
+  const std::string cjk_file =
+      findFontFile({"WenQuanYi Micro Hei", "WenQuanYi Zen Hei", "Noto Sans CJK SC"},
+                   {"/usr/share/fonts/truetype/wqy/wqy-microhei.ttc",
+                    "/usr/share/fonts/truetype/wqy/wqy-zenhei.ttc",
+                    "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc"});
+  const char* latin = latin_file.empty() ? nullptr : latin_file.c_str();
+  const char* cjk = cjk_file.empty() ? nullptr : cjk_file.c_str();
   const float size = 15.0f * scale;
   if (latin) {
     // Latin, Greek (σ), arrows, math (± ≤ ≥ − °) and box glyphs the panels use

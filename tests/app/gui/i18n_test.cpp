@@ -9,6 +9,8 @@
 
 #include <doctest/doctest.h>
 
+#include "app/gui/fonts.h"
+
 using namespace romscope::app;
 
 TEST_CASE("every tr() text in app/gui has a translation") {
@@ -47,4 +49,15 @@ TEST_CASE("the translator switches at run time and falls back to English") {
   CHECK(std::string(tr("Capture neutral")) == "采集中立位");
   CHECK(std::string(tr("not a known text")) == "not a known text");
   CHECK(tr.window("Device", "###device") == "设备###device");
+}
+
+TEST_CASE("the UI fonts are found by family through fontconfig, a substitute is not taken") {
+  const std::string dejavu = findFontFile({"DejaVu Sans"}, {});
+  CHECK(dejavu.find("DejaVuSans") != std::string::npos);
+  const std::string cjk = findFontFile({"WenQuanYi Micro Hei"}, {});
+  CHECK(cjk.find("wqy-microhei") != std::string::npos);
+  // fontconfig would offer some other font for a family it lacks: none is taken, the path is
+  CHECK(findFontFile({"No Such Family 2026"}, {}).empty());
+  CHECK(findFontFile({"No Such Family 2026"}, {"/nonexistent.ttf", dejavu.c_str()}) == dejavu);
+  CHECK(findFontFile({"No Such Family 2026", "DejaVu Sans"}, {}) == dejavu);
 }
