@@ -11,6 +11,7 @@
 #include "app/angle_choice.h"
 #include "app/commands.h"
 #include "app/exam_text.h"
+#include "app/guarded.h"
 #include "core/exam/exam_json.h"
 #include "core/io/input_error.h"
 #include "core/io/utc_time.h"
@@ -136,19 +137,6 @@ int dbCommand(const DbOptions& o) {
               store->description().c_str(), store->schemaVersion(), r.audit_entries, r.checked_rows,
               r.ok ? "OK" : "FAILED");
   return r.ok ? kExitOk : kExitData;
-}
-
-template <typename Options>
-int guarded(const char* name, int (*body)(const Options&), const Options& o) {
-  try {
-    return body(o);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "romscope %s: %s\n", name, e.what());
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "romscope %s: %s\n", name, e.what());
-    return kExitData;
-  }
 }
 
 }  // namespace

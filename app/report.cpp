@@ -5,6 +5,7 @@
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
+#include "app/guarded.h"
 #include "core/io/input_error.h"
 #include "core/io/sha256.h"
 #include "core/records/store.h"
@@ -90,19 +91,6 @@ int verifyCommand(const VerifyOptions& o) {
   }
   std::printf("%s: %s\n", o.pdf.c_str(), ok ? "VERIFIED" : "DOES NOT MATCH");
   return ok ? kExitOk : kExitData;
-}
-
-template <typename Options>
-int guarded(const char* name, int (*body)(const Options&), const Options& o) {
-  try {
-    return body(o);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "romscope %s: %s\n", name, e.what());
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "romscope %s: %s\n", name, e.what());
-    return kExitData;
-  }
 }
 
 }  // namespace

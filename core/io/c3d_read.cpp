@@ -12,6 +12,7 @@
 #include "core/io/c3d.h"
 #include "core/io/c3d_format.h"
 #include "core/io/input_error.h"
+#include "core/io/json_text.h"
 
 namespace romscope {
 
@@ -267,25 +268,7 @@ TrcData parseC3d(std::string_view bytes, const std::string& source) {
 }
 
 TrcData readC3d(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(source, "cannot be read: it is a directory, not a C3D file");
-  }
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) {
-    const int err = errno;
-    throw InputError(
-        source, std::string("cannot be opened: ") + (err ? std::strerror(err) : "unknown error"));
-  }
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw InputError(source, "cannot be read: its size is unknown");
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.seekg(0);
-  if (size > 0 && !in.read(bytes.data(), size)) {
-    throw InputError(source, "cannot be read: the read stopped early");
-  }
-  return parseC3d(bytes, source);
+  return parseC3d(json_text::readFile(path, "a C3D file"), path.string());
 }
 
 }  // namespace romscope

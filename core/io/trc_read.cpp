@@ -13,6 +13,7 @@
 #include <unordered_set>
 
 #include "core/io/input_error.h"
+#include "core/io/json_text.h"
 #include "core/io/trc.h"
 
 namespace romscope {
@@ -413,25 +414,7 @@ TrcData parseTrc(std::string_view text, const std::string& source) {
 }
 
 TrcData readTrc(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(source, "cannot be read: it is a directory, not a TRC file");
-  }
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) {
-    const int err = errno;
-    throw InputError(
-        source, std::string("cannot be opened: ") + (err ? std::strerror(err) : "unknown error"));
-  }
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw InputError(source, "cannot be read: its size is unknown");
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.seekg(0);
-  if (size > 0 && !in.read(text.data(), size)) {
-    throw InputError(source, "cannot be read: the read stopped early");
-  }
-  return parseTrc(text, source);
+  return parseTrc(json_text::readFile(path, "a TRC file"), path.string());
 }
 
 }  // namespace romscope
