@@ -34,9 +34,8 @@ void row(Canvas& c, const std::vector<Column>& cols, const std::vector<std::stri
   c.y += h + 3;
 }
 
-const DirectionGrade* gradeOf(const std::optional<SideGrade>& side, const std::string& slug) {
-  if (!side) return nullptr;
-  for (const DirectionGrade& d : side->directions)
+const DirectionGrade* gradeOf(const SideGrade& side, const std::string& slug) {
+  for (const DirectionGrade& d : side.directions)
     if (d.direction == slug) return &d;
   return nullptr;
 }

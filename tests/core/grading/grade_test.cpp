@@ -268,7 +268,8 @@ TEST_CASE("borderline: ±2 SD across a band edge, with the loss on either side o
   GradeRequest a = request(Joint::Ankle);
   a.injured.rom_deg["dorsiflexion"] = 15.6;
   a.injured.sd_deg["dorsiflexion"] = 0.5;
-  const DirectionGrade& df = direction(gradeCn2016(a), "dorsiflexion");
+  const GradeResult ankle = gradeCn2016(a);  // held: direction() refers into it
+  const DirectionGrade& df = direction(ankle, "dorsiflexion");
   CHECK(df.loss_pct == 0);
   REQUIRE(df.borderline);
   CHECK(df.borderline->loss_below_pct == 20);
@@ -280,7 +281,8 @@ TEST_CASE("borderline: ±2 SD across a band edge, with the loss on either side o
   GradeRequest w = request(Joint::Wrist);
   w.injured.rom_deg["extension"] = 0;
   w.injured.sd_deg["extension"] = 1;
-  const DirectionGrade& e = direction(gradeCn2016(w), "extension");
+  const GradeResult wrist = gradeCn2016(w);
+  const DirectionGrade& e = direction(wrist, "extension");
   REQUIRE(e.borderline);
   CHECK(e.borderline->edge_deg == -0.5);
   CHECK(e.borderline->loss_below_pct == 100);
