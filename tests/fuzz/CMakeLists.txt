@@ -36,8 +36,10 @@ set_tests_properties(fuzz_replies_short PROPERTIES TIMEOUT 120 LABELS fuzz)
 # fuzz_c3d_short` runs it 10 s on tests/fuzz/corpus_c3d (files written by romscope's writer).
 set(io_dir ${PROJECT_SOURCE_DIR}/core/io)
 add_executable(romscope_fuzz_c3d
-  fuzz_c3d.cpp ${io_dir}/c3d_read.cpp ${io_dir}/c3d_params.cpp ${io_dir}/c3d_write.cpp)
+  fuzz_c3d.cpp ${io_dir}/c3d_read.cpp ${io_dir}/c3d_params.cpp ${io_dir}/c3d_write.cpp
+  ${io_dir}/json_text.cpp)
 target_include_directories(romscope_fuzz_c3d PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(romscope_fuzz_c3d PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(romscope_fuzz_c3d PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
 target_link_options(romscope_fuzz_c3d PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
 romscope_warnings(romscope_fuzz_c3d)
