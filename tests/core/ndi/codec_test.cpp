@@ -15,32 +15,14 @@
 #include <doctest/doctest.h>
 
 #include "core/ndi/crc.h"
+#include "reply_bytes.h"
 
 using namespace romscope;
 using namespace romscope::ndi;
+using romscope::ndi::test::bodyOf;
+using romscope::ndi::test::hexBytes;
 
 namespace {
-
-std::vector<std::uint8_t> hexBytes(std::string_view hex) {
-  std::vector<std::uint8_t> out;
-  std::uint32_t v = 0;
-  int nibbles = 0;
-  for (const char c : hex) {
-    std::uint32_t d;
-    if (!parseHex(std::string_view(&c, 1), &d)) continue;  // spaces and separators
-    v = (v << 4) | d;
-    if (++nibbles == 2) {
-      out.push_back(static_cast<std::uint8_t>(v));
-      v = 0;
-      nibbles = 0;
-    }
-  }
-  return out;
-}
-
-std::vector<std::uint8_t> bodyOf(const std::vector<std::uint8_t>& frame) {
-  return std::vector<std::uint8_t>(frame.begin() + 6, frame.end() - 2);
-}
 
 // TX text without CRC and CR, as ReplyFramer hands it on
 std::string_view textOf(std::string_view reply) {
