@@ -460,8 +460,8 @@ int measure(const MeasureOptions& o) {
     if (recorder)  // an absolute path: verify and replay find it from anywhere
       recording = RecordingRef{std::filesystem::absolute(record_path).lexically_normal().string(),
                                sha256File(record_path), recorded};
-    const std::int64_t id = keeper->save(trial, identity, o.device == "sim", started_at,
-                                         utcNowIso8601(), recording, carriers_json);
+    const std::int64_t id = keeper->save(trial, run.trialTrace(), identity, o.device == "sim",
+                                         started_at, utcNowIso8601(), recording, carriers_json);
     std::fprintf(stderr, "romscope measure: exam %lld saved for subject %s (%zu directions)\n",
                  static_cast<long long>(id), o.subject.c_str(), trial.size());
   }

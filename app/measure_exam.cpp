@@ -102,9 +102,9 @@ ExamKeeper::ExamKeeper(const MeasureOptions& o, const JointPreset& preset)
   }
 }
 
-std::int64_t ExamKeeper::save(std::vector<Measurement> trial, const SourceIdentity& device,
-                              bool emulator, const std::string& started_at,
-                              const std::string& ended_at,
+std::int64_t ExamKeeper::save(std::vector<Measurement> trial, const TrialTrace& trace,
+                              const SourceIdentity& device, bool emulator,
+                              const std::string& started_at, const std::string& ended_at,
                               const std::optional<RecordingRef>& recording,
                               const std::string& carriers_json) {
   ExamRecord exam;
@@ -128,7 +128,7 @@ std::int64_t ExamKeeper::save(std::vector<Measurement> trial, const SourceIdenti
     exam.carriers_json = carriers_json;
   }
   exam.ended_at = ended_at;
-  appendTrial(&exam.measurements, std::move(trial));
+  appendTrial(&exam.measurements, &exam.traces, std::move(trial), trace);
   if (recording) exam.recordings.push_back(*recording);
   if (existing_) {
     store_->updateExam(exam);

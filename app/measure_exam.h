@@ -24,9 +24,10 @@ class ExamKeeper {
   // Where the raw frames go when --record is not given: next to the store, one file per run.
   std::string recordingPath() const { return recording_path_; }
   // Saves (a new exam, or this side added to --exam); returns the exam ID.
-  std::int64_t save(std::vector<Measurement> trial, const SourceIdentity& device, bool emulator,
-                    const std::string& started_at, const std::string& ended_at,
-                    const std::optional<RecordingRef>& recording, const std::string& carriers_json);
+  std::int64_t save(std::vector<Measurement> trial, const TrialTrace& trace,
+                    const SourceIdentity& device, bool emulator, const std::string& started_at,
+                    const std::string& ended_at, const std::optional<RecordingRef>& recording,
+                    const std::string& carriers_json);
   const std::string& storeDescription() const { return description_; }
 
  private:

@@ -173,7 +173,8 @@ void ExamSession::startExam() {
 }
 
 void ExamSession::stopExam() {
-  if (run_->trialRunning()) appendTrial(&measurements_, run_->stopTrial());
+  if (run_->trialRunning())
+    appendTrial(&measurements_, &traces_, run_->stopTrial(), run_->trialTrace());
 }
 
 const ClinicalAngle* ExamSession::clinical(int k) const {

@@ -112,7 +112,11 @@ class ExamSession {
   ExamMode trialMode() const { return trial_mode_; }
   void setTrialMode(ExamMode mode) { trial_mode_ = mode; }
   const std::vector<Measurement>& measurements() const { return measurements_; }
-  void clearMeasurements() { measurements_.clear(); }
+  const std::vector<TrialTrace>& traces() const { return traces_; }  // one per trial
+  void clearMeasurements() {
+    measurements_.clear();
+    traces_.clear();
+  }
   const ExamRun& run() const { return *run_; }
 
   // Latest results.
@@ -159,6 +163,7 @@ class ExamSession {
   RomCapture rom_;  // the shown table: the clinical angles over the latest trial
   ExamMode trial_mode_ = ExamMode::Active;
   std::vector<Measurement> measurements_;
+  std::vector<TrialTrace> traces_;
   double neutral_stillness_deg_ = 0;
 
   std::int64_t t0_ns_ = -1;

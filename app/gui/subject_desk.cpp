@@ -120,6 +120,7 @@ bool SubjectDesk::save(const ExamSession& session, const SourceIdentity& device,
                        std::string(jointName(exam.joint)) + ": start a new exam for the " +
                        std::string(jointName(settings.joint)));
     exam.measurements = session.measurements();
+    exam.traces = session.traces();
     for (const auto& m : exam.measurements)
       if (m.side != exam.side) exam.protocol = Protocol::Bilateral;
     exam.ended_at = utcNowIso8601();

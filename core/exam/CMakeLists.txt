@@ -1,3 +1,3 @@
 romscope_library(exam
-  SOURCES exam_record.cpp direction.cpp stillness.cpp exam_run.cpp protocol.cpp exam_json.cpp
+  SOURCES exam_record.cpp direction.cpp stillness.cpp exam_run.cpp trial_trace.cpp protocol.cpp exam_json.cpp
   DEPS romscope::joints romscope::measure romscope::geometry romscope::io)

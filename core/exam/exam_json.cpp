@@ -34,6 +34,29 @@ ordered_json measurementJson(const Measurement& m) {
   return j;
 }
 
+// A trace: its summary; with full, every bucket as [t_s, lo1, lo2, lo3, hi1, hi2, hi3] in
+// seconds and degrees, null where the bucket had no valid frame of that angle.
+ordered_json traceJson(const TrialTrace& t, bool full) {
+  ordered_json j;
+  j["side"] = std::string(sideName(t.side));
+  j["mode"] = std::string(examModeName(t.mode));
+  j["started_at"] = t.started_at;
+  j["bucket_s"] = t.bucket_ms / 1000.0;
+  j["bucket_count"] = t.buckets.size();
+  if (!full) return j;
+  j["buckets"] = ordered_json::array();
+  const auto deg = [](std::int32_t v) {
+    return v == TraceBucket::kNone ? ordered_json(nullptr) : ordered_json(v / 100.0);
+  };
+  for (const TraceBucket& b : t.buckets) {
+    ordered_json row = ordered_json::array({b.t_ms / 1000.0});
+    for (std::int32_t v : b.lo_cdeg) row.push_back(deg(v));
+    for (std::int32_t v : b.hi_cdeg) row.push_back(deg(v));
+    j["buckets"].push_back(std::move(row));
+  }
+  return j;
+}
+
 // A text field that holds JSON, as JSON again (null when empty, the text when it does not parse).
 ordered_json embedded(const std::string& text) {
   if (text.empty()) return nullptr;
@@ -76,6 +99,8 @@ std::string examToJson(const ExamRecord& e, int indent, bool full) {
   j["recordings"] = ordered_json::array();
   for (const auto& r : e.recordings)
     j["recordings"].push_back({{"path", r.path}, {"sha256", r.sha256}, {"frames", r.frames}});
+  j["traces"] = ordered_json::array();
+  for (const auto& t : e.traces) j["traces"].push_back(traceJson(t, full));
   return j.dump(indent) + "\n";
 }
 

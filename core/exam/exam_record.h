@@ -1,6 +1,8 @@
 #pragma once
 // The exam as a record: what was measured on whom, when, with what — the one model that the
 // store (core/records), the command line, the visualiser and the report share.
+#include <array>
+#include <climits>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -44,6 +46,30 @@ struct Measurement {
   double duration_s = 0;
 };
 
+// The angle–time trace of one trial, kept with the exam so that a report can plot every trial
+// and a reader can see how each ROM was reached. The three clinical angles are kept as min/max
+// buckets: each bucket holds the least and the greatest value of each angle over its time span,
+// so a plot of the buckets reaches exactly the extremes the measurements were read from, however
+// coarse the buckets. Values are whole centidegrees and milliseconds, so a trace stored and read
+// back is bit-identical to the one measured (the audit digest depends on it).
+struct TraceBucket {
+  static constexpr std::int32_t kNone = INT32_MIN;  // no valid frame of this angle in the bucket
+  std::int32_t t_ms = 0;                            // start of the bucket, from the trial's start
+  std::array<std::int32_t, 3> lo_cdeg{kNone, kNone, kNone};
+  std::array<std::int32_t, 3> hi_cdeg{kNone, kNone, kNone};
+  bool operator==(const TraceBucket&) const = default;
+};
+static_assert(sizeof(TraceBucket) == 28);
+
+struct TrialTrace {
+  Side side = Side::Right;
+  ExamMode mode = ExamMode::Active;
+  std::string started_at;  // the trial's, as its measurements carry it
+  std::int32_t bucket_ms = 50;
+  std::vector<TraceBucket> buckets;  // in time order, t_ms a multiple of bucket_ms
+  bool operator==(const TrialTrace&) const = default;
+};
+
 struct RecordingRef {
   std::string path;
   std::string sha256;
@@ -71,6 +97,7 @@ struct ExamRecord {
   std::string notes;
   std::vector<Measurement> measurements;
   std::vector<RecordingRef> recordings;
+  std::vector<TrialTrace> traces;  // one per trial, in the order the trials ran
 };
 
 }  // namespace romscope

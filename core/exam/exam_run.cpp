@@ -120,6 +120,8 @@ void ExamRun::addToTrial(const AngleFrame& frame, long frame_number, double time
   trial_clock_ = true;
   ++trial_frames_;
   trial_end_s_ = time_s;
+  trace_.add(time_s - trial_start_s_,
+             {frame.clinical_deg[0], frame.clinical_deg[1], frame.clinical_deg[2]}, frame.valid);
   if (!frame.valid) return;
   ++trial_valid_;
   for (std::size_t k = 0; k < 3; ++k) {
@@ -143,6 +145,7 @@ bool ExamRun::startTrial(TrialSpec spec) {
   if (spec.directions.empty()) spec.directions = directions_;
   if (spec.started_at.empty()) spec.started_at = utcNowIso8601();
   trial_ = std::move(spec);
+  trace_.reset(trial_.side, trial_.mode, trial_.started_at);
   extents_ = {};
   plane_extents_.assign(trial_.directions.size(), TrialExtent{});
   trial_frames_ = trial_valid_ = 0;
@@ -200,6 +203,13 @@ void appendTrial(std::vector<Measurement>* exam, std::vector<Measurement> trial)
     m.trial = last + 1;
     exam->push_back(std::move(m));
   }
+}
+
+void appendTrial(std::vector<Measurement>* measurements, std::vector<TrialTrace>* traces,
+                 std::vector<Measurement> trial, const TrialTrace& trace) {
+  if (trial.empty()) return;
+  appendTrial(measurements, std::move(trial));
+  traces->push_back(trace);
 }
 
 }  // namespace romscope

@@ -18,6 +18,7 @@
 #include "core/exam/direction.h"
 #include "core/exam/exam_record.h"
 #include "core/exam/stillness.h"
+#include "core/exam/trial_trace.h"
 #include "core/measure/pipeline.h"
 
 namespace romscope {
@@ -73,6 +74,8 @@ class ExamRun {
   bool trialRunning() const { return phase_ == ExamPhase::Trial; }
   const std::array<TrialExtent, 3>& trialExtents() const { return extents_; }
   long trialFrames() const { return trial_frames_; }
+  // The angle–time trace of the running trial, or of the last one once stopped.
+  const TrialTrace& trialTrace() const { return trace_.trace(); }
 
  private:
   void feedNeutral(const CarrierObservation& distal, const CarrierObservation* proximal,
@@ -88,6 +91,7 @@ class ExamRun {
   long frames_seen_ = 0;
   TrialSpec trial_;
   std::array<TrialExtent, 3> extents_{};
+  TraceBuilder trace_;
   std::vector<TrialExtent> plane_extents_;  // per trial direction; used by those read in a plane
   long trial_frames_ = 0, trial_valid_ = 0;
   double trial_start_s_ = 0, trial_end_s_ = 0;
@@ -96,5 +100,8 @@ class ExamRun {
 
 // Appends one trial's measurements, numbering each (side, direction, mode) after those present.
 void appendTrial(std::vector<Measurement>* exam, std::vector<Measurement> trial);
+// The same, with the trial's trace (kept when the trial measured anything).
+void appendTrial(std::vector<Measurement>* measurements, std::vector<TrialTrace>* traces,
+                 std::vector<Measurement> trial, const TrialTrace& trace);
 
 }  // namespace romscope

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/exam/trial_trace.h"
 #include "core/io/sha256.h"
 #include "core/io/utc_time.h"
 
@@ -95,6 +96,18 @@ std::string examDigest(const ExamRecord& e, int version) {
     for (const RecordingRef& r : e.recordings)
       recordings.push_back({{"path", r.path}, {"sha256", r.sha256}, {"frames", r.frames}});
     j["recordings"] = recordings;
+  }
+  // version 3 keeps trial traces; an exam without any hashes as in version 2, so reports and
+  // audit entries of older exams stay valid
+  if (version >= 3 && !e.traces.empty()) {
+    json traces = json::array();
+    for (const TrialTrace& t : e.traces)
+      traces.push_back({{"side", std::string(sideName(t.side))},
+                        {"mode", std::string(examModeName(t.mode))},
+                        {"started_at", t.started_at},
+                        {"bucket_ms", t.bucket_ms},
+                        {"buckets_sha256", sha256Hex(traceBucketsText(t))}});
+    j["traces"] = traces;
   }
   return sha256Hex(canonical(j));
 }

@@ -114,6 +114,7 @@ std::vector<LoadedExam> loadExams(Db& db, std::int64_t first_id, std::int64_t la
   if (exams.empty()) return exams;
   loadMeasurements(db, exams, first, last);
   loadRecordings(db, exams, first, last);
+  loadTraces(db, exams, first, last);
   return exams;
 }
 

@@ -144,6 +144,7 @@ std::int64_t insertExam(Db& db, const ExamRecord& e) {
   run(st, "INSERT INTO exams (" + columns + ") VALUES (" + values + ") RETURNING id");
   insertMeasurements(db, id, e.measurements);
   insertRecordings(db, id, e.recordings);
+  insertTraces(db, id, e.traces);
   return id;
 }
 
@@ -159,8 +160,10 @@ void replaceExam(Db& db, const ExamRecord& e) {
   run(st, "UPDATE exams SET " + sets + " WHERE id = :id");
   db.sql << "DELETE FROM measurements WHERE exam_id = :id", soci::use(id);
   if (db.version >= 2) db.sql << "DELETE FROM recordings WHERE exam_id = :id", soci::use(id);
+  deleteTraces(db, id);
   insertMeasurements(db, id, e.measurements);
   insertRecordings(db, id, e.recordings);
+  insertTraces(db, id, e.traces);
 }
 
 std::int64_t examIdAfter(Db& db, std::int64_t after, int count) {

@@ -33,6 +33,12 @@ std::vector<LoadedExam> loadExams(Db& db, std::int64_t first, std::int64_t last)
 // the next chunk of loadExams.
 std::int64_t examIdAfter(Db& db, std::int64_t after, int count);
 
+// Trial traces (schema version 3; nothing before it). load appends to each exam's traces in the
+// order they were saved; a trace that does not parse becomes the exam's problem.
+void insertTraces(Db& db, std::int64_t exam_id, const std::vector<TrialTrace>& traces);
+void deleteTraces(Db& db, std::int64_t exam_id);
+void loadTraces(Db& db, std::vector<LoadedExam>& exams, std::int64_t first, std::int64_t last);
+
 std::vector<ExamSummary> listExams(Db& db, const std::optional<std::string>& subject);
 std::vector<HistoryPoint> loadHistory(Db& db, const std::string& subject, Joint joint, Side side);
 

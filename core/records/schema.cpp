@@ -71,6 +71,18 @@ Statements version2(Dialect d) {
   };
 }
 
+// Version 3: each trial's angle–time trace (min/max buckets, core/exam/trial_trace.h), so a report
+// can plot every trial. Exams without traces keep their version 2 digest: nothing to re-digest.
+Statements version3(Dialect d) {
+  const std::string key(serialKey(d)), big(bigInt(d));
+  return {
+      "CREATE TABLE trial_traces (id " + key + ", exam_id " + big +
+          " NOT NULL REFERENCES exams (id), side TEXT NOT NULL, mode TEXT NOT NULL, "
+          "started_at TEXT NOT NULL, bucket_ms INTEGER NOT NULL, buckets TEXT NOT NULL)",
+      "CREATE INDEX trial_traces_by_exam ON trial_traces (exam_id)",
+  };
+}
+
 // The canonical content of an exam gained fields in version 2, so each exam whose version 1
 // digest still matches its audit entry gets an "exam.migrate" entry with its new digest. One
 // that does not match keeps its old entry: the migration does not launder an edit, verify()
@@ -91,6 +103,7 @@ void redigestExams(Db& db, const std::string& actor) {
 const Migration kMigrations[] = {
     {1, version1, nullptr},
     {2, version2, redigestExams},
+    {3, version3, nullptr},
 };
 static_assert(std::size(kMigrations) == Store::kSchemaVersion);
 

@@ -98,6 +98,7 @@ void writeExamReport(const ReportInput& in, const std::string& pdf_path) {
     drawRomChart(canvas, in, x);
     drawGrading(canvas, in, x);
     drawTrials(canvas, in, x);
+    drawTracePlots(canvas, in, x);
   }
   drawAudit(canvas, in);
   drawSignatures(canvas, in);

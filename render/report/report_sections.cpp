@@ -175,10 +175,10 @@ void drawAudit(Canvas& c, const ReportInput& in) {
       c.y += c.text(kMarginPt, c.y, kContentWidthPt, exam + ": " + L.no_recording, {8.5}) + 2;
     for (const RecordingRef& r : x.exam.recordings) {
       c.need(24);
-      c.y += c.text(
-          kMarginPt, c.y, kContentWidthPt,
-          exam + ", " + L.recording + ": " + r.path + " (" + std::to_string(r.frames) + " frames)",
-          {8.5});
+      c.y += c.text(kMarginPt, c.y, kContentWidthPt,
+                    exam + ", " + L.recording + ": " + r.path + " (" + std::to_string(r.frames) +
+                        " " + L.frames + ")",
+                    {8.5});
       c.y += c.text(kMarginPt + 8, c.y, kContentWidthPt - 8, "SHA-256 " + r.sha256, mono) + 3;
     }
   }

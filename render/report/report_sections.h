@@ -23,6 +23,7 @@ void drawRomTable(Canvas& c, const ReportInput& in, const ReportExam& x);
 void drawRomChart(Canvas& c, const ReportInput& in, const ReportExam& x);
 void drawGrading(Canvas& c, const ReportInput& in, const ReportExam& x);
 void drawTrials(Canvas& c, const ReportInput& in, const ReportExam& x);
+void drawTracePlots(Canvas& c, const ReportInput& in, const ReportExam& x);
 void drawAudit(Canvas& c, const ReportInput& in);
 void drawSignatures(Canvas& c, const ReportInput& in);
 

@@ -61,7 +61,12 @@ const ReportLabels kEnglish = {
     "Generated",
     "page",
     "—",
-    "confined"};
+    "confined",
+    "Angle–time plot of each trial",
+    "No angle–time trace was kept for these trials (measured before romscope kept traces).",
+    "s",
+    "trial",
+    "frames"};
 
 const ReportLabels kChinese = {"关节活动度检查报告",
                                "被检者",
@@ -117,7 +122,12 @@ const ReportLabels kChinese = {"关节活动度检查报告",
                                "生成时间",
                                "页",
                                "—",
-                               "单侧受限"};
+                               "单侧受限",
+                               "各次测量的角度–时间曲线",
+                               "这些测量未保存角度–时间曲线（在 romscope 保存曲线之前测得）。",
+                               "秒",
+                               "第{}次",
+                               "帧"};
 
 }  // namespace
 

@@ -63,6 +63,11 @@ struct ReportLabels {
   const char* page;
   const char* not_given;
   const char* confined;
+  const char* traces;
+  const char* traces_none;
+  const char* seconds;
+  const char* trial;
+  const char* frames;
 };
 
 const ReportLabels& labels(Lang lang);

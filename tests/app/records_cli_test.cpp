@@ -78,6 +78,14 @@ TEST_CASE("a subject measured on both sides, found again, compared and followed"
   CHECK((*right_flexion)["rom_deg"].get<double>() > 90);  // the emulator flexes past 120° by 6 s
   CHECK((*left_flexion)["rom_deg"].get<double>() > 90);
   CHECK((*right_flexion)["muscle"] == "M4");
+  // one angle–time trace per side's trial, as long as the trial
+  REQUIRE(exam["traces"].size() == 2);
+  CHECK(exam["traces"][0]["side"] == "right");
+  CHECK(exam["traces"][1]["side"] == "left");
+  CHECK(exam["traces"][1]["mode"] == "passive");
+  CHECK(exam["traces"][0]["bucket_s"] == 0.05);
+  CHECK(exam["traces"][0]["bucket_count"].get<double>() * 0.05 ==
+        doctest::Approx((*right_flexion)["duration_s"].get<double>()).epsilon(0.05));
   CHECK((*right_flexion)["sd_deg"].get<double>() > 0);
   CHECK((*right_flexion)["valid_fraction"].get<double>() > 0.9);
   CHECK((*right_flexion)["trial"] == 1);

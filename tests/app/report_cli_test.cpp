@@ -2,6 +2,7 @@
 // `romscope report` in English and Chinese → the PDF read back with poppler (pdftotext,
 // pdffonts, pdfinfo, pdftoppm) → `romscope verify`, which must catch an edited recording and an
 // edited exam. Bad input gets a message and the documented exit code.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 
 #include <doctest/doctest.h>
 
+#include "core/exam/trial_trace.h"
 #include "core/grading/exam_grading.h"
 #include "core/io/sha256.h"
 #include "core/records/store.h"
@@ -88,6 +90,13 @@ ExamRecord bilateral(Joint joint, Side injured, double flexion, double contra_fl
     if (side == injured) f.muscle = 4;
     e.measurements.push_back(f);
     e.measurements.push_back(trial(side, "extension", -3, flex, 3));
+    TraceBuilder trace;  // the trial's angle–time trace: flexion up to its peak and back
+    trace.reset(side, ExamMode::Passive, "2026-12-15T10:00:00Z");
+    for (int i = 0; i <= 600; ++i) {
+      const double s = (1 - std::cos(2 * M_PI * i / 600.0)) / 2;
+      trace.add(i / 60.0, {-3 + (flex + 3) * s, 5 * s, -2 * s}, true);
+    }
+    e.traces.push_back(trace.trace());
   }
   spit(recording, "romscope recording of " + recording.filename().string());
   e.recordings.push_back({recording.string(), sha256File(recording), 600});
@@ -118,6 +127,7 @@ const Exams& exams() {
     out.knee = store->saveExam(bilateral(Joint::Knee, Side::Left, 95, 140, dir() / "knee.rsrec"));
     ExamRecord other = bilateral(Joint::Elbow, Side::Left, 140, 140, dir() / "other.rsrec");
     other.subject = "R-002";
+    other.traces.clear();  // as an exam saved before traces were kept
     out.other_subject = store->saveExam(other);
     ExamRecord active = bilateral(Joint::Elbow, Side::Left, 140, 140, dir() / "active.rsrec");
     for (Measurement& m : active.measurements) m.mode = ExamMode::Active;
@@ -174,17 +184,33 @@ TEST_CASE("report: two bilateral joints in English and Chinese, the numbers, fon
   REQUIRE(elbow.net_loss_pct > 0);
 
   const std::string text = tool("pdftotext -layout " + en.string() + " -");
-  for (const std::string& s :
-       {std::string("Joint range-of-motion examination report"), std::string("R-001"),
-        std::string("王五"), std::string("121.0"), std::string("146.0"), std::string("95.0"),
-        std::string("elbow"), std::string("knee"), std::string("Net loss"), std::string("P6-01234"),
-        pct(elbow.net_loss_pct), pct(knee.injured.joint_loss_pct), std::string("周医生"),
-        std::string("Dr. Wang"), std::string("华东司法鉴定中心"), std::string("Data SHA-256"),
-        sha256File(ids.elbow_recording)})
+  for (const std::string& s : {std::string("Joint range-of-motion examination report"),
+                               std::string("R-001"),
+                               std::string("王五"),
+                               std::string("121.0"),
+                               std::string("146.0"),
+                               std::string("95.0"),
+                               std::string("elbow"),
+                               std::string("knee"),
+                               std::string("Net loss"),
+                               std::string("P6-01234"),
+                               pct(elbow.net_loss_pct),
+                               pct(knee.injured.joint_loss_pct),
+                               std::string("周医生"),
+                               std::string("Dr. Wang"),
+                               std::string("华东司法鉴定中心"),
+                               std::string("Data SHA-256"),
+                               sha256File(ids.elbow_recording),
+                               std::string("Angle–time plot of each trial"),
+                               std::string("Right · Passive · trial 1 · 10.0 s"),
+                               std::string("flexion 121.0°"),
+                               std::string("flexion 146.0°"),
+                               std::string("extension 3.0°")})
     CHECK_MESSAGE(text.find(s) != std::string::npos, "missing: " << s);
   const std::string zh_text = tool("pdftotext -layout " + zh.string() + " -");
   for (const char* s : {"关节活动度检查报告", "王五", "肘关节", "膝关节", "屈曲", "伸展",
-                        "关节功能丧失", "净丧失", "伤侧", "健侧", "签名", "121.0"})
+                        "关节功能丧失", "净丧失", "伤侧", "健侧", "签名", "121.0",
+                        "各次测量的角度–时间曲线", "右 · 被动 · 第1次 · 10.0 秒", "屈曲 121.0°"})
     CHECK_MESSAGE(zh_text.find(s) != std::string::npos, "missing: " << s);
 
   for (const fs::path& pdf : {en, zh}) {
@@ -277,6 +303,13 @@ TEST_CASE("report and verify: bad input gets a message and the exit code") {
   CHECK(r.code == 0);
   CHECK(r.err.find("not graded") != std::string::npos);
   CHECK(tool("pdftotext " + out.string() + " -").find("Not graded") != std::string::npos);
+
+  // an exam without traces (saved before they were kept) says so where the plots would be
+  r = run("report " + std::to_string(ids.other_subject) + " --output " + out.string());
+  CHECK(r.code == 0);
+  const std::string untraced = tool("pdftotext " + out.string() + " -");
+  CHECK(untraced.find("No angle–time trace was kept") != std::string::npos);
+  CHECK(untraced.find("trial 1 ·") == std::string::npos);
 
   const fs::path not_pdf = dir() / "not.pdf", plain = dir() / "plain.pdf";
   spit(not_pdf, "hello");

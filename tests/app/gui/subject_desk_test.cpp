@@ -3,9 +3,12 @@
 // PDF report written.
 #include "app/gui/subject_desk.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <unistd.h>
 
+#include <climits>
 #include <doctest/doctest.h>
 
 #include "app/gui/exam_session.h"
@@ -81,6 +84,14 @@ TEST_CASE("the Subject panel saves both sides of a bilateral exam and reads the 
   for (const auto& m : exam->measurements) left_count += m.side == Side::Left;
   CHECK(left_count == 4);
   CHECK(exam->measurements[0].rom_deg == doctest::Approx(135).epsilon(0.03));
+  // each side's trial kept its angle–time trace, reaching the flexion the table reports
+  REQUIRE(exam->traces.size() == 2);
+  CHECK(exam->traces[0].side == Side::Right);
+  CHECK(exam->traces[1].side == Side::Left);
+  CHECK(traceCovers(exam->traces[0], exam->measurements[0]));
+  std::int32_t peak = INT32_MIN;
+  for (const TraceBucket& b : exam->traces[0].buckets) peak = std::max(peak, b.hi_cdeg[0]);
+  CHECK(peak == std::lround(exam->measurements[0].max_deg * 100));
   CHECK(store->verify().ok);
 
   const auto& history = desk.history(Joint::Elbow, Side::Left, true);

@@ -164,6 +164,29 @@ TEST_CASE("one trial gives every direction: ROM from neutral, SD at the extremes
   CHECK_FALSE(extension.muscle);
   CHECK(find(ms, "radial_deviation").rom_deg == doctest::Approx(15));
   CHECK(find(ms, "ulnar_deviation").rom_deg == doctest::Approx(0).epsilon(1e-6));
+
+  // the trace reaches the extremes the measurements were read from, and shows the occlusion
+  const TrialTrace& trace = run.trialTrace();
+  CHECK(trace.side == Side::Right);
+  CHECK(trace.mode == ExamMode::Passive);
+  CHECK(trace.started_at == "2026-12-15T10:00:00Z");
+  CHECK(traceCovers(trace, flexion));
+  CHECK(trace.bucket_ms == 50);
+  CHECK(trace.buckets.size() == static_cast<std::size_t>(std::ceil(222 / kRate / 0.05)));
+  std::int32_t hi = INT32_MIN, lo = INT32_MAX;
+  int empty = 0;
+  for (const TraceBucket& b : trace.buckets) {
+    if (b.lo_cdeg[0] == TraceBucket::kNone) {
+      ++empty;
+      continue;
+    }
+    hi = std::max(hi, b.hi_cdeg[0]);
+    lo = std::min(lo, b.lo_cdeg[0]);
+  }
+  CHECK(hi == static_cast<std::int32_t>(std::lround(flexion.max_deg * 100)));
+  CHECK(lo == static_cast<std::int32_t>(std::lround(flexion.min_deg * 100)));
+  CHECK(empty >= 2);  // 10 occluded frames span 156 ms
+  CHECK(traceProblem(trace).empty());
   CHECK(run.stopTrial().empty());  // no trial running
 }
 

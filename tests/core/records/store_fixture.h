@@ -67,7 +67,7 @@ inline std::optional<StoreLocation> freshPostgres() {
   const StoreLocation location = resolveStoreLocation(dsn);
   auto db = records::connect(location);
   db->sql << "SET client_min_messages = warning";
-  db->sql << "DROP TABLE IF EXISTS recordings, measurements, audit, exams, subjects, "
+  db->sql << "DROP TABLE IF EXISTS trial_traces, recordings, measurements, audit, exams, subjects, "
              "schema_version CASCADE";
   return location;
 }
@@ -82,6 +82,13 @@ inline void forEachBackend(const std::function<void(const StoreLocation&)>& body
   SUBCASE("PostgreSQL") {
     if (const auto location = freshPostgres()) body(*location);
   }
+}
+
+// verify()'s problems, one per line (for CAPTURE).
+inline std::string problemsOf(const VerifyReport& r) {
+  std::string s;
+  for (const std::string& p : r.problems) s += p + "\n";
+  return s;
 }
 
 inline SubjectRecord subjectNamed(const std::string& id) {

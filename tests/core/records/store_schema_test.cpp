@@ -34,7 +34,7 @@ int rawVersion(const StoreLocation& location) {
 
 }  // namespace
 
-TEST_CASE("a version 1 store is migrated to version 2 on open, its data and audit intact") {
+TEST_CASE("a version 1 store is migrated to the current version on open, data and audit intact") {
   test::forEachBackend([&](const StoreLocation& location) {
     std::int64_t first = 0, second = 0;
     {
@@ -59,8 +59,8 @@ TEST_CASE("a version 1 store is migrated to version 2 on open, its data and audi
                      std::to_string(second) + ")");
 
     auto store = Store::open(location);
-    CHECK(store->schemaVersion() == 2);
-    CHECK(rawVersion(location) == 2);
+    CHECK(store->schemaVersion() == Store::kSchemaVersion);
+    CHECK(rawVersion(location) == Store::kSchemaVersion);
     CHECK(store->subject("OLD1")->name == "Old Timer");
     const auto exam = store->exam(first);
     REQUIRE(exam);
@@ -77,7 +77,7 @@ TEST_CASE("a version 1 store is migrated to version 2 on open, its data and audi
     CHECK(store->exam(third)->recordings.size() == 1);
     CHECK(store->exam(third)->measurements.at(0).frames == 1200);
     auto reopened = Store::open(location);  // already current: nothing to do
-    CHECK(reopened->schemaVersion() == 2);
+    CHECK(reopened->schemaVersion() == Store::kSchemaVersion);
     CHECK(reopened->verify().problems.size() == 1);
   });
 }
@@ -92,7 +92,7 @@ TEST_CASE("a store of a newer schema is refused and left unchanged") {
     const bool sqlite = location.kind == StoreLocation::Kind::Sqlite;
     const std::string before = sqlite ? fileBytes(location.path_or_dsn) : "";
     const std::string message = errorOf([&] { Store::open(location); });
-    CHECK(message.find("was written by a newer romscope (schema 99, this one reads up to 2)") !=
+    CHECK(message.find("was written by a newer romscope (schema 99, this one reads up to 3)") !=
           std::string::npos);
     CHECK(message.rfind(sqlite ? "SQLite " : "PostgreSQL ", 0) == 0);
     CHECK(errorOf([&] { Store::openAtVersion(location, 1); }).find("schema 99") !=
@@ -104,7 +104,7 @@ TEST_CASE("a store of a newer schema is refused and left unchanged") {
     test::rawSql(location, "UPDATE schema_version SET version = 2");
     CHECK(errorOf([&] { Store::openAtVersion(location, 1); }).find("is at schema 2") !=
           std::string::npos);
-    CHECK(errorOf([&] { Store::openAtVersion(location, 3); }).find("no schema version 3") !=
+    CHECK(errorOf([&] { Store::openAtVersion(location, 4); }).find("no schema version 4") !=
           std::string::npos);
   });
 }

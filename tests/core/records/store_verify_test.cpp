@@ -29,12 +29,6 @@ bool reports(const VerifyReport& r, const std::string& text) {
   return false;
 }
 
-std::string all(const VerifyReport& r) {
-  std::string s;
-  for (const std::string& p : r.problems) s += p + "\n";
-  return s;
-}
-
 }  // namespace
 
 TEST_CASE("verify: an untouched store is ok") {
@@ -54,7 +48,7 @@ TEST_CASE("verify: a measurement edited with plain SQL is reported, naming the e
     test::rawSql(location, "UPDATE measurements SET rom_deg = rom_deg + 0.5 WHERE exam_id = " +
                                std::to_string(f.exam2) + " AND trial = 2");
     const VerifyReport r = f.store->verify();
-    CAPTURE(all(r));
+    CAPTURE(test::problemsOf(r));
     CHECK_FALSE(r.ok);
     REQUIRE(r.problems.size() == 1);
     CHECK(r.problems[0] == "exam " + std::to_string(f.exam2) +
@@ -114,7 +108,7 @@ TEST_CASE("verify: the audit log edited or cut is reported") {
       damaged = true;
       test::rawSql(location, "DELETE FROM audit WHERE seq = 2");
       const VerifyReport r = f.store->verify();
-      CAPTURE(all(r));
+      CAPTURE(test::problemsOf(r));
       CHECK(reports(r, "audit: entry 2 is missing"));
       CHECK(reports(r, "subject \"S2\": not in the audit log"));
       CHECK(r.audit_entries == 3);
