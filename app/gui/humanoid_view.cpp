@@ -13,6 +13,7 @@
 #include "render/gl/frames.h"
 #include "render/gl/humanoid_scene.h"
 #include "render/humanoid/cpu_skinning.h"
+#include "render/humanoid/landmark_anchor.h"
 #include "render/humanoid/md5_generator.h"
 #include "render/humanoid/md5_load.h"
 
@@ -157,6 +158,9 @@ void HumanoidView::update(const ExamSession& session, const PanelState& ui) {
   // the ROM table may be in another sequence than the ISB preset: the arc is drawn only when the
   // first shown angle is the preset's first clinical angle
   if (!shown || shown->name != preset.angles[0].name) arc_min_ = arc_max_ = 0;
+  landmark_.reset();
+  if (const LiveCalibration* live = session.workflow().live(); live && live->armed())
+    landmark_ = render::posedLandmark(mesh_, palette_, *live->armed());
 }
 
 void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h) {
@@ -164,6 +168,7 @@ void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h) {
   in.palette = palette_;
   if (show_ghost_) in.neutral_palette = neutral_palette_;
   in.highlighted_part = highlight_part_;
+  in.landmark = landmark_;
   in.show.ghost = show_ghost_;
   in.show.gizmo = show_gizmo_ && driven_ >= 0;
   in.show.arc = show_arc_ && arc_valid_ && arc_max_ > arc_min_;

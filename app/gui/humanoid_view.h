@@ -4,6 +4,7 @@
 // neutral pose, an arc of the ROM reached and an axes gizmo on the moving segment.
 #include <glm/glm.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ class HumanoidView {
   render::OrbitCamera& camera();
 
   const render::SkinnedMesh& mesh() const { return mesh_; }
+  // The landmark the Calibration panel has armed, on the posed figure (MD5 space); nullopt when
+  // none is armed.
+  const std::optional<glm::vec3>& landmark() const { return landmark_; }
   const std::vector<glm::mat4>& palette() const { return palette_; }
   // the same pose skinned on the GPU (transform feedback) and on the CPU, ms per pass
   double gpuSkinningMs(int repeats);
@@ -55,6 +59,7 @@ class HumanoidView {
   bool show_ghost_ = true, show_gizmo_ = true, show_arc_ = true;
   double arc_min_ = 0, arc_max_ = 0;
   bool arc_valid_ = false;
+  std::optional<glm::vec3> landmark_;
 };
 
 }  // namespace romscope::app

@@ -113,6 +113,7 @@ void HumanoidScene::draw(const SceneInput& in, int viewport_x, int viewport_y, i
     addBones(overlay_, joints, parents_, kBoneColour);
   }
   if (in.show.gizmo && in.gizmo) addAxes(overlay_, *in.gizmo, in.gizmo_length);
+  if (in.landmark) addLandmarkMarker(overlay_, *in.landmark, 0.03f, {1.0f, 0.9f, 0.1f, 1.0f});
   if (!overlay_.empty()) {
     glDisable(GL_DEPTH_TEST);
     line_renderer_.draw(overlay_, model_view_projection);

@@ -31,6 +31,7 @@ struct SceneInput {
   std::optional<glm::mat4> gizmo;              // columns ISB X, Y, Z + origin (isbGizmoFrame)
   float gizmo_length = 0.15f;
   std::optional<RomArc> arc;
+  std::optional<glm::vec3> landmark;  // the landmark to digitise next, drawn over everything
   SceneShow show;
   glm::vec4 background{0.12f, 0.13f, 0.15f, 1.0f};
   float ghost_alpha = 0.25f;

@@ -49,6 +49,22 @@ void addAxes(LineBatch& batch, const glm::mat4& frame, float length) {
   }
 }
 
+void addLandmarkMarker(LineBatch& batch, const glm::vec3& centre, float radius,
+                       const glm::vec4& colour) {
+  constexpr int kSegments = 24;
+  const glm::vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int k = 0; k < 3; ++k) {
+    const glm::vec3 u = axes[(k + 1) % 3], v = axes[(k + 2) % 3];
+    for (int i = 0; i < kSegments; ++i) {
+      const float a0 = 6.2831853f * static_cast<float>(i) / kSegments;
+      const float a1 = 6.2831853f * static_cast<float>(i + 1) / kSegments;
+      batch.line(centre + radius * (std::cos(a0) * u + std::sin(a0) * v),
+                 centre + radius * (std::cos(a1) * u + std::sin(a1) * v), colour);
+    }
+    batch.line(centre - 1.6f * radius * axes[k], centre + 1.6f * radius * axes[k], colour);
+  }
+}
+
 std::vector<glm::vec3> arcRim(const RomArc& arc, int segments) {
   const float axis_length = glm::length(arc.axis);
   if (segments < 1 || !(axis_length > 0.0f) || !(arc.radius > 0.0f)) return {};

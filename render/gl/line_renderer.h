@@ -30,6 +30,10 @@ void addFloorGrid(LineBatch& batch, float half_extent, float spacing, const glm:
 // Three lines from frame's origin along its columns 0, 1, 2 in red, green, blue.
 void addAxes(LineBatch& batch, const glm::mat4& frame, float length);
 
+// A point to look at (the landmark to digitise): three rings and a cross around centre.
+void addLandmarkMarker(LineBatch& batch, const glm::vec3& centre, float radius,
+                       const glm::vec4& colour);
+
 // The sector a joint swept: from start_direction rotated by min_deg to max_deg about axis
 // (right-handed), radius long, around centre. Filled translucent, outlined opaque.
 struct RomArc {

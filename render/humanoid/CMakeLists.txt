@@ -2,7 +2,7 @@
 # joint angles and the CPU skinning reference.
 romscope_library(humanoid
   SOURCES skeleton.cpp md5_geometry.cpp md5_weights.cpp md5_body.cpp md5_generator.cpp
-          md5_load.cpp skinned_mesh.cpp pose.cpp cpu_skinning.cpp
+          md5_load.cpp skinned_mesh.cpp pose.cpp cpu_skinning.cpp landmark_anchor.cpp
   DEPS glm::glm assimp::assimp romscope::joints romscope::geometry)
 
 # romscope_make_humanoid <out.md5mesh>: regenerates assets/humanoid.md5mesh

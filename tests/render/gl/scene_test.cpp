@@ -137,6 +137,40 @@ TEST_CASE("the ghost is translucent: it blends with the background where the pos
   OffscreenTarget::bindDefault();
 }
 
+TEST_CASE("the landmark to digitise is drawn in yellow over the body, even inside it") {
+  glContext();
+  const SkinnedMesh mesh = boxFigure();
+  HumanoidScene scene(mesh);
+  OffscreenTarget target(200, 200);
+  target.bind();
+  scene.camera().yaw_deg = 0.0f;
+  scene.camera().pitch_deg = 0.0f;
+  const std::vector<glm::mat4> palette{glm::mat4(1.0f)};
+  SceneInput in;
+  in.palette = palette;
+  in.show = SceneShow{false, false, false, false, false};
+  in.background = {0, 0, 0, 1};
+  scene.style().part_colours.fill(glm::vec3(0.3f));
+  const auto yellow = [](const std::vector<std::uint8_t>& rgba) {
+    int n = 0;
+    for (std::size_t i = 0; i + 3 < rgba.size(); i += 4)
+      n += rgba[i] > 200 && rgba[i + 1] > 180 && rgba[i + 2] < 80 ? 1 : 0;
+    return n;
+  };
+  scene.draw(in, 0, 0, 200, 200);
+  CHECK(yellow(readPixelsRgba(200, 200)) == 0);
+  in.landmark = glm::vec3(0.0f, 0.0f, 1.0f);  // the box's centre: hidden by its front face
+  scene.draw(in, 0, 0, 200, 200);
+  CHECK(glErrors() == "");
+  CHECK(yellow(readPixelsRgba(200, 200)) > 20);
+  LineBatch batch;
+  addLandmarkMarker(batch, glm::vec3(1, 2, 3), 0.5f, glm::vec4(1));
+  CHECK(batch.lines.size() == 2 * (3 * 24 + 3));  // three rings of 24 segments and a cross
+  for (const ColouredVertex& v : batch.lines)
+    CHECK(glm::length(v.position - glm::vec3(1, 2, 3)) <= 0.81f);
+  OffscreenTarget::bindDefault();
+}
+
 TEST_CASE("line helpers: arc rim, grid and axes") {
   RomArc arc;
   arc.centre = {0, 0, 1};
