@@ -67,9 +67,13 @@ void landmarkTable(PanelContext& ctx, CalibrationWorkflow& w) {
       ImGui::TextDisabled("\xE2\x80\x94");
     }
     ImGui::TableNextColumn();
-    if (armed)
-      if (const auto tip = live.tipIn(w.live()->markerSet().carriers[1].def.name))
+    if (armed) {  // the live tip in the frame of the bone being touched (its carrier)
+      const MarkerSet& set = w.live()->markerSet();
+      const auto k = parseLandmarkKey(key);
+      const MarkerSetCarrier* own = k ? set.forSegment(k->info->segment, k->side) : nullptr;
+      if (const auto tip = live.tipIn(own ? own->def.name : set.carriers[1].def.name))
         ImGui::TextDisabled("%.0f %.0f %.0f", tip->x(), tip->y(), tip->z());
+    }
   }
   ImGui::EndTable();
   // 'D' on the keyboard: ImGui 1.86 indexes keys by the GLFW backend's codes (ASCII for letters)
