@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "app/gui/panels.h"
+#include "core/exam/direction.h"
 #include "core/exam/protocol.h"
 
 namespace romscope::app {
@@ -149,6 +150,56 @@ void missingLine(PanelContext& ctx, const ProtocolSpec& spec) {
   }
 }
 
+// The CN-2016 grading of the trials so far, as `romscope grade --exam` will give it once saved.
+void gradingLine(PanelContext& ctx, const ProtocolSpec& spec) {
+  const Translator& tr = ctx.tr;
+  const LiveGrading& g = ctx.state.desk.grader.update(spec.joint, spec.side, spec.protocol,
+                                                      ctx.session.measurements());
+  if (!g.result) {
+    ImGui::TextDisabled("%s", tr("CN-2016 C.7: not graded yet (each direction needs a passive "
+                                 "trial)"));
+    if (!g.not_graded.empty() && ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s", g.not_graded.c_str());
+    return;
+  }
+  const GradeResult& r = *g.result;
+  ImGui::Text("%s %.1f %%", tr("CN-2016 C.7 joint-function loss:"), r.injured.joint_loss_pct);
+  if (r.contralateral) {
+    ImGui::SameLine();
+    ImGui::Text("\xC2\xB7 %s %.1f %% \xC2\xB7 %s %.1f %%", tr("contralateral"),
+                r.contralateral->joint_loss_pct, tr("net"), r.net_loss_pct);
+  }
+  std::string borderline;
+  const JointPreset preset = jointPreset(spec.joint, spec.side);
+  for (const DirectionGrade& d : r.injured.directions) {
+    if (!d.borderline) continue;
+    const auto direction = findDirection(preset, d.direction);
+    borderline += (borderline.empty() ? "" : ", ") +
+                  std::string(tr(direction ? direction->name.c_str() : d.direction.c_str()));
+  }
+  if (!borderline.empty()) {
+    ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1), "%s %s", tr("borderline:"), borderline.c_str());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s", tr("Within 2 predicted SD of a band edge: one degree more or less "
+                                 "changes the loss (the report gives both)."));
+  }
+  if (r.clauses.empty()) {
+    ImGui::TextDisabled("%s", tr("no disability clause reached"));
+  } else {
+    const Clause& c = r.clauses.front();
+    ImGui::Text(
+        "%s %s (%s)", tr("reaches"), c.id.c_str(),
+        (tr.chinese() ? std::to_string(c.grade) + " 级" : "grade " + std::to_string(c.grade))
+            .c_str());
+    if (ImGui::IsItemHovered()) {
+      std::string all;
+      for (const Clause& k : r.clauses)
+        all += k.id + ": " + (tr.chinese() ? k.text_zh : k.text) + "\n";
+      ImGui::SetTooltip("%s", all.c_str());
+    }
+  }
+}
+
 }  // namespace
 
 void drawSubjectPanel(PanelContext& ctx) {
@@ -170,8 +221,12 @@ void drawSubjectPanel(PanelContext& ctx) {
   spec.protocol = desk.protocol;
   missingLine(ctx, spec);
   const float footer = ImGui::GetFrameHeightWithSpacing() * 2 + 4;
-  ImGui::BeginChild("results", ImVec2(0, -footer));
+  const float grading = ImGui::GetTextLineHeightWithSpacing() * 3;
+  ImGui::BeginChild("results", ImVec2(0, -footer - grading));
   resultsTable(ctx, spec);
+  ImGui::EndChild();
+  ImGui::BeginChild("grading", ImVec2(0, grading));
+  gradingLine(ctx, spec);
   ImGui::EndChild();
   ImGui::BeginDisabled(!desk.subject() || ctx.session.measurements().empty());
   if (ImGui::Button(desk.examId() ? tr("Save (update the exam)") : tr("Save exam"))) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/gui/exam_session.h"
+#include "app/gui/live_grading.h"
 #include "core/acquisition/acquisition.h"
 #include "core/records/store.h"
 
@@ -47,6 +48,9 @@ class SubjectDesk {
   std::string reportDir() const;
   std::string report_dir;  // empty: the default above
   const std::string& lastReport() const { return last_report_; }
+
+  // The session's trials graded as they would be saved (the panel's grading line).
+  LiveGrader grader;
 
   // The subject's best ROM per direction and session for joint/side (cached until refresh).
   const std::vector<HistoryPoint>& history(Joint joint, Side side, bool refresh = false);

@@ -18,10 +18,6 @@ constexpr Row kRows[9] = {
     {100, 90, 80, 70, 60}, {100, 92, 85, 77, 70}, {100, 95, 90, 85, 80},
 };
 
-constexpr std::string_view kHipExtensionChoice =
-    "hip extension 6-10° and 1-5°: the transcription's rows (M5 20 % and 50 %) are used; CALC "
-    "has 40 % and 60 %; not checked against the official PDF (clinical-rom.md §1.0)";
-
 // bounds: the lower edge of every band but the last, best first; rows: the matrix row of each.
 std::vector<Band> bands(std::initializer_list<int> bounds, std::initializer_list<int> rows) {
   std::vector<Band> out;

@@ -41,6 +41,14 @@ struct JointTable {
   std::vector<DirectionTable> directions;  // the contract's order
 };
 
+// The choices made where the transcription is uncertain, as the results flag them.
+inline constexpr std::string_view kHipExtensionChoice =
+    "hip extension 6-10° and 1-5°: the transcription's rows (M5 20 % and 50 %) are used; CALC "
+    "has 40 % and 60 %; not checked against the official PDF (clinical-rom.md §1.0)";
+inline constexpr std::string_view kElbowNote2 =
+    "elbow: note (2) is applied about the table's 90° zero (motion that never crosses 90° counts "
+    "the other direction 100 %); the standard's own example is the wrist";
+
 // nullptr for the joints C.7 does not grade (neck, waist: §6.3 "四肢大关节").
 const JointTable* jointTable(Joint joint);
 const DirectionTable* directionTable(const JointTable& joint, std::string_view direction);

@@ -13,10 +13,7 @@ namespace {
 
 using cn2016::DirectionTable;
 using cn2016::JointTable;
-
-constexpr std::string_view kElbowNote2 =
-    "elbow: note (2) is applied about the table's 90° zero (motion that never crosses 90° counts "
-    "the other direction 100 %); the standard's own example is the wrist";
+using cn2016::kElbowNote2;
 
 struct Lookup {
   int band = 0;  // 1 = best; 0: note (2)
@@ -192,17 +189,30 @@ GradeResult gradeCn2016(const GradeRequest& request) {
 // Clauses that need several joints, ankylosis or an arthroplasty are left to the assessor.
 std::vector<Clause> cn2016Clauses(Joint joint, double loss_pct) {
   static const std::vector<Clause> non_ankle = {
-      {"5.8.6-8", 8, 75, "one large limb joint other than the ankle: function loss ≥ 75 %"},
-      {"5.9.6-9", 9, 50, "one large limb joint other than the ankle: function loss ≥ 50 %"},
-      {"5.10.6-11", 10, 25, "one large limb joint other than the ankle: function loss ≥ 25 %"}};
+      {"5.8.6-8", 8, 75, "one large limb joint other than the ankle: function loss ≥ 75 %",
+       "除踝关节外的一个肢体大关节：功能丧失 ≥ 75 %"},
+      {"5.9.6-9", 9, 50, "one large limb joint other than the ankle: function loss ≥ 50 %",
+       "除踝关节外的一个肢体大关节：功能丧失 ≥ 50 %"},
+      {"5.10.6-11", 10, 25, "one large limb joint other than the ankle: function loss ≥ 25 %",
+       "除踝关节外的一个肢体大关节：功能丧失 ≥ 25 %"}};
   static const std::vector<Clause> ankle = {
-      {"5.9.6-10", 9, 75, "one ankle: function loss ≥ 75 %"},
-      {"5.10.6-12", 10, 50, "one ankle: function loss ≥ 50 %"}};
+      {"5.9.6-10", 9, 75, "one ankle: function loss ≥ 75 %", "一踝关节：功能丧失 ≥ 75 %"},
+      {"5.10.6-12", 10, 50, "one ankle: function loss ≥ 50 %", "一踝关节：功能丧失 ≥ 50 %"}};
   if (!cn2016::jointTable(joint)) return {};
   std::vector<Clause> out;
   for (const Clause& c : joint == Joint::Ankle ? ankle : non_ankle)
     if (loss_pct + 1e-9 >= c.threshold_pct) out.push_back(c);
   return out;
+}
+
+std::string_view noteInChinese(std::string_view note) {
+  if (note == cn2016::kHipExtensionChoice)
+    return "髋关节后伸 6–10° 与 1–5°：采用转录本的数值（M5 为 20 % 与 50 %）；CALC 为 40 % 与 "
+           "60 %；未与官方 PDF 核对（clinical-rom.md §1.0）";
+  if (note == cn2016::kElbowNote2)
+    return "肘关节：注(2)以表中 90° 为零位应用（活动始终未越过 90° 时，另一方向计 100 %）；"
+           "标准本身的示例为腕关节";
+  return note;
 }
 
 }  // namespace romscope

@@ -90,7 +90,8 @@ struct Clause {
   std::string id;  // "5.10.6-11"
   int grade = 10;  // 十级 = 10 … 一级 = 1
   double threshold_pct = 0;
-  std::string text;  // paraphrased
+  std::string text;     // paraphrased
+  std::string text_zh;  // the same in Chinese
 };
 
 struct GradeResult {
@@ -105,6 +106,8 @@ struct GradeResult {
 // Throws GradeError for a joint C.7 does not grade, an unknown or missing direction, a muscle
 // grade outside 0–5, a negative SD or readings that leave no motion.
 GradeResult gradeCn2016(const GradeRequest& request);
+// A note of GradeResult::notes in Chinese (the same text when it has no translation).
+std::string_view noteInChinese(std::string_view note);
 // The single-joint clauses (5.8.6-8, 5.9.6-9/-10, 5.10.6-11/-12) that loss_pct reaches.
 std::vector<Clause> cn2016Clauses(Joint joint, double loss_pct);
 

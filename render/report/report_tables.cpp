@@ -159,7 +159,7 @@ void drawGrading(Canvas& c, const ReportInput& in, const ReportExam& x) {
     c.need(14);
     c.y += c.text(kMarginPt + 10, c.y, kContentWidthPt - 10,
                   cl.id + " (" + gradeName(in.lang, cl.grade) + ", ≥ " + pct(cl.threshold_pct) +
-                      " %): " + cl.text,
+                      " %): " + (in.lang == Lang::Zh ? cl.text_zh : cl.text),
                   body);
   }
   if (!g.notes.empty()) {
@@ -167,7 +167,8 @@ void drawGrading(Canvas& c, const ReportInput& in, const ReportExam& x) {
     c.y += c.text(kMarginPt, c.y, kContentWidthPt, std::string(L.notes) + ":", {8, true});
     for (const std::string& note : g.notes) {
       c.need(12);
-      c.y += c.text(kMarginPt + 10, c.y, kContentWidthPt - 10, "• " + note,
+      const std::string shown = in.lang == Lang::Zh ? std::string(noteInChinese(note)) : note;
+      c.y += c.text(kMarginPt + 10, c.y, kContentWidthPt - 10, "• " + shown,
                     {7.5, false, Align::Left, 0.25});
     }
   }

@@ -240,6 +240,11 @@ TEST_CASE("report: two bilateral joints in English and Chinese, the numbers, fon
     CHECK(ink < 0.5);
   }
   CHECK(zh_text.find("Dr. Wang") != std::string::npos);
+  // the clauses reached, each in the report's language
+  REQUIRE_FALSE(knee.clauses.empty());
+  CHECK(zh_text.find("除踝关节外的一个肢体大关节") != std::string::npos);
+  CHECK(zh_text.find("one large limb joint") == std::string::npos);
+  CHECK(text.find("one large limb joint other than the ankle") != std::string::npos);
 }
 
 TEST_CASE("verify: a report matches until a recording or the exam is edited") {

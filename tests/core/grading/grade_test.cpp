@@ -314,6 +314,20 @@ TEST_CASE("clauses reached by the net loss: ankle and the other joints apart, bo
   CHECK(g.net_loss_pct == 25);
   REQUIRE(g.clauses.size() == 1);
   CHECK(g.clauses[0].id == "5.10.6-11");
+  // each clause in both languages (the Chinese report prints text_zh)
+  for (Joint j : {Joint::Shoulder, Joint::Ankle})
+    for (const Clause& c : cn2016Clauses(j, 100)) {
+      CAPTURE(c.id);
+      CHECK(c.text_zh.find("功能丧失 ≥ " + std::to_string(static_cast<int>(c.threshold_pct)) +
+                           " %") != std::string::npos);
+      CHECK(c.text_zh.find(j == Joint::Ankle ? "踝关节" : "除踝关节外") != std::string::npos);
+    }
+}
+
+TEST_CASE("the notes of uncertain choices have a Chinese text; other text passes through") {
+  CHECK(noteInChinese(cn2016::kHipExtensionChoice).find("髋关节后伸") == 0);
+  CHECK(noteInChinese(cn2016::kElbowNote2).find("肘关节") == 0);
+  CHECK(noteInChinese("something else") == "something else");
 }
 
 TEST_CASE("hip extension's uncertain rows are flagged in the result") {

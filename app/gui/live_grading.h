@@ -1,0 +1,33 @@
+#pragma once
+// The Subject panel's grading: the session's trials graded as the exam would be saved (CN-2016
+// C.7 on the passive trials, the other side of a bilateral exam as the contralateral), so the
+// assessor sees the joint-function loss while examining. Recomputed only when the trials change.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/exam/exam_record.h"
+#include "core/grading/grade.h"
+
+namespace romscope::app {
+
+struct LiveGrading {
+  std::optional<GradeResult> result;
+  std::string not_graded;  // why not, while trials are missing (GradeError's text)
+};
+
+class LiveGrader {
+ public:
+  const LiveGrading& update(Joint joint, Side injured, Protocol protocol,
+                            const std::vector<Measurement>& measurements);
+
+ private:
+  LiveGrading grading_;
+  std::optional<std::size_t> count_;
+  Joint joint_ = Joint::Elbow;
+  Side side_ = Side::Right;
+  Protocol protocol_ = Protocol::Unilateral;
+};
+
+}  // namespace romscope::app
