@@ -111,6 +111,8 @@ struct MeasureOptions {
   std::string protocol = "unilateral";
   std::string examiner;
   std::string db;
+  std::string igtl;      // --igtl [HOST:]PORT: stream over OpenIGTLink (loopback); empty: off
+  double igtl_rate = 0;  // --igtl-rate: at most this many frames a second; 0: every frame
 };
 int runMeasure(const MeasureOptions& options);
 

@@ -176,6 +176,11 @@ int run(int argc, char** argv) {
                    "Recordings: 1 = real time (default), 0 = as fast as possible")
       ->check(CLI::Range(0.0, 1000.0));
   measure->add_option("--seed", me.seed, "Emulator seed (--device sim)");
+  measure->add_option("--igtl", me.igtl,
+                      "Stream over OpenIGTLink (3D Slicer) on [HOST:]PORT, e.g. 18944; binds "
+                      "127.0.0.1 (loopback only) unless HOST is given (0.0.0.0: every interface)");
+  measure->add_option("--igtl-rate", me.igtl_rate,
+                      "With --igtl: at most this many frames per second (default: every frame)");
 
   addMeasureRecordOptions(measure, &me);
   RecordsCli records;

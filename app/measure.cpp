@@ -21,6 +21,7 @@
 #include "app/commands.h"
 #include "app/device_source.h"
 #include "app/measure_exam.h"
+#include "app/measure_stream.h"
 #include "core/acquisition/recording_source.h"
 #include "core/calibration/calibration_error.h"
 #include "core/exam/exam_run.h"
@@ -231,6 +232,7 @@ int measure(const MeasureOptions& o) {
   std::optional<CalibratedCarriers> calibrated;
   std::string carriers_json;
   const PipelineConfig config = measureConfig(o, angles, &calibrated, &carriers_json);
+  const std::unique_ptr<MeasureStream> stream = openMeasureStream(o, config);  // --igtl
   // observations in the order distal, proximal; --tools binds tools to them in that order
   std::vector<CarrierDefinition> observed = {config.distal};
   if (config.proximal) observed.push_back(*config.proximal);
@@ -263,6 +265,7 @@ int measure(const MeasureOptions& o) {
   bool csv_ok = true;  // false after a write error: the exam is still saved, the exit is 1
   const SignalGuard signals;
   status.message("connecting to " + device.description);
+  if (stream) status.message("OpenIGTLink server on " + stream->address());
   if (calibrated) status.message(calibrated->description);
   if (keeper)
     status.message("the exam will be kept for subject " + o.subject + " in " +
@@ -292,6 +295,7 @@ int measure(const MeasureOptions& o) {
     observer.observe(f, &obs);
     const AngleFrame& a =
         run.process(obs[0], config.proximal ? &obs[1] : nullptr, f.device_frame, timeOf(f));
+    if (stream) stream->frame(f, run.pipeline(), obs, a);
     csv.writeRow(f.device_frame, timeOf(f), a);
     ++rows;
     valid += a.valid ? 1 : 0;
@@ -312,7 +316,9 @@ int measure(const MeasureOptions& o) {
     }
     if (run.phase() == ExamPhase::CapturingNeutral) {
       observer.observe(f, &obs);
-      run.process(obs[0], config.proximal ? &obs[1] : nullptr, f.device_frame, timeOf(f));
+      const AngleFrame& a =
+          run.process(obs[0], config.proximal ? &obs[1] : nullptr, f.device_frame, timeOf(f));
+      if (stream) stream->frame(f, run.pipeline(), obs, a);  // no angles yet: a STATUS
       neutral_frames.push_back(f);
       if (run.phase() == ExamPhase::Ready) {
         status.message("neutral pose from " + std::to_string(run.pipeline().neutralFrames()) +
@@ -400,7 +406,8 @@ int measure(const MeasureOptions& o) {
           rate_n = 1;
         }
       }
-      status.show(statusLine(acquisition, rate, last_markers, run));
+      status.show(statusLine(acquisition, rate, last_markers, run) +
+                  (stream ? stream->statusText() : ""));
     }
     if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -437,6 +444,7 @@ int measure(const MeasureOptions& o) {
       rows, valid, static_cast<unsigned long long>(c.frames),
       static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.crc_errors),
       static_cast<unsigned long long>(c.timeouts), static_cast<unsigned long long>(c.reconnects));
+  if (stream) std::fprintf(stderr, "romscope measure: %s\n", stream->summary().c_str());
   if (exit_code == kExitOk && !tracked) {
     std::fprintf(stderr, "romscope measure: no frame was received from %s\n",
                  device.description.c_str());

@@ -45,6 +45,7 @@ file(GLOB humanoid_tests CONFIGURE_DEPENDS render/humanoid/*_test.cpp)
 file(GLOB plot_tests CONFIGURE_DEPENDS render/plot/*_test.cpp)
 file(GLOB render_gl_tests CONFIGURE_DEPENDS render/gl/*_test.cpp)
 file(GLOB gui_tests CONFIGURE_DEPENDS app/gui/*_test.cpp)
+file(GLOB stream_tests CONFIGURE_DEPENDS core/stream/*_test.cpp)
 
 romscope_test(geometry SOURCES ${geometry_tests} DEPS romscope::geometry)
 romscope_test(tracking SOURCES ${tracking_tests} DEPS romscope::tracking)
@@ -61,6 +62,19 @@ romscope_test(grading SOURCES ${grading_tests} DEPS romscope::grading romscope::
 romscope_test(app SOURCES ${app_tests} DEPS romscope::core)
 romscope_test(humanoid SOURCES ${humanoid_tests} DEPS romscope::humanoid)
 romscope_test(plot SOURCES ${plot_tests} DEPS romscope::plot)
+romscope_test(stream SOURCES ${stream_tests}
+              DEPS romscope::stream romscope::acquisition romscope::sim OpenIGTLink::OpenIGTLink)
+# Debian's example client (openigtlink-examples, sources only) built unchanged as a second client
+set(ROMSCOPE_IGTL_EXAMPLES /usr/share/doc/openigtlink-examples/examples
+    CACHE PATH "openigtlink-examples' sources (Receiver/ReceiveClient.cxx)")
+if(TARGET romscope_test_stream AND EXISTS ${ROMSCOPE_IGTL_EXAMPLES}/Receiver/ReceiveClient.cxx)
+  add_executable(romscope_igtl_receive_client ${ROMSCOPE_IGTL_EXAMPLES}/Receiver/ReceiveClient.cxx)
+  target_link_libraries(romscope_igtl_receive_client PRIVATE OpenIGTLink::OpenIGTLink)
+  target_compile_options(romscope_igtl_receive_client PRIVATE -w)  # upstream's code, as shipped
+  target_compile_definitions(romscope_test_stream PRIVATE
+    ROMSCOPE_IGTL_RECEIVE_CLIENT="$<TARGET_FILE:romscope_igtl_receive_client>")
+  add_dependencies(romscope_test_stream romscope_igtl_receive_client)
+endif()
 
 romscope_test(render_gl DISPLAY SOURCES ${render_gl_tests} DEPS romscope::render)
 romscope_test(gui DISPLAY SOURCES ${gui_tests} DEPS romscope::gui)
@@ -104,6 +118,11 @@ romscope_warnings(romscope_make_trc)
 add_executable(romscope_acquisition_bench tools/acquisition_bench.cpp)
 target_link_libraries(romscope_acquisition_bench PRIVATE romscope::acquisition romscope::sim)
 romscope_warnings(romscope_acquisition_bench)
+
+# the streaming targets (issue 11): frame → bytes read by four clients at 400 Hz, a stalled client
+add_executable(romscope_igtl_bench tools/igtl_bench.cpp)
+target_link_libraries(romscope_igtl_bench PRIVATE romscope::stream OpenIGTLink::OpenIGTLink)
+romscope_warnings(romscope_igtl_bench)
 
 # libFuzzer target for the NDI reply path (clang only)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -228,6 +228,7 @@ FrameTiming App::frame() {
     }
   }
   humanoid_->update(session_, panels_);
+  panels_.stream.publish(session_);  // OpenIGTLink: never waits for a client
   t.drain_solve_ms = msSince(t_drain);
 
   // the UI (CPU only)
@@ -307,6 +308,7 @@ int App::run(const std::function<bool()>& stop_requested) {
       // nothing to show: sleep, but keep draining so recording and the exam go on
       glfwWaitEventsTimeout(0.05);
       source_.drain(&session_, 0.05);
+      panels_.stream.publish(session_);
       last_frame_ns_ = steadyNowNs();
       continue;
     }

@@ -259,6 +259,17 @@ constexpr std::array kTable = {
     Pair{"report failed:", "报告生成失败："},
     Pair{"save the exam first", "请先保存检查"},
     Pair{"built-in emulator's subject, in-process on a virtual clock", "内置仿真器的受检者（进程内，虚拟时钟）"},
+    // Device panel, Streaming (OpenIGTLink)
+    Pair{"Streaming (OpenIGTLink)", "数据流（OpenIGTLink）"},
+    Pair{"Loopback unless a host is given (0.0.0.0:PORT: every interface)",
+         "未指定主机时仅本机回环（0.0.0.0:端口：所有网络接口）"},
+    Pair{"Start", "开始"},
+    Pair{"max rate, Hz (0: every frame)", "最高频率，Hz（0：每帧）"},
+    Pair{"serving on", "服务地址"},
+    Pair{"clients", "客户端数"},
+    Pair{"messages sent", "已发送消息"},
+    Pair{"client", "客户端"},
+    Pair{"queued", "排队"},
 };
 
 const std::array<Pair, kTable.size()>& sortedTable() {

@@ -1,5 +1,5 @@
 // Device: what the frames come from, its state, rate, frame counter and fault counters; switching
-// to a serial port, a TCP address or a recording.
+// to a serial port, a TCP address or a recording; Streaming: the OpenIGTLink server for 3D Slicer.
 #include <cstdio>
 
 #include "app/gui/panels.h"
@@ -19,6 +19,56 @@ ImVec4 stateColour(AcquisitionState s) {
     default:
       return ImVec4(0.7f, 0.7f, 0.7f, 1);
   }
+}
+
+// Streaming: start/stop on [HOST:]PORT, then the clients, what was sent and what each dropped.
+void drawStreaming(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  const Translator& tr = ctx.tr;
+  StreamControl& stream = s.stream;
+  ImGui::Separator();
+  ImGui::TextUnformatted(tr("Streaming (OpenIGTLink)"));
+  ImGui::SameLine();
+  helpMarker(tr("Loopback unless a host is given (0.0.0.0:PORT: every interface)"));
+  if (!stream.running()) {
+    ImGui::SetNextItemWidth(-80);
+    ImGui::InputTextWithHint("##igtl_address", "[HOST:]PORT", s.stream_address.data(),
+                             s.stream_address.size());
+    ImGui::SameLine();
+    if (ImGui::Button(tr("Start")))
+      stream.start(s.stream_address.data(), static_cast<double>(s.stream_rate_hz));
+    ImGui::SetNextItemWidth(80);
+    ImGui::InputFloat(tr("max rate, Hz (0: every frame)"), &s.stream_rate_hz, 0, 0, "%.0f");
+    if (!stream.message().empty())
+      ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.25f, 1), "%s", stream.message().c_str());
+    return;
+  }
+  const IgtlServerStats st = stream.stats();
+  ImGui::Text("%s %s", tr("serving on"), stream.address().c_str());
+  ImGui::SameLine();
+  if (ImGui::Button(tr("Stop"))) stream.stop();
+  ImGui::Text("%s %zu   %s %llu   %s %llu", tr("clients"), st.clients.size(), tr("messages sent"),
+              static_cast<unsigned long long>(st.messages_sent), tr("dropped"),
+              static_cast<unsigned long long>(st.dropped));
+  if (st.clients.empty() ||
+      !ImGui::BeginTable("igtl_clients", 4, ImGuiTableFlags_SizingStretchProp))
+    return;
+  ImGui::TableSetupColumn(tr("client"));
+  ImGui::TableSetupColumn(tr("frames"));
+  ImGui::TableSetupColumn(tr("dropped"));
+  ImGui::TableSetupColumn(tr("queued"));
+  ImGui::TableHeadersRow();
+  for (const auto& c : st.clients) {
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(c.peer.c_str());
+    ImGui::TableNextColumn();
+    ImGui::Text("%llu", static_cast<unsigned long long>(c.frames_sent));
+    ImGui::TableNextColumn();
+    ImGui::Text("%llu", static_cast<unsigned long long>(c.dropped));
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu", c.queued);
+  }
+  ImGui::EndTable();
 }
 
 }  // namespace
@@ -129,6 +179,7 @@ void drawDevicePanel(PanelContext& ctx) {
       break;
   }
   if (connect) s.pending_source = request;
+  drawStreaming(ctx);
 }
 
 }  // namespace romscope::app

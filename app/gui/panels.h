@@ -13,6 +13,7 @@
 #include "app/gui/fonts.h"
 #include "app/gui/i18n.h"
 #include "app/gui/source_control.h"
+#include "app/gui/stream_control.h"
 #include "app/gui/subject_desk.h"
 #include "core/sim/exam_model.h"
 #include "render/plot/marker_view.h"
@@ -51,6 +52,10 @@ struct PanelState {
   std::array<char, 256> serial_path{};
   std::array<char, 128> tcp_address{};
   std::optional<SourceRequest> pending_source;  // applied by the App before drawing
+  // Device, Streaming: the OpenIGTLink server (fed by the App after each drain)
+  StreamControl stream;
+  std::array<char, 64> stream_address{'1', '8', '9', '4', '4'};
+  float stream_rate_hz = 0;  // 0: every displayed frame
   // Exam
   bool auto_exam = true;           // capture the neutral and start as soon as frames arrive
   bool auto_exam_started = false;  // the automatic start happened for this exam
