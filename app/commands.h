@@ -37,6 +37,9 @@ struct CalibrateOptions {
   std::vector<std::string> functional;  // JOINT_SIDE=FILE
   std::string output;
   double still_tolerance_mm = 5.0;
+  // a pointer session (.rsrec): the pivot-calibrated pointer and the joint it calibrates
+  std::string pointer_path;
+  std::string joint, side;
 };
 int runCalibrate(const CalibrateOptions& options);
 

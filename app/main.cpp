@@ -226,7 +226,10 @@ int run(int argc, char** argv) {
   CalibrateOptions ca;
   auto* calibrate_cmd = cli.add_subcommand(
       "calibrate", "Anatomical calibration (CAST) from a static trial and functional trials");
-  calibrate_cmd->add_option("static", ca.static_path, "Static trial (TRC or C3D)")->required();
+  calibrate_cmd
+      ->add_option("static", ca.static_path,
+                   "Static trial (TRC or C3D), or a pointer session recording (.rsrec)")
+      ->required();
   calibrate_cmd
       ->add_option("--markerset", ca.markerset_path,
                    "Marker set (JSON): carriers with labels, segment, side; landmarks")
@@ -237,6 +240,10 @@ int run(int argc, char** argv) {
   calibrate_cmd->add_option("--still-mm", ca.still_tolerance_mm,
                             "Static trial: a still frame keeps every marker within this of its "
                             "median (default 5)");
+  calibrate_cmd->add_option("--pointer", ca.pointer_path,
+                            "Pointer session: the pivot-calibrated pointer (JSON with tip_mm)");
+  calibrate_cmd->add_option("--joint", ca.joint, "Pointer session: the joint calibrated");
+  calibrate_cmd->add_option("--side", ca.side, "Pointer session: left or right");
   calibrate_cmd->add_option("--output", ca.output, "CAL.json to write")->required();
 
   SynthOptions sy;

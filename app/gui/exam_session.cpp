@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "core/calibration/calibration_error.h"
+#include "core/calibration/pointer_session.h"
 #include "core/geometry/rigid_fit.h"
 #include "core/measure/calibrated.h"
 #include "core/sim/exam_model.h"
@@ -219,27 +220,11 @@ void ExamSession::process(const TrackerFrame& frame) {
 // The carriers' poses (carrier frames) and the pointer's (its definition's coordinates, where its
 // tip is given) for the live calibration.
 void ExamSession::feedWorkflow() {
-  const CarrierDefinition& prox_def =
-      settings_.carriers[static_cast<std::size_t>(settings_.proximal)];
-  const CarrierDefinition& dist_def =
-      settings_.carriers[static_cast<std::size_t>(settings_.distal)];
-  const auto fitted = [&](const CarrierDefinition& def, const CarrierObservation& obs,
-                          bool carrier_frame) -> std::optional<PoseSample> {
-    std::array<Eigen::Vector3d, kMaxCarrierMarkers> model, measured;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < def.markers_mm.size() && i < static_cast<std::size_t>(obs.count);
-         ++i)
-      if (obs.visible[i]) model[n] = def.markers_mm[i], measured[n++] = obs.position_mm[i];
-    if (n < 3) return std::nullopt;
-    const RigidFit fit = fitRigid(std::span(model.data(), n), std::span(measured.data(), n));
-    if (!fit.ok || fit.ill_conditioned) return std::nullopt;
-    if (!carrier_frame) return PoseSample{fit.R, fit.t};
-    return PoseSample{fit.R * carrierFrame(def.markers_mm).value(),
-                      fit.R * def.markers_mm[0] + fit.t};
-  };
-  const auto prox = fitted(prox_def, obs_[static_cast<std::size_t>(settings_.proximal)], true);
-  const auto dist = fitted(dist_def, obs_[static_cast<std::size_t>(settings_.distal)], true);
-  pointer_pose_ = fitted(settings_.pointer->carrier, obs_.back(), false);
+  const auto p = static_cast<std::size_t>(settings_.proximal);
+  const auto d = static_cast<std::size_t>(settings_.distal);
+  const auto prox = observedPose(settings_.carriers[p], obs_[p], true);
+  const auto dist = observedPose(settings_.carriers[d], obs_[d], true);
+  pointer_pose_ = observedPose(settings_.pointer->carrier, obs_.back(), false);
   workflow_.update(time_s_, prox, dist, pointer_pose_);
 }
 
