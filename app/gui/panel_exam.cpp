@@ -161,14 +161,17 @@ void drawExamPanel(PanelContext& ctx) {
   // carriers: which is distal and proximal, and a definitions file
   const int n = static_cast<int>(e.carriers.size());
   auto carrierCombo = [&](const char* label, const char* id, int* index) {
-    const char* preview = n > 0 ? e.carriers[static_cast<std::size_t>(*index)].name.c_str() : "";
+    // the built-in carriers' names ("distal", "proximal") in the interface's language
+    const char* preview =
+        n > 0 ? ctx.tr(e.carriers[static_cast<std::size_t>(*index)].name.c_str()) : "";
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted(label);
     ImGui::SameLine(ImGui::GetFontSize() * 4.5f);
     ImGui::SetNextItemWidth(-1);
     if (ImGui::BeginCombo(id, preview)) {
       for (int i = 0; i < n; ++i)
-        if (ImGui::Selectable(e.carriers[static_cast<std::size_t>(i)].name.c_str(), i == *index)) {
+        if (ImGui::Selectable(ctx.tr(e.carriers[static_cast<std::size_t>(i)].name.c_str()),
+                              i == *index)) {
           *index = i;
           changed = subject = true;
         }

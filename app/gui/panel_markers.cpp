@@ -117,22 +117,22 @@ void drawMarkersPanel(PanelContext& ctx) {
   for (const auto& d : carriers) {
     char buf[192];
     if (d.visible < d.count) {
-      std::snprintf(buf, sizeof buf, "%s: %d %s %d %s", d.name.c_str(), d.count - d.visible,
+      std::snprintf(buf, sizeof buf, "%s: %d %s %d %s", tr(d.name.c_str()), d.count - d.visible,
                     tr("of"), d.count, tr("markers occluded"));
       warning(buf);
     }
     if (d.ambiguous) {
-      std::snprintf(buf, sizeof buf, "%s: %s", d.name.c_str(),
+      std::snprintf(buf, sizeof buf, "%s: %s", tr(d.name.c_str()),
                     tr("ambiguous labeling (symmetric layout?)"));
       warning(buf);
     }
     if (d.valid && d.ill_conditioned) {
-      std::snprintf(buf, sizeof buf, "%s: %s", d.name.c_str(),
+      std::snprintf(buf, sizeof buf, "%s: %s", tr(d.name.c_str()),
                     tr("ill-conditioned: visible markers nearly collinear"));
       warning(buf);
     }
     if (d.slipped) {
-      std::snprintf(buf, sizeof buf, "%s: %s %.2f mm", d.name.c_str(),
+      std::snprintf(buf, sizeof buf, "%s: %s %.2f mm", tr(d.name.c_str()),
                     tr("residual jump: marker or carrier slipped?"), d.rms_mm);
       warning(buf);
     }
@@ -156,7 +156,7 @@ void drawMarkersPanel(PanelContext& ctx) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
         ImGui::PushStyleColor(ImGuiCol_Text, colour);
-        ImGui::Text("%s %d", d.name.c_str(), i + 1);
+        ImGui::Text("%s %d", tr(d.name.c_str()), i + 1);
         ImGui::PopStyleColor();
         ImGui::TableNextColumn();
         double residual = NAN;
