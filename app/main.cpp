@@ -321,6 +321,8 @@ int run(int argc, char** argv) {
   simulator->add_option("--stall-ms", si.stall_ms, "Length of a stall (default 200 ms)");
   simulator->add_option("--disconnect-after", si.disconnect_after,
                         "Drop the link this many seconds into tracking");
+  simulator->add_flag("--broken-bx", si.broken_bx,
+                      "Every BX reply with a wrong CRC (a firmware that mishandles BX; TX works)");
   simulator->add_option("--misalign-deg", si.misalign_deg,
                         "Carriers strapped on 0.5–1.5× this off the anatomy, random axis from "
                         "--seed (default 25)");

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <memory>
 #include <thread>
 
 #include "app/commands.h"
 #include "app/device_source.h"
+#include "core/acquisition/recording_source.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
 #include "core/io/marker_file.h"
@@ -39,7 +41,9 @@ int runRecord(const RecordOptions& o) {
     spec.tool_roms = splitList(o.tools);
     spec.seed = o.seed;
     DeviceSource device = openDevice(spec);
-    RecordingWriter writer(o.output, {device.description, "", 60, ""});
+    // created once the source is connected: the header names the device as VER did, its firmware
+    // and the rate set on it (recordingHeaderFor, as measure does)
+    std::unique_ptr<RecordingWriter> writer;
     AcquisitionThread acquisition(device.factory);
     g_record_stop = 0;
     auto old_int = std::signal(SIGINT, onRecordSignal);
@@ -52,6 +56,9 @@ int runRecord(const RecordOptions& o) {
       AcquisitionEvent e;
       while (acquisition.pollEvent(&e)) {
         std::fprintf(stderr, "romscope record: %s\n", e.text.c_str());
+        if (e.kind == AcquisitionEvent::Kind::Connected && !writer)
+          writer = std::make_unique<RecordingWriter>(
+              o.output, recordingHeaderFor(device.description, e.identity));
         if (e.kind == AcquisitionEvent::Kind::Error && t0 < 0) {
           code = kExitData;
           done = true;
@@ -64,7 +71,10 @@ int runRecord(const RecordOptions& o) {
           done = true;
           break;
         }
-        writer.append(f);
+        if (!writer)  // not expected: Connected comes before the first frame
+          writer = std::make_unique<RecordingWriter>(
+              o.output, recordingHeaderFor(device.description, SourceIdentity{}));
+        writer->append(f);
       }
       if (g_record_stop) done = true;
       if (device.replay && acquisition.state() == AcquisitionState::Finished &&
@@ -73,17 +83,18 @@ int runRecord(const RecordOptions& o) {
       if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     acquisition.stop();
-    writer.flush();
+    if (writer) writer->flush();
+    const std::uint64_t recorded = writer ? writer->frames() : 0;
     std::signal(SIGINT, old_int);
     std::signal(SIGTERM, old_term);
     const AcquisitionCounters c = acquisition.counters();
     std::fprintf(
         stderr,
         "romscope record: %llu frames in %s (%llu dropped, %llu CRC errors, %llu reconnects)\n",
-        static_cast<unsigned long long>(writer.frames()), o.output.c_str(),
+        static_cast<unsigned long long>(recorded), o.output.c_str(),
         static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.crc_errors),
         static_cast<unsigned long long>(c.reconnects));
-    if (code == kExitOk && writer.frames() == 0) {
+    if (code == kExitOk && recorded == 0) {
       std::fprintf(stderr, "romscope record: no frame was received from %s\n",
                    device.description.c_str());
       return kExitData;

@@ -13,6 +13,7 @@
 //   --noise-mm X         white marker noise, 3D RMS mm (default 0.25)
 //   --distortion-mm X    smooth systematic distortion amplitude, mm (default 0)
 //   --corrupt P, --line-noise P, --stall P, --stall-ms MS, --disconnect-after S   faults
+//   --broken-bx          a firmware that mishandles BX: every BX reply has a wrong CRC (TX works)
 //   --misalign-deg X     each carrier strapped on 0.5–1.5·X off its segment's anatomical axes,
 //                        about a random axis drawn from --seed (default 25; 0 = aligned). The
 //                        truth stays the rotation between the anatomical frames.
@@ -194,6 +195,7 @@ int runSim(const SimOptions& o) {
   cfg.faults.stall_probability = o.stall;
   cfg.faults.stall_ms = o.stall_ms;
   cfg.faults.disconnect_after_s = o.disconnect_after;
+  cfg.faults.broken_bx = o.broken_bx;
 
   std::unique_ptr<sim::EmulatorServer> server;
   try {

@@ -18,6 +18,7 @@ struct SimOptions {
   double corrupt = 0, line_noise = 0, stall = 0;
   int stall_ms = 200;
   double disconnect_after = 0;
+  bool broken_bx = false;    // every BX reply with a wrong CRC (a firmware that mishandles BX)
   double misalign_deg = 25;  // carriers strapped on 0.5–1.5× this off the anatomy (seeded)
   std::string write_static;  // DIR: write the subject's static trial and marker set there
   std::string pointer_path;  // pointer JSON: the examiner pivots this pointer in a divot

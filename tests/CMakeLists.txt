@@ -54,6 +54,9 @@ romscope_test(io SOURCES ${io_tests} DEPS romscope::io)
 romscope_test(calibration SOURCES ${calibration_tests} DEPS romscope::calibration romscope::measure romscope::io romscope::sim)
 romscope_test(ndi SOURCES ${ndi_tests} DEPS romscope::ndi)
 romscope_test(acquisition SOURCES ${acquisition_tests} DEPS romscope::acquisition romscope::sim romscope::measure)
+# its own executable: it replaces the global operator new to count the acquisition thread's allocations
+romscope_test(acquisition_alloc SOURCES core/acquisition/alloc/acquisition_alloc_test.cpp
+              DEPS romscope::acquisition romscope::sim)
 romscope_test(measure SOURCES ${measure_tests} DEPS romscope::measure romscope::io romscope::sim)
 romscope_test(sim SOURCES ${sim_tests} DEPS romscope::sim romscope::measure romscope::io)
 romscope_test(exam SOURCES ${exam_tests} DEPS romscope::exam romscope::measure romscope::sim romscope::io)

@@ -194,6 +194,7 @@ constexpr std::array kTable = {
     Pair{"guided", "引导"},
     Pair{"hold still", "保持不动"},
     Pair{"pointer", "探针"},  // the built-in pointer carrier's name
+    Pair{"lost", "丢失"},  // recording frames lost (queue full or a write error)
     Pair{"pointer file (JSON)", "探针文件 (JSON)"},
     Pair{"pointer not seen", "未见探针"},
     Pair{"pointer seen", "探针可见"},

@@ -30,6 +30,11 @@ void drawRecordingPanel(PanelContext& ctx) {
       ImGui::SameLine();
       ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "\xE2\x97\x8F REC %llu %s",
                          static_cast<unsigned long long>(src.recordedFrames()), tr("frames"));
+      if (src.recordingLost() > 0) {  // frames the writer could not take: shown, never hidden
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(1, 0.6f, 0, 1), "(%llu %s)",
+                           static_cast<unsigned long long>(src.recordingLost()), tr("lost"));
+      }
     }
     if (!s.recording_message.empty()) ImGui::TextWrapped("%s", s.recording_message.c_str());
   }

@@ -174,17 +174,17 @@ int SourceControl::drain(ExamSession* session, double dt_s) {
   TrackerFrame f;
   while (acquisition_->tryPop(&f)) {
     if (n == 0) drain_oldest_queued_ns_ = f.queued_ns;
-    if (recorder_) {
-      try {
-        recorder_->append(f);
-      } catch (const std::exception& e) {
-        note(e.what());
-        recorder_.reset();  // what was written so far stays on disk, flushed
-      }
-    }
+    if (recorder_) recorder_->push(f);  // never blocks; the writer thread writes and flushes
     session->process(f);
     countRate(f.host_time_ns);
     ++n;
+  }
+  if (recorder_ && recorder_->failed()) {
+    // what was flushed before the error stays on disk; the rest is counted, then reported
+    recorder_->stop();
+    note(recorder_->error() + " (" + std::to_string(recorder_->written()) + " frames written, " +
+         std::to_string(recorder_->lost()) + " lost; recording stopped)");
+    recorder_.reset();
   }
   status_.state = acquisition_->state();
   status_.counters = acquisition_->counters();
@@ -194,15 +194,20 @@ int SourceControl::drain(ExamSession* session, double dt_s) {
 void SourceControl::startRecording(const std::string& path) {
   SourceIdentity id = status_.identity;
   if (status_.rate_hz > 0) id.rate_hz = status_.rate_hz;  // the rate measured here
-  recorder_ = std::make_unique<RecordingWriter>(path, recordingHeaderFor(status_.description, id));
+  recorder_ =
+      std::make_unique<RecordingWriterThread>(path, recordingHeaderFor(status_.description, id));
   recording_path_ = path;
   note("recording to " + path);
 }
 
 void SourceControl::stopRecording() {
   if (!recorder_) return;
-  recorder_->flush();
-  note("recorded " + std::to_string(recorder_->frames()) + " frames to " + recording_path_);
+  recorder_->stop();  // writes what is queued, flushes, joins
+  std::string text =
+      "recorded " + std::to_string(recorder_->written()) + " frames to " + recording_path_;
+  if (recorder_->lost() > 0) text += " (" + std::to_string(recorder_->lost()) + " lost)";
+  if (recorder_->failed()) text += ": " + recorder_->error();
+  note(text);
   recorder_.reset();
 }
 

@@ -2,7 +2,9 @@
 // Where the visualiser's frames come from, switchable at run time: the built-in emulator (the
 // default), a serial port, a TCP address, or a recording. Live sources run in the acquisition
 // thread, which reconnects by itself; a recording is loaded whole and played from the frame loop
-// so its timeline can be scrubbed. Recording to a file works with any live source.
+// so its timeline can be scrubbed. Recording to a file works with any live source; the file is
+// written off the UI thread (RecordingWriterThread: flushed at least every 0.5 s, so a crash loses
+// ≤ 1 s; a frame it cannot take is counted in recordingLost(), never dropped silently).
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -14,6 +16,7 @@
 #include "app/gui/exam_session.h"
 #include "core/acquisition/acquisition.h"
 #include "core/acquisition/recording_source.h"
+#include "core/acquisition/recording_writer_thread.h"
 #include "core/io/recording.h"
 
 namespace romscope::app {
@@ -74,7 +77,9 @@ class SourceControl {
   void stopRecording();
   bool recording() const { return recorder_ != nullptr; }
   const std::string& recordingPath() const { return recording_path_; }
-  std::uint64_t recordedFrames() const { return recorder_ ? recorder_->frames() : 0; }
+  std::uint64_t recordedFrames() const { return recorder_ ? recorder_->written() : 0; }
+  // frames of this recording that did not reach the file (queue full, write error)
+  std::uint64_t recordingLost() const { return recorder_ ? recorder_->lost() : 0; }
 
   // Replay control (a recording source).
   bool replaying() const { return replay_.has_value(); }
@@ -103,7 +108,7 @@ class SourceControl {
   std::optional<Replay> replay_;
   double replay_speed_ = 1.0;
   bool replay_paused_ = false;
-  std::unique_ptr<RecordingWriter> recorder_;
+  std::unique_ptr<RecordingWriterThread> recorder_;
   std::string recording_path_;
   SourceStatus status_;
   std::int64_t rate_window_start_ns_ = 0;

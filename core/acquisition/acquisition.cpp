@@ -29,7 +29,7 @@ const char* stateName(AcquisitionState s) {
 AcquisitionThread::AcquisitionThread(SourceFactory factory, AcquisitionOptions options)
     : factory_(std::move(factory)),
       options_(options),
-      queue_(std::make_unique<moodycamel::ReaderWriterQueue<TrackerFrame, 512>>(
+      queue_(std::make_unique<moodycamel::BlockingReaderWriterQueue<TrackerFrame, 512>>(
           options.queue_capacity)) {}
 
 AcquisitionThread::~AcquisitionThread() {
@@ -52,6 +52,10 @@ bool AcquisitionThread::tryPop(TrackerFrame* frame) {
   return queue_->try_dequeue(*frame);
 }
 
+bool AcquisitionThread::waitPop(TrackerFrame* frame, std::int64_t timeout_us) {
+  return queue_->wait_dequeue_timed(*frame, timeout_us);
+}
+
 std::size_t AcquisitionThread::queued() const {
   return queue_->size_approx();
 }
@@ -72,6 +76,8 @@ AcquisitionCounters AcquisitionThread::counters() const {
   c.crc_errors = crc_errors_.load(std::memory_order_relaxed);
   c.timeouts = timeouts_.load(std::memory_order_relaxed);
   c.resyncs = resyncs_.load(std::memory_order_relaxed);
+  c.missed_frames = missed_.load(std::memory_order_relaxed);
+  c.tx_fallbacks = tx_fallbacks_.load(std::memory_order_relaxed);
   return c;
 }
 
@@ -105,9 +111,52 @@ bool AcquisitionThread::waitFor(double seconds) {
 // frames a link must deliver (a second at 60 Hz) before a loss restarts the backoff
 constexpr std::uint64_t kHealthyLinkFrames = 60;
 
+// The source's counters on top of those of earlier links (base).
+void AcquisitionThread::storeSourceCounters(const FrameSource& source,
+                                            const AcquisitionCounters& base) {
+  std::uint64_t crc = 0, to = 0, rs = 0;
+  source.sourceCounters(&crc, &to, &rs);
+  crc_errors_.store(base.crc_errors + crc, std::memory_order_relaxed);
+  timeouts_.store(base.timeouts + to, std::memory_order_relaxed);
+  resyncs_.store(base.resyncs + rs, std::memory_order_relaxed);
+  missed_.store(base.missed_frames + source.missedFrames(), std::memory_order_relaxed);
+  tx_fallbacks_.store(base.tx_fallbacks + source.txFallbacks(), std::memory_order_relaxed);
+}
+
+// The hot loop: nothing here allocates per frame (the notice text only when there is one).
+void AcquisitionThread::track(FrameSource& source, AcquisitionCounters& base,
+                              std::uint32_t* last_frame) {
+  TrackerFrame frame;
+  std::string notice;
+  bool first = true;
+  const std::uint32_t step = source.frameStep();
+  while (!stop_.load(std::memory_order_acquire)) {
+    if (!source.poll(&frame)) {
+      if (source.finished()) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
+    // the first frame of a new link: the frames the tracker made while the link was down
+    if (first && step > 0 && *last_frame != 0 && frame.device_frame > *last_frame + step)
+      base.missed_frames += (frame.device_frame - *last_frame) / step - 1;
+    first = false;
+    *last_frame = frame.device_frame;
+    // never blocks: try_enqueue fails instead of allocating when the queue is full
+    frame.queued_ns = steadyNowNs();
+    if (queue_->try_enqueue(frame))
+      frames_.fetch_add(1, std::memory_order_relaxed);
+    else
+      dropped_.fetch_add(1, std::memory_order_relaxed);
+    storeSourceCounters(source, base);
+    if (source.takeNotice(&notice))
+      publish(AcquisitionEvent::Kind::Connected, notice, source.identity());
+  }
+}
+
 void AcquisitionThread::run() {
   double backoff = options_.reconnect_initial_s;
-  std::uint64_t crc_base = 0, timeout_base = 0, resync_base = 0;  // counters of earlier links
+  AcquisitionCounters base;  // counters of earlier links
+  std::uint32_t last_frame = 0;
   bool first = true;
   while (!stop_.load(std::memory_order_acquire)) {
     state_.store(first ? AcquisitionState::Connecting : AcquisitionState::Reconnecting);
@@ -129,38 +178,14 @@ void AcquisitionThread::run() {
     state_.store(AcquisitionState::Tracking);
     publish(AcquisitionEvent::Kind::Connected, source->describe(), source->identity());
     try {
-      TrackerFrame frame;
-      while (!stop_.load(std::memory_order_acquire)) {
-        if (!source->poll(&frame)) {
-          if (source->finished()) break;
-          std::this_thread::sleep_for(std::chrono::milliseconds(1));
-          continue;
-        }
-        // never blocks: try_enqueue fails instead of allocating when the queue is full
-        frame.queued_ns = steadyNowNs();
-        if (queue_->try_enqueue(frame))
-          frames_.fetch_add(1, std::memory_order_relaxed);
-        else
-          dropped_.fetch_add(1, std::memory_order_relaxed);
-        std::uint64_t crc = 0, to = 0, rs = 0;
-        source->sourceCounters(&crc, &to, &rs);
-        crc_errors_.store(crc_base + crc, std::memory_order_relaxed);
-        timeouts_.store(timeout_base + to, std::memory_order_relaxed);
-        resyncs_.store(resync_base + rs, std::memory_order_relaxed);
-      }
+      track(*source, base, &last_frame);
       const bool ended = source->finished();
       source->close();
       if (ended) publish(AcquisitionEvent::Kind::Finished, source->describe() + ": end of data");
       break;
     } catch (const std::exception& e) {
-      std::uint64_t crc = 0, to = 0, rs = 0;
-      source->sourceCounters(&crc, &to, &rs);
-      crc_base += crc;
-      timeout_base += to;
-      resync_base += rs;
-      crc_errors_.store(crc_base, std::memory_order_relaxed);
-      timeouts_.store(timeout_base, std::memory_order_relaxed);
-      resyncs_.store(resync_base, std::memory_order_relaxed);
+      storeSourceCounters(*source, base);
+      base = counters();
       try {
         source->close();
       } catch (...) {

@@ -3,6 +3,12 @@
 // records into a single-producer single-consumer lock-free queue (moodycamel ReaderWriterQueue).
 // The producer never blocks: a full queue drops the frame and counts it. Start/stop by atomic
 // flag and join. Rare events (connected, lost, error text) go through a separate small channel.
+// Steady-state tracking allocates nothing on this thread (TrackerFrame is fixed-size, the queue
+// is preallocated, the source reuses its buffers): tests/core/acquisition/alloc counts it.
+//
+// Latency: a frame's host_time_ns is taken right after the read() that returned the reply's last
+// byte; queued_ns just before the enqueue. A consumer that wants the frame as soon as it is there
+// waits in waitPop() (a semaphore: no spinning) and reads the clock once it holds the frame.
 #include <atomic>
 #include <cstdint>
 #include <deque>
@@ -16,7 +22,7 @@
 
 namespace moodycamel {
 template <typename T, std::size_t MAX_BLOCK_SIZE>
-class ReaderWriterQueue;
+class BlockingReaderWriterQueue;
 }
 
 namespace romscope {
@@ -47,6 +53,15 @@ class FrameSource {
                               std::uint64_t* resyncs) const = 0;
   // true when the source has no more frames (a replay at its end); the thread then finishes.
   virtual bool finished() const { return false; }
+  // Tracker frames the link skipped (frame-counter gaps) and TX fallbacks (0 where not known).
+  virtual std::uint64_t missedFrames() const { return 0; }
+  // Frame-counter steps per frame (a 60 Hz counter at 20 Hz: 3); 0 when frame numbers do not
+  // count tracker frames. With it the thread counts frames missed across a reconnect too.
+  virtual std::uint32_t frameStep() const { return 0; }
+  virtual std::uint64_t txFallbacks() const { return 0; }
+  // A change in how the source reads (the TX fallback): true once with its text. Published as a
+  // Connected event with the same identity.
+  virtual bool takeNotice(std::string* /*text*/) { return false; }
 };
 
 enum class AcquisitionState : int { Stopped, Connecting, Tracking, Lost, Reconnecting, Finished };
@@ -55,8 +70,14 @@ const char* stateName(AcquisitionState state);
 struct AcquisitionCounters {
   std::uint64_t frames = 0, dropped = 0, reconnects = 0;
   std::uint64_t crc_errors = 0, timeouts = 0, resyncs = 0;
+  // tracker frames never delivered: skipped within a link (the source's count) and missed while
+  // the link was down (frame-counter gap across a reconnect); dropped ones are in dropped
+  std::uint64_t missed_frames = 0;
+  std::uint64_t tx_fallbacks = 0;  // links that fell back from BX to TX polling
 };
 
+// Connected also comes again, with the same identity, when the source changes how it reads (the
+// TX fallback); its text then says so.
 struct AcquisitionEvent {
   enum class Kind { Connected, Lost, Error, Finished } kind = Kind::Connected;
   std::string text;
@@ -84,6 +105,8 @@ class AcquisitionThread {
 
   // Consumer side (one thread): never blocks.
   bool tryPop(TrackerFrame* frame);
+  // Waits up to timeout_us for a frame (a semaphore the producer signals; no spinning).
+  bool waitPop(TrackerFrame* frame, std::int64_t timeout_us);
   std::size_t queued() const;
   bool pollEvent(AcquisitionEvent* event);
 
@@ -96,10 +119,15 @@ class AcquisitionThread {
   void run();
   void publish(AcquisitionEvent::Kind kind, std::string text, SourceIdentity identity = {});
   bool waitFor(double seconds);  // false when stopping
+  // streams frames from an open source until stop, its end, or a throw (link lost)
+  // last_frame: the device frame number last delivered, kept across links (0: none yet)
+  // base: counters of earlier links (frames missed across this reconnect are added to it)
+  void track(FrameSource& source, AcquisitionCounters& base, std::uint32_t* last_frame);
+  void storeSourceCounters(const FrameSource& source, const AcquisitionCounters& base);
 
   SourceFactory factory_;
   AcquisitionOptions options_;
-  std::unique_ptr<moodycamel::ReaderWriterQueue<TrackerFrame, 512>> queue_;
+  std::unique_ptr<moodycamel::BlockingReaderWriterQueue<TrackerFrame, 512>> queue_;
   std::thread thread_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> running_{false};
@@ -107,6 +135,7 @@ class AcquisitionThread {
   // counters written by the producer only, read by anyone
   std::atomic<std::uint64_t> frames_{0}, dropped_{0}, reconnects_{0};
   std::atomic<std::uint64_t> crc_errors_{0}, timeouts_{0}, resyncs_{0};
+  std::atomic<std::uint64_t> missed_{0}, tx_fallbacks_{0};
   std::mutex events_mutex_;
   std::deque<AcquisitionEvent> events_;
 };

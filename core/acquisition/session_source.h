@@ -18,6 +18,10 @@ class SessionSource : public FrameSource {
   SourceIdentity identity() const override;
   void sourceCounters(std::uint64_t* crc_errors, std::uint64_t* timeouts,
                       std::uint64_t* resyncs) const override;
+  std::uint64_t missedFrames() const override { return session_.counters().missed_frames; }
+  std::uint32_t frameStep() const override { return session_.frameStep(); }
+  std::uint64_t txFallbacks() const override { return session_.counters().tx_fallbacks; }
+  bool takeNotice(std::string* text) override { return session_.takeNotice(text); }
   const ndi::Session& session() const { return session_; }
 
  private:

@@ -90,20 +90,19 @@ bool Session::readFrame(ReplyFrame* frame, int timeout_ms, bool give_up_on_bad_c
   std::uint8_t buffer[4096];
   for (;;) {
     const FramerCounters before = framer_.counters();
-    auto next = framer_.next();
+    const bool got = framer_.next(*frame);  // reuses frame's capacity: no allocation once warm
     const std::uint64_t bad = framer_.counters().crc_errors - before.crc_errors;
     counters_.crc_errors += bad;
     counters_.resyncs += framer_.counters().resyncs - before.resyncs;
-    if (next) {
-      *frame = std::move(*next);
-      return true;
-    }
+    if (got) return true;
     // the reply was there but damaged: ask again now rather than wait out the timeout
     if (bad > 0 && give_up_on_bad_crc && framer_.buffered() == 0) return false;
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
     if (left <= 0) return false;
     const IoResult r = transport_->read(buffer, static_cast<int>(left));
+    // the latency clock starts here: the read() that brings a reply's last byte has returned
+    last_read_ns_ = steadyNowNs();
     if (r.status == IoResult::Status::Closed)
       throw SessionError(describe() + ": the device closed the link");
     if (r.status == IoResult::Status::Error)
@@ -291,14 +290,55 @@ void Session::open() {
   }
   loadTools();
   bx_options_ = kReplyTransforms | (config_.strays ? (kReplyStrays | kReplyOutOfVolume) : 0);
+  bx_command_ = formatCommand("BX", hex4(bx_options_));
+  tx_command_ = formatCommand("TX", hex4(bx_options_));
+  frame_step_ = rate_code == 2 ? 1 : rate_code == 1 ? 2 : 3;  // the counter runs at 60 Hz
+  use_tx_ = tx_trial_ = notice_pending_ = false;
+  bx_failures_ = 0;
   expectOkay("TSTART", "");
   tracking_ = true;
   log_.push_back("tracking at " + std::to_string(config_.rate_hz) + " Hz");
 }
 
+bool Session::takeNotice(std::string* text) {
+  if (!notice_pending_) return false;
+  notice_pending_ = false;
+  *text = notice_;
+  return true;
+}
+
+bool Session::parseTracking(const ReplyFrame& reply, TrackerFrame* parsed) const {
+  // no error text: this runs for every frame, and a bad reply is only counted
+  if (use_tx_)
+    return reply.type == ReplyFrame::Type::Ascii &&
+           parseTx(reply.text, bx_options_, parsed, nullptr);
+  return reply.type == ReplyFrame::Type::Binary &&
+         parseBx(reply.body, bx_options_, parsed, nullptr);
+}
+
+void Session::trackingFailed() {
+  if (tx_trial_) {  // TX fails as well: not a BX firmware problem; back to BX for another round
+    use_tx_ = tx_trial_ = false;
+    bx_failures_ = 0;
+    return;
+  }
+  if (!use_tx_ && ++bx_failures_ >= kBxFailuresBeforeTx) use_tx_ = tx_trial_ = true;
+}
+
+void Session::trackingSucceeded() {
+  bx_failures_ = 0;
+  if (!tx_trial_) return;
+  tx_trial_ = false;
+  ++counters_.tx_fallbacks;
+  notice_ = describe() + ": " + std::to_string(kBxFailuresBeforeTx) +
+            " BX replies in a row failed while TX answers; polling with TX from now on";
+  notice_pending_ = true;
+  log_.push_back(notice_);
+}
+
 bool Session::poll(TrackerFrame* frame) {
   if (!tracking_) throw SessionError(describe() + ": not tracking");
-  const std::string bytes = formatCommand("BX", hex4(bx_options_));
+  const std::string& bytes = use_tx_ ? tx_command_ : bx_command_;  // built once at TSTART
   framer_.clear();
   const IoResult w =
       transport_->write(std::span<const std::uint8_t>(
@@ -307,31 +347,32 @@ bool Session::poll(TrackerFrame* frame) {
   if (w.status == IoResult::Status::Closed)
     throw SessionError(describe() + ": the device closed the link");
   if (!w.ok()) throw SessionError(describe() + ": write failed: " + w.error);
-  ReplyFrame reply;
   const std::uint64_t crc_before = counters_.crc_errors;
-  if (!readFrame(&reply, config_.tracking_timeout_ms, true)) {
-    if (counters_.crc_errors > crc_before) return false;  // counted as a CRC error, not a timeout
+  if (!readFrame(&reply_, config_.tracking_timeout_ms, true)) {
+    if (counters_.crc_errors > crc_before) {  // counted as a CRC error, not a timeout
+      trackingFailed();
+      return false;
+    }
     ++counters_.timeouts;
     if (++consecutive_timeouts_ >= 8)
       throw SessionError(describe() + ": the device stopped answering");
     return false;
   }
   consecutive_timeouts_ = 0;
-  const std::int64_t received = steadyNowNs();
-  if (reply.type != ReplyFrame::Type::Binary) {
-    ++counters_.bad_replies;
-    return false;
-  }
+  const std::int64_t received = last_read_ns_;
   TrackerFrame parsed;
-  std::string error;
-  if (!parseBx(reply.body, bx_options_, &parsed, &error)) {
+  if (!parseTracking(reply_, &parsed)) {
     ++counters_.bad_replies;
+    trackingFailed();
     return false;
   }
+  trackingSucceeded();
   if (have_frame_ && parsed.device_frame == last_frame_) {
     ++counters_.duplicates;
     return false;
   }
+  if (have_frame_ && parsed.device_frame > last_frame_ + frame_step_)
+    counters_.missed_frames += (parsed.device_frame - last_frame_) / frame_step_ - 1;
   have_frame_ = true;
   last_frame_ = parsed.device_frame;
   parsed.host_time_ns = received;

@@ -30,6 +30,9 @@ struct FaultConfig {
   // long, reading and discarding what the host sends, then the link is back. TCP closes the
   // connection instead and accepts the next client.
   double link_down_s = 3.0;
+  // a firmware that mishandles BX: every BX reply goes out with a wrong body CRC (TX is fine),
+  // for the driver's TX fallback
+  bool broken_bx = false;
 };
 
 struct EmulatorConfig {

@@ -384,7 +384,9 @@ void PolarisEmulator::State::dispatch(const std::string& m, std::string_view p, 
       const std::string r = ndi::formatTx(last_frame, static_cast<std::uint16_t>(options));
       return emit(std::vector<std::uint8_t>(r.begin(), r.end()), now, out);
     }
-    return emit(ndi::formatBx(last_frame, static_cast<std::uint16_t>(options)), now, out);
+    std::vector<std::uint8_t> bx = ndi::formatBx(last_frame, static_cast<std::uint16_t>(options));
+    if (config.faults.broken_bx) bx.back() ^= 0x5A;  // the body CRC's high byte: never valid
+    return emit(std::move(bx), now, out);
   }
 }
 
