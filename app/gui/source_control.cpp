@@ -50,17 +50,17 @@ void SourceControl::open(const SourceRequest& request) {
   rate_window_frames_ = 0;
   try {
     if (request.kind == SourceKind::Recording) {
-      Replay replay;
-      replay.recording = readRecording(request.address);
-      if (replay.recording.frames.empty())
+      Recording recording = readRecording(request.address);
+      if (recording.frames.empty())
         throw std::runtime_error(request.address + ": the recording holds no frames");
       status_.description = "recording " + request.address;
-      status_.identity = {"recording of " + replay.recording.header.device, "",
-                          replay.recording.header.firmware};
-      replay_ = std::move(replay);
+      status_.identity = recordingIdentity(recording.header);
+      const bool truncated = recording.truncated;
+      replay_.emplace(std::move(recording));
+      replay_->setSpeed(replay_speed_);
       replay_paused_ = false;
       status_.state = AcquisitionState::Tracking;
-      note(status_.description + (replay_->recording.truncated ? " (truncated at the end)" : ""));
+      note(status_.description + (truncated ? " (truncated at the end)" : ""));
       return;
     }
     DeviceSpec spec;
@@ -128,26 +128,18 @@ int SourceControl::drain(ExamSession* session, double dt_s) {
   int n = 0;
   drain_oldest_queued_ns_ = 0;
   if (replay_) {
-    Replay& r = *replay_;
-    const auto& frames = r.recording.frames;
-    if (r.jumped) {
-      session->discontinuity();
-      r.jumped = false;
-    }
-    if (!replay_paused_) r.position_s += dt_s * replay_speed_;
-    r.position_s = std::clamp(r.position_s, 0.0, replayDuration());
-    const std::int64_t t0 = frames.front().host_time_ns;
-    while (r.next < frames.size() &&
-           static_cast<double>(frames[r.next].host_time_ns - t0) * 1e-9 <= r.position_s) {
-      TrackerFrame f = frames[r.next++];
+    RecordingPlayer& player = *replay_;
+    if (player.takeJump()) session->discontinuity();
+    player.advance(dt_s);
+    TrackerFrame f{};
+    while (player.nextDue(&f)) {
       f.queued_ns = steadyNowNs();
       session->process(f);
       countRate(f.host_time_ns);
       ++n;
     }
-    status_.state =
-        r.next >= frames.size() ? AcquisitionState::Finished : AcquisitionState::Tracking;
-    status_.counters.frames = r.next;
+    status_.state = player.finished() ? AcquisitionState::Finished : AcquisitionState::Tracking;
+    status_.counters.frames = player.played();
     return n;
   }
   if (!acquisition_) return 0;
@@ -212,25 +204,22 @@ void SourceControl::stopRecording() {
 }
 
 double SourceControl::replayDuration() const {
-  if (!replay_) return 0;
-  const auto& f = replay_->recording.frames;
-  return static_cast<double>(f.back().host_time_ns - f.front().host_time_ns) * 1e-9;
+  return replay_ ? replay_->duration() : 0;
 }
 
+// scrubbing: replay resumes 2 s before the target so the plots show the moments leading up to it
 void SourceControl::seek(double position_s) {
-  if (!replay_) return;
-  Replay& r = *replay_;
-  r.position_s = std::clamp(position_s, 0.0, replayDuration());
-  const auto& frames = r.recording.frames;
-  const std::int64_t target =
-      frames.front().host_time_ns + static_cast<std::int64_t>(r.position_s * 1e9);
-  // resume a little before the target so the plots show the moments leading up to it
-  const std::int64_t from = target - static_cast<std::int64_t>(2e9);
-  r.next = static_cast<std::size_t>(
-      std::lower_bound(frames.begin(), frames.end(), from,
-                       [](const TrackerFrame& f, std::int64_t t) { return f.host_time_ns < t; }) -
-      frames.begin());
-  r.jumped = true;
+  if (replay_) replay_->seek(position_s, 2.0);
+}
+
+void SourceControl::setReplaySpeed(double speed) {
+  replay_speed_ = speed;
+  if (replay_) replay_->setSpeed(speed);
+}
+
+void SourceControl::setReplayPaused(bool paused) {
+  replay_paused_ = paused;
+  if (replay_) replay_->setPaused(paused);
 }
 
 }  // namespace romscope::app

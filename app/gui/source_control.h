@@ -15,6 +15,7 @@
 #include "app/device_source.h"
 #include "app/gui/exam_session.h"
 #include "core/acquisition/acquisition.h"
+#include "core/acquisition/recording_player.h"
 #include "core/acquisition/recording_source.h"
 #include "core/acquisition/recording_writer_thread.h"
 #include "core/io/recording.h"
@@ -84,28 +85,22 @@ class SourceControl {
   // Replay control (a recording source).
   bool replaying() const { return replay_.has_value(); }
   double replayDuration() const;
-  double replayPosition() const { return replay_ ? replay_->position_s : 0; }
+  double replayPosition() const { return replay_ ? replay_->position() : 0; }
   void seek(double position_s);  // scrubbing: the session sees a discontinuity
-  void setReplaySpeed(double speed) { replay_speed_ = speed; }
+  void setReplaySpeed(double speed);
   double replaySpeed() const { return replay_speed_; }
-  void setReplayPaused(bool paused) { replay_paused_ = paused; }
+  void setReplayPaused(bool paused);
   bool replayPaused() const { return replay_paused_; }
-  const Recording* replayRecording() const { return replay_ ? &replay_->recording : nullptr; }
+  const Recording* replayRecording() const { return replay_ ? &replay_->recording() : nullptr; }
 
  private:
-  struct Replay {
-    Recording recording;
-    std::size_t next = 0;
-    double position_s = 0;
-    bool jumped = false;
-  };
   void note(const std::string& text);
   void countRate(std::int64_t host_ns);
 
   SourceRequest request_;
   DeviceSource device_;
   std::unique_ptr<AcquisitionThread> acquisition_;
-  std::optional<Replay> replay_;
+  std::optional<RecordingPlayer> replay_;  // the one replay door, as the CLI's RecordingSource
   double replay_speed_ = 1.0;
   bool replay_paused_ = false;
   std::unique_ptr<RecordingWriterThread> recorder_;

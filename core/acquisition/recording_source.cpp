@@ -6,25 +6,20 @@ RecordingSource::RecordingSource(std::filesystem::path path, double speed)
     : path_(std::move(path)), speed_(speed) {}
 
 void RecordingSource::open() {
-  if (!opened_) recording_ = readRecording(path_);
-  opened_ = true;
-  next_ = 0;
+  if (!player_) player_.emplace(readRecording(path_));
+  player_->seek(0, 0);  // a reopened link replays from the start
+  player_->takeJump();
   start_ = std::chrono::steady_clock::now();
 }
 
 bool RecordingSource::poll(TrackerFrame* frame) {
-  if (next_ >= recording_.frames.size()) return false;
-  const TrackerFrame& f = recording_.frames[next_];
-  if (speed_ > 0) {
-    const double due_s =
-        static_cast<double>(f.host_time_ns - recording_.frames.front().host_time_ns) * 1e-9 /
-        speed_;
-    if (std::chrono::steady_clock::now() - start_ < std::chrono::duration<double>(due_s))
-      return false;
-  }
-  *frame = f;
-  ++next_;
-  return true;
+  if (!player_) return false;
+  if (speed_ > 0)
+    player_->advanceTo(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() * speed_);
+  else
+    player_->advanceTo(player_->duration());  // as fast as the consumer takes them
+  return player_->nextDue(frame);
 }
 
 RecordingHeader recordingHeaderFor(const std::string& description, const SourceIdentity& id) {
@@ -38,14 +33,17 @@ RecordingHeader recordingHeaderFor(const std::string& description, const SourceI
   return h;
 }
 
+SourceIdentity recordingIdentity(const RecordingHeader& header) {
+  return {"recording of " + header.device, "", header.firmware, header.rate_hz};
+}
+
 SourceIdentity RecordingSource::identity() const {
-  return {"recording of " + recording_.header.device, "", recording_.header.firmware,
-          recording_.header.rate_hz};
+  return player_ ? recordingIdentity(player_->recording().header) : SourceIdentity{};
 }
 
 void RecordingSource::sourceCounters(std::uint64_t* crc, std::uint64_t* timeouts,
                                      std::uint64_t* resyncs) const {
-  *crc = recording_.corrupt;
+  *crc = player_ ? player_->recording().corrupt : 0;
   *timeouts = 0;
   *resyncs = 0;
 }
