@@ -180,6 +180,9 @@ struct BenchRenderOptions {
   int frames = 600;
   bool json = false;
   double warmup_s = 8;  // wait for tracking, the neutral and a running exam first
+  // a real (visible) window, each frame ending at its buffer swap, instead of the offscreen
+  // target ending at glFinish; no GL breakdown then (its sync point needs the target)
+  bool window = false;
 };
 int runBenchRender(const BenchRenderOptions& options);
 // "1280x720" → width, height; false when malformed.

@@ -197,7 +197,7 @@ int runBenchRender(const BenchRenderOptions& o) {
   AppOptions a;
   a.width = o.width;
   a.height = o.height;
-  a.offscreen = true;
+  a.offscreen = !o.window;
   a.vsync = false;
   App app(a);
   // warm up on the live emulator (through the pty, the NDI session and the queue) until the
@@ -231,7 +231,7 @@ int runBenchRender(const BenchRenderOptions& o) {
   // a shorter pass with a sync point between the scene and the panels, for the GL breakdown
   app.setSplitGlTiming(true);
   std::vector<double> split_gl;
-  for (int i = 0; i < std::min(o.frames, 120); ++i) {
+  for (int i = 0; i < (o.window ? 0 : std::min(o.frames, 120)); ++i) {
     const FrameTiming t = app.frame();
     scene.push_back(t.scene_ms);
     split_gl.push_back(t.gl_ms);
@@ -259,6 +259,7 @@ int runBenchRender(const BenchRenderOptions& o) {
     j["ui_build_ms_p99"] = ms(percentile(ui, 0.99));
     j["platform_ms_p50"] = ms(percentile(platform, 0.5));
     j["platform_ms_p99"] = ms(percentile(platform, 0.99));
+    j["window"] = o.window;  // true: frames end at the buffer swap of a real window
     j["gl_ms_p50"] = ms(percentile(gl, 0.5));
     j["scene_gl_ms_p50"] = ms(percentile(scene, 0.5));  // from the split pass
     j["panels_gl_ms_p50"] = ms(percentile(split_gl, 0.5) - percentile(scene, 0.5));
@@ -275,16 +276,21 @@ int runBenchRender(const BenchRenderOptions& o) {
     j["gl_errors"] = errors;
     std::printf("%s\n", j.dump().c_str());
   } else {
-    std::printf("romscope bench render: %d frames at %dx%d on %s\n", o.frames, app.width(),
-                app.height(), render::glRendererString().c_str());
+    std::printf("romscope bench render: %d frames at %dx%d on %s, %s\n", o.frames, app.width(),
+                app.height(), render::glRendererString().c_str(),
+                o.window ? "a real window, each frame ending at its buffer swap"
+                         : "offscreen, each frame ending at glFinish");
     std::printf("  %.1f frames/s; frame p50 %.2f ms, p99 %.2f ms\n", fps, percentile(total, 0.5),
                 percentile(total, 0.99));
     std::printf("  CPU work other than GL (drain + solve + UI build): p50 %.3f ms, p99 %.3f ms\n",
                 percentile(cpu, 0.5), percentile(cpu, 0.99));
-    std::printf(
-        "  GL: p50 %.2f ms; split by a sync point: the 3D scene %.2f ms, the panels %.2f ms\n",
-        percentile(gl, 0.5), percentile(scene, 0.5),
-        percentile(split_gl, 0.5) - percentile(scene, 0.5));
+    if (o.window)
+      std::printf("  GL + swap: p50 %.2f ms\n", percentile(gl, 0.5));
+    else
+      std::printf(
+          "  GL: p50 %.2f ms; split by a sync point: the 3D scene %.2f ms, the panels %.2f ms\n",
+          percentile(gl, 0.5), percentile(scene, 0.5),
+          percentile(split_gl, 0.5) - percentile(scene, 0.5));
     std::printf("  GLFW events + backends' new frame (X server): p50 %.3f ms, p99 %.3f ms\n",
                 percentile(platform, 0.5), percentile(platform, 0.99));
     std::printf(

@@ -345,6 +345,9 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   bench_render->add_option("--size", bench_size, "Size WxH (default 1280x720)");
   bench_render->add_flag("--json", br.json, "Print one JSON object");
+  bench_render->add_flag("--window", br.window,
+                         "Draw into a real window and end each frame at its buffer swap "
+                         "(default: the offscreen target, ending at glFinish)");
 
   try {
     cli.parse(argc, argv);

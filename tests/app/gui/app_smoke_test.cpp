@@ -146,6 +146,15 @@ TEST_CASE("romscope bench render prints the figures as JSON") {
   for (const char* key : {"\"fps\":", "\"frame_ms_p50\":", "\"frame_ms_p99\":",
                           "\"gpu_skinning_ms\":", "\"cpu_skinning_ms\":", "\"cpu_ms_p99\":"})
     CHECK_MESSAGE(r.out.find(key) != std::string::npos, key);
+  CHECK(r.out.find("\"window\":false") != std::string::npos);
+  // a real window under the test's X server, each frame ending at its buffer swap
+  const test::Result w =
+      test::runRomscope("bench render --frames 20 --size 640x400 --json --window");
+  INFO(w.err);
+  REQUIRE(w.code == 0);
+  CHECK(w.out.find("\"window\":true") != std::string::npos);
+  CHECK(w.out.find("\"queue_to_screen_ms_p50\":") != std::string::npos);
+  CHECK(w.out.find("\"gl_errors\":\"\"") != std::string::npos);
 }
 
 TEST_CASE("the default source is the live emulator through the NDI session and the queue") {
