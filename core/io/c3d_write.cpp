@@ -153,6 +153,8 @@ std::string parameters(const TrcData& data, std::uint32_t first, std::size_t dat
   s.group(kAnalog, "ANALOG", "Analog data parameters");
   s.int16s(kAnalog, "USED", {0});
   s.float1(kAnalog, "RATE", static_cast<float>(data.data_rate_hz));
+  s.strings(kAnalog, "LABELS", {});  // none, but readers such as py-c3d look for them
+  s.strings(kAnalog, "DESCRIPTIONS", {});
   s.group(kTrial, "TRIAL", "Trial frame range");
   s.int16s(kTrial, "ACTUAL_START_FIELD", split(first));
   s.int16s(kTrial, "ACTUAL_END_FIELD", split(last));
