@@ -32,6 +32,7 @@
 #include "core/acquisition/acquisition.h"
 #include "core/acquisition/session_source.h"
 #include "core/sim/polaris_emulator.h"
+#include "rss_kb.h"
 
 namespace {
 
@@ -40,15 +41,6 @@ using namespace romscope;
 double pct(const std::vector<double>& v, double p) {
   if (v.empty()) return 0.0;
   return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
-
-long rssKb() {
-  long pages = 0, resident = 0;
-  std::FILE* f = std::fopen("/proc/self/statm", "r");
-  if (!f) return 0;
-  if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
-  std::fclose(f);
-  return resident * (sysconf(_SC_PAGESIZE) / 1024);
 }
 
 void waitTracking(const AcquisitionThread& acq) {

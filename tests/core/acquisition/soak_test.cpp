@@ -15,6 +15,7 @@
 #include "core/acquisition/acquisition.h"
 #include "core/ndi/session.h"
 #include "core/sim/polaris_emulator.h"
+#include "tools/rss_kb.h"
 
 using namespace romscope;
 
@@ -110,15 +111,6 @@ constexpr bool kRssIsFlatWhenNoLeak = true;
 #else
 constexpr bool kRssIsFlatWhenNoLeak = true;
 #endif
-
-long rssKb() {
-  long pages = 0, resident = 0;
-  std::FILE* f = std::fopen("/proc/self/statm", "r");
-  if (!f) return 0;
-  if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
-  std::fclose(f);
-  return resident * (sysconf(_SC_PAGESIZE) / 1024);
-}
 
 }  // namespace
 
