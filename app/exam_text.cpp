@@ -25,10 +25,6 @@ std::string format(const char* fmt, double a) {
   return buf;
 }
 
-Side otherSide(Side s) {
-  return s == Side::Right ? Side::Left : Side::Right;
-}
-
 // "135.2° ±0.3 ×3 M5" for the best of the trials, "—" when none.
 std::string bestCell(const std::vector<Measurement>& all, Side side, const std::string& slug,
                      ExamMode mode) {
@@ -57,11 +53,15 @@ std::string header(const ExamRecord& e) {
        (e.device.serial.empty() ? "" : ", S/N " + e.device.serial) +
        (e.device.firmware.empty() ? "" : ", " + e.device.firmware) + "\n";
   t += "  software   romscope " + e.software_version + "\n";
-  t += "  angles     " +
-       (e.calibration_json.empty()
-            ? std::string("carrier-relative (no anatomical calibration)")
-            : "anatomical (ISB), calibration sha256 " + e.calibration_sha256.substr(0, 16)) +
-       "\n";
+  const bool both = e.protocol == Protocol::Bilateral;
+  for (const Side side : {e.side, otherSide(e.side)}) {
+    if (side != e.side && !both) break;
+    const CalibrationUsed& c = calibrationOf(e, side);
+    t += std::string("  angles     ") + (both ? std::string(sideName(side)) + ": " : "") +
+         (c.empty() ? "carrier-relative (no anatomical calibration)"
+                    : "anatomical (ISB), calibration sha256 " + c.sha256.substr(0, 16)) +
+         "\n";
+  }
   for (const auto& r : e.recordings)
     t += "  recording  " + r.path + " (" + std::to_string(r.frames) + " frames)\n";
   if (!e.notes.empty()) t += "  notes      " + e.notes + "\n";

@@ -1,5 +1,6 @@
 #include "app/measure_exam.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <pwd.h>
@@ -9,7 +10,6 @@
 #include "app/device_source.h"
 #include "core/exam/direction.h"
 #include "core/io/json_text.h"
-#include "core/io/sha256.h"
 #include "core/io/utc_time.h"
 
 namespace romscope::app {
@@ -88,6 +88,9 @@ ExamKeeper::ExamKeeper(const MeasureOptions& o, const JointPreset& preset)
                        std::string(jointName(existing_->joint)) + ", not the " +
                        std::string(jointName(preset.joint)));
   }
+  if (o.calibration_path)
+    calibration_ = calibrationUsed(json_text::readFile(*o.calibration_path, "calibration"));
+  if (existing_) refuseMixedCalibration(*existing_, preset.side);
   if (o.record.empty()) {
     const auto folder = recordingFolder(location);
     std::filesystem::create_directories(folder);
@@ -100,6 +103,18 @@ ExamKeeper::ExamKeeper(const MeasureOptions& o, const JointPreset& preset)
   } else {
     recording_path_ = o.record;
   }
+}
+
+// One side's trials are all measured with one calibration (or all without): a run with another
+// CAL.json is refused before the device is touched.
+void ExamKeeper::refuseMixedCalibration(const ExamRecord& exam, Side side) const {
+  const bool measured = std::any_of(exam.measurements.begin(), exam.measurements.end(),
+                                    [side](const Measurement& m) { return m.side == side; });
+  if (!measured) return;
+  const std::string why = calibrationMismatch(side, calibrationOf(exam, side), calibration_);
+  if (!why.empty())
+    throw UsageError("exam " + std::to_string(exam.id) + ": " + why +
+                     "; measure this side with the same --calibration, or start a new exam");
 }
 
 std::int64_t ExamKeeper::save(std::vector<Measurement> trial, const TrialTrace& trace,
@@ -121,12 +136,9 @@ std::int64_t ExamKeeper::save(std::vector<Measurement> trial, const TrialTrace& 
     exam.device = {emulator ? "romscope emulator (" + device.model + ")" : device.model,
                    device.serial, device.firmware};
     exam.software_version = ROMSCOPE_VERSION_STRING;
-    if (options_.calibration_path) {
-      exam.calibration_json = json_text::readFile(*options_.calibration_path, "calibration");
-      exam.calibration_sha256 = sha256Hex(exam.calibration_json);
-    }
     exam.carriers_json = carriers_json;
   }
+  calibrationOf(exam, preset_.side) = calibration_;  // each side keeps its own
   exam.ended_at = ended_at;
   appendTrial(&exam.measurements, &exam.traces, std::move(trial), trace);
   if (recording) exam.recordings.push_back(*recording);

@@ -31,10 +31,13 @@ class ExamKeeper {
   const std::string& storeDescription() const { return description_; }
 
  private:
+  void refuseMixedCalibration(const ExamRecord& exam, Side side) const;
+
   const MeasureOptions& options_;
   JointPreset preset_;
   std::unique_ptr<Store> store_;
   std::optional<ExamRecord> existing_;
+  CalibrationUsed calibration_;  // this run's (--calibration), empty without one
   std::string recording_path_;
   std::string description_;
 };

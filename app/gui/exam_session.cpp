@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "core/calibration/calibration_error.h"
+#include "core/calibration/calibration_file.h"
 #include "core/calibration/pointer_session.h"
 #include "core/geometry/rigid_fit.h"
 #include "core/measure/calibrated.h"
@@ -59,6 +60,8 @@ void ExamSession::rebuild() {
   if (n > 0) config.distal = settings_.carriers[static_cast<std::size_t>(settings_.distal)];
   if (two) config.proximal = settings_.carriers[static_cast<std::size_t>(settings_.proximal)];
   calibrated_ = applyCalibration(&config);
+  calibration_used_ = calibrated_ ? calibrationUsed(formatCalibrationJson(*settings_.calibration))
+                                  : CalibrationUsed{};
   config.marker_sigma_mm = settings_.noise_mm / std::sqrt(3.0);
   run_ = std::make_unique<ExamRun>(
       config, StillnessRule{settings_.neutral_seconds, settings_.stillness_limit_deg});
@@ -167,6 +170,11 @@ NeutralState ExamSession::neutralState() const {
 }
 
 void ExamSession::startExam() {
+  trial_refusal_.clear();
+  if (const auto& before = trialCalibration(settings_.side)) {
+    trial_refusal_ = calibrationMismatch(settings_.side, *before, calibration_used_);
+    if (!trial_refusal_.empty()) return;
+  }
   TrialSpec spec;
   spec.side = settings_.side;
   spec.mode = trial_mode_;
@@ -174,8 +182,9 @@ void ExamSession::startExam() {
 }
 
 void ExamSession::stopExam() {
-  if (run_->trialRunning())
-    appendTrial(&measurements_, &traces_, run_->stopTrial(), run_->trialTrace());
+  if (!run_->trialRunning()) return;
+  appendTrial(&measurements_, &traces_, run_->stopTrial(), run_->trialTrace());
+  side_calibration_[static_cast<std::size_t>(settings_.side)] = calibration_used_;
 }
 
 const ClinicalAngle* ExamSession::clinical(int k) const {

@@ -116,7 +116,14 @@ class ExamSession {
   void clearMeasurements() {
     measurements_.clear();
     traces_.clear();
+    side_calibration_ = {};
   }
+  // The calibration a side's trials were measured with; nullopt before its first trial. A trial
+  // with another calibration on the same side is refused (its ROM would mix two frames).
+  const std::optional<CalibrationUsed>& trialCalibration(Side side) const {
+    return side_calibration_[static_cast<std::size_t>(side)];
+  }
+  const std::string& trialRefusal() const { return trial_refusal_; }  // why startExam() did not
   const ExamRun& run() const { return *run_; }
 
   // Latest results.
@@ -164,6 +171,9 @@ class ExamSession {
   ExamMode trial_mode_ = ExamMode::Active;
   std::vector<Measurement> measurements_;
   std::vector<TrialTrace> traces_;
+  CalibrationUsed calibration_used_;  // what the trials now run with (CAL.json as applied)
+  std::array<std::optional<CalibrationUsed>, 2> side_calibration_;  // by Side
+  std::string trial_refusal_;
   double neutral_stillness_deg_ = 0;
 
   std::int64_t t0_ns_ = -1;

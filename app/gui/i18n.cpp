@@ -87,6 +87,17 @@ constexpr std::array kTable = {
     Pair{"marker(s) out of the measurement volume", "个标记点超出测量范围"},
     Pair{"markers occluded", "个标记点被遮挡"},
     Pair{"measuring", "测量中"},
+    Pair{"Not started: this side's trials so far used another calibration",
+         "未开始：本侧此前的试次使用的是另一份标定"},
+    Pair{"One side's ROM is read in one frame. Load that calibration again, or start a new exam "
+         "(Subject panel).",
+         "同一侧的活动度须在同一坐标系中测量。请重新载入那份标定，或（在受检者面板中）开始新的检查"
+         "。"},
+    Pair{"earlier trials:", "此前试次："},
+    Pair{"no calibration", "未标定"},
+    Pair{"CN-2016 C.7 grades the shoulder, elbow, wrist, hip, knee and ankle",
+         "C.7 评定肩、肘、腕、髋、膝、踝关节"},
+    Pair{"still without a passive trial:", "尚无被动试次："},
     Pair{"min / max", "最小 / 最大"},
     Pair{"motion", "运动"},
     Pair{"neck", "颈"},
@@ -194,7 +205,7 @@ constexpr std::array kTable = {
     Pair{"guided", "引导"},
     Pair{"hold still", "保持不动"},
     Pair{"pointer", "探针"},  // the built-in pointer carrier's name
-    Pair{"lost", "丢失"},  // recording frames lost (queue full or a write error)
+    Pair{"lost", "丢失"},     // recording frames lost (queue full or a write error)
     Pair{"pointer file (JSON)", "探针文件 (JSON)"},
     Pair{"pointer not seen", "未见探针"},
     Pair{"pointer seen", "探针可见"},
@@ -238,7 +249,10 @@ constexpr std::array kTable = {
     Pair{"subject", "受检者"},
     Pair{"subject ID", "受检者编号"},
     Pair{"trials still missing:", "尚缺试次："},
-    Pair{"Active: the subject moves. Passive: the examiner moves the relaxed limb (CN-2016 grades passive ROM). Start and stop the exam for each trial; the side is the Exam panel's.", "主动：受检者自行活动。被动：检查者活动放松的肢体（CN-2016 按被动活动度评定）。每个试次开始并停止一次检查；侧别取自检查面板。"},
+    Pair{"Active: the subject moves. Passive: the examiner moves the relaxed limb (CN-2016 grades "
+         "passive ROM). Start and stop the exam for each trial; the side is the Exam panel's.",
+         "主动：受检者自行活动。被动：检查者活动放松的肢体（CN-2016 "
+         "按被动活动度评定）。每个试次开始并停止一次检查；侧别取自检查面板。"},
     Pair{"elevation", "上举"},
     Pair{"toward flexion plane", "偏前屈平面"},
     Pair{"behind abduction plane", "偏后伸平面"},
@@ -249,18 +263,22 @@ constexpr std::array kTable = {
     Pair{"store error:", "数据库错误："},
     Pair{"exam saved:", "检查已保存："},
     Pair{"Report (PDF)", "报告（PDF）"},
-    Pair{"CN-2016 C.7: not graded yet (each direction needs a passive trial)", "CN-2016 C.7：尚未评定（每个方向需要一次被动测量）"},
+    Pair{"CN-2016 C.7: not graded yet (each direction needs a passive trial)",
+         "CN-2016 C.7：尚未评定（每个方向需要一次被动测量）"},
     Pair{"CN-2016 C.7 joint-function loss:", "CN-2016 C.7 关节功能丧失："},
     Pair{"contralateral", "健侧"},
     Pair{"net", "净丧失"},
     Pair{"borderline:", "临界："},
-    Pair{"Within 2 predicted SD of a band edge: one degree more or less changes the loss (the report gives both).", "距档位边界不足 2 个预测标准差：多或少一度即改变丧失值（报告给出两者）。"},
+    Pair{"Within 2 predicted SD of a band edge: one degree more or less changes the loss (the "
+         "report gives both).",
+         "距档位边界不足 2 个预测标准差：多或少一度即改变丧失值（报告给出两者）。"},
     Pair{"no disability clause reached", "未达致残条款"},
     Pair{"reaches", "达到"},
     Pair{"report written:", "报告已生成："},
     Pair{"report failed:", "报告生成失败："},
     Pair{"save the exam first", "请先保存检查"},
-    Pair{"built-in emulator's subject, in-process on a virtual clock", "内置仿真器的受检者（进程内，虚拟时钟）"},
+    Pair{"built-in emulator's subject, in-process on a virtual clock",
+         "内置仿真器的受检者（进程内，虚拟时钟）"},
     // Device panel, Streaming (OpenIGTLink)
     Pair{"Streaming (OpenIGTLink)", "数据流（OpenIGTLink）"},
     Pair{"Loopback unless a host is given (0.0.0.0:PORT: every interface)",

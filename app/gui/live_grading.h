@@ -12,9 +12,19 @@
 
 namespace romscope::app {
 
+// A direction still without a passive trial, so the grading waits for it.
+struct MissingPassive {
+  Side side = Side::Right;
+  std::string direction;  // slug
+};
+
 struct LiveGrading {
   std::optional<GradeResult> result;
-  std::string not_graded;  // why not, while trials are missing (GradeError's text)
+  std::string not_graded;  // why not, while trials are missing (GradeError's text, English)
+  // the same, for the panel to say in either language: the joint is not graded (neck, waist),
+  // or these directions lack a passive trial (the injured side's, then the other side's)
+  bool joint_not_graded = false;
+  std::vector<MissingPassive> missing;
 };
 
 class LiveGrader {

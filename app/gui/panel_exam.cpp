@@ -27,6 +27,21 @@ void rebuildWith(PanelContext& ctx, ExamSettings e, bool subject_changed) {
   }
 }
 
+// A trial refused because this side's earlier trials were measured with another calibration.
+void calibrationRefusal(const ExamSession& session, const Translator& tr) {
+  if (session.trialRefusal().empty() || session.examRunning()) return;
+  const auto& before = session.trialCalibration(session.settings().side);
+  ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1), "%s",
+                     tr("Not started: this side's trials so far used another calibration"));
+  helpMarker(
+      tr("One side's ROM is read in one frame. Load that calibration again, or start a "
+         "new exam (Subject panel)."));
+  if (!before) return;
+  ImGui::Text(
+      "%s %s", tr("earlier trials:"),
+      before->empty() ? tr("no calibration") : (before->sha256.substr(0, 16) + "…").c_str());
+}
+
 void romTable(PanelContext& ctx) {
   const Translator& tr = ctx.tr;
   const RomCapture& rom = ctx.session.rom();
@@ -245,6 +260,7 @@ void drawExamPanel(PanelContext& ctx) {
   ImGui::SameLine();
   if (session.examRunning())
     ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1), "\xE2\x97\x8F %s", tr("measuring"));
+  calibrationRefusal(session, ctx.tr);
   romTable(ctx);
 }
 

@@ -78,7 +78,7 @@ void resultsTable(PanelContext& ctx, const ProtocolSpec& spec) {
   const Translator& tr = ctx.tr;
   const auto& measurements = ctx.session.measurements();
   const Side first = spec.side;
-  const Side second = first == Side::Right ? Side::Left : Side::Right;
+  const Side second = otherSide(first);
   const bool both = spec.protocol == Protocol::Bilateral;
   if (!ImGui::BeginTable("results", both ? 5 : 3,
                          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
@@ -150,6 +150,24 @@ void missingLine(PanelContext& ctx, const ProtocolSpec& spec) {
   }
 }
 
+// Why there is no grading yet, in the panel's language: the passive trials still missing.
+void notGradedTooltip(PanelContext& ctx, const ProtocolSpec& spec, const LiveGrading& g) {
+  const Translator& tr = ctx.tr;
+  if (g.joint_not_graded) {
+    ImGui::SetTooltip("%s", tr("CN-2016 C.7 grades the shoulder, elbow, wrist, hip, knee and "
+                               "ankle"));
+    return;
+  }
+  if (g.missing.empty()) return;
+  std::string list = std::string(tr("still without a passive trial:")) + "\n";
+  for (const MissingPassive& m : g.missing) {
+    const auto direction = findDirection(jointPreset(spec.joint, m.side), m.direction);
+    list += std::string(tr(std::string(sideName(m.side)).c_str())) + " " +
+            tr(direction ? direction->name.c_str() : m.direction.c_str()) + "\n";
+  }
+  ImGui::SetTooltip("%s", list.c_str());
+}
+
 // The CN-2016 grading of the trials so far, as `romscope grade --exam` will give it once saved.
 void gradingLine(PanelContext& ctx, const ProtocolSpec& spec) {
   const Translator& tr = ctx.tr;
@@ -158,8 +176,7 @@ void gradingLine(PanelContext& ctx, const ProtocolSpec& spec) {
   if (!g.result) {
     ImGui::TextDisabled("%s", tr("CN-2016 C.7: not graded yet (each direction needs a passive "
                                  "trial)"));
-    if (!g.not_graded.empty() && ImGui::IsItemHovered())
-      ImGui::SetTooltip("%s", g.not_graded.c_str());
+    if (ImGui::IsItemHovered()) notGradedTooltip(ctx, spec, g);
     return;
   }
   const GradeResult& r = *g.result;

@@ -4,9 +4,7 @@
 #include <exception>
 #include <filesystem>
 
-#include "core/calibration/calibration_file.h"
 #include "core/io/carrier_json.h"
-#include "core/io/sha256.h"
 #include "core/io/utc_time.h"
 #include "render/report/exam_report.h"
 #include "render/report/report_assembly.h"
@@ -105,14 +103,10 @@ bool SubjectDesk::save(const ExamSession& session, const SourceIdentity& device,
       exam.started_at = session.measurements().front().started_at;
       exam.examiner = examiner;
       exam.joint = settings.joint;
-      exam.side = settings.side;
+      exam.side = session.measurements().front().side;  // the injured side is measured first
       exam.protocol = protocol;
       exam.device = {device.model, device.serial, device.firmware};
       exam.software_version = ROMSCOPE_VERSION_STRING;
-      if (settings.calibration && session.calibrated()) {
-        exam.calibration_json = formatCalibrationJson(*settings.calibration);
-        exam.calibration_sha256 = sha256Hex(exam.calibration_json);
-      }
       exam.carriers_json = formatCarriersJson(settings.carriers);
     }
     if (exam.joint != settings.joint)
@@ -121,6 +115,8 @@ bool SubjectDesk::save(const ExamSession& session, const SourceIdentity& device,
                        std::string(jointName(settings.joint)));
     exam.measurements = session.measurements();
     exam.traces = session.traces();
+    for (const Side side : {exam.side, otherSide(exam.side)})
+      calibrationOf(exam, side) = session.trialCalibration(side).value_or(CalibrationUsed{});
     for (const auto& m : exam.measurements)
       if (m.side != exam.side) exam.protocol = Protocol::Bilateral;
     exam.ended_at = utcNowIso8601();

@@ -71,6 +71,14 @@ std::string csvField(const std::string& s) {
   return out + "\"";
 }
 
+// {"sha256"} (with "content" embedded when full), or null: carrier-relative angles.
+ordered_json calibrationJson(const CalibrationUsed& c, bool full) {
+  if (c.empty()) return nullptr;
+  ordered_json j = {{"sha256", c.sha256}};
+  if (full) j["content"] = embedded(c.json);
+  return j;
+}
+
 }  // namespace
 
 std::string examToJson(const ExamRecord& e, int indent, bool full) {
@@ -86,12 +94,8 @@ std::string examToJson(const ExamRecord& e, int indent, bool full) {
   j["device"] = {
       {"model", e.device.model}, {"serial", e.device.serial}, {"firmware", e.device.firmware}};
   j["software_version"] = e.software_version;
-  if (e.calibration_json.empty()) {
-    j["calibration"] = nullptr;
-  } else {
-    j["calibration"] = {{"sha256", e.calibration_sha256}};
-    if (full) j["calibration"]["content"] = embedded(e.calibration_json);
-  }
+  j["calibration"] = calibrationJson(e.calibration, full);
+  j["other_side_calibration"] = calibrationJson(e.other_side_calibration, full);
   if (full) j["carriers"] = embedded(e.carriers_json);
   j["notes"] = e.notes;
   j["measurements"] = ordered_json::array();

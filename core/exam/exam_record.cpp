@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "core/io/sha256.h"
+
 namespace romscope {
 namespace {
 
@@ -44,6 +46,34 @@ std::optional<Protocol> parseProtocol(std::string_view text) {
   if (t == "unilateral") return Protocol::Unilateral;
   if (t == "bilateral") return Protocol::Bilateral;
   return std::nullopt;
+}
+
+CalibrationUsed calibrationUsed(std::string json) {
+  CalibrationUsed c;
+  if (json.empty()) return c;
+  c.sha256 = sha256Hex(json);
+  c.json = std::move(json);
+  return c;
+}
+
+std::string describeCalibration(const CalibrationUsed& c) {
+  return c.empty() ? "no calibration (carrier-relative angles)"
+                   : "calibration " + c.sha256.substr(0, 16) + "…";
+}
+
+std::string calibrationMismatch(Side side, const CalibrationUsed& before,
+                                const CalibrationUsed& now) {
+  if (before.sha256 == now.sha256 && before.empty() == now.empty()) return "";
+  return "the " + std::string(sideName(side)) + " side's trials so far were measured with " +
+         describeCalibration(before) + ", this one with " + describeCalibration(now);
+}
+
+const CalibrationUsed& calibrationOf(const ExamRecord& exam, Side side) {
+  return side == exam.side ? exam.calibration : exam.other_side_calibration;
+}
+
+CalibrationUsed& calibrationOf(ExamRecord& exam, Side side) {
+  return side == exam.side ? exam.calibration : exam.other_side_calibration;
 }
 
 }  // namespace romscope

@@ -2,12 +2,13 @@
 // The exam as a record: what was measured on whom, when, with what — the one model that the
 // store (core/records), the command line, the visualiser and the report share.
 #include <array>
-#include <climits>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <climits>
 
 #include "core/joints/catalogue.h"
 
@@ -24,7 +25,7 @@ std::optional<int> parseMuscleGrade(std::string_view text);
 std::string muscleGradeName(int grade);  // "M4"
 
 struct DeviceIdentity {
-  std::string model;     // "Polaris Vega", "romscope emulator", "recording"
+  std::string model;  // "Polaris Vega", "romscope emulator", "recording"
   std::string serial;
   std::string firmware;
 };
@@ -34,13 +35,13 @@ struct Measurement {
   Side side = Side::Right;
   std::string direction;  // slug of the preset's motion: "flexion", "internal_rotation"
   ExamMode mode = ExamMode::Active;
-  int trial = 1;  // 1, 2, … within (side, direction, mode); all trials are kept
+  int trial = 1;                    // 1, 2, … within (side, direction, mode); all trials are kept
   double min_deg = 0, max_deg = 0;  // extent of the direction's clinical angle over the trial
   double rom_deg = 0;               // ROM in this direction (directionRom, CN-2016 C.7 note 2)
-  bool confined = false;  // the motion never reached this direction's side of neutral
-  double sd_deg = 0;      // predicted SD of rom_deg
-  std::optional<int> muscle;  // M0–M5 of the muscles driving this direction
-  double valid_fraction = 0;  // valid frames / frames of the trial
+  bool confined = false;            // the motion never reached this direction's side of neutral
+  double sd_deg = 0;                // predicted SD of rom_deg
+  std::optional<int> muscle;        // M0–M5 of the muscles driving this direction
+  double valid_fraction = 0;        // valid frames / frames of the trial
   long frames = 0;
   std::string started_at;  // ISO 8601 UTC
   double duration_s = 0;
@@ -76,14 +77,30 @@ struct RecordingRef {
   long frames = 0;
 };
 
+// The anatomical calibration a side's trials were measured with: the CAL.json verbatim and its
+// SHA-256. Empty: carrier-relative angles (no calibration).
+struct CalibrationUsed {
+  std::string json;
+  std::string sha256;
+  bool empty() const { return json.empty(); }
+  bool operator==(const CalibrationUsed&) const = default;
+};
+CalibrationUsed calibrationUsed(std::string json);  // with its SHA-256
+// "calibration 1a2b3c4d5e6f7a8b…" or "no calibration (carrier-relative angles)".
+std::string describeCalibration(const CalibrationUsed& c);
+// Why a trial of `side` measured with `now` cannot join the side's trials measured with
+// `before`: one side's ROM would mix two frames. Empty: the same calibration (or none twice).
+std::string calibrationMismatch(Side side, const CalibrationUsed& before,
+                                const CalibrationUsed& now);
+
 // "unilateral": one side. "bilateral": the injured side (ExamRecord::side) and the other one.
 enum class Protocol { Unilateral, Bilateral };
 std::string_view protocolName(Protocol protocol);
 std::optional<Protocol> parseProtocol(std::string_view text);
 
 struct ExamRecord {
-  std::int64_t id = 0;  // assigned by the store
-  std::string subject;  // the subject's pseudonymous ID
+  std::int64_t id = 0;               // assigned by the store
+  std::string subject;               // the subject's pseudonymous ID
   std::string started_at, ended_at;  // ISO 8601 UTC
   std::string examiner;
   Joint joint = Joint::Elbow;
@@ -91,13 +108,19 @@ struct ExamRecord {
   Protocol protocol = Protocol::Unilateral;
   DeviceIdentity device;
   std::string software_version;
-  std::string calibration_json;    // the CAL.json used, verbatim; empty: carrier-relative angles
-  std::string calibration_sha256;  // of calibration_json's file
-  std::string carriers_json;       // the carrier definitions / marker set used
+  CalibrationUsed calibration;  // of `side`'s trials
+  // of the other side's trials in a bilateral exam (a CAL.json may hold one side's segments, so
+  // each side keeps its own); empty in exams saved before schema version 4
+  CalibrationUsed other_side_calibration;
+  std::string carriers_json;  // the carrier definitions / marker set used
   std::string notes;
   std::vector<Measurement> measurements;
   std::vector<RecordingRef> recordings;
   std::vector<TrialTrace> traces;  // one per trial, in the order the trials ran
 };
+
+// The calibration of one side's trials: `calibration` or `other_side_calibration`.
+const CalibrationUsed& calibrationOf(const ExamRecord& exam, Side side);
+CalibrationUsed& calibrationOf(ExamRecord& exam, Side side);
 
 }  // namespace romscope

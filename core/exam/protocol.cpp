@@ -18,7 +18,7 @@ int trialsDone(const std::vector<Measurement>& measurements, Side side, const st
 std::vector<Side> protocolSides(const ProtocolSpec& spec) {
   const bool midline = spec.joint == Joint::Neck || spec.joint == Joint::Waist;
   if (spec.protocol == Protocol::Unilateral || midline) return {spec.side};
-  return {spec.side, spec.side == Side::Right ? Side::Left : Side::Right};
+  return {spec.side, otherSide(spec.side)};
 }
 
 }  // namespace

@@ -78,7 +78,7 @@ GradeRequest gradeRequestFromExam(const ExamRecord& exam, Standard standard) {
                      " has no passive trial of " + joined(missing) + hint);
   r.injured = *injured;
   if (exam.protocol != Protocol::Bilateral) return r;
-  const Side other = exam.side == Side::Right ? Side::Left : Side::Right;
+  const Side other = otherSide(exam.side);
   missing.clear();
   const auto contralateral = sideReadings(exam, other, &missing);
   if (!contralateral) return r;

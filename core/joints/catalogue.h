@@ -62,6 +62,9 @@ std::optional<Side> parseSide(std::string_view text);            // "left"/"l", 
 std::optional<AngleMode> parseAngleMode(std::string_view text);  // "isb", "paper"
 std::string_view jointName(Joint joint);
 std::string_view sideName(Side side);
+constexpr Side otherSide(Side side) {
+  return side == Side::Right ? Side::Left : Side::Right;
+}
 const std::array<Joint, 8>& allJoints();
 
 JointPreset jointPreset(Joint joint, Side side, AngleMode mode = AngleMode::Isb);

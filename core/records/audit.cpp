@@ -86,8 +86,8 @@ std::string examDigest(const ExamRecord& e, int version) {
             {"device_serial", e.device.serial},
             {"device_firmware", e.device.firmware},
             {"software_version", e.software_version},
-            {"calibration_json", e.calibration_json},
-            {"calibration_sha256", e.calibration_sha256},
+            {"calibration_json", e.calibration.json},
+            {"calibration_sha256", e.calibration.sha256},
             {"carriers_json", e.carriers_json},
             {"notes", e.notes},
             {"measurements", measurements}};
@@ -108,6 +108,11 @@ std::string examDigest(const ExamRecord& e, int version) {
                         {"bucket_ms", t.bucket_ms},
                         {"buckets_sha256", sha256Hex(traceBucketsText(t))}});
     j["traces"] = traces;
+  }
+  // version 4 keeps the other side's calibration; an exam without one hashes as in version 3
+  if (version >= 4 && !e.other_side_calibration.empty()) {
+    j["other_side_calibration_json"] = e.other_side_calibration.json;
+    j["other_side_calibration_sha256"] = e.other_side_calibration.sha256;
   }
   return sha256Hex(canonical(j));
 }

@@ -31,8 +31,8 @@ std::vector<LoadedExam> loadExamRows(Db& db, long long first, long long last) {
        soci::into(id), soci::into(e.subject), soci::into(e.started_at), soci::into(e.ended_at),
        soci::into(e.examiner), soci::into(joint), soci::into(side), soci::into(protocol),
        soci::into(e.device.model), soci::into(e.device.serial), soci::into(e.device.firmware),
-       soci::into(e.software_version), soci::into(e.calibration_json),
-       soci::into(e.calibration_sha256), soci::into(e.carriers_json), soci::into(e.notes),
+       soci::into(e.software_version), soci::into(e.calibration.json),
+       soci::into(e.calibration.sha256), soci::into(e.carriers_json), soci::into(e.notes),
        soci::into(count), soci::use(first), soci::use(last));
   st.execute();
   while (st.fetch()) {
@@ -106,6 +106,23 @@ void loadRecordings(Db& db, std::vector<LoadedExam>& exams, long long first, lon
   }
 }
 
+// Version 4: the other side's calibration, read only where there is one (most exams have none).
+void loadOtherSideCalibrations(Db& db, std::vector<LoadedExam>& exams, long long first,
+                               long long last) {
+  if (db.version < 4) return;
+  long long exam = 0;
+  CalibrationUsed c;
+  soci::statement st =
+      (db.sql.prepare << "SELECT id, other_side_calibration_json, other_side_calibration_sha256 "
+                         "FROM exams WHERE id >= :first AND id <= :last AND "
+                         "other_side_calibration_json <> '' ORDER BY id",
+       soci::into(exam), soci::into(c.json), soci::into(c.sha256), soci::use(first),
+       soci::use(last));
+  st.execute();
+  while (st.fetch())
+    if (LoadedExam* x = byId(exams, exam)) x->record.other_side_calibration = c;
+}
+
 }  // namespace
 
 std::vector<LoadedExam> loadExams(Db& db, std::int64_t first_id, std::int64_t last_id) {
@@ -115,6 +132,7 @@ std::vector<LoadedExam> loadExams(Db& db, std::int64_t first_id, std::int64_t la
   loadMeasurements(db, exams, first, last);
   loadRecordings(db, exams, first, last);
   loadTraces(db, exams, first, last);
+  loadOtherSideCalibrations(db, exams, first, last);
   return exams;
 }
 

@@ -31,9 +31,16 @@ constexpr const char* kExamColumns[] = {"started_at",
                                         "calibration_sha256",
                                         "notes",
                                         "carriers_json",
-                                        "calibration_json"};
+                                        "calibration_json",
+                                        "other_side_calibration_sha256",
+                                        "other_side_calibration_json"};
+constexpr std::size_t kColumnsBefore4 = 2;  // the last two came with version 4
 
-void bindExam(soci::statement& st, const ExamRecord& e, const ExamColumns& c) {
+std::size_t examColumnCount(const Db& db) {
+  return std::size(kExamColumns) - (db.version >= 4 ? 0 : kColumnsBefore4);
+}
+
+void bindExam(const Db& db, soci::statement& st, const ExamRecord& e, const ExamColumns& c) {
   st.exchange(soci::use(e.started_at));
   st.exchange(soci::use(c.joint));
   st.exchange(soci::use(c.side));
@@ -45,10 +52,13 @@ void bindExam(soci::statement& st, const ExamRecord& e, const ExamColumns& c) {
   st.exchange(soci::use(e.device.serial));
   st.exchange(soci::use(e.device.firmware));
   st.exchange(soci::use(e.software_version));
-  st.exchange(soci::use(e.calibration_sha256));
+  st.exchange(soci::use(e.calibration.sha256));
   st.exchange(soci::use(e.notes));
   st.exchange(soci::use(e.carriers_json));
-  st.exchange(soci::use(e.calibration_json));
+  st.exchange(soci::use(e.calibration.json));
+  if (db.version < 4) return;
+  st.exchange(soci::use(e.other_side_calibration.sha256));
+  st.exchange(soci::use(e.other_side_calibration.json));
 }
 
 void run(soci::statement& st, const std::string& sql) {
@@ -134,9 +144,9 @@ std::int64_t insertExam(Db& db, const ExamRecord& e) {
   soci::statement st(db.sql);
   st.exchange(soci::into(id));
   st.exchange(soci::use(e.subject));
-  bindExam(st, e, c);
+  bindExam(db, st, e, c);
   std::string columns = "subject", values = ":subject";
-  for (std::size_t i = 0; i < std::size(kExamColumns); ++i) {
+  for (std::size_t i = 0; i < examColumnCount(db); ++i) {
     columns += std::string(", ") + kExamColumns[i];
     values += ", :v" + std::to_string(i);
   }
@@ -152,10 +162,10 @@ void replaceExam(Db& db, const ExamRecord& e) {
   const ExamColumns c(e);
   const long long id = e.id;
   soci::statement st(db.sql);
-  bindExam(st, e, c);
+  bindExam(db, st, e, c);
   st.exchange(soci::use(id));
   std::string sets;
-  for (std::size_t i = 0; i < std::size(kExamColumns); ++i)
+  for (std::size_t i = 0; i < examColumnCount(db); ++i)
     sets += (i ? ", " : "") + std::string(kExamColumns[i]) + " = :v" + std::to_string(i);
   run(st, "UPDATE exams SET " + sets + " WHERE id = :id");
   db.sql << "DELETE FROM measurements WHERE exam_id = :id", soci::use(id);

@@ -83,6 +83,16 @@ Statements version3(Dialect d) {
   };
 }
 
+// Version 4: a bilateral exam's other side keeps the calibration its trials were measured with
+// (before, only the injured side's was kept). Exams without one keep their version 3 digest.
+Statements version4(Dialect) {
+  const std::string add = "ALTER TABLE exams ADD COLUMN ";
+  return {
+      add + "other_side_calibration_sha256 TEXT NOT NULL DEFAULT ''",
+      add + "other_side_calibration_json TEXT NOT NULL DEFAULT ''",
+  };
+}
+
 // The canonical content of an exam gained fields in version 2, so each exam whose version 1
 // digest still matches its audit entry gets an "exam.migrate" entry with its new digest. One
 // that does not match keeps its old entry: the migration does not launder an edit, verify()
@@ -104,6 +114,7 @@ const Migration kMigrations[] = {
     {1, version1, nullptr},
     {2, version2, redigestExams},
     {3, version3, nullptr},
+    {4, version4, nullptr},
 };
 static_assert(std::size(kMigrations) == Store::kSchemaVersion);
 

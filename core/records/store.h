@@ -71,7 +71,7 @@ StoreLocation resolveStoreLocation(const std::string& option);
 
 class Store {
  public:
-  static constexpr int kSchemaVersion = 3;
+  static constexpr int kSchemaVersion = 4;
 
   // Opens (creating the file and its folder for SQLite) and migrates to kSchemaVersion. A store
   // of a newer version is refused before anything is written.

@@ -29,31 +29,55 @@ std::string carriersLine(const ExamRecord& exam, bool zh) {
   return (zh ? "标记架：" : "Carriers: ") + names;
 }
 
+// One side's calibration: its SHA-256 and each carrier's misalignment. `label` names the side
+// in a bilateral exam ("Right side: "), empty otherwise.
+void calibrationLines(const CalibrationUsed& c, const std::string& label, bool zh,
+                      std::vector<std::string>* out) {
+  if (c.empty()) {
+    out->push_back(label + (zh ? "未做解剖标定：角度取自标记架坐标系，相对于中立位"
+                               : "No anatomical calibration: angles between the carriers' own "
+                                 "frames, relative to the neutral pose (carriers taken as mounted "
+                                 "along the segments)"));
+    return;
+  }
+  out->push_back(label +
+                 (zh ? "解剖标定（CAST，ISB 坐标系）SHA-256 "
+                     : "Anatomical calibration (CAST, ISB frames), SHA-256 ") +
+                 c.sha256.substr(0, 16) + "…");
+  const json j = json::parse(c.json, nullptr, false);
+  if (!j.is_object() || !j.contains("segments") || !j["segments"].is_array()) return;
+  for (const json& s : j["segments"]) {
+    if (!s.is_object()) continue;
+    const std::string carrier = s.value("carrier", "?"), segment = s.value("segment", "?");
+    const double mis = s.contains("misalignment_deg") && s["misalignment_deg"].is_number()
+                           ? s["misalignment_deg"].get<double>()
+                           : -1;
+    char buf[64] = "";
+    if (mis >= 0) std::snprintf(buf, sizeof buf, "%.1f°", mis);
+    out->push_back(
+        (zh ? "  标记架 " : "  carrier ") + carrier + " → " + segment +
+        (mis >= 0 ? (zh ? "，与解剖轴偏差 " : ", off the anatomical axes by ") + std::string(buf)
+                  : "") +
+        " (" + s.value("method", "") + ")");
+  }
+}
+
+// Each side's calibration; a bilateral exam saved before schema version 4 kept only the
+// injured side's, and says so for the other.
 std::vector<std::string> calibrationLines(const ExamRecord& exam, bool zh) {
-  if (exam.calibration_json.empty())
-    return {zh ? "未做解剖标定：角度取自标记架坐标系，相对于中立位"
-               : "No anatomical calibration: angles between the carriers' own frames, relative "
-                 "to the neutral pose (carriers taken as mounted along the segments)"};
   std::vector<std::string> out;
-  out.push_back((zh ? "解剖标定（CAST，ISB 坐标系）SHA-256 "
-                    : "Anatomical calibration (CAST, ISB frames), SHA-256 ") +
-                exam.calibration_sha256.substr(0, 16) + "…");
-  const json j = json::parse(exam.calibration_json, nullptr, false);
-  if (j.is_object() && j.contains("segments") && j["segments"].is_array())
-    for (const json& s : j["segments"]) {
-      if (!s.is_object()) continue;
-      const std::string carrier = s.value("carrier", "?"), segment = s.value("segment", "?");
-      const double mis = s.contains("misalignment_deg") && s["misalignment_deg"].is_number()
-                             ? s["misalignment_deg"].get<double>()
-                             : -1;
-      char buf[64] = "";
-      if (mis >= 0) std::snprintf(buf, sizeof buf, "%.1f°", mis);
-      out.push_back(
-          (zh ? "  标记架 " : "  carrier ") + carrier + " → " + segment +
-          (mis >= 0 ? (zh ? "，与解剖轴偏差 " : ", off the anatomical axes by ") + std::string(buf)
-                    : "") +
-          " (" + s.value("method", "") + ")");
-    }
+  if (exam.protocol != Protocol::Bilateral) {
+    calibrationLines(exam.calibration, "", zh, &out);
+    return out;
+  }
+  for (const Side side : {exam.side, otherSide(exam.side)}) {
+    const bool injured = side == exam.side;
+    const std::string label = zh ? std::string(injured ? "伤侧（" : "健侧（") +
+                                       (side == Side::Left ? "左" : "右") + "）："
+                                 : std::string(injured ? "Injured side (" : "Other side (") +
+                                       std::string(sideName(side)) + "): ";
+    calibrationLines(calibrationOf(exam, side), label, zh, &out);
+  }
   return out;
 }
 
@@ -72,7 +96,7 @@ std::vector<std::string> methodLines(const ExamRecord& exam, bool zh) {
       (preset.mirror
            ? (zh ? "；左侧按矢状面镜像" : "; the left side mirrored in the sagittal plane")
            : ""));
-  out.push_back(exam.calibration_json.empty()
+  out.push_back(exam.calibration.empty() && exam.other_side_calibration.empty()
                     ? (zh ? "中立位：关节静止（romscope 静止规则）时各帧的平均"
                           : "Neutral: the mean pose of a still window (romscope's stillness rule)")
                     : (zh ? "零位：解剖零位或标定静态姿势"

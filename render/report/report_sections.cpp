@@ -46,10 +46,6 @@ std::string examinerOf(const ReportInput& in) {
   return in.exams.empty() ? "" : in.exams.front().exam.examiner;
 }
 
-Side otherSide(Side side) {
-  return side == Side::Right ? Side::Left : Side::Right;
-}
-
 std::string formatDeg(std::optional<double> deg, int decimals) {
   if (!deg) return "—";
   char buf[32];

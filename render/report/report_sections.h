@@ -34,6 +34,5 @@ std::string formatDeg(std::optional<double> deg, int decimals = 1);
 // The directions the report lists, in order: the graded ones (CN-2016) or those measured.
 std::vector<std::string> reportDirections(const ReportInput& in, const ReportExam& x);
 std::string dateOf(const std::string& iso);  // "2026-12-15T10:00:00Z" → "2026-12-15 10:00 UTC"
-Side otherSide(Side side);
 
 }  // namespace romscope::report

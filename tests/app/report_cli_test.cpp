@@ -84,7 +84,7 @@ ExamRecord bilateral(Joint joint, Side injured, double flexion, double contra_fl
   e.software_version = "0.1.0";
   e.carriers_json = R"({"carriers": [{"name": "thigh", "markers_mm": [[0,0,0],[80,0,0],[0,60,0]]},
                                      {"name": "shank", "markers_mm": [[0,0,0],[70,0,0],[0,50,0]]}]})";
-  const Side other = injured == Side::Right ? Side::Left : Side::Right;
+  const Side other = otherSide(injured);
   for (const auto& [side, flex] : {std::pair{injured, flexion}, std::pair{other, contra_flexion}}) {
     Measurement f = trial(side, "flexion", -3, flex, flex);
     if (side == injured) f.muscle = 4;

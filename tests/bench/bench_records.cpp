@@ -46,8 +46,8 @@ ExamRecord realisticExam(const std::string& subject) {
   e.protocol = Protocol::Bilateral;
   e.device = {"Polaris Vega", "P9-01234", "7.2.1"};
   e.software_version = "romscope 0.1.0";
-  e.calibration_json = "{\"pad\": \"" + std::string(20000, 'x') + "\"}";
-  e.calibration_sha256 = std::string(64, 'a');
+  e.calibration.json = "{\"pad\": \"" + std::string(20000, 'x') + "\"}";
+  e.calibration.sha256 = std::string(64, 'a');
   e.carriers_json = "{\"carriers\": []}";
   for (Side side : {Side::Left, Side::Right})
     for (const char* direction : {"flexion", "extension"})

@@ -34,6 +34,11 @@ TEST_CASE("live grading: not graded until every direction has a passive trial, t
   g = &grader.update(Joint::Elbow, Side::Right, Protocol::Bilateral, ms);
   CHECK_FALSE(g->result);
   CHECK(g->not_graded.find("extension") != std::string::npos);
+  // the same, for the panel to say in Chinese: what is missing, by side and direction
+  REQUIRE(g->missing.size() == 1);
+  CHECK(g->missing[0].side == Side::Right);
+  CHECK(g->missing[0].direction == "extension");
+  CHECK_FALSE(g->joint_not_graded);
   ms.push_back(passive(Side::Right, "extension", 0, 100, 0));
   g = &grader.update(Joint::Elbow, Side::Right, Protocol::Bilateral, ms);
   REQUIRE(g->result);
@@ -41,6 +46,14 @@ TEST_CASE("live grading: not graded until every direction has a passive trial, t
   CHECK(alone > 0);
   CHECK_FALSE(g->result->contralateral);
   CHECK(g->result->net_loss_pct == alone);
+  // the other side's first passive trial: the grading waits for its other direction
+  ms.push_back(passive(Side::Left, "flexion", 0, 145, 145));
+  g = &grader.update(Joint::Elbow, Side::Right, Protocol::Bilateral, ms);
+  CHECK_FALSE(g->result);
+  REQUIRE(g->missing.size() == 1);
+  CHECK(g->missing[0].side == Side::Left);
+  CHECK(g->missing[0].direction == "extension");
+  ms.pop_back();
   // the other side's passive trials become the contralateral (note 3)
   ms.push_back(passive(Side::Left, "flexion", 0, 145, 145));
   ms.push_back(passive(Side::Left, "extension", 0, 145, 0));
@@ -53,4 +66,6 @@ TEST_CASE("live grading: not graded until every direction has a passive trial, t
   g = &grader.update(Joint::Neck, Side::Right, Protocol::Unilateral, ms);
   CHECK_FALSE(g->result);
   CHECK_FALSE(g->not_graded.empty());
+  CHECK(g->joint_not_graded);
+  CHECK(g->missing.empty());
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <unistd.h>
 
 #include <climits>
@@ -13,6 +14,9 @@
 
 #include "app/gui/exam_session.h"
 #include "app/gui/scripted_exam.h"
+#include "core/calibration/calibration.h"
+#include "core/calibration/calibration_file.h"
+#include "core/sim/exam_model.h"
 #include "render/report/exam_report.h"
 
 using namespace romscope;
@@ -111,4 +115,86 @@ TEST_CASE("the Subject panel saves both sides of a bilateral exam and reads the 
   desk.newExam();
   CHECK_FALSE(desk.examId());
   CHECK_FALSE(desk.writeReport(false));  // nothing saved in this exam yet
+}
+
+namespace {
+
+// The emulator subject's CAST calibration of one elbow (its static trial, as `romscope calibrate`).
+std::shared_ptr<const Calibration> elbowCalibration(const ExamConfig& exam) {
+  const ExamStaticTrial t = examStaticTrial(exam);
+  CalibrationInput input;
+  input.marker_set = t.marker_set;
+  input.static_trial = t.trial;
+  input.static_source = "static.trc";
+  return std::make_shared<const Calibration>(calibrate(input));
+}
+
+ExamSettings calibratedElbow(Side side, std::shared_ptr<const Calibration> calibration) {
+  ExamSettings s = defaultExamSettings();
+  s.joint = Joint::Elbow;
+  s.side = side;
+  s.calibration = std::move(calibration);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("each side of a bilateral exam keeps the calibration its trials were measured with") {
+  const std::string db = scratchDb();
+  SubjectDesk desk(db);
+  SubjectRecord subject;
+  subject.id = "S-CAL";
+  REQUIRE(desk.create(subject));
+  desk.protocol = Protocol::Bilateral;
+
+  ExamConfig right;
+  right.seed = 3;
+  right.misalign_deg = 20;
+  ExamConfig left = right;
+  left.side = Side::Left;
+  const auto right_cal = elbowCalibration(right), left_cal = elbowCalibration(left);
+
+  ExamSession session(calibratedElbow(Side::Right, right_cal));
+  REQUIRE_MESSAGE(session.calibrated(), session.calibrationMessage());
+  ScriptedExam script_right(right);
+  trial(&session, &script_right, 2.1, 14.0);
+  session.apply(calibratedElbow(Side::Left, left_cal));
+  REQUIRE(session.calibrated());
+  ScriptedExam script_left(left);
+  trial(&session, &script_left, 2.1, 14.0);
+  // both sides measured before the first save: the injured side is the one measured first
+  REQUIRE_MESSAGE(desk.save(session, {"Polaris Vega", "P9-1", "007"}, "tester"), desk.message());
+
+  const auto store = Store::open(resolveStoreLocation(db));
+  const auto exam = store->exam(*desk.examId());
+  REQUIRE(exam);
+  CHECK(exam->side == Side::Right);
+  CHECK(exam->protocol == Protocol::Bilateral);
+  const CalibrationUsed right_used = calibrationUsed(formatCalibrationJson(*right_cal));
+  const CalibrationUsed left_used = calibrationUsed(formatCalibrationJson(*left_cal));
+  REQUIRE(right_used.sha256 != left_used.sha256);
+  CHECK(exam->calibration == right_used);
+  CHECK(exam->other_side_calibration == left_used);
+  CHECK(store->verify().ok);
+
+  // the left side again, now without its calibration (the right side's does not apply to it):
+  // the trial is refused, saying why, and nothing is added
+  session.apply(calibratedElbow(Side::Left, right_cal));
+  CHECK_FALSE(session.calibrated());
+  session.captureNeutral();
+  script_left.feedUntil(script_left.time() + 2.1, &session);
+  REQUIRE(session.neutralState() == NeutralState::Ready);
+  const std::size_t trials = session.measurements().size();
+  session.startExam();
+  CHECK_FALSE(session.examRunning());
+  CHECK(session.trialRefusal().find("the left side's trials so far were measured with "
+                                    "calibration " +
+                                    left_used.sha256.substr(0, 16)) != std::string::npos);
+  session.stopExam();
+  CHECK(session.measurements().size() == trials);
+  // with its own calibration again it runs
+  session.apply(calibratedElbow(Side::Left, left_cal));
+  trial(&session, &script_left, script_left.time() + 0.5, script_left.time() + 8.0);
+  CHECK(session.trialRefusal().empty());
+  CHECK(session.measurements().size() > trials);
 }

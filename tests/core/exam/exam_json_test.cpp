@@ -1,9 +1,9 @@
 // The exam record as JSON and CSV: the README contract's fields, muscle grades as "M4" or null,
 // the calibration and carriers embedded only in the full export, CSV quoting.
+#include "core/exam/exam_json.h"
+
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
-
-#include "core/exam/exam_json.h"
 
 using namespace romscope;
 
@@ -19,8 +19,8 @@ ExamRecord sample() {
   e.side = Side::Left;
   e.protocol = Protocol::Bilateral;
   e.device = {"Polaris Vega", "P9-1", "007"};
-  e.calibration_json = R"({"version": 1})";
-  e.calibration_sha256 = "ab";
+  e.calibration.json = R"({"version": 1})";
+  e.calibration.sha256 = "ab";
   e.carriers_json = R"({"carriers": []})";
   Measurement m;
   m.side = Side::Left;
@@ -75,8 +75,27 @@ TEST_CASE("the full export embeds the calibration and the carriers") {
   CHECK(j["calibration"]["content"]["version"] == 1);
   CHECK(j["carriers"].contains("carriers"));
   ExamRecord none = sample();
-  none.calibration_json.clear();
+  none.calibration.json.clear();
   CHECK(nlohmann::json::parse(examToJson(none))["calibration"].is_null());
+  CHECK(j["other_side_calibration"].is_null());  // the other side measured without one
+}
+
+TEST_CASE("a bilateral exam's other side shows its own calibration") {
+  ExamRecord e = sample();
+  e.other_side_calibration = calibrationUsed(R"({"version": 1, "side": "right"})");
+  const auto j = nlohmann::json::parse(examToJson(e, 2, true));
+  CHECK(j["calibration"]["sha256"] == "ab");
+  CHECK(j["other_side_calibration"]["sha256"] == e.other_side_calibration.sha256);
+  CHECK(j["other_side_calibration"]["content"]["side"] == "right");
+  CHECK(&calibrationOf(e, Side::Left) == &e.calibration);
+  CHECK(&calibrationOf(e, Side::Right) == &e.other_side_calibration);
+  CHECK(
+      calibrationMismatch(Side::Right, e.other_side_calibration, e.other_side_calibration).empty());
+  CHECK(calibrationMismatch(Side::Right, {}, {}).empty());
+  CHECK(calibrationMismatch(Side::Right, e.other_side_calibration, {}) ==
+        "the right side's trials so far were measured with calibration " +
+            e.other_side_calibration.sha256.substr(0, 16) +
+            "…, this one with no calibration (carrier-relative angles)");
 }
 
 TEST_CASE("exam CSV: one row per measurement, quoted where needed") {

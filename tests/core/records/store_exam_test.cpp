@@ -30,8 +30,8 @@ void checkSame(const ExamRecord& a, const ExamRecord& b) {
   CHECK(a.device.serial == b.device.serial);
   CHECK(a.device.firmware == b.device.firmware);
   CHECK(a.software_version == b.software_version);
-  CHECK(a.calibration_json == b.calibration_json);
-  CHECK(a.calibration_sha256 == b.calibration_sha256);
+  CHECK(a.calibration.json == b.calibration.json);
+  CHECK(a.calibration.sha256 == b.calibration.sha256);
   CHECK(a.carriers_json == b.carriers_json);
   CHECK(a.notes == b.notes);
   REQUIRE(a.measurements.size() == b.measurements.size());

@@ -111,9 +111,9 @@ inline ExamRecord sampleExam(const std::string& subject, const std::string& star
   e.protocol = Protocol::Bilateral;
   e.device = {"Polaris Vega", "P9-01234", "7.2.1"};
   e.software_version = "romscope 0.1.0";
-  e.calibration_json =
+  e.calibration.json =
       "{\"format\": \"romscope-calibration\", \"pad\": \"" + std::string(20000, 'x') + "\"}\n";
-  e.calibration_sha256 = std::string(64, 'a');
+  e.calibration.sha256 = std::string(64, 'a');
   e.carriers_json = "{\"carriers\": []}";
   e.notes = "after 6 weeks; \"quoted\" and 'single'";
   int k = 0;

@@ -92,8 +92,8 @@ TEST_CASE("a store of a newer schema is refused and left unchanged") {
     const bool sqlite = location.kind == StoreLocation::Kind::Sqlite;
     const std::string before = sqlite ? fileBytes(location.path_or_dsn) : "";
     const std::string message = errorOf([&] { Store::open(location); });
-    CHECK(message.find("was written by a newer romscope (schema 99, this one reads up to 3)") !=
-          std::string::npos);
+    CHECK(message.find("was written by a newer romscope (schema 99, this one reads up to " +
+                       std::to_string(Store::kSchemaVersion) + ")") != std::string::npos);
     CHECK(message.rfind(sqlite ? "SQLite " : "PostgreSQL ", 0) == 0);
     CHECK(errorOf([&] { Store::openAtVersion(location, 1); }).find("schema 99") !=
           std::string::npos);
@@ -104,7 +104,9 @@ TEST_CASE("a store of a newer schema is refused and left unchanged") {
     test::rawSql(location, "UPDATE schema_version SET version = 2");
     CHECK(errorOf([&] { Store::openAtVersion(location, 1); }).find("is at schema 2") !=
           std::string::npos);
-    CHECK(errorOf([&] { Store::openAtVersion(location, 4); }).find("no schema version 4") !=
+    CHECK(errorOf([&] {
+            Store::openAtVersion(location, Store::kSchemaVersion + 1);
+          }).find("no schema version " + std::to_string(Store::kSchemaVersion + 1)) !=
           std::string::npos);
   });
 }

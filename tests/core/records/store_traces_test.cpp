@@ -112,7 +112,7 @@ TEST_CASE("a version 2 store gains traces; its exams keep their digests and veri
     }
     const long audit_before = test::rawCount(location, "audit");
     auto store = Store::open(location);
-    CHECK(store->schemaVersion() == 3);
+    CHECK(store->schemaVersion() == Store::kSchemaVersion);
     CHECK(test::rawCount(location, "audit") == audit_before);  // nothing to re-digest
     CHECK(store->verify().ok);
     CHECK(store->exam(old_id)->traces.empty());
