@@ -95,6 +95,13 @@ constexpr std::array kTable = {
          "。"},
     Pair{"earlier trials:", "此前试次："},
     Pair{"no calibration", "未标定"},
+    Pair{"missed", "漏帧"},
+    Pair{"Tracker frames never delivered: skipped by the device, or missed while the link was "
+         "down",
+         "未送达的跟踪器帧：设备跳过的，或连接中断期间漏掉的"},
+    Pair{"TX polling", "TX 轮询"},
+    Pair{"Links that fell back from binary (BX) to text (TX) replies after repeated BX failures",
+         "BX 二进制应答多次失败后改用 TX 文本应答的连接次数"},
     Pair{"CN-2016 C.7 grades the shoulder, elbow, wrist, hip, knee and ankle",
          "C.7 评定肩、肘、腕、髋、膝、踝关节"},
     Pair{"still without a passive trial:", "尚无被动试次："},

@@ -26,10 +26,12 @@ void drawStreaming(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
   StreamControl& stream = s.stream;
-  ImGui::Separator();
-  ImGui::TextUnformatted(tr("Streaming (OpenIGTLink)"));
+  // folded until wanted, so the panel's device part fits a 1366×768 screen; open while serving
+  if (stream.running()) ImGui::SetNextItemOpen(true, ImGuiCond_Always);
+  const bool open = ImGui::CollapsingHeader(tr("Streaming (OpenIGTLink)"));
   ImGui::SameLine();
   helpMarker(tr("Loopback unless a host is given (0.0.0.0:PORT: every interface)"));
+  if (!open) return;
   if (!stream.running()) {
     ImGui::SetNextItemWidth(-80);
     ImGui::InputTextWithHint("##igtl_address", "[HOST:]PORT", s.stream_address.data(),
@@ -118,6 +120,16 @@ void drawDevicePanel(PanelContext& ctx) {
     ImGui::Text("%s\n%llu", tr("resyncs"), static_cast<unsigned long long>(c.resyncs));
     ImGui::TableNextColumn();
     ImGui::Text("%s\n%llu", tr("frames"), static_cast<unsigned long long>(c.frames));
+    ImGui::TableNextColumn();
+    ImGui::Text("%s\n%llu", tr("missed"), static_cast<unsigned long long>(c.missed_frames));
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s", tr("Tracker frames never delivered: skipped by the device, or "
+                                 "missed while the link was down"));
+    ImGui::TableNextColumn();
+    ImGui::Text("%s\n%llu", tr("TX polling"), static_cast<unsigned long long>(c.tx_fallbacks));
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s", tr("Links that fell back from binary (BX) to text (TX) replies "
+                                 "after repeated BX failures"));
     ImGui::EndTable();
   }
   if (!st.last_message.empty()) ImGui::TextDisabled("%s", st.last_message.c_str());

@@ -19,7 +19,7 @@ Rects rectsFor(int width, int height) {
   r.right = std::round(std::clamp(0.32f * static_cast<float>(width), 340.0f, 480.0f));
   r.plots_h = std::round(std::clamp(0.40f * static_cast<float>(height), 220.0f, 420.0f));
   const float body = static_cast<float>(height) - r.menu;
-  r.device_h = std::round(0.27f * body);
+  r.device_h = std::round(0.34f * body);  // the Recording panel below takes the rest (0.20)
   r.exam_h = std::round(0.46f * body);
   r.calibration_h = std::round(0.19f * body);  // taken from the Exam panel while shown
   r.angles_h = std::round(std::max(185.0f, 0.27f * body));
