@@ -1,15 +1,19 @@
 // The listing queries: exam summaries and a subject's history. Both read only the listing
 // indexes (exams_by_subject, exams_by_time: they hold every summary column) and, for history,
 // the measurements.
+#include <cctype>
+#include <charconv>
+#include <cstdlib>
+#include <libpq-fe.h>
 #include <memory>
+#include <soci/postgresql/soci-postgresql.h>
 #include <soci/sqlite3/soci-sqlite3.h>
+#include <string_view>
 
 #include "core/records/rows.h"
 
 namespace romscope::records {
 namespace {
-
-constexpr std::size_t kBatch = 2000;  // rows per bulk fetch
 
 template <class T>
 T parsedOrThrow(const std::optional<T>& value, const char* what, const std::string& text,
@@ -25,7 +29,7 @@ template <class T, class Parse>
 class NameCache {
  public:
   explicit NameCache(Parse parse) : parse_(parse) {}
-  std::optional<T> operator()(const std::string& text) {
+  std::optional<T> operator()(std::string_view text) {
     if (text != last_text_) {
       last_text_ = text;
       last_ = parse_(text);
@@ -87,6 +91,145 @@ std::vector<ExamSummary> listExamsSqlite(Db& db, const std::string& sql,
   return out;
 }
 
+// PostgreSQL through libpq, for the same reason: SOCI's bulk fetch cost three times the query
+// itself. One round trip; the rows parsed straight out of the result.
+// COPY's text format: a field with its backslash escapes undone (the listing's columns are
+// never NULL).
+std::string copyField(std::string_view field) {
+  if (field.find('\\') == std::string_view::npos) return std::string(field);
+  const char* p = field.data();
+  const std::size_t n = field.size();
+  std::string out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p[i] != '\\' || i + 1 == n) {
+      out += p[i];
+      continue;
+    }
+    const char c = p[++i];
+    switch (c) {
+      case 'b':
+        out += '\b';
+        break;
+      case 'f':
+        out += '\f';
+        break;
+      case 'n':
+        out += '\n';
+        break;
+      case 'r':
+        out += '\r';
+        break;
+      case 't':
+        out += '\t';
+        break;
+      case 'v':
+        out += '\v';
+        break;
+      case 'x': {  // \xh or \xhh
+        int v = 0, k = 0;
+        for (; k < 2 && i + 1 < n && std::isxdigit(static_cast<unsigned char>(p[i + 1])); ++k)
+          v = v * 16 + (std::isdigit(static_cast<unsigned char>(p[++i]))
+                            ? p[i] - '0'
+                            : (p[i] | 0x20) - 'a' + 10);
+        out += k ? static_cast<char>(v) : 'x';
+        break;
+      }
+      default:
+        if (c >= '0' && c <= '7') {  // \o, \oo or \ooo
+          int v = c - '0';
+          for (int k = 0; k < 2 && i + 1 < n && p[i + 1] >= '0' && p[i + 1] <= '7'; ++k)
+            v = v * 8 + (p[++i] - '0');
+          out += static_cast<char>(v);
+        } else {
+          out += c;  // \\ and any other character stand for themselves
+        }
+    }
+  }
+  return out;
+}
+
+// Every exam: COPY streams the rows as lines, which costs the client a third of what a result
+// set does (libpq builds no PGresult of 700,000 values). COPY takes no parameters; this query
+// has none.
+std::vector<ExamSummary> copyAllExams(PGconn* conn, const std::string& sql) {
+  const std::unique_ptr<PGresult, void (*)(PGresult*)> started(
+      PQexec(conn, ("COPY (" + sql + ") TO STDOUT").c_str()), PQclear);
+  if (PQresultStatus(started.get()) != PGRES_COPY_OUT)
+    throw soci::soci_error(PQresultErrorMessage(started.get()));
+  std::vector<ExamSummary> out;
+  NameCache<Joint, decltype(&parseJoint)> joints(&parseJoint);
+  NameCache<Side, decltype(&parseSide)> sides(&parseSide);
+  NameCache<Protocol, decltype(&parseProtocol)> protocols(&parseProtocol);
+  char* line = nullptr;
+  int length = 0;
+  while ((length = PQgetCopyData(conn, &line, 0)) > 0) {
+    const std::unique_ptr<char, void (*)(void*)> owned(line, PQfreemem);
+    std::string_view fields[7];
+    std::size_t from = 0, count = 0;
+    const std::string_view row(line, static_cast<std::size_t>(length) - 1);  // less its '\n'
+    for (; count < 7; ++count) {
+      const std::size_t tab = row.find('\t', from);
+      fields[count] = row.substr(from, tab == std::string_view::npos ? row.npos : tab - from);
+      if (tab == std::string_view::npos) break;
+      from = tab + 1;
+    }
+    if (count != 6) throw StoreError("a listing row with the wrong number of fields");
+    ExamSummary& s = out.emplace_back();
+    long long id = 0;
+    std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), id);
+    s.id = id;
+    s.subject = copyField(fields[1]);
+    s.started_at = copyField(fields[2]);
+    s.joint = parsedOrThrow(joints(fields[3]), "joint", std::string(fields[3]), s.id);
+    s.side = parsedOrThrow(sides(fields[4]), "side", std::string(fields[4]), s.id);
+    s.protocol = parsedOrThrow(protocols(fields[5]), "protocol", std::string(fields[5]), s.id);
+    std::from_chars(fields[6].data(), fields[6].data() + fields[6].size(), s.measurements);
+  }
+  const std::unique_ptr<PGresult, void (*)(PGresult*)> ended(PQgetResult(conn), PQclear);
+  if (length == -2 || PQresultStatus(ended.get()) != PGRES_COMMAND_OK)
+    throw soci::soci_error(PQerrorMessage(conn));
+  while (PGresult* rest = PQgetResult(conn)) PQclear(rest);
+  return out;
+}
+
+std::vector<ExamSummary> listExamsPostgresql(Db& db, std::string sql,
+                                             const std::optional<std::string>& subject) {
+  PGconn* conn = static_cast<soci::postgresql_session_backend*>(db.sql.get_backend())->conn_;
+  if (!subject) return copyAllExams(conn, sql);
+  if (const auto at = sql.find(":subject"); at != std::string::npos) sql.replace(at, 8, "$1");
+  const char* params[1] = {subject ? subject->c_str() : nullptr};
+  const std::unique_ptr<PGresult, void (*)(PGresult*)> result(
+      PQexecParams(conn, sql.c_str(), subject ? 1 : 0, nullptr, params, nullptr, nullptr, 0),
+      PQclear);
+  if (PQresultStatus(result.get()) != PGRES_TUPLES_OK)
+    throw soci::soci_error(PQresultErrorMessage(result.get()));
+  PGresult* r = result.get();
+  const auto text = [r](int row, int column) {
+    return std::string(PQgetvalue(r, row, column),
+                       static_cast<std::size_t>(PQgetlength(r, row, column)));
+  };
+  const int rows = PQntuples(r);
+  std::vector<ExamSummary> out;
+  out.reserve(static_cast<std::size_t>(rows));
+  NameCache<Joint, decltype(&parseJoint)> joints(&parseJoint);
+  NameCache<Side, decltype(&parseSide)> sides(&parseSide);
+  NameCache<Protocol, decltype(&parseProtocol)> protocols(&parseProtocol);
+  for (int i = 0; i < rows; ++i) {
+    ExamSummary s;
+    s.id = std::strtoll(PQgetvalue(r, i, 0), nullptr, 10);
+    s.subject = text(i, 1);
+    s.started_at = text(i, 2);
+    const std::string joint = text(i, 3), side = text(i, 4), protocol = text(i, 5);
+    s.joint = parsedOrThrow(joints(joint), "joint", joint, s.id);
+    s.side = parsedOrThrow(sides(side), "side", side, s.id);
+    s.protocol = parsedOrThrow(protocols(protocol), "protocol", protocol, s.id);
+    s.measurements = static_cast<int>(std::strtol(PQgetvalue(r, i, 6), nullptr, 10));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<ExamSummary> listExams(Db& db, const std::optional<std::string>& subject) {
@@ -94,45 +237,7 @@ std::vector<ExamSummary> listExams(Db& db, const std::optional<std::string>& sub
       "SELECT id, subject, started_at, joint, side, protocol, measurement_count FROM exams" +
       std::string(subject ? " WHERE subject = :subject" : "") + " ORDER BY started_at, id";
   if (db.dialect == Dialect::Sqlite) return listExamsSqlite(db, sql, subject);
-  std::vector<long long> id(kBatch);
-  std::vector<std::string> subjects(kBatch), started(kBatch), joint(kBatch), side(kBatch),
-      protocol(kBatch);
-  std::vector<int> count(kBatch);
-  soci::statement st(db.sql);
-  st.exchange(soci::into(id));
-  st.exchange(soci::into(subjects));
-  st.exchange(soci::into(started));
-  st.exchange(soci::into(joint));
-  st.exchange(soci::into(side));
-  st.exchange(soci::into(protocol));
-  st.exchange(soci::into(count));
-  if (subject) st.exchange(soci::use(*subject));
-  st.alloc();
-  st.prepare(sql);
-  st.define_and_bind();
-  st.execute();
-  std::vector<ExamSummary> out;
-  if (!subject) out.reserve(examCountBound(db));
-  NameCache<Joint, decltype(&parseJoint)> joints(&parseJoint);
-  NameCache<Side, decltype(&parseSide)> sides(&parseSide);
-  NameCache<Protocol, decltype(&parseProtocol)> protocols(&parseProtocol);
-  while (st.fetch()) {
-    for (std::size_t i = 0; i < id.size(); ++i) {
-      ExamSummary s;
-      s.id = id[i];
-      s.subject = std::move(subjects[i]);
-      s.started_at = std::move(started[i]);
-      s.joint = parsedOrThrow(joints(joint[i]), "joint", joint[i], id[i]);
-      s.side = parsedOrThrow(sides(side[i]), "side", side[i], id[i]);
-      s.protocol = parsedOrThrow(protocols(protocol[i]), "protocol", protocol[i], id[i]);
-      s.measurements = count[i];
-      out.push_back(std::move(s));
-    }
-    for (auto* v : {&subjects, &started, &joint, &side, &protocol}) v->resize(kBatch);
-    id.resize(kBatch);
-    count.resize(kBatch);
-  }
-  return out;
+  return listExamsPostgresql(db, sql, subject);
 }
 
 std::vector<HistoryPoint> loadHistory(Db& db, const std::string& subject, Joint joint, Side side) {

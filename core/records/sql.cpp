@@ -43,6 +43,12 @@ void openSqlite(Db& db, const std::string& path) {
   if (fd < 0) throw StoreError(db.description + ": cannot open the file: " + errnoText());
   ::close(fd);
   db.dialect = Dialect::Sqlite;
+  // A store's connection is only ever used by the thread that holds its Store, so SQLite's
+  // per-call connection mutex is pure cost (an eighth of listing 100,000 exams). Multi-thread
+  // mode drops it; it must be set before SQLite initialises, and is ignored (SQLITE_MISUSE)
+  // when something in the process already initialised SQLite.
+  static const int multithread = sqlite_api::sqlite3_config(SQLITE_CONFIG_MULTITHREAD);
+  (void)multithread;
   guarded(db, "cannot open", [&] {
     db.sql.open(soci::sqlite3, "timeout=10 db=\"" + path + "\"");
     db.sql << "PRAGMA foreign_keys = ON";

@@ -3,6 +3,7 @@
 // 100,000 costs. The large store is filled once with plain SQL in one transaction (no audit
 // entries: verify() would object, the queries do not care) and kept in /tmp for later runs.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sqlite3.h>
 #include <stdexcept>
@@ -194,6 +195,64 @@ void BM_Records_History(benchmark::State& state) {
     state.counters["points"] = static_cast<double>(h.size());
   }
 }
+
+// PostgreSQL: the same queries on a server that tests/tools/bench_records_postgresql.sh starts
+// and fills (10,000 subjects, 100,000 exams, server-side); registered only when
+// ROMSCOPE_BENCH_PG names it. Saving runs last, so the listings see exactly 100,000 exams.
+StoreLocation postgres() {
+  return resolveStoreLocation(std::getenv("ROMSCOPE_BENCH_PG"));
+}
+
+void BM_Records_ListExams_Subject_Postgresql(benchmark::State& state) {
+  auto store = Store::open(postgres());
+  int i = 0;
+  for (auto _ : state) {
+    const auto exams = store->exams(subjectId(i++ * 7919 % kSubjects));
+    benchmark::DoNotOptimize(exams.data());
+    state.counters["exams"] = static_cast<double>(exams.size());
+  }
+}
+
+void BM_Records_ListExams_All_Postgresql(benchmark::State& state) {
+  auto store = Store::open(postgres());
+  for (auto _ : state) {
+    const auto exams = store->exams(std::nullopt);
+    benchmark::DoNotOptimize(exams.data());
+    state.counters["exams"] = static_cast<double>(exams.size());
+  }
+}
+
+void BM_Records_History_Postgresql(benchmark::State& state) {
+  auto store = Store::open(postgres());
+  int i = 0;
+  for (auto _ : state) {
+    const auto h = store->history(subjectId(i++ * 7919 % kSubjects), Joint::Elbow, Side::Left);
+    benchmark::DoNotOptimize(h.data());
+    state.counters["points"] = static_cast<double>(h.size());
+  }
+}
+
+void BM_Records_SaveExam_Postgresql(benchmark::State& state) {
+  auto store = Store::open(postgres());
+  const ExamRecord exam = realisticExam(subjectId(0));
+  for (auto _ : state) benchmark::DoNotOptimize(store->saveExam(exam));
+}
+
+const bool kPostgresqlRegistered = [] {
+  const char* dsn = std::getenv("ROMSCOPE_BENCH_PG");
+  if (!dsn || !*dsn) return false;
+  benchmark::RegisterBenchmark("BM_Records_ListExams_Subject_Postgresql",
+                               BM_Records_ListExams_Subject_Postgresql)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Records_ListExams_All_Postgresql",
+                               BM_Records_ListExams_All_Postgresql)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Records_History_Postgresql", BM_Records_History_Postgresql)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Records_SaveExam_Postgresql", BM_Records_SaveExam_Postgresql)
+      ->Unit(benchmark::kMillisecond);
+  return true;
+}();
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 # CMD gets ROMSCOPE_TEST_PG=postgresql://romscope_test:PASSWORD@127.0.0.1:PORT/romscope_test,
 # a role with a random password that may only connect to that database and own its schema
 # romscope_test (no rights on public): the least a romscope store needs.
+# ROMSCOPE_PG_DURABLE=1 keeps fsync on (for benchmarks).
 # Exits with CMD's status; 77 (skipped) when no PostgreSQL server is installed.
 set -euo pipefail
 if [ $# -lt 1 ]; then
@@ -57,12 +58,15 @@ if ! "${as[@]}" "$bindir/initdb" -D "$work/data" -U postgres --auth-local=trust 
 fi
 
 # a free port: skip one that answers, retry when another process takes it first
+# tests need no durability; ROMSCOPE_PG_DURABLE=1 (the benchmarks) keeps the server's defaults
+durability="-c fsync=off -c full_page_writes=off"
+if [ "${ROMSCOPE_PG_DURABLE:-}" = 1 ]; then durability=""; fi
 started=""
 for _ in 1 2 3 4 5 6 7 8; do
   port=$((20000 + RANDOM % 40000))
   if (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; then continue; fi
   if "${as[@]}" "$bindir/pg_ctl" -D "$work/data" -l "$work/server.log" -w -t 30 \
-    -o "-c listen_addresses=127.0.0.1 -p $port -k $work -c fsync=off -c full_page_writes=off" \
+    -o "-c listen_addresses=127.0.0.1 -p $port -k $work $durability" \
     start >/dev/null; then
     started=1
     break
