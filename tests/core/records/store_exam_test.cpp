@@ -183,6 +183,28 @@ TEST_CASE("exams(subject) and exams(all) are ordered by start time, then ID") {
     CHECK(all[1].id == std::max(a1, b1));
     CHECK(all[3].id == a3);
     CHECK(store->exams(std::string("nobody")).empty());
+    CHECK(all[3].joint == Joint::Knee);
+    CHECK(all[3].measurements == 2);
+    CHECK(all[0].subject == (a1 < b1 ? "A" : "B"));
+  });
+}
+
+TEST_CASE("the listing reads back text that its wire format must escape") {
+  // PostgreSQL lists every exam with COPY, whose text format escapes tabs, newlines and
+  // backslashes: a start time edited to hold them comes back as it is in the row
+  test::forEachBackend([&](const StoreLocation& location) {
+    auto store = Store::open(location);
+    store->addSubject(test::subjectNamed("A"));
+    const auto id = store->saveExam(test::sampleExam("A", "2026-05-01T08:00:00Z", 1));
+    const bool pg = location.kind == StoreLocation::Kind::Postgresql;
+    const std::string ch = pg ? "chr" : "char";
+    test::rawSql(location, "UPDATE exams SET started_at = '2026' || " + ch + "(9) || 'a\\b' || " +
+                               ch + "(10) || " + ch + "(13) || 'é' || " + ch + "(8)");
+    const auto all = store->exams(std::nullopt);
+    REQUIRE(all.size() == 1);
+    CHECK(all[0].id == id);
+    CHECK(all[0].started_at == "2026\ta\\b\n\ré\b");
+    CHECK(store->exams(std::string("A"))[0].started_at == all[0].started_at);
   });
 }
 
