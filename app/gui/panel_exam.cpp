@@ -257,9 +257,10 @@ void drawExamPanel(PanelContext& ctx) {
   ImGui::SameLine();
   ImGui::Checkbox(tr("automatic"), &s.auto_exam);
   helpMarker(tr("Capture the neutral pose and start the exam as soon as frames arrive"));
-  ImGui::SameLine();
-  if (session.examRunning())
+  if (session.examRunning()) {  // (SameLine only here: the table below starts a line of its own)
+    ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1), "\xE2\x97\x8F %s", tr("measuring"));
+  }
   calibrationRefusal(session, ctx.tr);
   romTable(ctx);
 }
