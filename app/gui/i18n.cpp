@@ -95,6 +95,8 @@ constexpr std::array kTable = {
          "。"},
     Pair{"earlier trials:", "此前试次："},
     Pair{"no calibration", "未标定"},
+    Pair{"the calibration applies to ISB presets (two carriers)", "标定仅用于 ISB 预设（双载体）"},
+    Pair{"the calibration has no segment this joint reads:", "该标定缺少本关节所需的节段："},
     Pair{"missed", "漏帧"},
     Pair{"Tracker frames never delivered: skipped by the device, or missed while the link was "
          "down",

@@ -6,6 +6,7 @@
 
 #include "app/gui/panels.h"
 #include "core/calibration/calibration_file.h"
+#include "core/measure/calibrated.h"
 
 namespace romscope::app {
 namespace {
@@ -14,6 +15,23 @@ std::string segmentTitle(const SegmentCalibration& s, const Translator& tr) {
   std::string name;
   if (s.side) name = std::string(tr(std::string(sideName(*s.side)).c_str())) + " ";
   return name + tr(std::string(segmentName(s.segment)).c_str());
+}
+
+// Why the loaded calibration does not give this joint's angles, in the panel's language: the
+// usual case (a calibration of the other side, or of another joint) is said from the data.
+std::string whyNotApplied(const ExamSession& session, const Calibration& cal,
+                          const Translator& tr) {
+  const auto& preset = session.preset();
+  if (!preset || session.settings().mode != AngleMode::Isb)
+    return tr("the calibration applies to ISB presets (two carriers)");
+  if (const auto missing = missingSegment(cal, *preset)) {
+    std::string segment;
+    if (missing->side)
+      segment = std::string(tr(std::string(sideName(*missing->side)).c_str())) + " ";
+    segment += tr(std::string(segmentName(missing->segment)).c_str());
+    return std::string(tr("the calibration has no segment this joint reads:")) + " " + segment;
+  }
+  return session.calibrationMessage();  // any other reason, as the core gives it
 }
 
 void loadRow(PanelContext& ctx, ExamSettings* e) {
@@ -99,7 +117,7 @@ void drawCalibrationPanel(PanelContext& ctx) {
                          tr("angles: anatomical (ISB), calibrated"));
     else
       ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s: %s", tr("not applied"),
-                         session.calibrationMessage().c_str());
+                         whyNotApplied(session, *e.calibration, tr).c_str());
   } else {
     ImGui::PushTextWrapPos();
     ImGui::TextDisabled("%s", tr("No calibration: angles are read on the carriers' own axes, "

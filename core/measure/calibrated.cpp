@@ -4,21 +4,29 @@
 
 namespace romscope {
 
+std::optional<MissingSegment> missingSegment(const Calibration& cal, const JointPreset& preset) {
+  const auto [ps, ds] = jointSegments(preset.joint);
+  for (const Segment seg : {ps, ds}) {
+    const auto side = segmentSide(seg, preset.side);
+    if (!cal.find(seg, side)) return MissingSegment{seg, side};
+  }
+  return std::nullopt;
+}
+
 CalibratedJoint calibratedJoint(const Calibration& cal, const JointPreset& preset,
                                 bool anatomical_zero, std::optional<double> max_residual_mm) {
+  if (const auto missing = missingSegment(cal, preset)) {
+    const std::string segment(segmentName(missing->segment));
+    throw CalibrationError(
+        "the calibration has no " +
+        (missing->side ? std::string(sideName(*missing->side)) + " " : std::string()) + segment +
+        ", which the " + preset.name + " needs (calibrate a carrier with \"segment\": \"" +
+        segment + "\")");
+  }
   const auto [ps, ds] = jointSegments(preset.joint);
   CalibratedJoint out;
   out.proximal = cal.find(ps, segmentSide(ps, preset.side));
   out.distal = cal.find(ds, segmentSide(ds, preset.side));
-  for (const auto& [seg, found] : {std::pair{ps, out.proximal}, std::pair{ds, out.distal}})
-    if (!found) {
-      const auto side = segmentSide(seg, preset.side);
-      throw CalibrationError("the calibration has no " +
-                             (side ? std::string(sideName(*side)) + " " : std::string()) +
-                             std::string(segmentName(seg)) + ", which the " + preset.name +
-                             " needs (calibrate a carrier with \"segment\": \"" +
-                             std::string(segmentName(seg)) + "\")");
-    }
   out.config.preset = preset;
   out.config.sequence = preset.sequence;
   out.config.proximal = out.proximal->layout;

@@ -18,6 +18,15 @@ struct CalibratedJoint {
   const SegmentCalibration* distal = nullptr;
 };
 
+// A segment the joint reads that the calibration does not hold (e.g. the left humerus, from a
+// calibration of the right arm), so that every front end can say which in its own language.
+struct MissingSegment {
+  Segment segment = Segment::Humerus;
+  std::optional<Side> side;  // none for a midline segment
+};
+std::optional<MissingSegment> missingSegment(const Calibration& calibration,
+                                             const JointPreset& preset);
+
 // Throws CalibrationError naming the segment the calibration lacks for this joint and side.
 // max_residual_mm overrides the calibration's gate (the distance gate scales with it).
 CalibratedJoint calibratedJoint(const Calibration& calibration, const JointPreset& preset,

@@ -114,3 +114,33 @@ TEST_CASE("with 0.3 mm marker noise the calibrated angles stay within 1 deg RMS"
       CHECK(e.rms_deg < 1.0);
     }
 }
+
+TEST_CASE("a calibration of the other side names the segment it lacks") {
+  AnatomicalSubjectConfig sc;
+  sc.joint = Joint::Elbow;
+  sc.side = Side::Right;
+  sc.seed = 5;
+  const AnatomicalSubject subject(sc);
+  CalibrationInput in;
+  in.marker_set = subject.markerSet();
+  in.static_trial = subject.staticTrial(2.0);
+  in.static_source = "static.trc";
+  const Calibration cal = calibrate(in);
+  CHECK_FALSE(missingSegment(cal, jointPreset(Joint::Elbow, Side::Right)));
+  const auto missing = missingSegment(cal, jointPreset(Joint::Elbow, Side::Left));
+  REQUIRE(missing);
+  CHECK(missing->segment == Segment::Humerus);
+  REQUIRE(missing->side);
+  CHECK(*missing->side == Side::Left);
+  const auto knee = missingSegment(cal, jointPreset(Joint::Knee, Side::Right));
+  REQUIRE(knee);
+  CHECK(knee->segment == Segment::Femur);  // the proximal segment first
+  CHECK(knee->side == Side::Right);
+  const auto neck = missingSegment(cal, jointPreset(Joint::Neck, Side::Right));
+  REQUIRE(neck);
+  CHECK_FALSE(neck->side);  // a midline segment has no side
+  CHECK_THROWS_WITH_AS(calibratedJoint(cal, jointPreset(Joint::Elbow, Side::Left), true),
+                       "the calibration has no left humerus, which the left elbow needs "
+                       "(calibrate a carrier with \"segment\": \"humerus\")",
+                       CalibrationError);
+}
