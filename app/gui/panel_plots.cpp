@@ -21,9 +21,15 @@ void drawPlotsPanel(PanelContext& ctx) {
   if (ImGui::SliderFloat(tr("seconds shown"), &span, static_cast<float>(view.min_span_s),
                          static_cast<float>(view.max_span_s), "%.0f s"))
     view.span_s = span;
+  // the hint beside the controls where it fits (it is cut at 1366×768), otherwise behind a (?)
+  const char* hint = view.paused ? tr("paused: drag or scroll to move back in time")
+                                 : tr("click a chart or press Space to pause");
   ImGui::SameLine();
-  ImGui::TextDisabled("%s", view.paused ? tr("paused: drag or scroll to move back in time")
-                                        : tr("click a chart or press Space to pause"));
+  const bool fits = ImGui::CalcTextSize(hint).x <= ImGui::GetContentRegionAvail().x;
+  if (fits)
+    ImGui::TextDisabled("%s", hint);
+  else
+    helpMarker(hint);  // (its own SameLine keeps it beside the controls)
 
   const ExamSession& session = ctx.session;
   const float avail = ImGui::GetContentRegionAvail().y;

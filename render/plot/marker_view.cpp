@@ -125,7 +125,48 @@ void markerTooltip(const MarkerViewMarker& m, const MarkerViewInput& in) {
   ImGui::EndTooltip();
 }
 
+// The labels, nearest marker first, each where it overlaps none placed before (the markers of
+// a carrier seen edge-on sit within a label's width of each other).
+void drawLabels(ImDrawList* dl, const ViewProjection& vp, const MarkerViewInput& in,
+                MarkerViewState* state) {
+  state->labels.clear();
+  for (auto it = state->draw_order.rbegin(); it != state->draw_order.rend(); ++it) {
+    const MarkerViewMarker& m = in.markers[static_cast<std::size_t>(*it)];
+    if (m.label.empty()) continue;
+    const ProjectedPoint& p = state->projected[static_cast<std::size_t>(*it)];
+    const float r =
+        std::clamp(projectedRadius(vp, state->marker_radius_mm, p.depth_mm), 3.5f, 14.0f);
+    const ImVec2 text = ImGui::CalcTextSize(m.label.data(), m.label.data() + m.label.size());
+    const auto rect = placeLabel(state->labels, p.screen_px, r, {text.x, text.y});
+    if (!rect) continue;
+    state->labels.push_back(*rect);
+    const bool labelled =
+        m.carrier >= 0 && static_cast<std::size_t>(m.carrier) < in.carriers.size();
+    dl->AddText(
+        im(rect->min),
+        labelled ? in.carriers[static_cast<std::size_t>(m.carrier)].colour : kUnlabelledGrey,
+        m.label.data(), m.label.data() + m.label.size());
+  }
+}
+
 }  // namespace
+
+std::optional<LabelRect> placeLabel(const std::vector<LabelRect>& placed, glm::vec2 centre_px,
+                                    float radius_px, glm::vec2 size_px) {
+  const float gap = radius_px + 2.0f;
+  const float right = centre_px.x + gap, left = centre_px.x - gap - size_px.x;
+  const float upper = centre_px.y - gap, lower = upper + size_px.y;
+  const glm::vec2 corners[] = {{right, upper}, {right, lower}, {left, upper}, {left, lower}};
+  for (const glm::vec2 min : corners) {
+    const LabelRect r{min, min + size_px};
+    bool free = true;
+    for (const LabelRect& o : placed)
+      free = free &&
+             (r.max.x <= o.min.x || o.max.x <= r.min.x || r.max.y <= o.min.y || o.max.y <= r.min.y);
+    if (free) return r;
+  }
+  return std::nullopt;
+}
 
 OrbitCamera defaultOrbitCamera(const MeasurementVolume& volume) {
   OrbitCamera camera;
@@ -280,16 +321,13 @@ void drawMarkerView(const char* id, ImVec2 size, const MarkerViewInput& in,
     dl->AddCircleFilled(s, r, fill, 16);
     dl->AddCircle(s, r, m.out_of_volume ? kWarningRed : kMarkerOutline, 16,
                   m.out_of_volume ? 2.5f : 1.0f);
-    if (state->show_labels && !m.label.empty()) {
-      dl->AddText({s.x + r + 2.0f, s.y - r - 2.0f}, fill, m.label.data(),
-                  m.label.data() + m.label.size());
-    }
     const float dx = mouse.x - s.x, dy = mouse.y - s.y, d2 = dx * dx + dy * dy;
     if (hovered && d2 <= (r + 4.0f) * (r + 4.0f) && d2 <= best_d2) {
       best_d2 = d2;  // ties go to the nearer marker (drawn later)
       state->hovered_marker = i;
     }
   }
+  if (state->show_labels) drawLabels(dl, vp, in, state);
   if (state->hovered_marker >= 0) {
     const ProjectedPoint& p = projected[static_cast<std::size_t>(state->hovered_marker)];
     dl->AddCircle(im(p.screen_px), 16.0f, kCursorLine, 20, 1.0f);

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <imgui.h>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -74,6 +75,15 @@ struct ProjectedPoint {
   bool visible = false;   // false: at or behind the near plane (culled)
 };
 ProjectedPoint projectPoint(const ViewProjection& projection, glm::vec3 world_mm);
+// A label's screen rectangle, min and max corners (pixels).
+struct LabelRect {
+  glm::vec2 min{0.0f}, max{0.0f};
+};
+// Where a marker's label goes so that it overlaps no label already placed: beside the marker
+// of radius_px at centre_px, trying right of it, a line lower, then left of it, a line lower.
+// nullopt: every place is taken (the label is left out; the marker's tooltip still names it).
+std::optional<LabelRect> placeLabel(const std::vector<LabelRect>& placed, glm::vec2 centre_px,
+                                    float radius_px, glm::vec2 size_px);
 // On-screen radius of a sphere of radius_mm at depth_mm.
 float projectedRadius(const ViewProjection& projection, float radius_mm, float depth_mm);
 // Clips the segment to the near plane; false when nothing of it is in front of the camera.
@@ -94,6 +104,7 @@ struct MarkerViewState {
   // scratch reused every frame (no allocation once warmed up)
   std::vector<int> draw_order;
   std::vector<ProjectedPoint> projected;
+  std::vector<LabelRect> labels;
 };
 
 void resetMarkerView(MarkerViewState* state);

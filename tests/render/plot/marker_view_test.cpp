@@ -104,3 +104,22 @@ TEST_CASE("the default view shows the whole measurement volume and the tracker")
   const ProjectedPoint m = projectPoint(vp, {0, 0, -1500});
   CHECK(projectedRadius(vp, MarkerViewState{}.marker_radius_mm, m.depth_mm) > 3.5f);
 }
+
+TEST_CASE("labels of markers seen on top of each other take the free places around them") {
+  std::vector<LabelRect> placed;
+  const glm::vec2 size{20.0f, 14.0f};
+  for (int i = 0; i < 4; ++i) {  // four markers 1 px apart: four distinct places
+    const auto r = placeLabel(placed, {100.0f + static_cast<float>(i), 100.0f}, 8.0f, size);
+    REQUIRE(r);
+    for (const LabelRect& o : placed)
+      CHECK((r->max.x <= o.min.x || o.max.x <= r->min.x || r->max.y <= o.min.y ||
+             o.max.y <= r->min.y));
+    placed.push_back(*r);
+  }
+  CHECK(placed[0].min == glm::vec2(110.0f, 90.0f));  // the usual place: right of it, above
+  CHECK_FALSE(placeLabel(placed, {102.0f, 100.0f}, 8.0f, size));  // a fifth: left out
+  // a marker far away gets the usual place
+  const auto far = placeLabel(placed, {300.0f, 100.0f}, 8.0f, size);
+  REQUIRE(far);
+  CHECK(far->min == glm::vec2(310.0f, 90.0f));
+}
