@@ -13,7 +13,6 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
-#include <thread>
 #include <unistd.h>
 
 #include "app/angle_choice.h"
@@ -333,6 +332,10 @@ int measure(const MeasureOptions& o) {
   };
 
   while (!ended) {
+    // woken by a frame (or after 5 ms, for the status line and Ctrl-C); the events that came
+    // before it (Connected: the device identity the recording's header takes) are read first
+    TrackerFrame f;
+    bool have = acquisition.waitPop(&f, 5000);
     AcquisitionEvent event;
     while (acquisition.pollEvent(&event)) {
       switch (event.kind) {
@@ -355,8 +358,7 @@ int measure(const MeasureOptions& o) {
           break;
       }
     }
-    TrackerFrame f;
-    while (acquisition.tryPop(&f)) {
+    for (; have; have = acquisition.tryPop(&f)) {
       if (!tracked) {
         tracked = true;
         t0 = f.host_time_ns;
@@ -409,7 +411,6 @@ int measure(const MeasureOptions& o) {
       status.show(statusLine(acquisition, rate, last_markers, run) +
                   (stream ? stream->statusText() : ""));
     }
-    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   acquisition.stop();
   // whatever arrived before the stop is written too
