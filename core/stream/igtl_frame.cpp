@@ -25,8 +25,7 @@ std::uint64_t IgtlClock::unixNs(std::int64_t steady_ns) const {
 IgtlFrameBuilder::IgtlFrameBuilder(const PipelineConfig& config) {
   carrier_labels_.push_back(config.distal.name);
   if (config.proximal) carrier_labels_.push_back(config.proximal->name);
-  for (const auto& label : carrier_labels_)
-    carrier_names_.push_back(igtlCarrierTransformName(label));
+  carrier_names_ = igtlCarrierTransformNames(carrier_labels_);
   joint_name_ =
       igtlJointTransformName(config.distal.name, config.proximal ? config.proximal->name : "");
   const JointPreset* preset = config.preset ? &*config.preset : nullptr;

@@ -1,5 +1,6 @@
 #include "core/stream/igtl_names.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <utility>
@@ -52,6 +53,27 @@ std::string igtlCarrierTransformName(std::string_view carrier) {
   std::string name = igtlFrameName(carrier);
   if (name.size() > kIgtlNameMax - suffix.size()) name.resize(kIgtlNameMax - suffix.size());
   return name + std::string(suffix);
+}
+
+std::vector<std::string> igtlCarrierTransformNames(const std::vector<std::string>& carriers) {
+  constexpr std::size_t kFrameMax = kIgtlNameMax - std::string_view("ToTracker").size();
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < carriers.size(); ++i) {
+    std::string name = igtlCarrierTransformName(carriers[i]);
+    const auto taken = [&out](const std::string& n) {
+      for (const std::string& o : out)
+        if (o == n) return true;
+      return false;
+    };
+    for (std::size_t n = i + 1; taken(name); ++n) {  // the carrier's number, then the next free
+      const std::string number = std::to_string(n);
+      std::string frame = igtlFrameName(carriers[i]);
+      frame.resize(std::min(frame.size(), kFrameMax - number.size()));
+      name = frame + number + "ToTracker";
+    }
+    out.push_back(std::move(name));
+  }
+  return out;
 }
 
 std::string igtlJointTransformName(std::string_view distal, std::string_view proximal) {

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/joints/catalogue.h"
 
@@ -15,6 +16,9 @@ inline constexpr std::size_t kIgtlNameMax = 20;
 std::string igtlFrameName(std::string_view text);
 // "<Carrier>ToTracker", the carrier part cut so the whole fits: "DistalToTracker".
 std::string igtlCarrierTransformName(std::string_view carrier);
+// The carriers' names, unique: a carrier whose cut name an earlier one already has ends its
+// frame part in its number instead ("LeftThighClu2ToTracker"), so no node in Slicer is fed by two.
+std::vector<std::string> igtlCarrierTransformNames(const std::vector<std::string>& carriers);
 // "<Distal>To<Proximal>" ("DistalToProximal"); without a proximal carrier the rotation is from
 // the distal carrier's neutral pose: "<Distal>ToNeutral". The longer part is cut to fit.
 std::string igtlJointTransformName(std::string_view distal, std::string_view proximal);

@@ -5,9 +5,9 @@
 
 #include <doctest/doctest.h>
 
+#include "core/joints/catalogue.h"
 #include "core/stream/igtl_names.h"
 #include "core/stream/igtl_wire.h"
-#include "core/joints/catalogue.h"
 
 using namespace romscope;
 
@@ -40,6 +40,15 @@ TEST_CASE("device names follow PLUS and fit the 20-character field") {
   CHECK(igtlCarrierTransformName("distal") == "DistalToTracker");
   CHECK(igtlCarrierTransformName("left thigh_2") == "LeftThigh2ToTracker");
   CHECK(igtlCarrierTransformName("a very long carrier name").size() == kIgtlNameMax);
+  // two carriers whose names agree in their first 11 characters still feed two nodes
+  const auto two = igtlCarrierTransformNames({"left thigh cluster A", "left thigh cluster B"});
+  REQUIRE(two.size() == 2);
+  CHECK(two[0] == "LeftThighClToTracker");
+  CHECK(two[1] == "LeftThighC2ToTracker");
+  CHECK(igtlCarrierTransformNames({"distal", "proximal"}) ==
+        std::vector<std::string>{"DistalToTracker", "ProximalToTracker"});
+  const auto same = igtlCarrierTransformNames({"x", "x", "x2"});  // "X2" is taken by then
+  CHECK(same == std::vector<std::string>{"XToTracker", "X2ToTracker", "X23ToTracker"});
   CHECK(igtlJointTransformName("distal", "proximal") == "DistalToProximal");
   CHECK(igtlJointTransformName("shank", "") == "ShankToNeutral");
   CHECK(igtlJointTransformName("forearm_carrier", "upper_arm_carrier").size() <= kIgtlNameMax);
