@@ -100,7 +100,8 @@ struct MeasureOptions {
   double replay_speed = 1.0;  // recordings: 1 real time, 0 as fast as possible
   unsigned seed = 1;          // sim
   double noise_mm = 0.25;
-  double misalign_deg = 25;  // sim: carriers strapped on this far off the anatomy (romscope sim)
+  double misalign_deg = 25;   // sim: carriers strapped on this far off the anatomy (romscope sim)
+  double reach_percent = 90;  // sim: the subject's reach, % of the normal range
   std::optional<std::string> calibration_path;  // CAL.json: carriers, segments, anatomical frames
   std::string zero = "anatomical";              // anatomical | static (with a calibration)
   std::optional<double> max_residual_mm;        // the carrier gate (default CAL.json's)

@@ -55,6 +55,7 @@ DeviceSource openDevice(const DeviceSpec& spec) {
     emu.exam.distal = spec.sim_distal;
     emu.exam.seed = spec.seed;
     emu.exam.misalign_deg = spec.misalign_deg;
+    emu.exam.reach_fraction = spec.reach_fraction;
     emu.exam.misalign_seed = spec.seed;
     emu.exam.pointer = spec.sim_pointer;
     emu.exam.pointer_tip_mm = spec.sim_pointer_tip_mm;

@@ -22,8 +22,9 @@ struct DeviceSpec {
   Side side = Side::Right;
   CarrierDefinition sim_proximal = ExamConfig::defaultProximalCarrier();
   CarrierDefinition sim_distal = ExamConfig::defaultDistalCarrier();
-  unsigned seed = 1;        // also draws the carriers' mounting (ExamConfig::misalign_seed)
-  double misalign_deg = 0;  // the carriers strapped on this far off the anatomy (ExamConfig)
+  unsigned seed = 1;            // also draws the carriers' mounting (ExamConfig::misalign_seed)
+  double misalign_deg = 0;      // the carriers strapped on this far off the anatomy (ExamConfig)
+  double reach_fraction = 0.9;  // of the normal range, each direction (ExamConfig)
   std::optional<CarrierDefinition> sim_pointer;  // a pointer pivoting in a divot
   Eigen::Vector3d sim_pointer_tip_mm = Eigen::Vector3d::Zero();
   // the examiner calibrates with the pointer before the exam (ExamConfig::calibration_session;

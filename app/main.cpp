@@ -155,6 +155,11 @@ int run(int argc, char** argv) {
       ->add_option("--misalign-deg", me.misalign_deg,
                    "--device sim: carriers strapped on this far off the anatomy (default 25)")
       ->check(CLI::Range(0.0, 90.0));
+  measure
+      ->add_option("--reach-percent", me.reach_percent,
+                   "--device sim: the subject reaches this % of the normal range in each "
+                   "direction (default 90; less: an injured joint)")
+      ->check(CLI::Range(5.0, 100.0));
   measure->add_option("--proximal", me.proximal,
                       "Carrier on the reference segment (two-carrier mode)");
   auto* mseq = measure->add_option("--sequence", me.sequence, "Euler sequence, e.g. ZYX");
@@ -326,6 +331,11 @@ int run(int argc, char** argv) {
   simulator->add_option("--misalign-deg", si.misalign_deg,
                         "Carriers strapped on 0.5–1.5× this off the anatomy, random axis from "
                         "--seed (default 25)");
+  simulator
+      ->add_option("--reach-percent", si.reach_percent,
+                   "The subject reaches this % of the normal range in each direction (default "
+                   "90; less: an injured joint)")
+      ->check(CLI::Range(5.0, 100.0));
   simulator->add_option("--write-static", si.write_static,
                         "Write DIR/markerset.json and DIR/static.trc (landmarks, 2 mm skin "
                         "error) for romscope calibrate; serve only with --pty/--tcp");

@@ -144,6 +144,7 @@ DeviceSpec measureDevice(const MeasureOptions& o, const PipelineConfig& config,
   spec.noise_mm = o.noise_mm;
   spec.replay_speed = o.replay_speed;
   spec.misalign_deg = o.misalign_deg;
+  spec.reach_fraction = o.reach_percent / 100.0;
   if (preset) {
     spec.joint = preset->joint;
     spec.side = preset->side;

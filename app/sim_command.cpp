@@ -186,6 +186,7 @@ int runSim(const SimOptions& o) {
   cfg.exam.seed = o.seed;
   cfg.exam.noise_rms3d_mm = o.noise_mm;
   cfg.exam.misalign_deg = o.misalign_deg;
+  cfg.exam.reach_fraction = o.reach_percent / 100.0;
   cfg.exam.misalign_seed = o.seed;
   cfg.seed = o.seed;
   cfg.truth_csv = o.truth_csv;

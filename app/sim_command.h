@@ -18,10 +18,11 @@ struct SimOptions {
   double corrupt = 0, line_noise = 0, stall = 0;
   int stall_ms = 200;
   double disconnect_after = 0;
-  bool broken_bx = false;    // every BX reply with a wrong CRC (a firmware that mishandles BX)
-  double misalign_deg = 25;  // carriers strapped on 0.5–1.5× this off the anatomy (seeded)
-  std::string write_static;  // DIR: write the subject's static trial and marker set there
-  std::string pointer_path;  // pointer JSON: the examiner pivots this pointer in a divot
+  bool broken_bx = false;     // every BX reply with a wrong CRC (a firmware that mishandles BX)
+  double misalign_deg = 25;   // carriers strapped on 0.5–1.5× this off the anatomy (seeded)
+  double reach_percent = 90;  // the subject's reach in each direction, % of the normal range
+  std::string write_static;   // DIR: write the subject's static trial and marker set there
+  std::string pointer_path;   // pointer JSON: the examiner pivots this pointer in a divot
   // the examiner calibrates first (ExamConfig::calibration_session): pivot, landmarks touched
   // with the pointer, the functional movement, then the exam
   bool calibration_session = false;

@@ -126,7 +126,8 @@ ExamSimulator::ExamSimulator(ExamConfig config)
   phases_.push_back({-1, 0, 0, config_.neutral_hold_s});
   for (int axis : {2, 0, 1}) {  // flexion, ab/adduction, axial rotation
     const ClinicalAngle& a = paper_.angles[static_cast<std::size_t>(paperIndex(axis))];
-    for (double target : {0.9 * a.normal.positive_deg, -0.9 * a.normal.negative_deg}) {
+    for (double target : {config_.reach_fraction * a.normal.positive_deg,
+                          -config_.reach_fraction * a.normal.negative_deg}) {
       if (std::abs(target) < 1.0) continue;
       const double move = std::abs(target) / config_.speed_deg_s;
       phases_.push_back({axis, 0, target, move});

@@ -51,6 +51,9 @@ struct ExamConfig {
   // carriers sit the same way. 0: carrier frame = anatomical frame, as before.
   double misalign_deg = 0;
   std::uint32_t misalign_seed = 1;
+  // How far the subject moves in each direction, as a fraction of the normal range
+  // (clinical-rom.md): 0.9 a healthy joint, less an injured one (a stiff elbow: 0.5).
+  double reach_fraction = 0.9;
   // A pointer in view (a third carrier, kPointerCarrier): its tip (pointer_tip_mm, in the
   // definition's coordinates) rests in a divot at pointer_divot_mm (tracker coordinates) while
   // the examiner rotates it about two axes, ±pointer_swing_deg, throughout the exam.

@@ -241,3 +241,32 @@ TEST_CASE("grade --exam: both elbows measured passively on the emulator, then gr
   const double net = j["joint_loss_pct"].get<double>() - j["contralateral_loss_pct"].get<double>();
   CHECK(j["net_loss_pct"].get<double>() == doctest::Approx(std::max(0.0, net)));
 }
+
+TEST_CASE(
+    "grade --exam: an injured right elbow (the emulator at half its reach) against the left") {
+  const fs::path db = scratchDir() / "grade_injured" / "romscope.db";
+  fs::remove_all(db.parent_path());
+  auto run = [&](const std::string& args) { return runRomscope(args + " --db " + db.string()); };
+  REQUIRE(run("subject add G-INJ").code == 0);
+  const std::string measure =
+      "measure --device sim --joint elbow --neutral-seconds 1 --seconds 6 --passive "
+      "--subject G-INJ --output " +
+      (scratchDir() / "grade_injured.csv").string();
+  Result r = run(measure + " --side right --reach-percent 50");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  r = run(measure + " --side left --exam 1");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  r = run("grade --exam 1 --json");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  // half the normal 150° (read on carriers strapped on 25° off, without a calibration: a few
+  // degrees less), against the left's 90 % of it
+  const double injured = j["directions"][0]["reading_deg"].get<double>();
+  const double healthy = j["contralateral"]["directions"][0]["reading_deg"].get<double>();
+  CHECK(injured > 60);
+  CHECK(injured < 80);
+  CHECK(healthy - injured > 40);
+  CHECK(j["joint_loss_pct"].get<double>() > j["contralateral_loss_pct"].get<double>());
+  CHECK(j["net_loss_pct"].get<double>() >= 25);  // a clause of the standard is reached
+  CHECK(run(measure + " --side left --reach-percent 101").code == 2);  // out of range
+}

@@ -20,10 +20,11 @@ struct ExamOutcome {
   RomCapture rom;
 };
 
-ExamOutcome runExam(Joint joint, Side side) {
+ExamOutcome runExam(Joint joint, Side side, double reach_fraction = 0.9) {
   ExamConfig cfg;
   cfg.joint = joint;
   cfg.side = side;
+  cfg.reach_fraction = reach_fraction;
   cfg.seed = 77;
   ExamSimulator sim(cfg);
   PipelineConfig pc;
@@ -73,6 +74,15 @@ TEST_CASE(
     CHECK(r.rom.extents()[2].max_deg == doctest::Approx(72).epsilon(0.02));
     CHECK(r.rom.extents()[2].min_deg == doctest::Approx(-72).epsilon(0.02));
   }
+}
+
+TEST_CASE("an injured subject reaches its fraction of the normal range") {
+  // a stiff elbow at half the normal range: flexion 75°, pronation and supination 40°
+  const ExamOutcome r = runExam(Joint::Elbow, Side::Left, 0.5);
+  CHECK(r.valid == r.frames);
+  CHECK(r.rom.extents()[0].max_deg == doctest::Approx(75).epsilon(0.01));
+  CHECK(r.rom.extents()[2].max_deg == doctest::Approx(40).epsilon(0.02));
+  CHECK(r.rom.extents()[2].min_deg == doctest::Approx(-40).epsilon(0.02));
 }
 
 TEST_CASE("simulated exams of the lower limb follow the same chain") {
