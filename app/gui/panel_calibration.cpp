@@ -73,7 +73,7 @@ void segmentTable(const Calibration& cal, const Translator& tr) {
     ImGui::TextUnformatted(segmentTitle(seg, tr).c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", seg.method.c_str());
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(seg.carrier.c_str());
+    ImGui::TextUnformatted(tr(seg.carrier.c_str()));  // the built-in carriers' names translated
     ImGui::TableNextColumn();
     // a large misalignment is normal: the calibration removes it; it tells the technician how
     // the carrier sits
@@ -98,7 +98,13 @@ void drawCalibrationPanel(PanelContext& ctx) {
   if (!s.calibration_message.empty()) ImGui::TextWrapped("%s", s.calibration_message.c_str());
   if (e.calibration) {
     const Calibration& cal = *e.calibration;
-    ImGui::TextDisabled("%s", e.calibration_path.c_str());
+    // first, so that it shows without scrolling when the panel is short (1366×768)
+    if (session.calibrated())
+      ImGui::TextColored(ImVec4(0.4f, 0.85f, 0.4f, 1), "%s",
+                         tr("angles: anatomical (ISB), calibrated"));
+    else
+      ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s: %s", tr("not applied"),
+                         whyNotApplied(session, cal, tr).c_str());
     if (cal.static_seconds > 0)  // from a static trial
       ImGui::Text("%s %.1f s, %s %.2f mm, %s %.2f mm", tr("static"), cal.static_seconds,
                   tr("residual"), cal.static_residual_mm, tr("gate"), cal.gate_residual_mm);
@@ -112,12 +118,6 @@ void drawCalibrationPanel(PanelContext& ctx) {
     if (ImGui::RadioButton(tr("anatomical"), e.anatomical_zero)) e.anatomical_zero = true;
     ImGui::SameLine();
     if (ImGui::RadioButton(tr("static pose"), !e.anatomical_zero)) e.anatomical_zero = false;
-    if (session.calibrated())
-      ImGui::TextColored(ImVec4(0.4f, 0.85f, 0.4f, 1), "%s",
-                         tr("angles: anatomical (ISB), calibrated"));
-    else
-      ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s: %s", tr("not applied"),
-                         whyNotApplied(session, *e.calibration, tr).c_str());
   } else {
     ImGui::PushTextWrapPos();
     ImGui::TextDisabled("%s", tr("No calibration: angles are read on the carriers' own axes, "
