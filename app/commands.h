@@ -222,6 +222,9 @@ struct ExamOptions {
   bool csv = false;
   std::string output = "-";
   std::string db;
+  // list: the latest N (the table's default 100, JSON's every one), or every one
+  std::optional<std::size_t> limit;
+  bool all = false;
 };
 int runExam(const ExamOptions& options);
 

@@ -33,6 +33,10 @@ void addExam(CLI::App& cli, RecordsCli* r) {
   auto* list = exam->add_subcommand("list", "List exams");
   list->add_option("--subject", r->exam.subject, "Only this subject's");
   list->add_flag("--json", r->exam.json, "JSON instead of a table");
+  auto* limit = list->add_option("--limit", r->exam.limit,
+                                 "The latest N exams (default: 100 in the table, all as JSON)")
+                    ->check(CLI::PositiveNumber);
+  list->add_flag("--all", r->exam.all, "Every exam, however many")->excludes(limit);
   auto* show = exam->add_subcommand("show", "One exam: both sides side by side, what is missing");
   show->add_option("id", r->exam.id, "Exam ID")->required();
   show->add_flag("--json", r->exam.json, "JSON instead of text");

@@ -86,8 +86,19 @@ int examCommand(const ExamOptions& o) {
   if (o.action == "list") {
     if (o.subject && !store->subject(*o.subject))
       throw StoreError("no subject \"" + *o.subject + "\" in " + store->description());
-    const auto exams = store->exams(o.subject);
+    constexpr std::size_t kTableDefault = 100;  // a screenful or two; the rest on request
+    const std::optional<std::size_t> limit = o.all     ? std::nullopt
+                                             : o.limit ? o.limit
+                                             : o.json  ? std::nullopt
+                                                       : std::optional(kTableDefault);
+    const auto exams = store->exams(ExamQuery{o.subject, limit});
     writeOut(o.json ? examListJson(exams) : examListText(exams), "-");
+    if (limit && exams.size() == *limit) {
+      const std::size_t total = store->examCount(o.subject);
+      if (total > exams.size())
+        std::fprintf(stderr, "romscope exam: the latest %zu of %zu exams (--limit N, --all)\n",
+                     exams.size(), total);
+    }
     return kExitOk;
   }
   const auto exam = store->exam(o.id);

@@ -53,8 +53,8 @@ std::size_t examCountBound(Db& db) {
 
 // SQLite through its C API: SOCI's bulk fetch copies every text twice (most of the cost of
 // listing 100,000 exams). The same query, the same bound parameter.
-std::vector<ExamSummary> listExamsSqlite(Db& db, const std::string& sql,
-                                         const std::optional<std::string>& subject) {
+std::vector<ExamSummary> listExamsSqlite(Db& db, const std::string& sql, const ExamQuery& q) {
+  const std::optional<std::string>& subject = q.subject;
   namespace api = sqlite_api;
   api::sqlite3* handle = static_cast<soci::sqlite3_session_backend*>(db.sql.get_backend())->conn_;
   api::sqlite3_stmt* raw = nullptr;
@@ -65,12 +65,14 @@ std::vector<ExamSummary> listExamsSqlite(Db& db, const std::string& sql,
   if (subject)
     api::sqlite3_bind_text(raw, 1, subject->data(), static_cast<int>(subject->size()),
                            SQLITE_STATIC);
+  if (q.limit)
+    api::sqlite3_bind_int64(raw, subject ? 2 : 1, static_cast<api::sqlite3_int64>(*q.limit));
   const auto text = [&](int column) {
     return std::string(reinterpret_cast<const char*>(api::sqlite3_column_text(raw, column)),
                        static_cast<std::size_t>(api::sqlite3_column_bytes(raw, column)));
   };
   std::vector<ExamSummary> out;
-  if (!subject) out.reserve(examCountBound(db));
+  if (!subject && !q.limit) out.reserve(examCountBound(db));
   NameCache<Joint, decltype(&parseJoint)> joints(&parseJoint);
   NameCache<Side, decltype(&parseSide)> sides(&parseSide);
   NameCache<Protocol, decltype(&parseProtocol)> protocols(&parseProtocol);
@@ -193,15 +195,16 @@ std::vector<ExamSummary> copyAllExams(PGconn* conn, const std::string& sql) {
   return out;
 }
 
-std::vector<ExamSummary> listExamsPostgresql(Db& db, std::string sql,
-                                             const std::optional<std::string>& subject) {
+std::vector<ExamSummary> listExamsPostgresql(Db& db, const std::string& sql, const ExamQuery& q) {
   PGconn* conn = static_cast<soci::postgresql_session_backend*>(db.sql.get_backend())->conn_;
-  if (!subject) return copyAllExams(conn, sql);
-  if (const auto at = sql.find(":subject"); at != std::string::npos) sql.replace(at, 8, "$1");
-  const char* params[1] = {subject ? subject->c_str() : nullptr};
+  if (!q.subject && !q.limit) return copyAllExams(conn, sql);
+  const std::string limit = q.limit ? std::to_string(*q.limit) : "";
+  const char* params[2] = {};
+  int n = 0;
+  if (q.subject) params[n++] = q.subject->c_str();
+  if (q.limit) params[n++] = limit.c_str();
   const std::unique_ptr<PGresult, void (*)(PGresult*)> result(
-      PQexecParams(conn, sql.c_str(), subject ? 1 : 0, nullptr, params, nullptr, nullptr, 0),
-      PQclear);
+      PQexecParams(conn, sql.c_str(), n, nullptr, params, nullptr, nullptr, 0), PQclear);
   if (PQresultStatus(result.get()) != PGRES_TUPLES_OK)
     throw soci::soci_error(PQresultErrorMessage(result.get()));
   PGresult* r = result.get();
@@ -232,12 +235,27 @@ std::vector<ExamSummary> listExamsPostgresql(Db& db, std::string sql,
 
 }  // namespace
 
-std::vector<ExamSummary> listExams(Db& db, const std::optional<std::string>& subject) {
+std::vector<ExamSummary> listExams(Db& db, const ExamQuery& q) {
+  // $1, $2: PostgreSQL's placeholders, which SQLite reads as parameters 1 and 2 too. The latest
+  // N: the index read backwards, then put back in time order.
+  const std::string columns = "id, subject, started_at, joint, side, protocol, measurement_count";
+  const std::string where = q.subject ? " WHERE subject = $1" : "";
   const std::string sql =
-      "SELECT id, subject, started_at, joint, side, protocol, measurement_count FROM exams" +
-      std::string(subject ? " WHERE subject = :subject" : "") + " ORDER BY started_at, id";
-  if (db.dialect == Dialect::Sqlite) return listExamsSqlite(db, sql, subject);
-  return listExamsPostgresql(db, sql, subject);
+      q.limit ? "SELECT " + columns + " FROM (SELECT " + columns + " FROM exams" + where +
+                    " ORDER BY started_at DESC, id DESC LIMIT " + (q.subject ? "$2" : "$1") +
+                    ") AS latest ORDER BY started_at, id"
+              : "SELECT " + columns + " FROM exams" + where + " ORDER BY started_at, id";
+  if (db.dialect == Dialect::Sqlite) return listExamsSqlite(db, sql, q);
+  return listExamsPostgresql(db, sql, q);
+}
+
+std::size_t countExams(Db& db, const std::optional<std::string>& subject) {
+  long long n = 0;
+  if (subject)
+    db.sql << "SELECT count(*) FROM exams WHERE subject = :s", soci::use(*subject), soci::into(n);
+  else
+    db.sql << "SELECT count(*) FROM exams", soci::into(n);
+  return static_cast<std::size_t>(n);
 }
 
 std::vector<HistoryPoint> loadHistory(Db& db, const std::string& subject, Joint joint, Side side) {

@@ -39,7 +39,8 @@ void insertTraces(Db& db, std::int64_t exam_id, const std::vector<TrialTrace>& t
 void deleteTraces(Db& db, std::int64_t exam_id);
 void loadTraces(Db& db, std::vector<LoadedExam>& exams, std::int64_t first, std::int64_t last);
 
-std::vector<ExamSummary> listExams(Db& db, const std::optional<std::string>& subject);
+std::vector<ExamSummary> listExams(Db& db, const ExamQuery& query);
+std::size_t countExams(Db& db, const std::optional<std::string>& subject);
 std::vector<HistoryPoint> loadHistory(Db& db, const std::string& subject, Joint joint, Side side);
 
 }  // namespace romscope::records

@@ -114,8 +114,12 @@ class SqlStore final : public Store {
     return std::move(found.front().record);
   }
 
-  std::vector<ExamSummary> exams(const std::optional<std::string>& subject) override {
-    return guarded(*db_, "cannot list exams", [&] { return records::listExams(*db_, subject); });
+  std::vector<ExamSummary> exams(const ExamQuery& query) override {
+    return guarded(*db_, "cannot list exams", [&] { return records::listExams(*db_, query); });
+  }
+
+  std::size_t examCount(const std::optional<std::string>& subject) override {
+    return guarded(*db_, "cannot count exams", [&] { return records::countExams(*db_, subject); });
   }
 
   std::vector<HistoryPoint> history(const std::string& subject, Joint joint, Side side) override {

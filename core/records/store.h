@@ -60,6 +60,12 @@ struct VerifyReport {
   std::vector<std::string> problems;  // "audit entry 17: hash does not match", "exam 4: …"
 };
 
+// Which exams to list: a subject's or everyone's; all of them, or the latest `limit`.
+struct ExamQuery {
+  std::optional<std::string> subject;
+  std::optional<std::size_t> limit;
+};
+
 struct StoreLocation {
   enum class Kind { Sqlite, Postgresql } kind = Kind::Sqlite;
   std::string path_or_dsn;
@@ -96,7 +102,12 @@ class Store {
   virtual std::int64_t saveExam(const ExamRecord& exam) = 0;
   virtual void updateExam(const ExamRecord& exam) = 0;
   virtual std::optional<ExamRecord> exam(std::int64_t id) = 0;
-  virtual std::vector<ExamSummary> exams(const std::optional<std::string>& subject) = 0;
+  // Summaries in time order: every exam (of a subject, or all), or the latest query.limit.
+  virtual std::vector<ExamSummary> exams(const ExamQuery& query) = 0;
+  std::vector<ExamSummary> exams(const std::optional<std::string>& subject) {
+    return exams(ExamQuery{subject, std::nullopt});
+  }
+  virtual std::size_t examCount(const std::optional<std::string>& subject) = 0;
   virtual std::vector<HistoryPoint> history(const std::string& subject, Joint joint, Side side) = 0;
 
   // Integrity check of the database plus the audit chain and every row's recorded digest.

@@ -109,6 +109,18 @@ TEST_CASE("a subject measured on both sides, found again, compared and followed"
 
   // a second session, then the history of the right elbow
   REQUIRE(measureElbow("right", "").code == 0);
+  // the table lists the latest exams (100 unless --limit or --all), saying how many it left out
+  r = run("exam list --limit 1");
+  CHECK(r.code == 0);
+  CHECK(r.out.find("\n2 ") != std::string::npos);
+  CHECK(r.out.find("\n1 ") == std::string::npos);
+  CHECK(r.err.find("the latest 1 of 2 exams") != std::string::npos);
+  r = run("exam list --all");
+  CHECK(r.out.find("\n1 ") != std::string::npos);
+  CHECK(r.err.empty());
+  CHECK(nlohmann::json::parse(run("exam list --json --limit 1").out).size() == 1);
+  CHECK(run("exam list --limit 0").code == 2);
+  CHECK(run("exam list --limit 1 --all").code == 2);
   const auto png = scratchDir() / "history.png";
   r = run("history --subject P-001 --joint elbow --side right --json --plot " + png.string());
   REQUIRE_MESSAGE(r.code == 0, r.err);

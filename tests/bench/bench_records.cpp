@@ -186,6 +186,16 @@ void BM_Records_ListExams_All(benchmark::State& state) {
   }
 }
 
+// What `romscope exam list` shows by default: the latest 100 of them.
+void BM_Records_ListExams_Latest100(benchmark::State& state) {
+  auto store = Store::open(largeStore());
+  for (auto _ : state) {
+    const auto exams = store->exams(ExamQuery{std::nullopt, 100});
+    benchmark::DoNotOptimize(exams.data());
+    state.counters["exams"] = static_cast<double>(exams.size());
+  }
+}
+
 void BM_Records_History(benchmark::State& state) {
   auto store = Store::open(largeStore());
   int i = 0;
@@ -222,6 +232,15 @@ void BM_Records_ListExams_All_Postgresql(benchmark::State& state) {
   }
 }
 
+void BM_Records_ListExams_Latest100_Postgresql(benchmark::State& state) {
+  auto store = Store::open(postgres());
+  for (auto _ : state) {
+    const auto exams = store->exams(ExamQuery{std::nullopt, 100});
+    benchmark::DoNotOptimize(exams.data());
+    state.counters["exams"] = static_cast<double>(exams.size());
+  }
+}
+
 void BM_Records_History_Postgresql(benchmark::State& state) {
   auto store = Store::open(postgres());
   int i = 0;
@@ -247,6 +266,9 @@ const bool kPostgresqlRegistered = [] {
   benchmark::RegisterBenchmark("BM_Records_ListExams_All_Postgresql",
                                BM_Records_ListExams_All_Postgresql)
       ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Records_ListExams_Latest100_Postgresql",
+                               BM_Records_ListExams_Latest100_Postgresql)
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_Records_History_Postgresql", BM_Records_History_Postgresql)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_Records_SaveExam_Postgresql", BM_Records_SaveExam_Postgresql)
@@ -259,4 +281,5 @@ const bool kPostgresqlRegistered = [] {
 BENCHMARK(BM_Records_SaveExam)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Records_ListExams_Subject)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Records_ListExams_All)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Records_ListExams_Latest100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Records_History)->Unit(benchmark::kMillisecond);

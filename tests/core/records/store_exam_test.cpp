@@ -186,6 +186,21 @@ TEST_CASE("exams(subject) and exams(all) are ordered by start time, then ID") {
     CHECK(all[3].joint == Joint::Knee);
     CHECK(all[3].measurements == 2);
     CHECK(all[0].subject == (a1 < b1 ? "A" : "B"));
+
+    // the latest N, still in time order; counts
+    const auto latest = store->exams(ExamQuery{std::nullopt, 2});
+    REQUIRE(latest.size() == 2);
+    CHECK(latest[0].id == a2);
+    CHECK(latest[1].id == a3);
+    const auto latest_a = store->exams(ExamQuery{std::string("A"), 2});
+    REQUIRE(latest_a.size() == 2);
+    CHECK(latest_a[0].id == a2);
+    CHECK(latest_a[1].id == a3);
+    CHECK(store->exams(ExamQuery{std::string("B"), 5}).size() == 1);
+    CHECK(store->exams(ExamQuery{std::nullopt, 10}).size() == 4);
+    CHECK(store->examCount(std::nullopt) == 4);
+    CHECK(store->examCount(std::string("A")) == 3);
+    CHECK(store->examCount(std::string("nobody")) == 0);
   });
 }
 
