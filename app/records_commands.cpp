@@ -139,7 +139,7 @@ int dbCommand(const DbOptions& o) {
   if (o.action == "info") {
     std::printf("%s\nschema version %d\n%zu subjects, %zu exams\n", store->description().c_str(),
                 store->schemaVersion(), store->subjects().size(),
-                store->exams(std::nullopt).size());
+                store->examCount(std::nullopt));
     return kExitOk;
   }
   const VerifyReport r = store->verify();
