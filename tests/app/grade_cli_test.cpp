@@ -80,6 +80,25 @@ fs::path storeWithExams() {
   return path;
 }
 
+// Both elbows of a new subject measured passively on the emulator (6 s each): the right first,
+// the injured side, with right_extra, the left added to exam 1; then `grade --exam 1 --json`.
+nlohmann::json gradeBothElbows(const std::string& name, const std::string& right_extra) {
+  const fs::path db = scratchDir() / name / "romscope.db";
+  fs::remove_all(db.parent_path());
+  auto run = [&](const std::string& args) { return runRomscope(args + " --db " + db.string()); };
+  REQUIRE(run("subject add " + name).code == 0);
+  const std::string measure =
+      "measure --device sim --joint elbow --neutral-seconds 1 --seconds 6 --passive --subject " +
+      name + " --output " + (scratchDir() / (name + ".csv")).string();
+  Result r = run(measure + " --side right " + right_extra);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  r = run(measure + " --side left --exam 1");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  r = run("grade --exam 1 --json");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  return nlohmann::json::parse(r.out);
+}
+
 }  // namespace
 
 TEST_CASE("grade: the standard's wrist example as a table and as JSON") {
@@ -213,21 +232,7 @@ TEST_CASE("grade --exam: a stored bilateral exam, both sides, passive trials") {
 }
 
 TEST_CASE("grade --exam: both elbows measured passively on the emulator, then graded") {
-  const fs::path db = scratchDir() / "grade_sim" / "romscope.db";
-  fs::remove_all(db.parent_path());
-  auto run = [&](const std::string& args) { return runRomscope(args + " --db " + db.string()); };
-  REQUIRE(run("subject add G-SIM").code == 0);
-  const std::string measure =
-      "measure --device sim --joint elbow --neutral-seconds 1 --seconds 6 --passive "
-      "--subject G-SIM --output " +
-      (scratchDir() / "grade_sim.csv").string();
-  Result r = run(measure + " --side right --protocol bilateral --muscle flexion=M4");
-  REQUIRE_MESSAGE(r.code == 0, r.err);
-  r = run(measure + " --side left --exam 1");
-  REQUIRE_MESSAGE(r.code == 0, r.err);
-  r = run("grade --exam 1 --json");
-  REQUIRE_MESSAGE(r.code == 0, r.err);
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = gradeBothElbows("grade_sim", "--protocol bilateral --muscle flexion=M4");
   CHECK(j["side"] == "right");
   const auto& flexion = j["directions"][0];
   CHECK(flexion["direction"] == "flexion");
@@ -244,21 +249,7 @@ TEST_CASE("grade --exam: both elbows measured passively on the emulator, then gr
 
 TEST_CASE(
     "grade --exam: an injured right elbow (the emulator at half its reach) against the left") {
-  const fs::path db = scratchDir() / "grade_injured" / "romscope.db";
-  fs::remove_all(db.parent_path());
-  auto run = [&](const std::string& args) { return runRomscope(args + " --db " + db.string()); };
-  REQUIRE(run("subject add G-INJ").code == 0);
-  const std::string measure =
-      "measure --device sim --joint elbow --neutral-seconds 1 --seconds 6 --passive "
-      "--subject G-INJ --output " +
-      (scratchDir() / "grade_injured.csv").string();
-  Result r = run(measure + " --side right --reach-percent 50");
-  REQUIRE_MESSAGE(r.code == 0, r.err);
-  r = run(measure + " --side left --exam 1");
-  REQUIRE_MESSAGE(r.code == 0, r.err);
-  r = run("grade --exam 1 --json");
-  REQUIRE_MESSAGE(r.code == 0, r.err);
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = gradeBothElbows("grade_injured", "--reach-percent 50");
   // half the normal 150° (read on carriers strapped on 25° off, without a calibration: a few
   // degrees less), against the left's 90 % of it
   const double injured = j["directions"][0]["reading_deg"].get<double>();
@@ -268,5 +259,6 @@ TEST_CASE(
   CHECK(healthy - injured > 40);
   CHECK(j["joint_loss_pct"].get<double>() > j["contralateral_loss_pct"].get<double>());
   CHECK(j["net_loss_pct"].get<double>() >= 25);  // a clause of the standard is reached
-  CHECK(run(measure + " --side left --reach-percent 101").code == 2);  // out of range
+  CHECK(runRomscope("measure --device sim --joint elbow --reach-percent 101 --output -").code ==
+        2);  // out of range
 }

@@ -167,8 +167,9 @@ void BM_Records_SaveExam(benchmark::State& state) {
   std::filesystem::remove_all(dir);
 }
 
-void BM_Records_ListExams_Subject(benchmark::State& state) {
-  auto store = Store::open(largeStore());
+// The queries, on either back end's large store.
+void listSubject(benchmark::State& state, const StoreLocation& where) {
+  auto store = Store::open(where);
   int i = 0;
   for (auto _ : state) {
     const auto exams = store->exams(subjectId(i++ * 7919 % kSubjects));
@@ -177,102 +178,61 @@ void BM_Records_ListExams_Subject(benchmark::State& state) {
   }
 }
 
-void BM_Records_ListExams_All(benchmark::State& state) {
-  auto store = Store::open(largeStore());
+// every exam, or the latest 100 (what `romscope exam list` shows by default)
+void listExams(benchmark::State& state, const StoreLocation& where, ExamQuery query) {
+  auto store = Store::open(where);
   for (auto _ : state) {
-    const auto exams = store->exams(std::nullopt);
+    const auto exams = store->exams(query);
     benchmark::DoNotOptimize(exams.data());
     state.counters["exams"] = static_cast<double>(exams.size());
   }
 }
 
-// What `romscope exam list` shows by default: the latest 100 of them.
-void BM_Records_ListExams_Latest100(benchmark::State& state) {
-  auto store = Store::open(largeStore());
-  for (auto _ : state) {
-    const auto exams = store->exams(ExamQuery{std::nullopt, 100});
-    benchmark::DoNotOptimize(exams.data());
-    state.counters["exams"] = static_cast<double>(exams.size());
-  }
-}
-
-void BM_Records_History(benchmark::State& state) {
-  auto store = Store::open(largeStore());
+void history(benchmark::State& state, const StoreLocation& where) {
+  auto store = Store::open(where);
   int i = 0;
   for (auto _ : state) {
     const auto h = store->history(subjectId(i++ * 7919 % kSubjects), Joint::Elbow, Side::Left);
     benchmark::DoNotOptimize(h.data());
     state.counters["points"] = static_cast<double>(h.size());
   }
+}
+
+void BM_Records_ListExams_Subject(benchmark::State& state) {
+  listSubject(state, largeStore());
+}
+void BM_Records_ListExams_All(benchmark::State& state) {
+  listExams(state, largeStore(), {});
+}
+void BM_Records_ListExams_Latest100(benchmark::State& state) {
+  listExams(state, largeStore(), {std::nullopt, 100});
+}
+void BM_Records_History(benchmark::State& state) {
+  history(state, largeStore());
 }
 
 // PostgreSQL: the same queries on a server that tests/tools/bench_records_postgresql.sh starts
 // and fills (10,000 subjects, 100,000 exams, server-side); registered only when
 // ROMSCOPE_BENCH_PG names it. Saving runs last, so the listings see exactly 100,000 exams.
-StoreLocation postgres() {
-  return resolveStoreLocation(std::getenv("ROMSCOPE_BENCH_PG"));
-}
-
-void BM_Records_ListExams_Subject_Postgresql(benchmark::State& state) {
-  auto store = Store::open(postgres());
-  int i = 0;
-  for (auto _ : state) {
-    const auto exams = store->exams(subjectId(i++ * 7919 % kSubjects));
-    benchmark::DoNotOptimize(exams.data());
-    state.counters["exams"] = static_cast<double>(exams.size());
-  }
-}
-
-void BM_Records_ListExams_All_Postgresql(benchmark::State& state) {
-  auto store = Store::open(postgres());
-  for (auto _ : state) {
-    const auto exams = store->exams(std::nullopt);
-    benchmark::DoNotOptimize(exams.data());
-    state.counters["exams"] = static_cast<double>(exams.size());
-  }
-}
-
-void BM_Records_ListExams_Latest100_Postgresql(benchmark::State& state) {
-  auto store = Store::open(postgres());
-  for (auto _ : state) {
-    const auto exams = store->exams(ExamQuery{std::nullopt, 100});
-    benchmark::DoNotOptimize(exams.data());
-    state.counters["exams"] = static_cast<double>(exams.size());
-  }
-}
-
-void BM_Records_History_Postgresql(benchmark::State& state) {
-  auto store = Store::open(postgres());
-  int i = 0;
-  for (auto _ : state) {
-    const auto h = store->history(subjectId(i++ * 7919 % kSubjects), Joint::Elbow, Side::Left);
-    benchmark::DoNotOptimize(h.data());
-    state.counters["points"] = static_cast<double>(h.size());
-  }
-}
-
-void BM_Records_SaveExam_Postgresql(benchmark::State& state) {
-  auto store = Store::open(postgres());
-  const ExamRecord exam = realisticExam(subjectId(0));
-  for (auto _ : state) benchmark::DoNotOptimize(store->saveExam(exam));
-}
-
 const bool kPostgresqlRegistered = [] {
   const char* dsn = std::getenv("ROMSCOPE_BENCH_PG");
   if (!dsn || !*dsn) return false;
-  benchmark::RegisterBenchmark("BM_Records_ListExams_Subject_Postgresql",
-                               BM_Records_ListExams_Subject_Postgresql)
-      ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_Records_ListExams_All_Postgresql",
-                               BM_Records_ListExams_All_Postgresql)
-      ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_Records_ListExams_Latest100_Postgresql",
-                               BM_Records_ListExams_Latest100_Postgresql)
-      ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_Records_History_Postgresql", BM_Records_History_Postgresql)
-      ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_Records_SaveExam_Postgresql", BM_Records_SaveExam_Postgresql)
-      ->Unit(benchmark::kMillisecond);
+  const StoreLocation pg = resolveStoreLocation(dsn);
+  const auto add = [](const char* name, auto fn) {
+    benchmark::RegisterBenchmark(name, fn)->Unit(benchmark::kMillisecond);
+  };
+  add("BM_Records_ListExams_Subject_Postgresql",
+      [pg](benchmark::State& st) { listSubject(st, pg); });
+  add("BM_Records_ListExams_All_Postgresql", [pg](benchmark::State& st) { listExams(st, pg, {}); });
+  add("BM_Records_ListExams_Latest100_Postgresql", [pg](benchmark::State& st) {
+    listExams(st, pg, {std::nullopt, 100});
+  });
+  add("BM_Records_History_Postgresql", [pg](benchmark::State& st) { history(st, pg); });
+  add("BM_Records_SaveExam_Postgresql", [pg](benchmark::State& st) {
+    auto store = Store::open(pg);
+    const ExamRecord exam = realisticExam(subjectId(0));
+    for (auto _ : st) benchmark::DoNotOptimize(store->saveExam(exam));
+  });
   return true;
 }();
 

@@ -47,6 +47,15 @@ struct Errors {
   int frames = 0, valid = 0;
 };
 
+// The subject's CAST calibration from its static trial, as `romscope calibrate` makes it.
+Calibration calibrationOf(const AnatomicalSubject& subject) {
+  CalibrationInput in;
+  in.marker_set = subject.markerSet();
+  in.static_trial = subject.staticTrial(2.0);
+  in.static_source = "static.trc";
+  return calibrate(in);
+}
+
 Errors runSubject(Joint joint, Side side, double noise_mm, std::uint32_t seed,
                   bool anatomical_zero = true) {
   AnatomicalSubjectConfig sc;
@@ -55,11 +64,7 @@ Errors runSubject(Joint joint, Side side, double noise_mm, std::uint32_t seed,
   sc.noise_mm = noise_mm;
   sc.seed = seed;
   const AnatomicalSubject subject(sc);
-  CalibrationInput in;
-  in.marker_set = subject.markerSet();
-  in.static_trial = subject.staticTrial(2.0);
-  in.static_source = "static.trc";
-  const Calibration cal = calibrate(in);
+  const Calibration cal = calibrationOf(subject);
   REQUIRE(cal.segments.size() == 2);
   if (noise_mm == 0) {
     CHECK(cal.segments[0].misalignment_deg ==
@@ -120,12 +125,7 @@ TEST_CASE("a calibration of the other side names the segment it lacks") {
   sc.joint = Joint::Elbow;
   sc.side = Side::Right;
   sc.seed = 5;
-  const AnatomicalSubject subject(sc);
-  CalibrationInput in;
-  in.marker_set = subject.markerSet();
-  in.static_trial = subject.staticTrial(2.0);
-  in.static_source = "static.trc";
-  const Calibration cal = calibrate(in);
+  const Calibration cal = calibrationOf(AnatomicalSubject(sc));
   CHECK_FALSE(missingSegment(cal, jointPreset(Joint::Elbow, Side::Right)));
   const auto missing = missingSegment(cal, jointPreset(Joint::Elbow, Side::Left));
   REQUIRE(missing);
