@@ -10,6 +10,7 @@
 
 #include "core/io/input_error.h"
 #include "core/io/json_text.h"
+#include "core/io/output_file.h"
 
 namespace romscope {
 namespace {
@@ -207,27 +208,8 @@ Calibration loadCalibration(const std::filesystem::path& path) {
 }
 
 void writeCalibration(const std::filesystem::path& path, const Calibration& calibration) {
-  const std::string text = formatCalibrationJson(calibration);
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw InputError(path.string(), std::string("cannot be written: ") + std::strerror(errno));
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError(path.string(), "write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);  // a failed rename must not leave the temporary behind
-    throw InputError(path.string(), "cannot be written: " + ec.message());
-  }
+  writeFileAtomically(path,
+                      formatCalibrationJson(calibration));  // beside it, fsynced, renamed (core/io)
 }
 
 }  // namespace romscope

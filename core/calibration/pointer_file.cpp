@@ -9,6 +9,7 @@
 
 #include "core/io/input_error.h"
 #include "core/io/json_text.h"
+#include "core/io/output_file.h"
 
 namespace romscope {
 namespace {
@@ -96,25 +97,7 @@ std::string formatPointerJson(const PointerDefinition& p) {
 }
 
 void writePointer(const std::filesystem::path& path, const PointerDefinition& pointer) {
-  const std::string text = formatPointerJson(pointer);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError(path.string(), "cannot be written");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path.string(), "cannot be written: " + ec.message());
-  }
+  writeFileAtomically(path, formatPointerJson(pointer));  // beside it, fsynced, renamed (core/io)
 }
 
 }  // namespace romscope

@@ -87,8 +87,11 @@ std::size_t decodePoints(const unsigned char* data, std::size_t frames, std::siz
 
 class C3dReader {
  public:
-  C3dReader(std::string_view file, const std::string& source)
-      : file_(file), bytes_(reinterpret_cast<const unsigned char*>(file.data())), source_(source) {}
+  C3dReader(std::string_view file, const std::string& source, const MarkerReadOptions& options)
+      : file_(file),
+        bytes_(reinterpret_cast<const unsigned char*>(file.data())),
+        source_(source),
+        options_(options) {}
 
   TrcData read() {
     if (file_.size() < kBlockBytes) {
@@ -203,11 +206,17 @@ class C3dReader {
   void readFrames() {
     const std::size_t value_bytes = is_float_ ? 4 : 2;
     const std::size_t frame_bytes = (4 * points_ + analog_values_) * value_bytes;
-    // real files claim more frames than they hold: keep the complete ones
+    // a file cut short (a copy or a recorder that stopped) holds fewer frames than declared
     const double held = frame_bytes == 0
                             ? kMaxEmptyFrames
                             : static_cast<double>((file_.size() - data_offset_) / frame_bytes);
-    const std::size_t n = static_cast<std::size_t>(std::min(declaredFrames(), held));
+    const double declared = declaredFrames();
+    const std::size_t n = static_cast<std::size_t>(std::min(declared, held));
+    if (declared > held && frame_bytes > 0) {
+      const auto header_frames = static_cast<std::size_t>(std::min(declared, 1e15));
+      if (!options_.allow_truncated) throw InputError(source_, truncationMessage(header_frames, n));
+      data_.header_frames = header_frames;
+    }
 
     const double first =
         trialField("ACTUAL_START_FIELD").value_or(word(4) == 0 ? 1.0 : double(word(4)));
@@ -250,6 +259,7 @@ class C3dReader {
   std::string_view file_;
   const unsigned char* bytes_;
   const std::string& source_;
+  MarkerReadOptions options_;
   Parameters params_;
   ByteOrder order_;
   std::size_t points_ = 0;
@@ -263,12 +273,13 @@ class C3dReader {
 
 }  // namespace
 
-TrcData parseC3d(std::string_view bytes, const std::string& source) {
-  return C3dReader(bytes, source).read();
+TrcData parseC3d(std::string_view bytes, const std::string& source,
+                 const MarkerReadOptions& options) {
+  return C3dReader(bytes, source, options).read();
 }
 
-TrcData readC3d(const std::filesystem::path& path) {
-  return parseC3d(json_text::readFile(path, "a C3D file"), path.string());
+TrcData readC3d(const std::filesystem::path& path, const MarkerReadOptions& options) {
+  return parseC3d(json_text::readFile(path, "a C3D file"), path.string(), options);
 }
 
 }  // namespace romscope

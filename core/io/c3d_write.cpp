@@ -10,6 +10,7 @@
 #include "core/io/c3d.h"
 #include "core/io/c3d_format.h"
 #include "core/io/input_error.h"
+#include "core/io/output_file.h"
 
 namespace romscope {
 
@@ -233,16 +234,7 @@ std::string formatC3d(const TrcData& data, const std::string& file_name) {
 }
 
 void writeC3d(const std::filesystem::path& path, const TrcData& data) {
-  const std::string bytes = formatC3d(data, path.string());
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    const int err = errno;
-    throw InputError(path.string(), std::string("cannot be written: ") +
-                                        (err ? std::strerror(err) : "unknown error"));
-  }
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  out.flush();
-  if (!out) throw InputError(path.string(), "cannot be written: the write failed");
+  writeFileAtomically(path, formatC3d(data, path.string()));
 }
 
 }  // namespace romscope

@@ -32,8 +32,9 @@ MarkerFileKind markerFileKind(const std::filesystem::path& path) {
                                       ": marker files are .trc or .c3d");
 }
 
-TrcData readMarkerFile(const std::filesystem::path& path) {
-  return markerFileKind(path) == MarkerFileKind::C3d ? readC3d(path) : readTrc(path);
+TrcData readMarkerFile(const std::filesystem::path& path, const MarkerReadOptions& options) {
+  return markerFileKind(path) == MarkerFileKind::C3d ? readC3d(path, options)
+                                                     : readTrc(path, options);
 }
 
 void writeMarkerFile(const std::filesystem::path& path, const TrcData& data) {

@@ -15,7 +15,8 @@ enum class MarkerFileKind { Trc, C3d };
 MarkerFileKind markerFileKind(const std::filesystem::path& path);
 bool isMarkerFile(const std::filesystem::path& path);  // .trc or .c3d
 
-TrcData readMarkerFile(const std::filesystem::path& path);  // throws InputError
+// throws InputError; a truncated file only with options.allow_truncated (trc.h)
+TrcData readMarkerFile(const std::filesystem::path& path, const MarkerReadOptions& options = {});
 void writeMarkerFile(const std::filesystem::path& path, const TrcData& data);
 
 }  // namespace romscope

@@ -1,10 +1,16 @@
 #include "core/io/recording.h"
 
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <exception>
+#include <fcntl.h>
 #include <fstream>
 #include <iterator>
+#include <system_error>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -96,13 +102,38 @@ bool decode(const std::uint8_t* p, const std::uint8_t* end, TrackerFrame* f) {
   return p == end;
 }
 
+// A new file only (O_EXCL): one that appeared since the check is refused, not written over. A
+// FIFO or a device that is there already is written as it is.
+std::FILE* createNew(const std::filesystem::path& path) {
+  std::error_code ec;
+  const bool special = std::filesystem::exists(path, ec);
+  const int fd =
+      ::open(path.c_str(), O_WRONLY | O_CLOEXEC | (special ? 0 : O_CREAT | O_EXCL), 0666);
+  if (fd < 0 && errno == EEXIST) refuseExistingRecording(path, false);
+  if (fd < 0)
+    throw InputError(path.string(), std::string("cannot create: ") + std::strerror(errno));
+  std::FILE* f = ::fdopen(fd, "wb");
+  if (!f) {
+    const int err = errno;
+    ::close(fd);
+    throw InputError(path.string(), std::string("cannot create: ") + std::strerror(err));
+  }
+  return f;
+}
+
 }  // namespace
 
-RecordingWriter::RecordingWriter(const std::filesystem::path& path, const RecordingHeader& header)
+RecordingWriter::RecordingWriter(const std::filesystem::path& path, const RecordingHeader& header,
+                                 bool overwrite)
     : path_(path) {
-  file_ = std::fopen(path.c_str(), "wb");
-  if (!file_)
-    throw InputError(path.string(), std::string("cannot create: ") + std::strerror(errno));
+  refuseExistingRecording(path, overwrite);
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    replacing_ = std::make_unique<AtomicOutputFile>(path);
+    file_ = replacing_->stream();
+  } else {
+    file_ = createNew(path);
+  }
   const std::string json = nlohmann::json{
       {"device", header.device},
       {"firmware", header.firmware},
@@ -118,11 +149,33 @@ RecordingWriter::RecordingWriter(const std::filesystem::path& path, const Record
 
 RecordingWriter::~RecordingWriter() {
   try {
+    close();
+  } catch (...) {
+    // destructor: a write error was already reported by an earlier append or flush
+  }
+}
+
+void RecordingWriter::close() {
+  if (!file_) return;
+  std::exception_ptr error;
+  try {
     flush();
   } catch (...) {
-    // destructor: the error was already reported by an earlier append or flush
+    error = std::current_exception();
   }
-  if (file_) std::fclose(file_);
+  std::FILE* f = file_;
+  file_ = nullptr;
+  if (replacing_) {  // a failed replacement leaves the old recording as it was
+    if (error) std::rethrow_exception(error);
+    replacing_->commit();
+    return;
+  }
+  // a new file keeps every whole record written, even after an error
+  const bool synced = ::fsync(::fileno(f)) == 0;
+  const bool closed = std::fclose(f) == 0;
+  if (error) std::rethrow_exception(error);
+  if (!synced || !closed)
+    throw InputError(path_.string(), std::string("write failed: ") + std::strerror(errno));
 }
 
 void RecordingWriter::append(const TrackerFrame& frame) {

@@ -9,10 +9,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "core/io/output_file.h"
 #include "core/tracking/tracker_frame.h"
 
 namespace romscope {
@@ -26,18 +28,24 @@ struct RecordingHeader {
 
 class RecordingWriter {
  public:
-  // Creates (or truncates) the file; throws InputError naming it when that fails.
-  RecordingWriter(const std::filesystem::path& path, const RecordingHeader& header);
-  ~RecordingWriter();
+  // Creates the file (never over an existing one: a crash leaves every frame flushed so far in
+  // it). An existing recording is refused (OutputRefused) unless overwrite; then the new one is
+  // written beside it (output_file.h) and renamed onto it by close(), so the old one stays whole
+  // until the new one is. Throws InputError naming the file when it cannot be created.
+  RecordingWriter(const std::filesystem::path& path, const RecordingHeader& header,
+                  bool overwrite = false);
+  ~RecordingWriter();  // close(), errors swallowed (reported by append/flush before)
   RecordingWriter(const RecordingWriter&) = delete;
   RecordingWriter& operator=(const RecordingWriter&) = delete;
   void append(const TrackerFrame& frame);  // throws InputError on a write failure
   void flush();
+  void close();  // flush and rename into place; throws InputError
   std::uint64_t frames() const { return frames_; }
 
  private:
   std::filesystem::path path_;
-  std::FILE* file_ = nullptr;
+  std::unique_ptr<AtomicOutputFile> replacing_;  // overwriting: renamed onto path_ by close()
+  std::FILE* file_ = nullptr;  // the file written: a new one, or replacing_'s temporary
   std::vector<std::uint8_t> buffer_;
   std::uint64_t frames_ = 0;
   std::int64_t last_flush_ns_ = 0;

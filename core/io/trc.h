@@ -21,6 +21,8 @@ struct TrcData {
   std::vector<double> times_s;      // one per frame
   std::vector<double> coords_mm;    // frame-major: [frame][marker][xyz]; NaN where missing
   std::size_t zero_gaps = 0;        // samples written as exactly 0 0 0, read as gaps
+  // the header's frame count where a truncated file was read (allow_truncated), else 0
+  std::size_t header_frames = 0;
 
   std::size_t frameCount() const { return times_s.size(); }
   std::size_t markerCount() const { return labels.size(); }
@@ -31,12 +33,26 @@ struct TrcData {
   std::optional<std::size_t> findLabel(std::string_view label) const;
 };
 
+// A file that holds fewer frames than its header says is refused with both counts ("is
+// truncated: the header says 960 frames, the file holds 460"), or, with allow_truncated, read up
+// to its last whole frame with TrcData::header_frames set (the caller warns).
+struct MarkerReadOptions {
+  bool allow_truncated = false;
+};
+
 // Parse TRC text; source names the file in error messages. Throws InputError naming the source
 // and the 1-based line for: empty or truncated input, a header that is not TRC, unknown units,
 // non-numeric or non-finite or out-of-range cells (|x| > 1e6 mm), rows of the wrong width, a
 // marker with only some of X/Y/Z, fewer rows than the header's NumFrames.
-TrcData parseTrc(std::string_view text, const std::string& source);
-TrcData readTrc(const std::filesystem::path& path);  // throws InputError (also if unreadable)
+TrcData parseTrc(std::string_view text, const std::string& source,
+                 const MarkerReadOptions& options = {});
+// throws InputError (also if unreadable)
+TrcData readTrc(const std::filesystem::path& path, const MarkerReadOptions& options = {});
+// "is truncated: the header says H frames, the file holds N" (the readers' message)
+std::string truncationMessage(std::size_t header_frames, std::size_t held);
+// For data read with allow_truncated: "SOURCE: is truncated: …; read the N frames it holds",
+// empty when the file was whole.
+std::string truncationWarning(const TrcData& data, const std::string& source);
 
 // Write TRC in mm with the given labels; missing samples as empty cells.
 std::string formatTrc(const TrcData& data, const std::string& file_name);

@@ -172,7 +172,8 @@ void alignHeaderFields(std::vector<std::string_view>& keys, std::vector<std::str
 
 class TrcParser {
  public:
-  TrcParser(std::string_view text, const std::string& source) : lines_(text), source_(source) {
+  TrcParser(std::string_view text, const std::string& source, const MarkerReadOptions& options)
+      : lines_(text), source_(source), options_(options) {
     text_size_ = text.size();
   }
 
@@ -297,9 +298,10 @@ class TrcParser {
       parseRow(line, markers, expected);
     }
     const std::size_t found = data_.times_s.size();
-    if (found < static_cast<std::size_t>(num_frames_)) {
-      throw InputError(source_, "is truncated: header says " + std::to_string(num_frames_) +
-                                    " frames, found " + std::to_string(found));
+    const auto declared = static_cast<std::size_t>(num_frames_);
+    if (found < declared) {
+      if (!options_.allow_truncated) throw InputError(source_, truncationMessage(declared, found));
+      data_.header_frames = declared;
     }
   }
 
@@ -394,6 +396,7 @@ class TrcParser {
 
   LineReader lines_;
   const std::string& source_;
+  MarkerReadOptions options_;
   std::size_t text_size_ = 0;
   long num_frames_ = 0;
   double scale_ = 1.0;
@@ -409,12 +412,26 @@ std::optional<std::size_t> TrcData::findLabel(std::string_view label) const {
   return std::nullopt;
 }
 
-TrcData parseTrc(std::string_view text, const std::string& source) {
-  return TrcParser(text, source).parse();
+TrcData parseTrc(std::string_view text, const std::string& source,
+                 const MarkerReadOptions& options) {
+  return TrcParser(text, source, options).parse();
 }
 
-TrcData readTrc(const std::filesystem::path& path) {
-  return parseTrc(json_text::readFile(path, "a TRC file"), path.string());
+TrcData readTrc(const std::filesystem::path& path, const MarkerReadOptions& options) {
+  return parseTrc(json_text::readFile(path, "a TRC file"), path.string(), options);
+}
+
+std::string truncationWarning(const TrcData& data, const std::string& source) {
+  if (data.header_frames <= data.frameCount()) return "";
+  return source + ": is truncated: the header says " + std::to_string(data.header_frames) +
+         " frames, the file holds " + std::to_string(data.frameCount()) + "; read the " +
+         std::to_string(data.frameCount()) + " frames it holds (--allow-truncated)";
+}
+
+std::string truncationMessage(std::size_t header_frames, std::size_t held) {
+  return "is truncated: the header says " + std::to_string(header_frames) +
+         " frames, the file holds " + std::to_string(held) +
+         " (--allow-truncated reads the frames it holds)";
 }
 
 }  // namespace romscope

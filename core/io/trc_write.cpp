@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "core/io/input_error.h"
+#include "core/io/output_file.h"
 #include "core/io/trc.h"
 
 namespace romscope {
@@ -97,16 +98,7 @@ std::string formatTrc(const TrcData& data, const std::string& file_name) {
 }
 
 void writeTrc(const std::filesystem::path& path, const TrcData& data) {
-  const std::string text = formatTrc(data, path.filename().string());
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    const int err = errno;
-    throw InputError(path.string(), std::string("cannot be written: ") +
-                                        (err ? std::strerror(err) : "unknown error"));
-  }
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.flush();
-  if (!out) throw InputError(path.string(), "cannot be written: the write failed");
+  writeFileAtomically(path, formatTrc(data, path.filename().string()));
 }
 
 }  // namespace romscope

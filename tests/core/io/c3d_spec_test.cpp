@@ -1,7 +1,8 @@
 // C3D files built byte by byte from the specification (c3d.org, ../shared/docs/interop.md §2),
 // independent of romscope's writer: each processor format, int16 and float data, residual −1,
 // LABELS2, a zero-size CHAR dimension, more than 65535 frames, files that claim more than they
-// hold, and bad files that must give an InputError naming the file.
+// hold (refused, or read with allow_truncated), and bad files that must give an InputError naming
+// the file.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -284,15 +285,21 @@ TEST_CASE("more than 65535 frames: POINT:LONG_FRAMES or TRIAL:ACTUAL_START/END_F
   }
 }
 
-TEST_CASE("a file that claims more frames than it holds gives the complete ones") {
+TEST_CASE("a file that claims more frames than it holds: refused, or its complete ones") {
   const Encoder enc;
   Header h;
   h.points = 1;
   std::string data;
   for (int f = 0; f < 29; ++f) data += enc.floats({float(f + 1), 1, 2, 0});
   data += enc.floats({5, 5});  // half a frame
-  const TrcData d = parseC3d(c3dFile(enc, h, pointGroup(enc, h, 1149, {"a"}, "mm"), data), "s.c3d");
+  const std::string file = c3dFile(enc, h, pointGroup(enc, h, 1149, {"a"}, "mm"), data);
+  CHECK(errorOf([&] {
+          parseC3d(file, "s.c3d");
+        }).find("s.c3d: is truncated: the header says 1149 frames, the file holds 29") !=
+        std::string::npos);
+  const TrcData d = parseC3d(file, "s.c3d", {.allow_truncated = true});
   REQUIRE(d.frameCount() == 29);
+  CHECK(d.header_frames == 1149);
   CHECK(d.marker(28, 0)[0] == 29.0);
 }
 

@@ -31,8 +31,11 @@ TrackerFrame makeFrame(std::uint32_t n) {
   return f;
 }
 
+// A path with no file at it: the writer never writes over a recording.
 fs::path temp(const char* name) {
-  return fs::temp_directory_path() / (std::string("romscope_rec_") + name);
+  const fs::path p = fs::temp_directory_path() / (std::string("romscope_rec_") + name);
+  fs::remove(p);
+  return p;
 }
 
 std::vector<char> bytesOf(const fs::path& p) {

@@ -171,7 +171,7 @@ TEST_CASE("NumFrames mismatch") {
     CHECK(contains(e, "bad.trc"));
     CHECK(contains(e, "truncated"));
     CHECK(contains(e, "5 frames"));
-    CHECK(contains(e, "found 2"));
+    CHECK(contains(e, "the header says 5 frames, the file holds 2"));
   }
   SUBCASE("more rows than NumFrames: all rows kept") {
     const auto d = parseTrc(trcText(kTwo, 1, {r1, r2, r3}), "x.trc");
