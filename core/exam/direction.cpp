@@ -96,15 +96,44 @@ std::optional<Direction> findDirection(const JointPreset& preset, std::string_vi
   return std::nullopt;
 }
 
-// The negative direction is the positive one of the mirrored extent [−max, −min].
-DirectionRom directionRom(const Direction& direction, double min_deg, double max_deg) {
+DirectionReading directionReading(Joint joint, const Direction& direction, double min_deg,
+                                  double max_deg) {
   if (!std::isfinite(min_deg) || !std::isfinite(max_deg) || min_deg > max_deg) return {};
-  const double lo = direction.sign > 0 ? min_deg : -max_deg;
-  const double hi = direction.sign > 0 ? max_deg : -min_deg;
-  DirectionRom out;
-  out.rom_deg = std::max(0.0, hi - std::max(lo, 0.0));
-  out.confined = hi <= 0 && lo < 0;
-  return out;
+  if (direction.plane_angle >= 0) return {std::max(0.0, max_deg), false};
+  const double deg = direction.sign > 0 ? max_deg : -min_deg;
+  return {deg, readingConfined(joint, direction.slug, deg)};
+}
+
+// Half-up rounding to whole degrees, as the grading's band lookup: a reading confined by note (2)
+// rounds below the table's zero.
+bool readingConfined(Joint joint, std::string_view direction_slug, double reading_deg) {
+  switch (joint) {
+    case Joint::Shoulder:
+    case Joint::Wrist:
+    case Joint::Hip:
+    case Joint::Ankle:
+      return reading_deg < -0.5;
+    case Joint::Elbow:  // flexion never above 90°, or the least flexion never below it
+      if (direction_slug == "flexion") return reading_deg < 89.5;
+      if (direction_slug == "extension") return reading_deg < -90.5;
+      return false;  // pronation and supination: C.7 has no table
+    default:
+      return false;  // knee (the deficit), neck and waist (not graded)
+  }
+}
+
+double storedReadingDeg(const Measurement& m) {
+  const double near = std::min(std::abs(m.min_deg), std::abs(m.max_deg));
+  const double far = std::max(std::abs(m.min_deg), std::abs(m.max_deg));
+  const bool one_side = m.min_deg * m.max_deg >= 0;
+  if (one_side && m.confined && m.rom_deg == 0) return -near;  // before: 0, confined
+  if (one_side && near > 0 && std::abs(m.rom_deg - (far - near)) < 1e-6) return far;  // the arc
+  return m.rom_deg;
+}
+
+DirectionReading measurementReading(Joint joint, const Measurement& m) {
+  const double deg = storedReadingDeg(m);
+  return {deg, readingConfined(joint, m.direction, deg)};
 }
 
 }  // namespace romscope

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/exam/exam_record.h"
 #include "core/joints/catalogue.h"
 #include "core/measure/rom.h"
 
@@ -38,13 +39,30 @@ std::vector<Direction> jointDirections(const JointPreset& preset);
 std::optional<Direction> findDirection(const JointPreset& preset, std::string_view text);
 std::string directionSlug(std::string_view name);  // "internal rotation" → "internal_rotation"
 
-struct DirectionRom {
-  double rom_deg = 0;
-  bool confined = false;  // the motion stayed on the opposite side of neutral
+// The one reading of a direction (docs/readings.md): every table, list, export, history, grading
+// and report takes it. `deg` is the end position from the zero in use (the neutral pose or the
+// anatomical zero): how far the motion went into this direction, negative when it stopped that
+// far short of the zero (a knee that never straightens to 0° reads extension −1.9°). `confined`
+// marks where CN-2016 C.7 note (2) applies, as the standard has it: the shoulder, wrist, hip and
+// ankle when the motion never reached this direction's side of neutral (the reading rounds below
+// 0°), the elbow about its table's 90° zero; never the knee (its extension table holds the
+// deficit) nor the neck and waist (C.7 does not grade them). The grading then counts the note's
+// arc itself (the wrist between 10° and 50° of flexion: flexion reads 50°, graded at 40°).
+struct DirectionReading {
+  double deg = 0;
+  bool confined = false;
 };
-// ROM in a direction from the angle's extent over the trial. Positive direction:
-// max(0, max − max(min, 0)); a trial confined to one side of neutral (CN-2016 C.7 note 2: wrist
-// between 10° and 50° of flexion) gives 40° of flexion, and 0° and confined = true for extension.
-DirectionRom directionRom(const Direction& direction, double min_deg, double max_deg);
+// From the direction's angle's extent over a trial [min_deg, max_deg]: the positive direction
+// reads max_deg, the negative one −min_deg; a direction read in a plane (the ISB shoulder's
+// elevation) max(0, max_deg). No extent (min > max, not finite): 0.
+DirectionReading directionReading(Joint joint, const Direction& direction, double min_deg,
+                                  double max_deg);
+// Whether note (2) applies to a reading of `direction_slug` of the joint (above).
+bool readingConfined(Joint joint, std::string_view direction_slug, double reading_deg);
+// A stored trial's reading: its rom_deg, except in exams saved before the reading was the end
+// position (rom_deg then held the arc from the nearer extreme, or 0 and confined beyond it),
+// whose reading comes back from the extent. The value needs no joint (bestTrial ranks by it).
+double storedReadingDeg(const Measurement& m);
+DirectionReading measurementReading(Joint joint, const Measurement& m);
 
 }  // namespace romscope

@@ -37,11 +37,11 @@ struct Measurement {
   ExamMode mode = ExamMode::Active;
   int trial = 1;                    // 1, 2, … within (side, direction, mode); all trials are kept
   double min_deg = 0, max_deg = 0;  // extent of the direction's clinical angle over the trial
-  double rom_deg = 0;               // ROM in this direction (directionRom, CN-2016 C.7 note 2)
-  bool confined = false;            // the motion never reached this direction's side of neutral
-  double sd_deg = 0;                // predicted SD of rom_deg
-  std::optional<int> muscle;        // M0–M5 of the muscles driving this direction
-  double valid_fraction = 0;        // valid frames / frames of the trial
+  double rom_deg = 0;         // the reading in this direction (directionReading, docs/readings.md)
+  bool confined = false;      // CN-2016 C.7 note (2) applies to it (directionReading)
+  double sd_deg = 0;          // predicted SD of rom_deg
+  std::optional<int> muscle;  // M0–M5 of the muscles driving this direction
+  double valid_fraction = 0;  // valid frames / frames of the trial
   long frames = 0;
   std::string started_at;  // ISO 8601 UTC
   double duration_s = 0;

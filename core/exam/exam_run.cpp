@@ -9,8 +9,6 @@
 namespace romscope {
 namespace {
 
-// The SD of a direction's ROM: that of the extreme it is read at, or of both extremes when the
-// motion stayed past neutral on the direction's side (ROM = max − min).
 void widen(TrialExtent* t, double v, double sd, long frame_number, double time_s) {
   RomExtent& e = t->extent;
   if (e.empty() || v < e.min_deg) {
@@ -23,12 +21,9 @@ void widen(TrialExtent* t, double v, double sd, long frame_number, double time_s
   }
 }
 
-double romSd(const Direction& d, const TrialExtent& t) {
-  const RomExtent& e = t.extent;
-  const bool positive = d.sign > 0;
-  const bool both = positive ? e.min_deg > 0 : e.max_deg < 0;
-  if (both) return std::hypot(t.sd_at_min_deg, t.sd_at_max_deg);
-  return positive ? t.sd_at_max_deg : t.sd_at_min_deg;
+// The SD of a direction's reading: that of the extreme it is read at.
+double readingSd(const Direction& d, const TrialExtent& t) {
+  return d.sign > 0 || d.plane_angle >= 0 ? t.sd_at_max_deg : t.sd_at_min_deg;
 }
 
 }  // namespace
@@ -49,7 +44,10 @@ std::string_view examPhaseName(ExamPhase phase) {
 
 ExamRun::ExamRun(PipelineConfig config, StillnessRule rule)
     : pipeline_(std::make_unique<MeasurementPipeline>(std::move(config))), window_(rule) {
-  if (pipeline_->config().preset) directions_ = jointDirections(*pipeline_->config().preset);
+  if (pipeline_->config().preset) {
+    directions_ = jointDirections(*pipeline_->config().preset);
+    joint_ = pipeline_->config().preset->joint;
+  }
   if (!pipeline_->needsNeutral()) phase_ = ExamPhase::Ready;
 }
 
@@ -162,8 +160,8 @@ std::vector<Measurement> ExamRun::stopTrial() {
   std::vector<Measurement> out;
   for (std::size_t i = 0; i < trial_.directions.size(); ++i) {
     const Direction& d = trial_.directions[i];
-    const bool planar = d.plane_angle >= 0;
-    const TrialExtent& t = planar ? plane_extents_[i] : extents_[static_cast<std::size_t>(d.angle)];
+    const TrialExtent& t =
+        d.plane_angle >= 0 ? plane_extents_[i] : extents_[static_cast<std::size_t>(d.angle)];
     Measurement m;
     m.side = trial_.side;
     m.direction = d.slug;
@@ -171,15 +169,10 @@ std::vector<Measurement> ExamRun::stopTrial() {
     if (!t.extent.empty()) {
       m.min_deg = t.extent.min_deg;
       m.max_deg = t.extent.max_deg;
-      if (planar) {  // the largest elevation in the plane, from neutral (elevation 0)
-        m.rom_deg = std::max(0.0, m.max_deg);
-        m.sd_deg = t.sd_at_max_deg;
-      } else {
-        const DirectionRom rom = directionRom(d, m.min_deg, m.max_deg);
-        m.rom_deg = rom.rom_deg;
-        m.confined = rom.confined;
-        m.sd_deg = romSd(d, t);
-      }
+      const DirectionReading reading = directionReading(joint_, d, m.min_deg, m.max_deg);
+      m.rom_deg = reading.deg;
+      m.confined = reading.confined;
+      m.sd_deg = readingSd(d, t);
     }
     if (const auto it = trial_.muscle.find(d.slug); it != trial_.muscle.end())
       m.muscle = it->second;

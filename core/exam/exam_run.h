@@ -84,6 +84,7 @@ class ExamRun {
 
   std::unique_ptr<MeasurementPipeline> pipeline_;
   std::vector<Direction> directions_;
+  Joint joint_ = Joint::Neck;  // the preset's: which readings note (2) confines
   StillnessWindow window_;
   ExamPhase phase_ = ExamPhase::NeedsNeutral;
   AngleFrame last_;

@@ -49,7 +49,8 @@ std::optional<Measurement> bestTrial(const std::vector<Measurement>& measurement
   for (const Measurement& m : measurements) {
     if (m.side != side || m.direction != direction_slug || m.mode != mode) continue;
     // ties: the earlier trial
-    if (!best || m.rom_deg > best->rom_deg || (m.rom_deg == best->rom_deg && m.trial < best->trial))
+    const double reading = storedReadingDeg(m), best_reading = best ? storedReadingDeg(*best) : 0;
+    if (!best || reading > best_reading || (reading == best_reading && m.trial < best->trial))
       best = &m;
   }
   if (!best) return std::nullopt;

@@ -1,12 +1,12 @@
 // --standard aaos: % of normal per direction, against the normal ranges of the joint catalogue
-// (core/joints/catalogue.cpp: AAOS via Norkin & White where confirmed, with each range's source).
+// (core/joints/catalogue.cpp: AAOS via Norkin & White where confirmed, with each range's source):
+// every direction with a normal, forearm rotation and the neck and waist included.
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "core/grading/cn2016_tables.h"
+#include "core/exam/direction.h"
 #include "core/grading/grade.h"
-#include "core/grading/table_rom.h"
 
 namespace romscope {
 namespace {
@@ -33,60 +33,70 @@ const NormalRange* normalRange(const JointPreset& preset, const std::string& dir
   return nullptr;
 }
 
-// ROM from the neutral zero, and the extension deficit of the elbow and the knee.
-void romFromZero(const cn2016::JointTable& jt, const cn2016::DirectionTable& t,
-                 const DegreesByDirection& readings, double* rom_deg,
+// ROM from the neutral zero (the end position: AAOS has no note (2)), and the extension deficit
+// of the elbow and the knee.
+void romFromZero(Joint joint, const std::string& direction, double reading, double* rom_deg,
                  std::optional<double>* deficit_deg) {
-  const double reading = readings.at(std::string(t.direction));
-  const bool extension = t.direction == "extension";
-  if (jt.frame == cn2016::TableFrame::ElbowNinety && extension) {
+  const bool extension = direction == "extension";
+  if (joint == Joint::Elbow && extension) {
     *rom_deg = std::max(-reading, 0.0);  // reading: the least flexion reached
     *deficit_deg = std::max(reading, 0.0);
-  } else if (jt.frame == cn2016::TableFrame::KneeDeficit && extension) {
+  } else if (joint == Joint::Knee && extension) {
     *rom_deg = std::max(reading, 0.0);  // reading: ≤ 0, short of full extension
     *deficit_deg = std::max(-reading, 0.0);
-  } else if (jt.frame != cn2016::TableFrame::Neutral) {
-    *rom_deg = reading;  // elbow and knee flexion: the greatest flexion
   } else {
-    *rom_deg = std::max(grading::tableRom(jt, t, readings).rom_deg, 0.0);
+    *rom_deg = std::max(reading, 0.0);
   }
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
 }
 
 }  // namespace
 
+std::vector<std::string> aaosDirections(Joint joint) {
+  std::vector<std::string> out;
+  for (const Direction& d : jointDirections(jointPreset(joint, Side::Right, AngleMode::Isb)))
+    out.push_back(d.slug);
+  return out;
+}
+
 AaosResult gradeAaos(const GradeRequest& request) {
-  const cn2016::JointTable* jt = cn2016::jointTable(request.joint);
-  if (!jt)
-    throw GradeError(
-        "grade covers the large limb joints (shoulder, elbow, wrist, hip, knee, "
-        "ankle), not the " +
-        std::string(jointName(request.joint)));
+  const std::vector<std::string> directions = aaosDirections(request.joint);
   const JointPreset preset = jointPreset(request.joint, Side::Right, AngleMode::Paper);
   const DegreesByDirection none;
   const DegreesByDirection& other = request.contralateral ? request.contralateral->rom_deg : none;
   for (const auto* readings : {&request.injured.rom_deg, &other})
     for (const auto& entry : *readings) {
-      if (!cn2016::directionTable(*jt, entry.first))
+      if (std::find(directions.begin(), directions.end(), entry.first) == directions.end())
         throw GradeError("the " + std::string(jointName(request.joint)) + " has no direction \"" +
-                         entry.first + "\"");
+                         entry.first + "\" with a normal range (" + joined(directions) + ")");
       if (!std::isfinite(entry.second)) throw GradeError(entry.first + " is not a number");
     }
   AaosResult out;
   out.request = request;
-  for (const cn2016::DirectionTable& t : jt->directions) {
-    const std::string direction(t.direction);
+  for (const std::string& direction : directions) {
     if (!request.injured.rom_deg.count(direction)) continue;
     AaosDirection d;
     d.direction = direction;
     d.reading_deg = request.injured.rom_deg.at(direction);
-    romFromZero(*jt, t, request.injured.rom_deg, &d.rom_deg, &d.deficit_deg);
+    romFromZero(request.joint, direction, d.reading_deg, &d.rom_deg, &d.deficit_deg);
     if (const NormalRange* normal = normalRange(preset, direction, &d.normal_deg))
       d.source = normal->source;
     if (d.normal_deg > 0) d.percent_of_normal = 100.0 * d.rom_deg / d.normal_deg;
+    if (const auto u = request.injured.uncertain_reading.find(direction);
+        u != request.injured.uncertain_reading.end()) {
+      d.uncertain_reading = u->second;
+      if (std::find(out.notes.begin(), out.notes.end(), u->second) == out.notes.end())
+        out.notes.push_back(u->second);
+    }
     if (other.count(direction)) {
       double rom = 0;
       std::optional<double> deficit;
-      romFromZero(*jt, t, other, &rom, &deficit);
+      romFromZero(request.joint, direction, other.at(direction), &rom, &deficit);
       d.contralateral_rom_deg = rom;
       if (rom > 0 && !d.deficit_deg) d.percent_of_contralateral = 100.0 * d.rom_deg / rom;
     }

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <string>
 
+#include "core/exam/direction.h"
+#include "core/exam/plausibility.h"
+
 namespace romscope {
 namespace {
 
@@ -13,15 +16,17 @@ struct Best {
 };
 
 // The passive trials of one side, best per direction; nullopt when the side has none.
-std::optional<SideReadings> sideReadings(const ExamRecord& exam, Side side,
+std::optional<SideReadings> sideReadings(const ExamRecord& exam, Standard standard, Side side,
                                          std::vector<std::string>* missing) {
+  const std::vector<MisalignmentFinding> findings = examAlignment(exam);
   bool any = false;
   SideReadings out;
-  for (const std::string& direction : gradedDirections(exam.joint)) {
+  for (const std::string& direction :
+       standard == Standard::Cn2016 ? gradedDirections(exam.joint) : aaosDirections(exam.joint)) {
     Best best;
     for (const Measurement& m : exam.measurements) {
       if (m.side != side || m.mode != ExamMode::Passive || m.direction != direction) continue;
-      const double reading = measurementReading(m);
+      const double reading = measurementReading(exam.joint, m).deg;
       if (!best.trial || reading > best.reading)
         best = {&m, reading, m.muscle ? m.muscle : best.muscle};
       if (!best.muscle) best.muscle = m.muscle;
@@ -35,6 +40,10 @@ std::optional<SideReadings> sideReadings(const ExamRecord& exam, Side side,
     out.rom_deg[direction] = elbow_extension ? -best.reading : best.reading;
     if (best.muscle) out.muscle[direction] = *best.muscle;
     if (best.trial->sd_deg > 0) out.sd_deg[direction] = best.trial->sd_deg;
+    if (const MisalignmentFinding* f = findingOf(findings, *best.trial))
+      out.uncertain_reading[direction] = std::string(sideName(side)) + " " +
+                                         examModeName(f->mode).data() + " trial of " +
+                                         f->started_at + ": " + misalignmentText(*f);
   }
   if (!any) return std::nullopt;
   return out;
@@ -52,16 +61,8 @@ std::string sideJoint(const ExamRecord& exam, Side side) {
 
 }  // namespace
 
-double measurementReading(const Measurement& m) {
-  const double near = std::min(std::abs(m.min_deg), std::abs(m.max_deg));
-  if (m.confined) return -near;
-  // a trial that stayed on this direction's side of neutral started that far from it
-  const bool one_side = m.min_deg * m.max_deg >= 0;
-  return m.rom_deg + (one_side ? near : 0.0);
-}
-
 GradeRequest gradeRequestFromExam(const ExamRecord& exam, Standard standard) {
-  if (gradedDirections(exam.joint).empty())
+  if (standard == Standard::Cn2016 && gradedDirections(exam.joint).empty())
     throw GradeError("exam " + std::to_string(exam.id) + " is of the " +
                      std::string(jointName(exam.joint)) +
                      ", which grade does not cover (shoulder, elbow, wrist, hip, knee, ankle)");
@@ -71,7 +72,7 @@ GradeRequest gradeRequestFromExam(const ExamRecord& exam, Standard standard) {
   r.exam_id = exam.id;
   r.injured_side = exam.side;
   std::vector<std::string> missing;
-  const auto injured = sideReadings(exam, exam.side, &missing);
+  const auto injured = sideReadings(exam, standard, exam.side, &missing);
   const std::string hint = " (romscope measure --exam " + std::to_string(exam.id) + " --passive)";
   if (!injured || (standard == Standard::Cn2016 && !missing.empty()))
     throw GradeError("exam " + std::to_string(exam.id) + ": the " + sideJoint(exam, exam.side) +
@@ -80,7 +81,7 @@ GradeRequest gradeRequestFromExam(const ExamRecord& exam, Standard standard) {
   if (exam.protocol != Protocol::Bilateral) return r;
   const Side other = otherSide(exam.side);
   missing.clear();
-  const auto contralateral = sideReadings(exam, other, &missing);
+  const auto contralateral = sideReadings(exam, standard, other, &missing);
   if (!contralateral) return r;
   if (standard == Standard::Cn2016 && !missing.empty())
     throw GradeError("exam " + std::to_string(exam.id) + ": the contralateral " +

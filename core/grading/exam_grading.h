@@ -1,7 +1,8 @@
 #pragma once
 // A stored exam as a grade request: its passive trials (C.7 note 4), the exam's side as the
 // injured one and, in a bilateral exam, the other side as the contralateral (note 3); per
-// direction the trial that reached furthest, with its muscle grade and predicted SD.
+// direction the trial that reached furthest (its reading, core/exam/direction.h), with its muscle
+// grade and predicted SD. The elbow's extension is graded as the least flexion: minus the reading.
 #include "core/exam/exam_record.h"
 #include "core/grading/grade.h"
 
@@ -11,10 +12,5 @@ namespace romscope {
 // for cn2016 (the other side of a bilateral exam too, once it has any), at least one for aaos.
 // An exam with no passive trial on the other side is graded without the contralateral.
 GradeRequest gradeRequestFromExam(const ExamRecord& exam, Standard standard);
-
-// A trial's clinical reading in its direction (grade.h), from its extent whichever sign the
-// direction has: how far it went from neutral, or minus how far short of neutral it stayed.
-// The elbow's extension reading is the least flexion, the negation of this.
-double measurementReading(const Measurement& m);
 
 }  // namespace romscope

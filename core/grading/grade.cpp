@@ -80,6 +80,7 @@ void checkSide(const JointTable& jt, const SideReadings& side, const std::string
   checkKeys(jt, side.rom_deg, what);
   checkKeys(jt, side.muscle, what + " muscle");
   checkKeys(jt, side.sd_deg, what + " SD");
+  checkKeys(jt, side.uncertain_reading, what + " uncertain reading");
   std::string missing;
   for (const DirectionTable& d : jt.directions)
     if (!side.rom_deg.count(std::string(d.direction)))
@@ -113,6 +114,8 @@ DirectionGrade gradeDirection(const JointTable& jt, const DirectionTable& t,
   g.band_range = g.confined ? "note (2)" : cn2016::bandRange(t, l.band - 1);
   g.loss_pct = l.loss_pct;
   g.uncertain = std::string(l.uncertain);
+  if (const auto u = side.uncertain_reading.find(slug); u != side.uncertain_reading.end())
+    g.uncertain_reading = u->second;
   const auto sd = side.sd_deg.find(slug);
   if (sd != side.sd_deg.end()) {
     g.sd_deg = sd->second;
@@ -138,8 +141,9 @@ void addNotes(const JointTable& jt, const SideGrade& side, std::vector<std::stri
   for (const DirectionGrade& d : side.directions) {
     std::string_view note = d.uncertain;
     if (d.confined && jt.frame == cn2016::TableFrame::ElbowNinety) note = kElbowNote2;
-    if (!note.empty() && std::find(notes->begin(), notes->end(), note) == notes->end())
-      notes->emplace_back(note);
+    for (std::string_view n : {note, std::string_view(d.uncertain_reading)})
+      if (!n.empty() && std::find(notes->begin(), notes->end(), n) == notes->end())
+        notes->emplace_back(n);
   }
 }
 

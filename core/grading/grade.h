@@ -43,6 +43,9 @@ struct SideReadings {
   DegreesByDirection rom_deg;         // clinical readings (above)
   std::map<std::string, int> muscle;  // M0–M5 per direction; M5 where absent
   DegreesByDirection sd_deg;          // predicted SD; no borderline check where absent
+  // direction → why its reading is uncertain (core/exam/plausibility.h: the carriers probably
+  // misaligned with the anatomy); the grading marks it and adds the reason to its notes
+  std::map<std::string, std::string> uncertain_reading;
 };
 
 struct GradeRequest {
@@ -78,6 +81,7 @@ struct DirectionGrade {
   std::optional<double> sd_deg;
   std::optional<Borderline> borderline;
   std::string uncertain;  // non-empty: the table value used is marked uncertain, and the choice
+  std::string uncertain_reading;  // non-empty: the reading itself is uncertain, and why
 };
 
 struct SideGrade {
@@ -115,21 +119,28 @@ std::vector<Clause> cn2016Clauses(Joint joint, double loss_pct);
 struct AaosDirection {
   std::string direction;
   double reading_deg = 0;
-  double rom_deg = 0;     // ROM in the direction (note (2)'s arc); elbow flexion from 0
+  double rom_deg = 0;     // ROM in the direction from the neutral zero; elbow flexion from 0
   double normal_deg = 0;  // the catalogue's (0 for elbow and knee extension)
   std::optional<double> percent_of_normal;  // none where the normal is 0
   std::optional<double> deficit_deg;        // elbow and knee extension: short of full extension
   std::optional<double> contralateral_rom_deg;
   std::optional<double> percent_of_contralateral;
-  std::string source;  // of the normal range
+  std::string source;             // of the normal range
+  std::string uncertain_reading;  // non-empty: the reading is uncertain, and why
 };
 
 struct AaosResult {
   GradeRequest request;
-  std::vector<AaosDirection> directions;  // those given, in the contract's order
+  std::vector<AaosDirection> directions;  // those given, in aaosDirections' order
+  std::vector<std::string> notes;         // why readings are uncertain, each once
 };
 
-// Every direction is optional here; a missing opposite one is taken to have reached neutral.
+// The directions AAOS grades: every direction of the joint with a catalogue normal
+// (core/exam/direction.h's jointDirections), in its order: the elbow's pronation and supination
+// too, and the neck and waist. The ROM is the end position from the neutral zero (AAOS has no
+// note (2)); the elbow's and knee's extension give the deficit instead.
+std::vector<std::string> aaosDirections(Joint joint);
+// Every direction is optional here; throws GradeError for one the joint lacks or not a number.
 AaosResult gradeAaos(const GradeRequest& request);
 
 }  // namespace romscope

@@ -32,6 +32,7 @@ ordered_json directionJson(const DirectionGrade& d) {
   j["confined"] = d.confined;
   j["sd_deg"] = optionalNumber(d.sd_deg);
   j["borderline"] = d.borderline.has_value();
+  j["reading_uncertain"] = !d.uncertain_reading.empty();
   if (const auto& b = d.borderline) {
     j["borderline_edge_deg"] = rounded(b->edge_deg);
     j["borderline_loss_pct"] = {rounded(b->loss_below_pct), rounded(b->loss_above_pct)};
@@ -102,8 +103,10 @@ std::string aaosToJson(const AaosResult& r, int indent) {
     e["contralateral_rom_deg"] = optionalNumber(d.contralateral_rom_deg);
     e["percent_of_contralateral"] = optionalNumber(d.percent_of_contralateral);
     e["source"] = d.source;
+    e["reading_uncertain"] = !d.uncertain_reading.empty();
     j["directions"].push_back(e);
   }
+  j["notes"] = r.notes;
   return j.dump(indent) + "\n";
 }
 

@@ -10,6 +10,7 @@
 #include <soci/sqlite3/soci-sqlite3.h>
 #include <string_view>
 
+#include "core/exam/direction.h"
 #include "core/records/rows.h"
 
 namespace romscope::records {
@@ -262,20 +263,27 @@ std::vector<HistoryPoint> loadHistory(Db& db, const std::string& subject, Joint 
   const std::string joint_name(jointName(joint)), side_name(sideName(side));
   long long exam = 0;
   std::string started, direction, mode;
-  double rom = 0, sd = 0;
+  double rom = 0, sd = 0, lo = 0, hi = 0;
+  int confined = 0;
   soci::statement st =
-      (db.sql.prepare << "SELECT e.id, e.started_at, m.direction, m.mode, m.rom_deg, m.sd_deg "
+      (db.sql.prepare << "SELECT e.id, e.started_at, m.direction, m.mode, m.rom_deg, m.sd_deg, "
+                         "m.min_deg, m.max_deg, " +
+                             std::string(db.version >= 2 ? "m.confined " : "0 ") +
                          "FROM exams e JOIN measurements m ON m.exam_id = e.id "
                          "WHERE e.subject = :subject AND e.joint = :joint AND m.side = :side "
                          "ORDER BY e.started_at, e.id, m.id",
        soci::into(exam), soci::into(started), soci::into(direction), soci::into(mode),
-       soci::into(rom), soci::into(sd), soci::use(subject), soci::use(joint_name),
+       soci::into(rom), soci::into(sd), soci::into(lo), soci::into(hi), soci::into(confined),
+       soci::use(subject), soci::use(joint_name),
        soci::use(side_name));
   st.execute();
   std::vector<HistoryPoint> out;
   std::size_t exam_start = 0;  // this exam's points begin here
   while (st.fetch()) {
     const ExamMode m = parsedOrThrow(parseExamMode(mode), "mode", mode, exam);
+    Measurement stored;  // the reading as every view takes it (core/exam/direction.h)
+    stored.min_deg = lo, stored.max_deg = hi, stored.rom_deg = rom, stored.confined = confined != 0;
+    rom = storedReadingDeg(stored);
     if (out.empty() || out.back().exam != exam) exam_start = out.size();
     HistoryPoint* point = nullptr;
     for (std::size_t i = exam_start; i < out.size() && !point; ++i)

@@ -1,5 +1,5 @@
-// Tests core/exam/direction.cpp: the clinical directions of every joint and the ROM in a
-// direction, including the standard's motion confined to one side of neutral.
+// Tests core/exam/direction.cpp: the clinical directions of every joint and the one reading of a
+// direction, with note (2) only where CN-2016 has it, and stored exams' readings.
 #include "core/exam/direction.h"
 
 #include <string>
@@ -78,46 +78,93 @@ TEST_CASE("findDirection takes a slug or a name in any case and spelling") {
   CHECK(directionSlug("right lateral flexion") == "right_lateral_flexion");
 }
 
-TEST_CASE("directionRom: from neutral, and the standard's motion confined to one side") {
+TEST_CASE("directionReading: the end position from the zero; note (2) as the standard has it") {
   const Direction flexion = direction(Joint::Wrist, "flexion");
   const Direction extension = direction(Joint::Wrist, "extension");
-  // through neutral: each direction from 0
-  DirectionRom r = directionRom(flexion, -60, 70);
-  CHECK(r.rom_deg == doctest::Approx(70));
+  const auto read = [](Joint j, const Direction& d, double lo, double hi) {
+    return directionReading(j, d, lo, hi);
+  };
+  // through neutral: each direction's end position
+  DirectionReading r = read(Joint::Wrist, flexion, -60, 70);
+  CHECK(r.deg == doctest::Approx(70));
   CHECK_FALSE(r.confined);
-  r = directionRom(extension, -60, 70);
-  CHECK(r.rom_deg == doctest::Approx(60));
+  r = read(Joint::Wrist, extension, -60, 70);
+  CHECK(r.deg == doctest::Approx(60));
   CHECK_FALSE(r.confined);
-  // CN-2016 C.7 note 2: a wrist moving between 10° and 50° of flexion has 40° of flexion and no
-  // extension
-  r = directionRom(flexion, 10, 50);
-  CHECK(r.rom_deg == doctest::Approx(40));
+  // CN-2016 C.7 note 2, the standard's example: a wrist moving between 10° and 50° of flexion
+  // reads flexion 50° (the grading counts the 40° arc) and extension −10°, confined
+  r = read(Joint::Wrist, flexion, 10, 50);
+  CHECK(r.deg == doctest::Approx(50));
   CHECK_FALSE(r.confined);
-  r = directionRom(extension, 10, 50);
-  CHECK(r.rom_deg == 0);
+  r = read(Joint::Wrist, extension, 10, 50);
+  CHECK(r.deg == doctest::Approx(-10));
   CHECK(r.confined);
   // the mirror image: between 15° and 45° of extension
-  r = directionRom(extension, -45, -15);
-  CHECK(r.rom_deg == doctest::Approx(30));
+  r = read(Joint::Wrist, extension, -45, -15);
+  CHECK(r.deg == doctest::Approx(45));
   CHECK_FALSE(r.confined);
-  r = directionRom(flexion, -45, -15);
-  CHECK(r.rom_deg == 0);
+  r = read(Joint::Wrist, flexion, -45, -15);
+  CHECK(r.deg == doctest::Approx(-15));
   CHECK(r.confined);
-  // a joint that never moved reaches neither side, and is confined to neither
-  r = directionRom(extension, 0, 0);
-  CHECK(r.rom_deg == 0);
+  // a joint that never moved reaches the zero on both sides: confined to neither
+  r = read(Joint::Wrist, extension, 0, 0);
+  CHECK(r.deg == 0);
   CHECK_FALSE(r.confined);
-  // from neutral into flexion only: extension never reached
-  r = directionRom(extension, 0, 30);
-  CHECK(r.rom_deg == 0);
-  CHECK(r.confined);
-  r = directionRom(flexion, 0, 30);
-  CHECK(r.rom_deg == doctest::Approx(30));
-  CHECK_FALSE(r.confined);
+  // under half a degree short rounds to the table's 0°: not confined, as the grading reads it
+  CHECK_FALSE(read(Joint::Wrist, extension, 0.4, 30).confined);
+  CHECK(read(Joint::Wrist, extension, 0.6, 30).confined);
   // no extent (no valid frame)
-  r = directionRom(flexion, RomExtent{}.min_deg, RomExtent{}.max_deg);
-  CHECK(r.rom_deg == 0);
+  r = read(Joint::Wrist, flexion, RomExtent{}.min_deg, RomExtent{}.max_deg);
+  CHECK(r.deg == 0);
   CHECK_FALSE(r.confined);
+}
+
+TEST_CASE("directionReading: the knee has no note (2), the elbow's is about its 90° zero") {
+  // the emulator's seed-5 knee: never quite straight (1.9°), flexed to 124.1°
+  const Direction knee_flexion = direction(Joint::Knee, "flexion");
+  const Direction knee_extension = direction(Joint::Knee, "extension");
+  DirectionReading r = directionReading(Joint::Knee, knee_flexion, 1.9, 124.1);
+  CHECK(r.deg == doctest::Approx(124.1));
+  CHECK_FALSE(r.confined);
+  r = directionReading(Joint::Knee, knee_extension, 1.9, 124.1);
+  CHECK(r.deg == doctest::Approx(-1.9));  // 1.9° short of full extension: the deficit
+  CHECK_FALSE(r.confined);
+  CHECK_FALSE(directionReading(Joint::Knee, knee_extension, 30, 90).confined);
+  // the elbow: 20° short of straight is no confinement; never past 90° of flexion is
+  const Direction elbow_flexion = direction(Joint::Elbow, "flexion");
+  const Direction elbow_extension = direction(Joint::Elbow, "extension");
+  r = directionReading(Joint::Elbow, elbow_extension, 20, 130);
+  CHECK(r.deg == doctest::Approx(-20));
+  CHECK_FALSE(r.confined);
+  CHECK_FALSE(directionReading(Joint::Elbow, elbow_flexion, 20, 130).confined);
+  CHECK(directionReading(Joint::Elbow, elbow_flexion, 20, 80).confined);
+  CHECK(directionReading(Joint::Elbow, elbow_extension, 100, 120).confined);
+  CHECK_FALSE(
+      directionReading(Joint::Elbow, direction(Joint::Elbow, "supination"), 10, 70).confined);
+  // neck and waist: C.7 does not grade them
+  const Direction neck = jointDirections(jointPreset(Joint::Neck, Side::Right)).front();
+  CHECK_FALSE(directionReading(Joint::Neck, neck, -40, -10).confined);
+}
+
+TEST_CASE("a stored trial's reading, in exams saved before the reading was the end position too") {
+  Measurement m;
+  m.direction = "extension";
+  m.min_deg = 1.9, m.max_deg = 124.1;
+  m.rom_deg = -1.9;  // saved now
+  CHECK(storedReadingDeg(m) == doctest::Approx(-1.9));
+  m.rom_deg = 0, m.confined = true;  // saved before: 0, confined
+  CHECK(storedReadingDeg(m) == doctest::Approx(-1.9));
+  CHECK_FALSE(measurementReading(Joint::Knee, m).confined);
+  CHECK(measurementReading(Joint::Wrist, m).confined);
+  m.direction = "flexion", m.confined = false;
+  m.rom_deg = 124.1;  // now
+  CHECK(storedReadingDeg(m) == doctest::Approx(124.1));
+  m.rom_deg = 122.2;  // before: the arc from the nearer extreme
+  CHECK(storedReadingDeg(m) == doctest::Approx(124.1));
+  m.min_deg = -50, m.max_deg = -10, m.rom_deg = 40;  // the angle's sign the other way round
+  CHECK(storedReadingDeg(m) == doctest::Approx(50));
+  m.min_deg = -30, m.max_deg = 80, m.rom_deg = 80;  // through neutral: the same before and now
+  CHECK(storedReadingDeg(m) == doctest::Approx(80));
 }
 
 TEST_CASE("the ISB shoulder's directions: elevation in a quadrant of planes, their own normals") {

@@ -200,15 +200,16 @@ TEST_CASE("a trial confined to one side of neutral (CN-2016 C.7 note 2)") {
   for (int i = 10; i <= 50; ++i) feed(&run, &clock, about(2, i));
   const auto ms = run.stopTrial();
   REQUIRE(ms.size() == 2);
+  // the readings are the end positions (directionReading): flexion 50°, extension −10°,
+  // confined (the grading counts note (2)'s 40° arc); each with the SD at its extreme
   CHECK(ms[0].direction == "flexion");
-  CHECK(ms[0].rom_deg == doctest::Approx(40));
+  CHECK(ms[0].rom_deg == doctest::Approx(50));
   CHECK_FALSE(ms[0].confined);
-  // both extremes are read: their SDs add
   const auto& e = run.trialExtents()[0];
-  CHECK(ms[0].sd_deg == doctest::Approx(std::hypot(e.sd_at_min_deg, e.sd_at_max_deg)));
-  CHECK(ms[0].sd_deg > e.sd_at_max_deg);
+  CHECK(ms[0].sd_deg == doctest::Approx(e.sd_at_max_deg));
   CHECK(ms[1].direction == "extension");
-  CHECK(ms[1].rom_deg == 0);
+  CHECK(ms[1].rom_deg == doctest::Approx(-10));
+  CHECK(ms[1].sd_deg == doctest::Approx(e.sd_at_min_deg));
   CHECK(ms[1].confined);
   CHECK(!ms[0].started_at.empty());  // now, in UTC
   CHECK(ms[0].started_at.back() == 'Z');

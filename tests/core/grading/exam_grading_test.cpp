@@ -8,6 +8,7 @@
 #include <doctest/doctest.h>
 
 #include "core/exam/direction.h"
+#include "core/exam/trial_trace.h"
 
 using namespace romscope;
 
@@ -49,31 +50,33 @@ ExamRecord elbowExam() {
 
 }  // namespace
 
-TEST_CASE("a trial's reading from its extent, whichever sign its direction has") {
+TEST_CASE("a stored trial's reading, from exams saved before the reading was the end position") {
+  const auto reading = [](const Measurement& m) { return measurementReading(Joint::Wrist, m).deg; };
   // wrist between 10° and 50° of flexion (flexion positive): flexion 50, extension -10
-  CHECK(measurementReading(trial(Side::Right, "flexion", 10, 50, 40, false)) == 50);
-  CHECK(measurementReading(trial(Side::Right, "extension", 10, 50, 0, true)) == -10);
+  CHECK(reading(trial(Side::Right, "flexion", 10, 50, 40, false)) == 50);
+  CHECK(reading(trial(Side::Right, "extension", 10, 50, 0, true)) == -10);
   // the same motion with the angle's sign the other way round reads the same
-  CHECK(measurementReading(trial(Side::Right, "flexion", -50, -10, 40, false)) == 50);
-  CHECK(measurementReading(trial(Side::Right, "extension", -50, -10, 0, true)) == -10);
+  CHECK(reading(trial(Side::Right, "flexion", -50, -10, 40, false)) == 50);
+  CHECK(reading(trial(Side::Right, "extension", -50, -10, 0, true)) == -10);
   // through neutral: the ROM itself
-  CHECK(measurementReading(trial(Side::Right, "abduction", -30, 80, 80, false)) == 80);
-  CHECK(measurementReading(trial(Side::Right, "adduction", -30, 80, 30, false)) == 30);
-  CHECK(measurementReading(trial(Side::Right, "extension", 0, 60, 0, true)) == 0);
+  CHECK(reading(trial(Side::Right, "abduction", -30, 80, 80, false)) == 80);
+  CHECK(reading(trial(Side::Right, "adduction", -30, 80, 30, false)) == 30);
+  CHECK(reading(trial(Side::Right, "extension", 0, 60, 0, true)) == 0);
 }
 
-TEST_CASE("the reading is the extreme the exam's directionRom came from, for either sign") {
+TEST_CASE("the grading takes the reading the exam stored, for either sign") {
   const double extents[][2] = {{-30, 80}, {10, 50}, {-50, -10}, {0, 60}, {-60, 0}, {0, 0}, {5, 5}};
   for (int sign : {1, -1})
     for (const auto& extent : extents) {
       const Direction d{0, sign, "x", "x"};
-      const DirectionRom rom = directionRom(d, extent[0], extent[1]);
-      Measurement m = trial(Side::Right, "x", extent[0], extent[1], rom.rom_deg, rom.confined);
+      const DirectionReading r = directionReading(Joint::Wrist, d, extent[0], extent[1]);
+      Measurement m = trial(Side::Right, "x", extent[0], extent[1], r.deg, r.confined);
       CAPTURE(sign);
       CAPTURE(extent[0]);
       CAPTURE(extent[1]);
       const double hi = sign > 0 ? extent[1] : -extent[0];
-      CHECK(measurementReading(m) == doctest::Approx(hi));
+      CHECK(r.deg == doctest::Approx(hi));
+      CHECK(measurementReading(Joint::Wrist, m).deg == doctest::Approx(hi));
     }
 }
 
@@ -121,8 +124,9 @@ TEST_CASE("what an exam lacks is named") {
     CHECK(what.find("right elbow") != std::string::npos);
     CHECK(what.find("extension") != std::string::npos);
   }
-  // aaos grades what is there
-  CHECK(gradeRequestFromExam(e, Standard::Aaos).injured.rom_deg.size() == 1);
+  // aaos grades what is there: flexion and forearm pronation
+  CHECK(gradeRequestFromExam(e, Standard::Aaos).injured.rom_deg.size() == 2);
+  CHECK(gradeRequestFromExam(e, Standard::Aaos).injured.rom_deg.count("pronation"));
   // a bilateral exam whose other side has no passive trial yet: no contralateral
   e = elbowExam();
   std::erase_if(e.measurements, [](const Measurement& m) { return m.side == Side::Left; });
@@ -135,4 +139,36 @@ TEST_CASE("what an exam lacks is named") {
   CHECK_THROWS_AS(gradeRequestFromExam(e, Standard::Cn2016), GradeError);
   e.joint = Joint::Neck;
   CHECK_THROWS_AS(gradeRequestFromExam(e, Standard::Cn2016), GradeError);
+}
+
+TEST_CASE("an uncalibrated trial whose carrying angle swung: its readings graded as uncertain") {
+  ExamRecord e = elbowExam();
+  e.protocol = Protocol::Unilateral;
+  const JointPreset p = jointPreset(Joint::Elbow, Side::Right, AngleMode::Isb);
+  TraceBuilder b;
+  b.reset(Side::Right, ExamMode::Passive, "2026-12-23T10:00:00Z");
+  for (int i = 0; i <= 100; ++i) {
+    std::array<double, 3> deg{0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      const std::string& name = p.angles[static_cast<std::size_t>(k)].name;
+      if (name == "flexion/extension") deg[static_cast<std::size_t>(k)] = 20 + i;
+      if (name == "carrying angle") deg[static_cast<std::size_t>(k)] = 17 + 0.16 * i;
+    }
+    b.add(i * 0.05, deg, true);
+  }
+  // the best flexion trial (25°–125°) is the one the trace covers
+  for (Measurement& m : e.measurements)
+    if (m.direction == "flexion" && m.max_deg == 125) m.started_at = b.trace().started_at;
+  e.traces.push_back(b.trace());
+  const GradeRequest r = gradeRequestFromExam(e, Standard::Cn2016);
+  REQUIRE(r.injured.uncertain_reading.count("flexion"));
+  CHECK_FALSE(r.injured.uncertain_reading.count("extension"));
+  const GradeResult g = gradeCn2016(r);
+  CHECK(g.injured.directions[0].uncertain_reading.find("probably misaligned") != std::string::npos);
+  CHECK(g.injured.directions[1].uncertain_reading.empty());
+  REQUIRE_FALSE(g.notes.empty());
+  CHECK(g.notes.back() == g.injured.directions[0].uncertain_reading);
+  // calibrated: no longer uncertain
+  e.calibration = calibrationUsed("{}");
+  CHECK(gradeRequestFromExam(e, Standard::Cn2016).injured.uncertain_reading.empty());
 }
