@@ -152,6 +152,43 @@ std::string copyField(std::string_view field) {
   return out;
 }
 
+// Reads a COPY to its end and takes its results, so the connection leaves the COPY state: a
+// throw in the middle of one would leave every later statement on it failing.
+void drainCopy(PGconn* conn) {
+  char* line = nullptr;
+  while (PQgetCopyData(conn, &line, 0) > 0) PQfreemem(line);
+  while (PGresult* rest = PQgetResult(conn)) PQclear(rest);
+}
+
+using JointNames = NameCache<Joint, decltype(&parseJoint)>;
+using SideNames = NameCache<Side, decltype(&parseSide)>;
+using ProtocolNames = NameCache<Protocol, decltype(&parseProtocol)>;
+
+// One COPY line (its '\n' included) as a summary; throws StoreError for a malformed one.
+void appendCopyRow(std::string_view line, JointNames& joints, SideNames& sides,
+                   ProtocolNames& protocols, std::vector<ExamSummary>& out) {
+  const std::string_view row = line.substr(0, line.size() - 1);  // less its '\n'
+  std::string_view fields[7];
+  std::size_t from = 0, count = 0;
+  for (; count < 7; ++count) {
+    const std::size_t tab = row.find('\t', from);
+    fields[count] = row.substr(from, tab == std::string_view::npos ? row.npos : tab - from);
+    if (tab == std::string_view::npos) break;
+    from = tab + 1;
+  }
+  if (count != 6) throw StoreError("a listing row with the wrong number of fields");
+  ExamSummary& s = out.emplace_back();
+  long long id = 0;
+  std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), id);
+  s.id = id;
+  s.subject = copyField(fields[1]);
+  s.started_at = copyField(fields[2]);
+  s.joint = parsedOrThrow(joints(fields[3]), "joint", std::string(fields[3]), s.id);
+  s.side = parsedOrThrow(sides(fields[4]), "side", std::string(fields[4]), s.id);
+  s.protocol = parsedOrThrow(protocols(fields[5]), "protocol", std::string(fields[5]), s.id);
+  std::from_chars(fields[6].data(), fields[6].data() + fields[6].size(), s.measurements);
+}
+
 // Every exam: COPY streams the rows as lines, which costs the client a third of what a result
 // set does (libpq builds no PGresult of 700,000 values). COPY takes no parameters; this query
 // has none.
@@ -161,33 +198,20 @@ std::vector<ExamSummary> copyAllExams(PGconn* conn, const std::string& sql) {
   if (PQresultStatus(started.get()) != PGRES_COPY_OUT)
     throw soci::soci_error(PQresultErrorMessage(started.get()));
   std::vector<ExamSummary> out;
-  NameCache<Joint, decltype(&parseJoint)> joints(&parseJoint);
-  NameCache<Side, decltype(&parseSide)> sides(&parseSide);
-  NameCache<Protocol, decltype(&parseProtocol)> protocols(&parseProtocol);
+  JointNames joints(&parseJoint);
+  SideNames sides(&parseSide);
+  ProtocolNames protocols(&parseProtocol);
   char* line = nullptr;
   int length = 0;
-  while ((length = PQgetCopyData(conn, &line, 0)) > 0) {
-    const std::unique_ptr<char, void (*)(void*)> owned(line, PQfreemem);
-    std::string_view fields[7];
-    std::size_t from = 0, count = 0;
-    const std::string_view row(line, static_cast<std::size_t>(length) - 1);  // less its '\n'
-    for (; count < 7; ++count) {
-      const std::size_t tab = row.find('\t', from);
-      fields[count] = row.substr(from, tab == std::string_view::npos ? row.npos : tab - from);
-      if (tab == std::string_view::npos) break;
-      from = tab + 1;
+  try {
+    while ((length = PQgetCopyData(conn, &line, 0)) > 0) {
+      const std::unique_ptr<char, void (*)(void*)> owned(line, PQfreemem);
+      appendCopyRow(std::string_view(line, static_cast<std::size_t>(length)), joints, sides,
+                    protocols, out);
     }
-    if (count != 6) throw StoreError("a listing row with the wrong number of fields");
-    ExamSummary& s = out.emplace_back();
-    long long id = 0;
-    std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), id);
-    s.id = id;
-    s.subject = copyField(fields[1]);
-    s.started_at = copyField(fields[2]);
-    s.joint = parsedOrThrow(joints(fields[3]), "joint", std::string(fields[3]), s.id);
-    s.side = parsedOrThrow(sides(fields[4]), "side", std::string(fields[4]), s.id);
-    s.protocol = parsedOrThrow(protocols(fields[5]), "protocol", std::string(fields[5]), s.id);
-    std::from_chars(fields[6].data(), fields[6].data() + fields[6].size(), s.measurements);
+  } catch (...) {
+    drainCopy(conn);
+    throw;
   }
   const std::unique_ptr<PGresult, void (*)(PGresult*)> ended(PQgetResult(conn), PQclear);
   if (length == -2 || PQresultStatus(ended.get()) != PGRES_COMMAND_OK)

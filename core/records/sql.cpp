@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -32,16 +33,40 @@ void makeFolders(const std::filesystem::path& folder, const std::string& where) 
     throw StoreError(where + ": cannot create the folder " + folder.string() + ": " + errnoText());
 }
 
-void openSqlite(Db& db, const std::string& path) {
+// %-escapes for the characters an SQLite URI path gives a meaning to.
+std::string uriPath(const std::string& path) {
+  std::string out;
+  for (const char c : path) {
+    if (c == '%' || c == '?' || c == '#' || c == ' ') {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", static_cast<unsigned char>(c));
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+void openSqlite(Db& db, const std::string& path, Store::Access access) {
   // SOCI's connection string quotes with " and has no escape for it
   if (path.find('"') != std::string::npos)
     throw StoreError(db.description + ": the path may not contain a double quote");
-  makeFolders(std::filesystem::path(path).parent_path(), db.description);
-  // created here so that it is the user's alone from the start; SQLite gives its -wal and -shm
-  // files the database file's permissions
-  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
-  if (fd < 0) throw StoreError(db.description + ": cannot open the file: " + errnoText());
-  ::close(fd);
+  struct stat st {};
+  if (access != Store::Access::Create && ::stat(path.c_str(), &st) != 0)
+    throw StoreError("no store at " + path +
+                     (errno == ENOENT
+                          ? std::string(" (nothing was created: check --db or $ROMSCOPE_DB)")
+                          : ": " + errnoText()));
+  if (access != Store::Access::ReadOnly) {
+    makeFolders(std::filesystem::path(path).parent_path(), db.description);
+    // created here so that it is the user's alone from the start; SQLite gives its -wal and
+    // -shm files the database file's permissions
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+    if (fd < 0) throw StoreError(db.description + ": cannot open the file: " + errnoText());
+    ::close(fd);
+  }
+  const std::string target = access == Store::Access::ReadOnly ? sqliteReadOnlyUri(path) : path;
   db.dialect = Dialect::Sqlite;
   // A store's connection is only ever used by the thread that holds its Store, so SQLite's
   // per-call connection mutex is pure cost (an eighth of listing 100,000 exams). Multi-thread
@@ -50,13 +75,14 @@ void openSqlite(Db& db, const std::string& path) {
   static const int multithread = sqlite_api::sqlite3_config(SQLITE_CONFIG_MULTITHREAD);
   (void)multithread;
   guarded(db, "cannot open", [&] {
-    db.sql.open(soci::sqlite3, "timeout=10 db=\"" + path + "\"");
+    db.sql.open(soci::sqlite3, "timeout=10 db=\"" + target + "\"" +
+                                   (access == Store::Access::ReadOnly ? " readonly=1" : ""));
     db.sql << "PRAGMA foreign_keys = ON";
     db.sql << "PRAGMA cache_size = -32768";  // 32 MB: the listing indexes of a large store
   });
 }
 
-void openPostgres(Db& db, const std::string& dsn) {
+void openPostgres(Db& db, const std::string& dsn, Store::Access access) {
   const PostgresAddress address = parsePostgresAddress(dsn);
   db.dialect = Dialect::Postgresql;
   try {
@@ -68,18 +94,31 @@ void openPostgres(Db& db, const std::string& dsn) {
         message.replace(p, address.password.size(), "***");
     throw StoreError(db.description + ": cannot connect: " + message);
   }
+  if (access == Store::Access::ReadOnly)  // a reader's transactions cannot write, nor migrate
+    guarded(db, "cannot set read-only",
+            [&] { db.sql << "SET SESSION CHARACTERISTICS AS TRANSACTION READ ONLY"; });
 }
 
 }  // namespace
 
-std::unique_ptr<Db> connect(const StoreLocation& location) {
+std::unique_ptr<Db> connect(const StoreLocation& location, Store::Access access) {
   auto db = std::make_unique<Db>();
   db->description = describeLocation(location);
   if (location.kind == StoreLocation::Kind::Sqlite)
-    openSqlite(*db, location.path_or_dsn);
+    openSqlite(*db, location.path_or_dsn, access);
   else
-    openPostgres(*db, location.path_or_dsn);
+    openPostgres(*db, location.path_or_dsn, access);
   return db;
+}
+
+std::string sqliteReadOnlyUri(const std::string& path) {
+  const std::filesystem::path file(path);
+  const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
+  const bool writable = ::access(path.c_str(), W_OK) == 0 && ::access(folder.c_str(), W_OK) == 0;
+  std::error_code ec;
+  const auto wal_bytes = std::filesystem::file_size(path + "-wal", ec);
+  const bool wal_pending = !ec && wal_bytes > 0;  // commits not yet in the file itself
+  return "file:" + uriPath(path) + "?mode=ro" + (writable || wal_pending ? "" : "&immutable=1");
 }
 
 void setUpSqliteJournal(Db& db) {

@@ -19,10 +19,17 @@ struct Db {
   int version = 0;          // the schema version the store reads and writes
 };
 
-// Connects. SQLite: creates the folder (0700) and the file (0600) first, turns on foreign keys
-// and a 10 s busy timeout; WAL is set by setUpSqliteJournal once the schema version is known to
-// be ours. Throws StoreError naming the store.
-std::unique_ptr<Db> connect(const StoreLocation& location);
+// Connects. SQLite: creates the folder (0700) and the file (0600) first (Access::Create only;
+// otherwise a missing file is "no store at PATH"), turns on foreign keys and a 10 s busy
+// timeout; WAL is set by setUpSqliteJournal once the schema version is known to be ours.
+// ReadOnly: SQLite through sqliteReadOnlyUri, PostgreSQL with read-only transactions. Throws
+// StoreError naming the store.
+std::unique_ptr<Db> connect(const StoreLocation& location,
+                            Store::Access access = Store::Access::Create);
+// How a reader opens an SQLite file: "file:PATH?mode=ro", or with immutable=1 where this process
+// may not write the file or its folder (SQLite could not make its -shm there) and no -wal file
+// holds commits, so that a store on read-only media or in a 0555 folder still reads.
+std::string sqliteReadOnlyUri(const std::string& path);
 void setUpSqliteJournal(Db& db);
 
 // DDL column types.

@@ -200,8 +200,8 @@ void SqlStore::updateExam(const ExamRecord& exam) {
 }
 
 std::unique_ptr<Store> openStore(const StoreLocation& location, int target,
-                                 const std::string& actor) {
-  std::unique_ptr<Db> db = records::connect(location);
+                                 const std::string& actor, Store::Access access) {
+  std::unique_ptr<Db> db = records::connect(location, access);
   // refused before anything is written: the journal mode is set only for a store we can read
   int version = 0;
   {  // one snapshot for the two catalogue reads: another process may be creating the store now
@@ -210,6 +210,12 @@ std::unique_ptr<Store> openStore(const StoreLocation& location, int target,
     tx.commit();
   }
   records::refuseNewer(*db, version, target);
+  if (access != Store::Access::Create && version == 0)
+    throw StoreError("no store at " + db->description + " (it holds no romscope tables)");
+  if (access == Store::Access::ReadOnly) {
+    db->version = version;  // read as it is: a reader never migrates
+    return std::make_unique<SqlStore>(std::move(db), actorName(actor));
+  }
   if (db->dialect == records::Dialect::Sqlite) records::setUpSqliteJournal(*db);
   if (version < target)
     records::migrate(*db, target, actorName(actor));
@@ -230,15 +236,16 @@ std::string reportDataDigest(const std::vector<ExamRecord>& exams) {
   return sha256Hex(text);
 }
 
-std::unique_ptr<Store> Store::open(const StoreLocation& location, const std::string& actor) {
-  return openStore(location, kSchemaVersion, actor);
+std::unique_ptr<Store> Store::open(const StoreLocation& location, const std::string& actor,
+                                   Access access) {
+  return openStore(location, kSchemaVersion, actor, access);
 }
 
 std::unique_ptr<Store> Store::openAtVersion(const StoreLocation& location, int version) {
   if (version < 1 || version > kSchemaVersion)
     throw StoreError("no schema version " + std::to_string(version) + " (1 to " +
                      std::to_string(kSchemaVersion) + ")");
-  return openStore(location, version, "");
+  return openStore(location, version, "", Access::Create);
 }
 
 }  // namespace romscope

@@ -79,9 +79,18 @@ class Store {
  public:
   static constexpr int kSchemaVersion = 4;
 
-  // Opens (creating the file and its folder for SQLite) and migrates to kSchemaVersion. A store
-  // of a newer version is refused before anything is written.
-  static std::unique_ptr<Store> open(const StoreLocation& location, const std::string& actor = "");
+  // How a command opens the store. Create (writers): the SQLite file and its folder are made
+  // where missing, the schema migrated. Existing: the same, but a missing store is refused ("no
+  // store at PATH"). ReadOnly (readers): a missing or empty store is refused, nothing is written
+  // (no migration: an older schema is read as it is; no journal change); SQLite is opened
+  // read-only (immutable where the file or its folder may not be written and no WAL is pending),
+  // PostgreSQL in read-only transactions; a write through it throws StoreError.
+  enum class Access { Create, Existing, ReadOnly };
+
+  // Opens and (unless ReadOnly) migrates to kSchemaVersion. A store of a newer version is
+  // refused before anything is written.
+  static std::unique_ptr<Store> open(const StoreLocation& location, const std::string& actor = "",
+                                     Access access = Access::Create);
   // For tests: open without migrating past `version` (a store as an older romscope left it).
   static std::unique_ptr<Store> openAtVersion(const StoreLocation& location, int version);
   virtual ~Store() = default;
