@@ -28,6 +28,7 @@ struct AnalyzeOptions {
   std::string zero = "anatomical";              // anatomical | static (with a calibration)
   std::optional<std::string> neutral_from;      // static trial: layout and neutral from it
   std::optional<double> max_residual_mm;        // the carrier gate (default 2 mm, or CAL.json's)
+  bool allow_truncated = false;                 // read a cut TRC/C3D, with a warning
 };
 int runAnalyze(const AnalyzeOptions& options);
 
@@ -40,6 +41,7 @@ struct CalibrateOptions {
   // a pointer session (.rsrec): the pivot-calibrated pointer and the joint it calibrates
   std::string pointer_path;
   std::string joint, side;
+  bool allow_truncated = false;  // read a cut TRC/C3D trial, with a warning
 };
 int runCalibrate(const CalibrateOptions& options);
 
@@ -97,6 +99,7 @@ struct MeasureOptions {
   std::string tools;          // comma-separated .rom files: tools[0] tracks distal, [1] proximal
   std::string output;         // angle CSV, "-" for standard output
   std::string record;         // optional raw recording of everything received
+  bool overwrite = false;     // --record may replace an existing recording
   double replay_speed = 1.0;  // recordings: 1 real time, 0 as fast as possible
   unsigned seed = 1;          // sim
   double noise_mm = 0.25;
@@ -139,6 +142,7 @@ struct RecordOptions {
   std::string tools;
   std::string output;
   unsigned seed = 1;
+  bool overwrite = false;  // replace an existing recording
 };
 int runRecord(const RecordOptions& options);
 
@@ -156,6 +160,7 @@ struct ConvertOptions {
   std::string input;
   std::string output;
   std::string carriers_path;  // required for a recording, refused otherwise
+  bool allow_truncated = false;  // read a cut TRC/C3D, with a warning
 };
 int runConvert(const ConvertOptions& options);
 
@@ -265,6 +270,7 @@ struct ReportOptions {
   std::string output;
   std::string settings;  // institution and examiner; empty: ~/.config/romscope/report.json
   std::string db;
+  std::string sign_key;  // PKCS#12; empty: the store's own key
 };
 int runReport(const ReportOptions& options);
 

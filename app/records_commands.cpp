@@ -12,8 +12,11 @@
 #include "app/commands.h"
 #include "app/exam_text.h"
 #include "app/guarded.h"
+#include "core/sign/signing_key.h"
+#include "core/sign/store_key.h"
 #include "core/exam/exam_json.h"
 #include "core/io/input_error.h"
+#include "core/io/output_file.h"
 #include "core/io/utc_time.h"
 #include "core/records/store.h"
 #include "render/report/history_plot.h"
@@ -21,19 +24,22 @@
 namespace romscope::app {
 namespace {
 
-std::unique_ptr<Store> openStore(const std::string& db) {
-  return Store::open(resolveStoreLocation(db));
+// Readers open the store read-only: a missing one is "no store at PATH", never created.
+std::unique_ptr<Store> openStore(const std::string& db, Store::Access access) {
+  return Store::open(resolveStoreLocation(db), "", access);
 }
 
-// Writes text to standard output or a file; throws InputError when the file cannot be written.
-void writeOut(const std::string& text, const std::string& path) {
+// Writes text to standard output or, whole or not at all, to a file (never the store itself);
+// throws InputError when the file cannot be written.
+void writeOut(const std::string& text, const std::string& path, const std::string& db = "") {
   if (path == "-") {
     std::fwrite(text.data(), 1, text.size(), stdout);
     return;
   }
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!f || std::fwrite(text.data(), 1, text.size(), f.get()) != text.size())
-    throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
+  const StoreLocation store = resolveStoreLocation(db);
+  if (store.kind == StoreLocation::Kind::Sqlite)
+    refuseOverwritingInput(path, {{store.path_or_dsn, "the store"}});
+  writeFileAtomically(path, text);
 }
 
 int currentYear() {
@@ -44,7 +50,9 @@ int currentYear() {
 }
 
 int subjectCommand(const SubjectOptions& o) {
-  auto store = openStore(o.db);
+  auto store = openStore(o.db, o.action == "add"    ? Store::Access::Create
+                               : o.action == "list" ? Store::Access::ReadOnly
+                                                    : Store::Access::Existing);
   if (o.action == "add") {
     SubjectRecord s;
     s.id = o.id;
@@ -82,7 +90,8 @@ int subjectCommand(const SubjectOptions& o) {
 }
 
 int examCommand(const ExamOptions& o) {
-  auto store = openStore(o.db);
+  if (o.action == "export" && o.json == o.csv) throw UsageError("exam export: give --json or --csv");
+  auto store = openStore(o.db, Store::Access::ReadOnly);
   if (o.action == "list") {
     if (o.subject && !store->subject(*o.subject))
       throw StoreError("no subject \"" + *o.subject + "\" in " + store->description());
@@ -106,12 +115,11 @@ int examCommand(const ExamOptions& o) {
     throw StoreError("no exam " + std::to_string(o.id) + " in " + store->description() +
                      " (romscope exam list shows them)");
   if (o.action == "show") {
-    writeOut(o.json ? examToJson(*exam) : examText(*exam), o.output);
+    writeOut(o.json ? examToJson(*exam) : examText(*exam), o.output, o.db);
     return kExitOk;
   }
   // export
-  if (o.json == o.csv) throw UsageError("exam export: give --json or --csv");
-  writeOut(o.json ? examToJson(*exam, 2, true) : examToCsv(*exam), o.output);
+  writeOut(o.json ? examToJson(*exam, 2, true) : examToCsv(*exam), o.output, o.db);
   return kExitOk;
 }
 
@@ -120,7 +128,10 @@ int historyCommand(const HistoryOptions& o) {
   const auto side = parseSide(o.side);
   if (!joint) throw UsageError("--joint: unknown joint \"" + o.joint + "\"");
   if (!side) throw UsageError("--side is left or right (got \"" + o.side + "\")");
-  auto store = openStore(o.db);
+  const StoreLocation location = resolveStoreLocation(o.db);
+  if (!o.plot.empty() && location.kind == StoreLocation::Kind::Sqlite)
+    refuseOverwritingInput(o.plot, {{location.path_or_dsn, "the store"}});
+  auto store = openStore(o.db, Store::Access::ReadOnly);
   if (!store->subject(o.subject))
     throw StoreError("no subject \"" + o.subject + "\" in " + store->description());
   const auto points = store->history(o.subject, *joint, *side);
@@ -134,12 +145,25 @@ int historyCommand(const HistoryOptions& o) {
   return kExitOk;
 }
 
+// The store's own report-signing key and how many reports it issued (docs/signed-reports.md).
+void printSigningKey(Store& store, const StoreLocation& location) {
+  const std::string path = sign::storeKeyPath(location);
+  std::printf("%zu issued reports\n", store.issuedReportCount());
+  if (const auto key = sign::SigningKey::existingStoreKey(path))
+    std::printf("signing key %s\n  certificate %s\n  SHA-256 %s\n", path.c_str(),
+                key->subject().c_str(), key->fingerprint().c_str());
+  else
+    std::printf("signing key %s: not made yet (the first `romscope report` makes it)\n",
+                path.c_str());
+}
+
 int dbCommand(const DbOptions& o) {
-  auto store = openStore(o.db);
+  auto store = openStore(o.db, Store::Access::ReadOnly);
   if (o.action == "info") {
     std::printf("%s\nschema version %d\n%zu subjects, %zu exams\n", store->description().c_str(),
                 store->schemaVersion(), store->subjects().size(),
                 store->examCount(std::nullopt));
+    printSigningKey(*store, resolveStoreLocation(o.db));
     return kExitOk;
   }
   const VerifyReport r = store->verify();
@@ -150,16 +174,26 @@ int dbCommand(const DbOptions& o) {
   return r.ok ? kExitOk : kExitData;
 }
 
+// An output refused (output_file.h) is a usage error, as guarded() exits for UsageError.
+template <class Options, int (*body)(const Options&)>
+int refusalsAreUsage(const Options& o) {
+  try {
+    return body(o);
+  } catch (const OutputRefused& e) {
+    throw UsageError(e.what());
+  }
+}
+
 }  // namespace
 
 int runSubject(const SubjectOptions& o) {
   return guarded("subject", subjectCommand, o);
 }
 int runExam(const ExamOptions& o) {
-  return guarded("exam", examCommand, o);
+  return guarded("exam", refusalsAreUsage<ExamOptions, examCommand>, o);
 }
 int runHistory(const HistoryOptions& o) {
-  return guarded("history", historyCommand, o);
+  return guarded("history", refusalsAreUsage<HistoryOptions, historyCommand>, o);
 }
 int runDb(const DbOptions& o) {
   return guarded("db", dbCommand, o);

@@ -1,16 +1,18 @@
-// romscope report: stored exams as a signed-off PDF (graded by CN-2016 or against AAOS), and
-// romscope verify: whether a report still matches the store and the recordings.
+// romscope report: stored exams as a signed PDF (graded by CN-2016 or against AAOS), its SHA-256
+// recorded in the store's audit chain (romscope verify, app/verify.cpp, checks it).
 #include <cstdio>
 #include <stdexcept>
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
 #include "app/guarded.h"
+#include "app/report_signing.h"
 #include "core/io/input_error.h"
-#include "core/io/sha256.h"
+#include "core/io/output_file.h"
 #include "core/records/store.h"
 #include "render/report/exam_report.h"
 #include "render/report/report_assembly.h"
+#include "render/report/report_issue.h"
 
 namespace romscope::app {
 namespace {
@@ -26,7 +28,13 @@ int reportCommand(const ReportOptions& o) {
   request.settings = report::loadReportSettings(o.settings);
   request.software_version = ROMSCOPE_VERSION_STRING;
   for (const long long id : o.exam_ids) request.exam_ids.push_back(id);
-  auto store = Store::open(resolveStoreLocation(o.db));
+  const StoreLocation location = resolveStoreLocation(o.db);
+  // a report is recorded in the store it reports from: an existing one, never made here
+  std::vector<NamedInput> inputs = {{o.sign_key, "--sign-key"}, {o.settings, "--settings"}};
+  if (location.kind == StoreLocation::Kind::Sqlite) inputs.push_back({location.path_or_dsn, "the store"});
+  refuseOverwritingInput(o.output, inputs);
+  auto store = Store::open(location, "", Store::Access::Existing);
+  const sign::SigningKey key = reportSigningKey(o.sign_key, location);
   report::ReportInput in;
   try {
     in = report::assembleReport(*store, request);
@@ -37,69 +45,21 @@ int reportCommand(const ReportOptions& o) {
     if (!x.cn2016 && !x.aaos)
       std::fprintf(stderr, "romscope report: exam %lld not graded: %s\n",
                    static_cast<long long>(x.exam.id), x.grade_error.c_str());
-  report::writeExamReport(in, o.output);
-  std::fprintf(stderr, "romscope report: %zu exam(s) → %s (%s, %s), data SHA-256 %s\n",
+  const IssuedReport issued = report::issueReport(*store, in, key, o.output);
+  std::fprintf(stderr,
+               "romscope report: %zu exam(s) → %s (%s, %s), data SHA-256 %s\n"
+               "  signed by %s (certificate SHA-256 %s)\n  file SHA-256 %s, recorded in %s\n",
                in.exams.size(), o.output.c_str(), o.lang.c_str(),
-               std::string(standardName(in.standard)).c_str(), in.data_sha256.c_str());
+               std::string(standardName(in.standard)).c_str(), in.data_sha256.c_str(),
+               key.subject().c_str(), key.fingerprint().c_str(), issued.pdf_sha256.c_str(),
+               store->description().c_str());
   return kExitOk;
-}
-
-bool recordingMatches(const RecordingRef& r) {
-  std::string actual;
-  try {
-    actual = sha256File(r.path);
-  } catch (const std::exception& e) {
-    std::printf("recording %s: cannot be read (%s)\n", r.path.c_str(), e.what());
-    return false;
-  }
-  const bool same = actual == r.sha256;
-  std::printf("recording %s: %s\n", r.path.c_str(),
-              same ? "matches" : ("CHANGED (SHA-256 now " + actual + ")").c_str());
-  return same;
-}
-
-// Exit 0: the report matches; 1: it does not (or cannot be checked), with what differs.
-int verifyCommand(const VerifyOptions& o) {
-  const auto stamp = report::readStamp(o.pdf);
-  if (!stamp)
-    throw InputError(o.pdf, "has no romscope report stamp (not written by romscope report)");
-  auto store = Store::open(resolveStoreLocation(o.db));
-  bool ok = true;
-  std::vector<ExamRecord> exams;
-  for (const std::int64_t id : stamp->exam_ids) {
-    const auto exam = store->exam(id);
-    if (!exam) {
-      std::printf("exam %lld: not in %s\n", static_cast<long long>(id),
-                  store->description().c_str());
-      ok = false;
-      continue;
-    }
-    for (const RecordingRef& r : exam->recordings) ok = recordingMatches(r) && ok;
-    exams.push_back(*exam);
-  }
-  if (exams.size() == stamp->exam_ids.size()) {
-    const bool same = reportDataDigest(exams) == stamp->data_sha256;
-    std::printf("exam data: %s\n",
-                same ? "matches the report" : "CHANGED since the report was made");
-    ok = ok && same;
-  }
-  const VerifyReport audit = store->verify();
-  if (!audit.problems.empty()) {
-    std::printf("store: %zu integrity problem(s), first: %s\n", audit.problems.size(),
-                audit.problems.front().c_str());
-    ok = false;
-  }
-  std::printf("%s: %s\n", o.pdf.c_str(), ok ? "VERIFIED" : "DOES NOT MATCH");
-  return ok ? kExitOk : kExitData;
 }
 
 }  // namespace
 
 int runReport(const ReportOptions& o) {
   return guarded("report", reportCommand, o);
-}
-int runVerify(const VerifyOptions& o) {
-  return guarded("verify", verifyCommand, o);
 }
 
 }  // namespace romscope::app

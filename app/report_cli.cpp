@@ -15,6 +15,10 @@ CLI::App* addReportCommand(CLI::App& cli, ReportOptions* o) {
   report->add_option("--settings", o->settings,
                      "JSON with institution, department, address, examiner, reviewer "
                      "(default: ~/.config/romscope/report.json when it exists)");
+  report->add_option("--sign-key", o->sign_key,
+                     "The institution's PKCS#12 (.p12) to sign with, its password from "
+                     "$ROMSCOPE_SIGN_PASSWORD or asked (default: the store's own key, made "
+                     "beside it on first use)");
   report->add_option("--db", o->db,
                      "Store: an SQLite path or postgresql://USER@HOST:PORT/DB (default "
                      "$ROMSCOPE_DB, else ~/.local/share/romscope/romscope.db)");
@@ -23,7 +27,9 @@ CLI::App* addReportCommand(CLI::App& cli, ReportOptions* o) {
 
 CLI::App* addVerifyCommand(CLI::App& cli, VerifyOptions* o) {
   auto* verify = cli.add_subcommand(
-      "verify", "Whether a romscope report still matches the store and its recordings");
+      "verify",
+      "Whether a report is the signed file this store issued, untouched, and whether the data "
+      "behind it still hold (exit 0: all hold; 1: not)");
   verify->add_option("file", o->pdf, "The report PDF")->required();
   verify->add_option("--db", o->db, "Store (as for report)");
   return verify;

@@ -14,10 +14,11 @@ add_subdirectory(sim)
 add_subdirectory(exam)
 add_subdirectory(grading)
 add_subdirectory(records)
+add_subdirectory(sign)
 add_subdirectory(stream)
 
 add_library(romscope_core INTERFACE)
 add_library(romscope::core ALIAS romscope_core)
 target_link_libraries(romscope_core INTERFACE romscope::geometry romscope::tracking
                       romscope::joints romscope::io romscope::calibration romscope::ndi romscope::acquisition romscope::measure romscope::sim
-                      romscope::exam romscope::grading romscope::records romscope::stream)
+                      romscope::exam romscope::grading romscope::records romscope::sign romscope::stream)

@@ -8,6 +8,8 @@
 #include "core/io/utc_time.h"
 #include "render/report/exam_report.h"
 #include "render/report/report_assembly.h"
+#include "render/report/report_issue.h"
+#include "core/sign/store_key.h"
 
 namespace romscope::app {
 
@@ -161,7 +163,10 @@ bool SubjectDesk::writeReport(bool chinese) {
     const std::filesystem::path dir = reportDir();
     std::filesystem::create_directories(dir);
     const std::filesystem::path path = dir / report::defaultReportName(request.exam_ids);
-    report::writeExamReport(input, path.string());
+    const StoreLocation location = resolveStoreLocation(db_option_);
+    const sign::SigningKey key =
+        sign::SigningKey::storeKey(sign::storeKeyPath(location), sign::storeKeyName(location));
+    report::issueReport(*store_, input, key, path.string());
     last_report_ = path.string();
     say("report written:", last_report_);
     return true;

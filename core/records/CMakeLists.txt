@@ -1,7 +1,7 @@
 # SOCI (Debian's libsoci-dev, found in third_party/) with both back ends linked directly.
 romscope_library(records
   SOURCES store_location.cpp store.cpp schema.cpp audit.cpp
-          sql.cpp subject_rows.cpp exam_rows.cpp exam_load.cpp trace_rows.cpp exam_queries.cpp verify.cpp
+          sql.cpp subject_rows.cpp exam_rows.cpp exam_load.cpp trace_rows.cpp exam_queries.cpp report_rows.cpp verify.cpp
   DEPS romscope::exam romscope::io SOCI::core SOCI::sqlite3 SOCI::postgresql)
 # Debian's libsoci hides the type info of classes its headers use polymorphically
 # (ref_counted_statement, …), which UBSan's vptr check must reference: that check is off for

@@ -93,6 +93,16 @@ Statements version4(Dialect) {
   };
 }
 
+// Version 5: the reports this store issued, each by the SHA-256 of its signed PDF, so that
+// `romscope verify` can say whether a file is one of them (audited like subjects and exams).
+Statements version5(Dialect) {
+  return {
+      "CREATE TABLE issued_reports (pdf_sha256 TEXT PRIMARY KEY, issued_at TEXT NOT NULL, "
+      "actor TEXT NOT NULL, exam_ids TEXT NOT NULL, data_sha256 TEXT NOT NULL, "
+      "signer_sha256 TEXT NOT NULL)",
+  };
+}
+
 // The canonical content of an exam gained fields in version 2, so each exam whose version 1
 // digest still matches its audit entry gets an "exam.migrate" entry with its new digest. One
 // that does not match keeps its old entry: the migration does not launder an edit, verify()
@@ -115,6 +125,7 @@ const Migration kMigrations[] = {
     {2, version2, redigestExams},
     {3, version3, nullptr},
     {4, version4, nullptr},
+    {5, version5, nullptr},
 };
 static_assert(std::size(kMigrations) == Store::kSchemaVersion);
 

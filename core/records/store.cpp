@@ -8,6 +8,7 @@
 #include "core/io/sha256.h"
 #include "core/io/utc_time.h"
 #include "core/records/audit.h"
+#include "core/records/report_rows.h"
 #include "core/records/rows.h"
 #include "core/records/schema.h"
 #include "core/records/sql.h"
@@ -131,6 +132,27 @@ class SqlStore final : public Store {
     return guarded(*db_, "cannot verify", [&] { return records::verifyStore(*db_); });
   }
 
+  void recordIssuedReport(const IssuedReport& report) override;
+
+  std::optional<IssuedReport> issuedReport(const std::string& pdf_sha256) override {
+    return guarded(*db_, "cannot read the issued reports", [&] {
+      Transaction tx(*db_, Transaction::Kind::Read);
+      auto found = records::loadIssuedReport(*db_, pdf_sha256);
+      tx.commit();
+      return found;
+    });
+  }
+
+  std::size_t issuedReportCount() override {
+    return guarded(*db_, "cannot count the issued reports",
+                   [&] { return records::countIssuedReports(*db_); });
+  }
+
+  std::optional<std::string> subjectDeletedAt(const std::string& id) override {
+    return guarded(*db_, "cannot read the audit log",
+                   [&] { return records::subjectDeletedAt(*db_, id); });
+  }
+
  private:
   // Inside a write transaction: the subject exists and has not been removed.
   void requireLiveSubject(const std::string& id) {
@@ -199,6 +221,22 @@ void SqlStore::updateExam(const ExamRecord& exam) {
   });
 }
 
+void SqlStore::recordIssuedReport(const IssuedReport& report) {
+  if (db_->version < 5)
+    throw StoreError(db_->description + " is at schema " + std::to_string(db_->version) +
+                     ": it keeps no issued reports (open it with this romscope to migrate)");
+  IssuedReport r = report;
+  if (r.issued_at.empty()) r.issued_at = utcNowIso8601();
+  r.actor = actor_;
+  guarded(*db_, "cannot record the issued report", [&] {
+    Transaction tx(*db_, Transaction::Kind::Write);
+    records::insertIssuedReport(*db_, r);
+    records::appendAudit(*db_, actor_, "report.issue", "report", r.pdf_sha256,
+                         records::issuedReportDigest(r));
+    tx.commit();
+  });
+}
+
 std::unique_ptr<Store> openStore(const StoreLocation& location, int target,
                                  const std::string& actor, Store::Access access) {
   std::unique_ptr<Db> db = records::connect(location, access);
@@ -232,6 +270,16 @@ std::string reportDataDigest(const std::vector<ExamRecord>& exams) {
     text += "\nexam " + std::to_string(exam.id) + " " +
             records::examDigest(exam, Store::kSchemaVersion);
     for (const RecordingRef& r : exam.recordings) text += "\nrecording " + r.sha256;
+  }
+  return sha256Hex(text);
+}
+
+std::string reportMeasurementDigest(const std::vector<ExamRecord>& exams) {
+  std::string text = "romscope report measurements v1";
+  for (ExamRecord exam : exams) {
+    exam.recordings.clear();
+    text += "\nexam " + std::to_string(exam.id) + " " +
+            records::examDigest(exam, Store::kSchemaVersion);
   }
   return sha256Hex(text);
 }

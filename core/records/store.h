@@ -66,6 +66,17 @@ struct ExamQuery {
   std::optional<std::size_t> limit;
 };
 
+// A report PDF the store issued (schema version 5): the SHA-256 of the signed file as written,
+// with what it reports and who signed it; kept in the audit chain.
+struct IssuedReport {
+  std::string pdf_sha256;
+  std::string issued_at;  // ISO 8601 UTC
+  std::string actor;
+  std::vector<std::int64_t> exam_ids;
+  std::string data_sha256;    // reportDataDigest of the exams, as stamped in the PDF
+  std::string signer_sha256;  // the signing certificate's SHA-256 fingerprint
+};
+
 struct StoreLocation {
   enum class Kind { Sqlite, Postgresql } kind = Kind::Sqlite;
   std::string path_or_dsn;
@@ -77,7 +88,7 @@ StoreLocation resolveStoreLocation(const std::string& option);
 
 class Store {
  public:
-  static constexpr int kSchemaVersion = 4;
+  static constexpr int kSchemaVersion = 5;
 
   // How a command opens the store. Create (writers): the SQLite file and its folder are made
   // where missing, the schema migrated. Existing: the same, but a missing store is refused ("no
@@ -121,11 +132,22 @@ class Store {
 
   // Integrity check of the database plus the audit chain and every row's recorded digest.
   virtual VerifyReport verify() = 0;
+
+  // Reports. record: one transaction with its audit entry (a store before version 5 keeps none:
+  // StoreError). issuedReport: by the PDF's SHA-256; nullopt when this store did not issue it.
+  virtual void recordIssuedReport(const IssuedReport& report) = 0;
+  virtual std::optional<IssuedReport> issuedReport(const std::string& pdf_sha256) = 0;
+  virtual std::size_t issuedReportCount() = 0;
+  // When the subject's personal data were deleted (its audit entry's time); nullopt if never.
+  virtual std::optional<std::string> subjectDeletedAt(const std::string& id) = 0;
 };
 
 // What a report is stamped with: the SHA-256 over its exams' canonical content (as the audit
 // log digests it: every measurement, the device, the calibration and carriers used) and their
 // recordings' SHA-256s as stored, in order. `romscope verify` recomputes it from the store.
 std::string reportDataDigest(const std::vector<ExamRecord>& exams);
+// The same over the measurements alone (each exam as if its recordings were gone): what still
+// holds after `subject delete` removed the subject's personal data and recordings.
+std::string reportMeasurementDigest(const std::vector<ExamRecord>& exams);
 
 }  // namespace romscope

@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "core/records/audit.h"
+#include "core/records/report_rows.h"
 #include "core/records/rows.h"
 
 namespace romscope::records {
@@ -69,6 +70,11 @@ VerifyReport verifyStore(Db& db) {
                 subjectDigest(s));
   }
   checkExams(db, r, latest, seen);
+  for (const IssuedReport& issued : loadIssuedReports(db)) {
+    seen.insert(entityKey("report", issued.pdf_sha256));
+    checkDigest(r, latest, entityKey("report", issued.pdf_sha256),
+                "issued report " + issued.pdf_sha256.substr(0, 12), issuedReportDigest(issued));
+  }
   std::vector<std::string> gone;  // in the log, not in the tables
   for (const auto& entry : latest)
     if (!seen.count(entry.first)) gone.push_back(entry.first);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/exam/exam_record.h"
@@ -43,20 +44,26 @@ struct ReportInput {
   std::vector<ReportExam> exams;  // of the one subject, each joint in its own section
   std::string generated_at;       // ISO 8601 UTC
   std::string software_version;
-  std::string data_sha256;  // reportDataDigest(the exams)
+  std::string data_sha256;         // reportDataDigest(the exams)
+  std::string measurement_sha256;  // reportMeasurementDigest(the exams)
+  std::string signer_subject;      // the certificate the file will be signed with
+  std::string signer_fingerprint;  // its SHA-256; empty: the report is not signed
 };
 
-// The stamp in the PDF's Keywords: "romscope-report exam=ID[,ID…] data-sha256=HEX".
+// The stamp in the PDF's Keywords: "romscope-report exam=ID[,ID…] data-sha256=HEX
+// measurements-sha256=HEX" (reports before signing lack the last).
 struct ReportStamp {
   std::vector<std::int64_t> exam_ids;
   std::string data_sha256;
+  std::string measurement_sha256;  // empty in older reports
 };
 std::string formatStamp(const ReportStamp& stamp);
 // Reads the stamp back from a PDF that romscope wrote; nullopt when there is none. Throws
 // InputError naming the file when it cannot be read or is not a PDF.
 std::optional<ReportStamp> readStamp(const std::string& pdf_path);
+std::optional<ReportStamp> findStamp(std::string_view pdf_bytes);
 
-// Throws InputError naming the file when it cannot be written.
-void writeExamReport(const ReportInput& input, const std::string& pdf_path);
+// The PDF's bytes (the caller signs and writes them). Throws InputError when cairo fails.
+std::string renderExamReport(const ReportInput& input);
 
 }  // namespace romscope::report

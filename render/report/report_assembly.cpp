@@ -12,6 +12,7 @@
 #include "core/io/input_error.h"
 #include "core/io/utc_time.h"
 #include "render/report/report_method.h"
+#include "render/report/report_text.h"
 
 namespace romscope::report {
 namespace {
@@ -55,6 +56,8 @@ ReportExam gradedExam(const ExamRecord& exam, Standard standard, Lang lang) {
     x.grade_error = e.what();
   }
   x.method = methodLines(exam, lang == Lang::Zh);
+  // methodLines ends with CN-2016's grading method: an AAOS report states its own
+  if (standard == Standard::Aaos && !x.method.empty()) x.method.back() = aaosLabels(lang).method;
   return x;
 }
 
@@ -105,6 +108,7 @@ ReportInput assembleReport(Store& store, const ReportRequest& request) {
   in.generated_at = utcNowIso8601();
   in.software_version = request.software_version;
   in.data_sha256 = reportDataDigest(exams);
+  in.measurement_sha256 = reportMeasurementDigest(exams);
   return in;
 }
 

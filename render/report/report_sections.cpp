@@ -41,9 +41,15 @@ std::string examIds(const ReportInput& in) {
   return ids;
 }
 
+// One examiner everywhere in a report: the settings' where given (who signs it), else the exam's.
 std::string examinerOf(const ReportInput& in) {
   if (!in.settings.examiner.empty()) return in.settings.examiner;
   return in.exams.empty() ? "" : in.exams.front().exam.examiner;
+}
+
+std::string examinerOf(const ReportInput& in, const ExamRecord& exam) {
+  if (!in.settings.examiner.empty()) return in.settings.examiner;
+  return exam.examiner.empty() ? labels(in.lang).not_given : exam.examiner;
 }
 
 std::string formatDeg(std::optional<double> deg, int decimals) {
@@ -54,9 +60,11 @@ std::string formatDeg(std::optional<double> deg, int decimals) {
 }
 
 void heading(Canvas& c, const std::string& text, double keep) {
+  const TextStyle style{11, true};
+  // the heading's own height and `keep` of what it heads, or both go to the next page
   c.need(keep + 20);
   c.y += 6;
-  c.y += c.text(kMarginPt, c.y, kContentWidthPt, text, {11, true});
+  c.y += c.text(kMarginPt, c.y, kContentWidthPt, text, style);
   c.line(kMarginPt, c.y + 1, kMarginPt + kContentWidthPt, c.y + 1, 0.6, 0.3);
   c.y += 5;
 }
@@ -116,14 +124,14 @@ void drawIdentity(Canvas& c, const ReportInput& in) {
       c, c.y,
       {{{L.subject_id, s.id},
         {L.name, s.name.value_or("")},
-        {L.sex, s.sex ? std::string(1, *s.sex) : ""},
+        {L.sex, s.sex ? sexLabel(in.lang, *s.sex) : ""},
         {L.birth_year, s.birth_year ? std::to_string(*s.birth_year) : ""}},
        {{L.exam, examIds(in)},
         {L.exam_date, first ? dateOf(first->started_at) : ""},
         {L.examiner, examinerOf(in)}},
        {{L.device, first ? first->device.model : ""},
-        {"S/N", first ? first->device.serial : ""},
-        {"Firmware", first ? first->device.firmware : ""},
+        {L.serial, first ? first->device.serial : ""},
+        {L.firmware, first ? first->device.firmware : ""},
         {L.software, "romscope " + (first ? first->software_version : in.software_version)}}});
   c.y += h + 4;
 }
@@ -145,8 +153,8 @@ void drawExamHeading(Canvas& c, const ReportInput& in, const ReportExam& x) {
   c.y += 24;
   c.y += c.text(kMarginPt, c.y, kContentWidthPt,
                 std::string(L.protocol) + ": " + protocol + " · " + L.examiner + ": " +
-                    (e.examiner.empty() ? L.not_given : e.examiner) + " · " + L.device + ": " +
-                    e.device.model + " " + e.device.serial,
+                    examinerOf(in, e) + " · " + L.device + ": " + e.device.model + " " +
+                    e.device.serial,
                 {8.5, false, Align::Left, 0.25});
   if (!e.notes.empty())
     c.y += c.text(kMarginPt, c.y, kContentWidthPt, std::string(L.notes) + ": " + e.notes, {8.5});
@@ -181,6 +189,13 @@ void drawAudit(Canvas& c, const ReportInput& in) {
   c.need(30);
   c.y += c.text(kMarginPt, c.y, kContentWidthPt, std::string(L.data_hash) + ":", {8.5, true});
   c.y += c.text(kMarginPt + 8, c.y, kContentWidthPt - 8, in.data_sha256, mono);
+  if (!in.signer_fingerprint.empty()) {
+    c.need(36);
+    c.y += c.text(kMarginPt, c.y, kContentWidthPt,
+                  std::string(L.digital_signature) + ": " + in.signer_subject, {8.5});
+    c.y +=
+        c.text(kMarginPt + 8, c.y, kContentWidthPt - 8, "SHA-256 " + in.signer_fingerprint, mono);
+  }
   c.y += c.text(kMarginPt, c.y, kContentWidthPt, L.verify_hint, {7.5, false, Align::Left, 0.35});
   c.y += 4;
 }

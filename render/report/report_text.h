@@ -55,6 +55,7 @@ struct ReportLabels {
   const char* no_recording;
   const char* data_hash;
   const char* verify_hint;
+  const char* digital_signature;  // before the signing certificate's subject and fingerprint
   const char* signatures;
   const char* signature_examiner;
   const char* signature_reviewer;
@@ -68,6 +69,11 @@ struct ReportLabels {
   const char* seconds;
   const char* trial;
   const char* frames;
+  // the device's identity and the ROM table's notes (no English left in the Chinese report)
+  const char* serial;
+  const char* firmware;
+  const char* sd_note;     // the ±SD column and the * mark, under the ROM table
+  const char* band_note2;  // the band of a confined direction (CN-2016 C.7 note 2)
 };
 
 const ReportLabels& labels(Lang lang);
@@ -75,5 +81,27 @@ std::string jointLabel(Lang lang, Joint joint);
 std::string sideLabel(Lang lang, Side side);
 std::string sideJointLabel(Lang lang, Side side, Joint joint);  // "Right elbow", "右肘关节"
 std::string directionLabel(Lang lang, Joint joint, const std::string& slug);
+// Chinese: "F" → "女", "M" → "男"; English and other values as given.
+std::string sexLabel(Lang lang, char sex);
+// "CN-2016", "《人体损伤致残程度分级》(2016)", "AAOS", …: the standard a grading follows.
+std::string standardLabel(Lang lang, Standard standard);
+// "femur" → "股骨"; a name the report does not know is kept as given.
+std::string segmentLabel(Lang lang, const std::string& segment);
+
+// The AAOS grading's words: its method statement and the ROM table's own columns.
+struct AaosLabels {
+  const char* method;
+  const char* reading;
+  const char* normal;
+  const char* percent_normal;
+  const char* deficit;
+  const char* percent_contralateral;
+  const char* note;  // under the table
+};
+const AaosLabels& aaosLabels(Lang lang);
+// The plausibility warning (core/exam/plausibility.h), and the mark of an uncertain reading.
+std::string misalignmentLabel(Lang lang, const std::string& trial, double range_deg,
+                              double limit_deg, double driven_deg);
+const char* uncertainReadingLabel(Lang lang);
 
 }  // namespace romscope::report

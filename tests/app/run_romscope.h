@@ -39,10 +39,11 @@ inline void spit(const std::filesystem::path& p, const std::string& text) {
   out << text;
 }
 
-inline Result runRomscope(const std::string& args) {
+// `prefix` goes before the program: "env NAME=VALUE", "setsid -w" (no controlling terminal).
+inline Result runRomscope(const std::string& args, const std::string& prefix = "") {
   const auto out = scratchDir() / "stdout.txt", err = scratchDir() / "stderr.txt";
-  const std::string cmd =
-      std::string(ROMSCOPE_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const std::string cmd = prefix + (prefix.empty() ? "" : " ") + std::string(ROMSCOPE_EXE) + " " +
+                          args + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   Result r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

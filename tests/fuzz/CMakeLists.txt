@@ -87,3 +87,24 @@ foreach(name trc carriers calibration recording rom)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(fuzz_${name}_short PROPERTIES TIMEOUT 120 LABELS fuzz)
 endforeach()
+
+# The PDF signature reader and signer (core/sign), what `romscope verify` runs on any PDF it is
+# handed. `ctest -R fuzz_pdfsig_short` runs it 8 s on tests/fuzz/corpus_pdfsig (a small PDF,
+# signed and not).
+set(sign_dir ${PROJECT_SOURCE_DIR}/core/sign)
+add_executable(romscope_fuzz_pdfsig
+  fuzz_pdfsig.cpp ${sign_dir}/pdf_signature.cpp ${sign_dir}/pdf_structure.cpp
+  ${sign_dir}/signing_key.cpp ${io_dir}/sha256.cpp)
+target_include_directories(romscope_fuzz_pdfsig PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(romscope_fuzz_pdfsig PRIVATE OpenSSL::Crypto)
+target_compile_options(romscope_fuzz_pdfsig PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
+target_link_options(romscope_fuzz_pdfsig PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
+romscope_warnings(romscope_fuzz_pdfsig)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus_pdfsig_work)
+add_test(NAME fuzz_pdfsig_short
+         COMMAND romscope_fuzz_pdfsig -max_total_time=8 -timeout=10 -rss_limit_mb=2048
+                 -max_len=65536 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/pdfsig-
+                 -print_final_stats=1 ${CMAKE_CURRENT_BINARY_DIR}/corpus_pdfsig_work
+                 ${CMAKE_CURRENT_SOURCE_DIR}/corpus_pdfsig
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(fuzz_pdfsig_short PROPERTIES TIMEOUT 120 LABELS fuzz)

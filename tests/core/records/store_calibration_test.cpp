@@ -78,7 +78,7 @@ TEST_CASE("a version 3 store gains per-side calibrations; its exams keep their d
     }
     const long audit_before = test::rawCount(location, "audit");
     auto store = Store::open(location);
-    CHECK(store->schemaVersion() == 4);
+    CHECK(store->schemaVersion() == Store::kSchemaVersion);
     CHECK(test::rawCount(location, "audit") == audit_before);  // nothing to re-digest
     CHECK(store->verify().ok);
     const auto old = store->exam(old_id);

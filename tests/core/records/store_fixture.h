@@ -67,7 +67,8 @@ inline std::optional<StoreLocation> freshPostgres() {
   const StoreLocation location = resolveStoreLocation(dsn);
   auto db = records::connect(location);
   db->sql << "SET client_min_messages = warning";
-  db->sql << "DROP TABLE IF EXISTS trial_traces, recordings, measurements, audit, exams, subjects, "
+  db->sql << "DROP TABLE IF EXISTS issued_reports, trial_traces, recordings, measurements, audit, "
+             "exams, subjects, "
              "schema_version CASCADE";
   return location;
 }
