@@ -60,7 +60,7 @@ SigningKeyData makeSelfSigned(const std::string& common_name) {
     X509_NAME_add_entry_by_txt(name, field, MBSTRING_UTF8,
                                reinterpret_cast<const unsigned char*>(value.c_str()), -1, -1, 0);
   };
-  add("O", "romscope (self-signed store key)");
+  add("O", "romscope");
   add("CN", common_name);  // last: RFC 2253 names print it first
   X509_set_issuer_name(cert, name);
   addExtension(cert, NID_basic_constraints, "critical,CA:FALSE");

@@ -32,7 +32,7 @@ std::string storeKeyPath(const StoreLocation& location) {
 }
 
 std::string storeKeyName(const StoreLocation& location) {
-  return "romscope store " + records::describeLocation(location);
+  return "romscope " + records::describeLocation(location);
 }
 
 }  // namespace romscope::sign

@@ -9,7 +9,7 @@
 namespace romscope::sign {
 
 std::string storeKeyPath(const StoreLocation& location);
-// The subject of the store's self-signed certificate: "romscope store SQLite /path/romscope.db".
+// The subject of the store's self-signed certificate: "romscope SQLite /path/romscope.db".
 std::string storeKeyName(const StoreLocation& location);
 
 }  // namespace romscope::sign

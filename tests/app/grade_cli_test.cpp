@@ -3,13 +3,17 @@
 // % of normal; a stored bilateral exam graded by its ID; bad input named, exit 2; a missing exam
 // exit 1.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/calibration/pointer_file.h"
+#include "core/io/recording.h"
 #include "core/records/store.h"
+#include "core/sim/exam_model.h"
 #include "run_romscope.h"
 
 namespace fs = std::filesystem;
@@ -147,7 +151,7 @@ TEST_CASE("grade: muscle grades, the contralateral side and a borderline reading
   CHECK(has(r.out, "yes: 20 % | 0 % across 15.5°"));
   CHECK(has(r.out, "contralateral: not given"));
   // the elbow from ordinary clinical readings, names and case as typed
-  r = runRomscope("grade --joint Elbow --rom Flexion=130,EXTENSION=20 --json");
+  r = runRomscope("grade --joint Elbow --rom Flexion=130,EXTENSION=-20 --json");
   REQUIRE_MESSAGE(r.code == 0, r.err);
   CHECK(nlohmann::json::parse(r.out)["joint_loss_pct"] == 15);
   // the knee's sum
@@ -165,7 +169,7 @@ TEST_CASE("grade --standard aaos: % of normal per direction") {
   REQUIRE(j["directions"].size() == 2);
   CHECK(j["directions"][0]["percent_of_normal"] == 50);
   CHECK(j["directions"][1]["percent_of_normal"] == 50);
-  r = runRomscope("grade --standard aaos --joint elbow --rom flexion=120,extension=15");
+  r = runRomscope("grade --standard aaos --joint elbow --rom flexion=120,extension=-15");
   REQUIRE_MESSAGE(r.code == 0, r.err);
   CHECK(has(r.out, "% of normal"));
   CHECK(has(r.out, "80.0"));
@@ -220,8 +224,10 @@ TEST_CASE("grade --exam: a stored bilateral exam, both sides, passive trials") {
   CHECK(has(r.out, "contralateral left wrist"));
   r = runRomscope("grade --exam 1 --standard aaos --db " + db.string() + " --json");
   REQUIRE_MESSAGE(r.code == 0, r.err);
+  // AAOS reads the end position from neutral (50° of flexion; no note (2) arc) against the
+  // contralateral's 75°
   CHECK(nlohmann::json::parse(r.out)["directions"][0]["percent_of_contralateral"] ==
-        doctest::Approx(53.33));
+        doctest::Approx(66.67));
   // no such exam; an exam without passive trials
   r = runRomscope("grade --exam 99 --db " + db.string());
   CHECK(r.code == 1);
@@ -261,4 +267,107 @@ TEST_CASE(
   CHECK(j["net_loss_pct"].get<double>() >= 25);  // a clause of the standard is reached
   CHECK(runRomscope("measure --device sim --joint elbow --reach-percent 101 --output -").code ==
         2);  // out of range
+}
+
+namespace {
+
+// The calibration session of `romscope sim --joint knee --side right --seed 5
+// --calibration-session` (README's pointer-session workflow), recorded straight from the
+// simulator as a Polaris records it (the strays only), then calibrated with the emulator's
+// pointer (its tip known): the CAL.json's path.
+std::string calibrateSeed5Knee(const fs::path& dir) {
+  romscope::ExamConfig cfg;
+  cfg.joint = romscope::Joint::Knee;
+  cfg.side = romscope::Side::Right;
+  cfg.calibration_session = true;
+  cfg.misalign_deg = 25;
+  cfg.misalign_seed = cfg.landmark_seed = cfg.seed = 5;
+  romscope::ExamSimulator sim(cfg);
+  const double exam_start_s = sim.schedule().exam.start_s;
+  const fs::path session = dir / "session.rsrec";
+  {
+    romscope::RecordingWriter w(session, {"test emulator", "", 60, ""});
+    romscope::SimFrame s;
+    while (sim.next(&s) && s.time_s < exam_start_s) {
+      romscope::TrackerFrame f;
+      f.device_frame = static_cast<std::uint32_t>(s.frame);
+      f.host_time_ns = static_cast<std::int64_t>(s.time_s * 1e9);
+      f.stray_count = static_cast<std::uint8_t>(s.stray_count);
+      for (int i = 0; i < s.stray_count; ++i) {
+        const auto& p = s.strays[static_cast<std::size_t>(i)];
+        auto& m = f.strays[static_cast<std::size_t>(i)];
+        m.x_mm = static_cast<float>(p.x()), m.y_mm = static_cast<float>(p.y());
+        m.z_mm = static_cast<float>(p.z());
+      }
+      w.append(f);
+    }
+    w.flush();
+  }
+  romscope::PointerDefinition pointer;
+  pointer.carrier = romscope::ExamConfig::defaultPointer();
+  pointer.tip_mm = Eigen::Vector3d::Zero();
+  romscope::writePointer(dir / "pointer.json", pointer);
+  REQUIRE(
+      runRomscope("sim --joint knee --side right --seed 5 --write-static " + dir.string()).code ==
+      0);
+  const std::string cal = (dir / "cal.json").string();
+  const Result r =
+      runRomscope("calibrate " + session.string() + " --markerset " +
+                  (dir / "markerset.json").string() + " --pointer " +
+                  (dir / "pointer.json").string() + " --joint knee --side right --output " + cal);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  return cal;
+}
+
+std::string oneDecimal(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+}  // namespace
+
+TEST_CASE("the calibrated seed-5 knee reads one flexion and one extension everywhere") {
+  const fs::path dir = scratchDir() / "grade_seed5_knee";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cal = calibrateSeed5Knee(dir);
+  const std::string db = " --db " + (dir / "romscope.db").string();
+  REQUIRE(runRomscope("subject add K5" + db).code == 0);
+  Result r = runRomscope("measure --device sim --seed 5 --calibration " + cal +
+                         " --joint knee --side right --seconds 9 --passive --subject K5 --output " +
+                         (dir / "knee.csv").string() + db);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  // the grading's readings
+  r = runRomscope("grade --exam 1 --json" + db);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  const auto grade = nlohmann::json::parse(r.out);
+  REQUIRE(grade["directions"].size() == 2);
+  const double flexion = grade["directions"][0]["reading_deg"].get<double>();
+  const double extension = grade["directions"][1]["reading_deg"].get<double>();
+  MESSAGE("flexion " << flexion << ", extension " << extension);
+  CHECK(flexion > 110);
+  CHECK(extension < -0.5);  // this knee never quite straightens: an extension deficit
+  CHECK_FALSE(grade["directions"][1]["confined"].get<bool>());  // the knee has no note (2)
+  // exam show: the same numbers, no confinement
+  r = runRomscope("exam show 1" + db);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(has(r.out, oneDecimal(flexion) + "°"));
+  CHECK(has(r.out, oneDecimal(extension) + "°"));
+  CHECK_FALSE(has(r.out, "confined"));
+  // the stored reading (exam show --json, exam export)
+  r = runRomscope("exam show 1 --json" + db);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  for (const auto& m : nlohmann::json::parse(r.out)["measurements"]) {
+    const double want = m["direction"] == "flexion" ? flexion : extension;
+    CHECK(m["rom_deg"].get<double>() == doctest::Approx(want).epsilon(0.001));
+    CHECK_FALSE(m["confined"].get<bool>());
+  }
+  // history
+  r = runRomscope("history --subject K5 --joint knee --side right --json" + db);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  for (const auto& p : nlohmann::json::parse(r.out)["points"]) {
+    const double want = p["direction"] == "flexion" ? flexion : extension;
+    CHECK(p["rom_deg"].get<double>() == doctest::Approx(want).epsilon(0.001));
+  }
 }
