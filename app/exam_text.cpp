@@ -25,16 +25,18 @@ std::string format(const char* fmt, double a) {
   return buf;
 }
 
-// "135.2° ±0.3 ×3 M5" for the best of the trials, "—" when none.
-std::string bestCell(const std::vector<Measurement>& all, Side side, const std::string& slug,
-                     ExamMode mode) {
+// "135.2° ±0.3 ×3 M5" for the best of the trials, "—" when none; the reading of
+// core/exam/direction.h, as the grading takes it.
+std::string bestCell(const ExamRecord& e, Side side, const std::string& slug, ExamMode mode) {
+  const std::vector<Measurement>& all = e.measurements;
   const auto best = bestTrial(all, side, slug, mode);
   if (!best) return "-";
   int trials = 0;
   for (const auto& m : all) trials += m.side == side && m.direction == slug && m.mode == mode;
-  std::string cell = format("%.1f°", best->rom_deg) + format(" ±%.1f", best->sd_deg) + " x" +
-                     std::to_string(trials);
-  if (best->confined) cell += " confined";
+  const DirectionReading reading = measurementReading(e.joint, *best);
+  std::string cell =
+      format("%.1f°", reading.deg) + format(" ±%.1f", best->sd_deg) + " x" + std::to_string(trials);
+  if (reading.confined) cell += " confined";
   if (best->muscle) cell += " " + muscleGradeName(*best->muscle);
   return cell;
 }
@@ -83,11 +85,11 @@ std::string examText(const ExamRecord& e) {
       const auto a = bestTrial(e.measurements, first, d.slug, mode);
       const auto b = bestTrial(e.measurements, second, d.slug, mode);
       if (!a && !(both && b)) continue;
-      const std::string diff = a && b ? format("%+.1f°", a->rom_deg - b->rom_deg) : "-";
+      const std::string diff =
+          a && b ? format("%+.1f°", storedReadingDeg(*a) - storedReadingDeg(*b)) : "-";
       t += "  " + pad(d.name, 22) + pad(std::string(examModeName(mode)), 9) +
-           pad(bestCell(e.measurements, first, d.slug, mode), 27) +
-           (both ? pad(bestCell(e.measurements, second, d.slug, mode), 27) + diff : std::string()) +
-           "\n";
+           pad(bestCell(e, first, d.slug, mode), 27) +
+           (both ? pad(bestCell(e, second, d.slug, mode), 27) + diff : std::string()) + "\n";
     }
   ProtocolSpec spec;
   spec.joint = e.joint;

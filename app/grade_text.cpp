@@ -27,6 +27,7 @@ std::string subject(const GradeRequest& r, const std::optional<Side>& side) {
 }
 
 std::string borderlineCell(const DirectionGrade& d) {
+  if (!d.uncertain_reading.empty()) return "reading uncertain (see the notes)";
   if (!d.borderline) return d.sd_deg ? "no" : "-";
   const Borderline& b = *d.borderline;
   return "yes: " + number(b.loss_below_pct, "%.0f") + " % | " + number(b.loss_above_pct, "%.0f") +
@@ -88,7 +89,9 @@ std::string aaosText(const AaosResult& r) {
            pad(number(d.rom_deg), 8, true) + pad(number(d.normal_deg), 8, true) +
            pad(percent(d.percent_of_normal), 10, true) + pad(percent(d.deficit_deg), 9, true) +
            pad(percent(d.contralateral_rom_deg), 8, true) +
-           pad(percent(d.percent_of_contralateral), 10, true) + "\n";
+           pad(percent(d.percent_of_contralateral), 10, true) +
+           (d.uncertain_reading.empty() ? "" : "  reading uncertain (see the notes)") + "\n";
+  for (const std::string& note : r.notes) out += "note: " + note + "\n";
   return out;
 }
 

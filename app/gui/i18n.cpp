@@ -31,6 +31,11 @@ constexpr std::array kTable = {
     Pair{"Load", "加载"},
     Pair{"Markers", "标记点"},
     Pair{"Near gimbal lock: margin", "接近万向节锁：余量"},
+    Pair{"the carriers are probably misaligned with the anatomy; a calibration removes it",
+         "载体很可能与解剖结构未对齐；标定可消除此误差"},
+    Pair{"readings uncertain: the carriers are probably misaligned with the anatomy (a "
+         "calibration removes it)",
+         "读数不确定：载体很可能与解剖结构未对齐（标定可消除此误差）"},
     Pair{"No angle: a carrier has fewer than 3 markers", "无角度：某载体可见标记点少于 3 个"},
     Pair{"Open", "打开"},
     Pair{"Pause", "暂停"},

@@ -31,7 +31,10 @@ void missingPassive(const ExamRecord& exam, LiveGrading* g) {
 }  // namespace
 
 const LiveGrading& LiveGrader::update(Joint joint, Side injured, Protocol protocol,
-                                      const std::vector<Measurement>& measurements) {
+                                      const std::vector<Measurement>& measurements,
+                                      const std::vector<TrialTrace>& traces,
+                                      const std::optional<CalibrationUsed>& injured_calibration,
+                                      const std::optional<CalibrationUsed>& other_calibration) {
   if (count_ == measurements.size() && joint == joint_ && injured == side_ && protocol == protocol_)
     return grading_;
   count_ = measurements.size();
@@ -44,6 +47,9 @@ const LiveGrading& LiveGrader::update(Joint joint, Side injured, Protocol protoc
   exam.side = injured;
   exam.protocol = protocol;
   exam.measurements = measurements;
+  exam.traces = traces;
+  exam.calibration = injured_calibration.value_or(CalibrationUsed{});
+  exam.other_side_calibration = other_calibration.value_or(CalibrationUsed{});
   try {
     grading_.result = gradeCn2016(gradeRequestFromExam(exam, Standard::Cn2016));
   } catch (const GradeError& e) {

@@ -29,8 +29,13 @@ struct LiveGrading {
 
 class LiveGrader {
  public:
+  // traces and each side's calibration (nullopt: none yet) let the grading mark the readings of
+  // uncalibrated trials whose undriven angles swung (core/exam/plausibility.h) uncertain.
   const LiveGrading& update(Joint joint, Side injured, Protocol protocol,
-                            const std::vector<Measurement>& measurements);
+                            const std::vector<Measurement>& measurements,
+                            const std::vector<TrialTrace>& traces = {},
+                            const std::optional<CalibrationUsed>& injured_calibration = {},
+                            const std::optional<CalibrationUsed>& other_calibration = {});
 
  private:
   LiveGrading grading_;

@@ -1,12 +1,46 @@
 // Live angles: large numbers with the clinical names and signs, ± the predicted SD, and a warning
 // when the decomposition nears gimbal lock.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "app/gui/panels.h"
+#include "core/exam/plausibility.h"
 #include "render/plot/palette.h"
 
 namespace romscope::app {
+namespace {
+
+// Carrier-relative angles whose undriven angle swings over the trial while the driven one sweeps
+// (core/exam/plausibility.h): the carriers are probably misaligned with the anatomy.
+void misalignmentWarning(PanelContext& ctx) {
+  const ExamSession& session = ctx.session;
+  const ExamRun& run = session.run();
+  if (session.calibrated() || !run.pipeline().twoCarrier() || !session.preset()) return;
+  std::array<AngleSweep, 3> sweeps;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const TrialExtent& t = run.trialExtents()[k];
+    if (!t.extent.empty())
+      sweeps[k] = {true, t.extent.min_deg, t.extent.max_deg,
+                   std::max(t.sd_at_min_deg, t.sd_at_max_deg)};
+  }
+  const auto f = checkAlignment(*session.preset(), sweeps);
+  if (!f) return;
+  const Translator& tr = ctx.tr;
+  std::string angle = f->angle;  // in the panel's language
+  for (int k = 0; k < 3; ++k)
+    if (session.preset()->angles[static_cast<std::size_t>(k)].name == f->angle)
+      angle = session.angleName(k, tr.chinese());
+  ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.3f, 1), "%s %.0f\xC2\xB0: %s", angle.c_str(),
+                     f->range_deg,
+                     tr("the carriers are probably misaligned with the anatomy; a calibration "
+                        "removes it"));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", misalignmentText(*f).c_str());
+}
+
+}  // namespace
 
 void drawAnglesPanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
@@ -63,6 +97,7 @@ void drawAnglesPanel(PanelContext& ctx) {
                         a.gimbal_margin_deg, tr("fit residual"), a.residual_distal_mm,
                         a.residual_proximal_mm);
   }
+  misalignmentWarning(ctx);
 }
 
 }  // namespace romscope::app

@@ -111,17 +111,19 @@ void resultsTable(PanelContext& ctx, const ProtocolSpec& spec) {
         ImGui::TextDisabled("\xE2\x80\x94");
         continue;
       }
-      ImGui::Text("%.1f\xC2\xB0%s", (*best)->rom_deg, (*best)->confined ? " *" : "");
+      // the reading of core/exam/direction.h, as the grading below takes it
+      const DirectionReading r = measurementReading(spec.joint, **best);
+      ImGui::Text("%.1f\xC2\xB0%s", r.deg, r.confined ? " *" : "");
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s %d, \xC2\xB1%.1f\xC2\xB0 (%s)%s%s", tr("best of trials:"),
                           (*best)->trial, (*best)->sd_deg, tr("predicted SD"),
-                          (*best)->confined ? "\n" : "",
-                          (*best)->confined ? tr("* confined to the other side of neutral") : "");
+                          r.confined ? "\n" : "",
+                          r.confined ? tr("* confined to the other side of neutral") : "");
     }
     if (both) {
       ImGui::TableNextColumn();
       if (a && b)
-        ImGui::TextUnformatted(formatDeg(a->rom_deg - b->rom_deg).c_str());
+        ImGui::TextUnformatted(formatDeg(storedReadingDeg(*a) - storedReadingDeg(*b)).c_str());
       else
         ImGui::TextDisabled("\xE2\x80\x94");
     }
@@ -168,11 +170,26 @@ void notGradedTooltip(PanelContext& ctx, const ProtocolSpec& spec, const LiveGra
   ImGui::SetTooltip("%s", list.c_str());
 }
 
+// Readings the grading marks uncertain (core/exam/plausibility.h), the reason on hover.
+void uncertainLine(PanelContext& ctx, const GradeResult& r) {
+  const Translator& tr = ctx.tr;
+  std::string why;
+  for (const DirectionGrade& d : r.injured.directions)
+    if (!d.uncertain_reading.empty()) why = d.uncertain_reading;
+  if (why.empty()) return;
+  ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.3f, 1), "%s",
+                     tr("readings uncertain: the carriers are probably misaligned with the "
+                        "anatomy (a calibration removes it)"));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", why.c_str());
+}
+
 // The CN-2016 grading of the trials so far, as `romscope grade --exam` will give it once saved.
 void gradingLine(PanelContext& ctx, const ProtocolSpec& spec) {
   const Translator& tr = ctx.tr;
-  const LiveGrading& g = ctx.state.desk.grader.update(spec.joint, spec.side, spec.protocol,
-                                                      ctx.session.measurements());
+  const ExamSession& session = ctx.session;
+  const LiveGrading& g = ctx.state.desk.grader.update(
+      spec.joint, spec.side, spec.protocol, session.measurements(), session.traces(),
+      session.trialCalibration(spec.side), session.trialCalibration(otherSide(spec.side)));
   if (!g.result) {
     ImGui::TextDisabled("%s", tr("CN-2016 C.7: not graded yet (each direction needs a passive "
                                  "trial)"));
@@ -200,6 +217,7 @@ void gradingLine(PanelContext& ctx, const ProtocolSpec& spec) {
       ImGui::SetTooltip("%s", tr("Within 2 predicted SD of a band edge: one degree more or less "
                                  "changes the loss (the report gives both)."));
   }
+  uncertainLine(ctx, r);
   if (r.clauses.empty()) {
     ImGui::TextDisabled("%s", tr("no disability clause reached"));
   } else {

@@ -38,11 +38,8 @@ const NormalRange* normalRange(const JointPreset& preset, const std::string& dir
 void romFromZero(Joint joint, const std::string& direction, double reading, double* rom_deg,
                  std::optional<double>* deficit_deg) {
   const bool extension = direction == "extension";
-  if (joint == Joint::Elbow && extension) {
-    *rom_deg = std::max(-reading, 0.0);  // reading: the least flexion reached
-    *deficit_deg = std::max(reading, 0.0);
-  } else if (joint == Joint::Knee && extension) {
-    *rom_deg = std::max(reading, 0.0);  // reading: ≤ 0, short of full extension
+  if ((joint == Joint::Elbow || joint == Joint::Knee) && extension) {
+    *rom_deg = std::max(reading, 0.0);  // reading < 0: short of full extension
     *deficit_deg = std::max(-reading, 0.0);
   } else {
     *rom_deg = std::max(reading, 0.0);

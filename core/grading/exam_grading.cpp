@@ -36,8 +36,7 @@ std::optional<SideReadings> sideReadings(const ExamRecord& exam, Standard standa
       continue;
     }
     any = true;
-    const bool elbow_extension = exam.joint == Joint::Elbow && direction == "extension";
-    out.rom_deg[direction] = elbow_extension ? -best.reading : best.reading;
+    out.rom_deg[direction] = best.reading;
     if (best.muscle) out.muscle[direction] = *best.muscle;
     if (best.trial->sd_deg > 0) out.sd_deg[direction] = best.trial->sd_deg;
     if (const MisalignmentFinding* f = findingOf(findings, *best.trial))

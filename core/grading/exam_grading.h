@@ -1,8 +1,8 @@
 #pragma once
 // A stored exam as a grade request: its passive trials (C.7 note 4), the exam's side as the
 // injured one and, in a bilateral exam, the other side as the contralateral (note 3); per
-// direction the trial that reached furthest (its reading, core/exam/direction.h), with its muscle
-// grade and predicted SD. The elbow's extension is graded as the least flexion: minus the reading.
+// direction the trial that reached furthest (its reading, core/exam/direction.h, as stored), with
+// its muscle grade and predicted SD.
 #include "core/exam/exam_record.h"
 #include "core/grading/grade.h"
 

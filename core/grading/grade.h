@@ -7,11 +7,11 @@
 //   negative when it never reached neutral and stopped that far on the other side. A wrist moving
 //   between 10° and 50° of flexion is flexion=50, extension=-10: C.7 note (2) then counts the
 //   40° on the flexion side (30 %) and extension 100 %.
-// - elbow: flexion = the greatest flexion, extension = the least flexion reached (0 = full
-//   extension, -5 = 5° of hyperextension). The table's 90° zero is applied here: flexion 130 and
-//   extension 20 are read at 40° and 70°.
-// - knee: flexion = the greatest flexion, extension = the degrees short of full extension as a
-//   value ≤ 0 (-10: 10° short), as the table has it.
+// - elbow and knee: flexion = the greatest flexion; extension = how far past full extension the
+//   joint went: 5 = 5° of hyperextension, -10 = it stopped 10° short (the knee's table holds that
+//   deficit as it is). The elbow's table zero of 90° is applied here: flexion 130 and extension
+//   -20 (the least flexion 20°) are read at 40° and 70°.
+// These are the readings every view shows (core/exam/direction.h, docs/readings.md).
 // Readings are rounded half up to whole degrees before the band lookup (the standard states no
 // rounding rule for ROM).
 #include <cstdint>

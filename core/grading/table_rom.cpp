@@ -32,7 +32,7 @@ TableRom tableRom(const cn2016::JointTable& joint, const cn2016::DirectionTable&
     case cn2016::TableFrame::ElbowNinety: {
       // the arc [least, greatest flexion] seen from 90°: flexion above it, extension below it
       const double greatest = readingOr(readings, "flexion", 90);
-      const double least = readingOr(readings, "extension", 0);
+      const double least = -readingOr(readings, "extension", 0);  // the least flexion reached
       if (least > greatest)
         refuse(joint, d, "the least flexion (extension) is beyond the greatest flexion");
       if (flexion) return {(greatest - 90) - std::max(least - 90, 0.0), true};

@@ -2,6 +2,7 @@
 // `romscope report` in English and Chinese → the PDF read back with poppler (pdftotext,
 // pdffonts, pdfinfo, pdftoppm) → `romscope verify`, which must catch an edited recording and an
 // edited exam. Bad input gets a message and the documented exit code.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/exam/trial_trace.h"
 #include "core/grading/exam_grading.h"
@@ -326,4 +328,79 @@ TEST_CASE("report and verify: bad input gets a message and the exit code") {
   CHECK(r.code == 1);
   CHECK(r.err.find("no romscope report stamp") != std::string::npos);
   CHECK(run("verify " + (dir() / "absent.pdf").string()).code == 1);
+}
+
+namespace {
+
+// A right elbow measured without a calibration, its carriers 25° off: the carrying angle swings
+// 16° while the elbow flexes to 130°; forearm rotation measured too.
+std::int64_t misalignedElbow() {
+  ExamRecord e = bilateral(Joint::Elbow, Side::Right, 130, 140, dir() / "misaligned.rsrec");
+  e.protocol = Protocol::Unilateral;
+  std::erase_if(e.measurements, [](const Measurement& m) { return m.side == Side::Left; });
+  e.measurements.push_back(trial(Side::Right, "pronation", -40, 60, 60));
+  e.measurements.push_back(trial(Side::Right, "supination", -40, 60, 40));
+  const JointPreset p = jointPreset(Joint::Elbow, Side::Right, AngleMode::Isb);
+  TraceBuilder trace;
+  trace.reset(Side::Right, ExamMode::Passive, "2026-12-15T10:00:00Z");
+  for (int i = 0; i <= 600; ++i) {
+    const double s = i / 600.0;
+    std::array<double, 3> deg{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (p.angles[k].name == "flexion/extension") deg[k] = -3 + 133 * s;
+      if (p.angles[k].name == "carrying angle") deg[k] = 17 + 16 * s;
+      if (p.angles[k].name == "pronation/supination") deg[k] = -40 + 100 * s;
+    }
+    trace.add(i / 60.0, deg, true);
+  }
+  e.traces = {trace.trace()};
+  auto store = Store::open(StoreLocation{StoreLocation::Kind::Sqlite, db().string()});
+  return store->saveExam(e);
+}
+
+}  // namespace
+
+TEST_CASE("report --standard aaos: AAOS's method and columns, forearm rotation graded") {
+  exams();  // the store and its subjects
+  const std::string id = std::to_string(misalignedElbow());
+  const fs::path out = dir() / "aaos.pdf";
+  Result r = run("report " + id + " --standard aaos --output " + out.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  const std::string text = tool("pdftotext -layout " + out.string() + " -");
+  CHECK(text.find("Grading: AAOS") != std::string::npos);
+  CHECK(text.find("CN-2016 Appendix C.7: passive ROM") == std::string::npos);
+  CHECK(text.find("AAOS normal") != std::string::npos);
+  CHECK(text.find("Deficit") != std::string::npos);
+  CHECK(text.find("Band") == std::string::npos);  // no CN-2016 columns of dashes
+  CHECK(text.find("Loss %") == std::string::npos);
+  // pronation 60° of 80°, supination 40° of 80°: graded, not refused
+  CHECK(text.find("75") != std::string::npos);
+  CHECK(r.err.find("not graded") == std::string::npos);
+  r = run("grade --exam " + id + " --standard aaos");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(r.out.find("pronation") != std::string::npos);
+  CHECK(r.out.find("supination") != std::string::npos);
+}
+
+TEST_CASE("report and grade: an uncalibrated exam whose carrying angle swung is flagged") {
+  exams();
+  const std::string id = std::to_string(misalignedElbow());
+  const fs::path out = dir() / "misaligned.pdf";
+  Result r = run("report " + id + " --output " + out.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  const std::string text = tool("pdftotext -layout " + out.string() + " -");
+  CHECK(text.find("probably misaligned") != std::string::npos);
+  CHECK(text.find("uncertain") != std::string::npos);  // the direction's mark (it may wrap)
+  r = run("report " + id + " --lang zh --output " + out.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  const std::string zh = tool("pdftotext -layout " + out.string() + " -");
+  CHECK(zh.find("解剖标定可消除") != std::string::npos);
+  CHECK(zh.find("读数不确定") != std::string::npos);
+  r = run("grade --exam " + id);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(r.out.find("reading uncertain") != std::string::npos);
+  CHECK(r.out.find("probably misaligned with the anatomy") != std::string::npos);
+  r = run("grade --exam " + id + " --json");
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(nlohmann::json::parse(r.out)["directions"][0]["reading_uncertain"] == true);
 }

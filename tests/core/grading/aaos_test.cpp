@@ -49,7 +49,7 @@ TEST_CASE("aaos: the end position from neutral (no note (2)), the elbow from 0°
   CHECK(*w.directions[0].percent_of_normal == 62.5);  // of 80
   CHECK(w.directions[1].rom_deg == 0);
   CHECK(*w.directions[1].percent_of_normal == 0);
-  const AaosResult e = aaos(Joint::Elbow, {{"flexion", 135}, {"extension", 15}});
+  const AaosResult e = aaos(Joint::Elbow, {{"flexion", 135}, {"extension", -15}});
   CHECK(*e.directions[0].percent_of_normal == 90);
   CHECK_FALSE(e.directions[1].percent_of_normal);
   CHECK(*e.directions[1].deficit_deg == 15);

@@ -87,13 +87,13 @@ TEST_CASE("an exam's passive trials: best per direction, the other side contrala
   CHECK(r.injured_side == Side::Right);
   CHECK(r.injured.rom_deg.size() == 2);
   CHECK(r.injured.rom_deg.at("flexion") == 125);
-  CHECK(r.injured.rom_deg.at("extension") == 20);  // the least flexion reached
+  CHECK(r.injured.rom_deg.at("extension") == -20);  // 20° short of straight
   CHECK(r.injured.muscle.at("flexion") == 4);
   CHECK_FALSE(r.injured.muscle.count("extension"));
   CHECK(r.injured.sd_deg.at("flexion") == 0.4);
   REQUIRE(r.contralateral);
   CHECK(r.contralateral_side == Side::Left);
-  CHECK(r.contralateral->rom_deg.at("extension") == -3);
+  CHECK(r.contralateral->rom_deg.at("extension") == 3);  // 3° of hyperextension
   const GradeResult g = gradeCn2016(r);
   CHECK(g.injured.directions[0].rom_deg == 35);  // 125 − 90
   CHECK(g.injured.directions[1].rom_deg == 70);  // 90 − 20

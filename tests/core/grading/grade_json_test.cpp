@@ -88,7 +88,7 @@ TEST_CASE("aaos JSON: % of normal, deficits, the contralateral side") {
   GradeRequest r;
   r.standard = Standard::Aaos;
   r.joint = Joint::Elbow;
-  r.injured.rom_deg = {{"flexion", 120}, {"extension", 20}};
+  r.injured.rom_deg = {{"flexion", 120}, {"extension", -20}};  // 20° short of straight
   r.contralateral = SideReadings{};
   r.contralateral->rom_deg = {{"flexion", 150}, {"extension", 0}};
   const auto j = nlohmann::json::parse(aaosToJson(gradeAaos(r)));

@@ -63,7 +63,7 @@ const DirectionGrade& direction(const GradeResult& r, const std::string& slug) {
 // The reading that puts the table's ROM at table_deg (the elbow's tables start at 90°).
 double readingFor(Joint joint, const std::string& slug, double table_deg) {
   if (joint != Joint::Elbow) return table_deg;
-  return slug == "flexion" ? 90 + table_deg : 90 - table_deg;
+  return slug == "flexion" ? 90 + table_deg : table_deg - 90;  // extension: −(least flexion)
 }
 
 const DirectionGrade& graded(GradeResult* keep, Joint joint, const std::string& slug,
@@ -202,7 +202,7 @@ TEST_CASE("note (3): the contralateral joint's loss is subtracted, not below zer
 
 TEST_CASE("elbow: clinical readings are read from the table's 90° zero") {
   GradeRequest r = request(Joint::Elbow);
-  r.injured.rom_deg = {{"flexion", 130}, {"extension", 20}};  // 40 above 90°, 70 below it
+  r.injured.rom_deg = {{"flexion", 130}, {"extension", -20}};  // 40 above 90°, 70 below it
   GradeResult g = gradeCn2016(r);
   CHECK(direction(g, "flexion").rom_deg == 40);
   CHECK(direction(g, "flexion").band_range == "36–40");
@@ -214,7 +214,7 @@ TEST_CASE("elbow: clinical readings are read from the table's 90° zero") {
   // full: 131° of flexion, full extension or hyperextension
   r.injured.rom_deg = {{"flexion", 131}, {"extension", 0}};
   CHECK(gradeCn2016(r).injured.joint_loss_pct == 0);
-  r.injured.rom_deg = {{"flexion", 131}, {"extension", -10}};
+  r.injured.rom_deg = {{"flexion", 131}, {"extension", 10}};  // 10° of hyperextension
   CHECK(gradeCn2016(r).injured.joint_loss_pct == 0);
   // flexion that never passes 90°: note (2) about the table's zero, flagged as a choice
   r.injured.rom_deg = {{"flexion", 80}, {"extension", 0}};
@@ -225,12 +225,12 @@ TEST_CASE("elbow: clinical readings are read from the table's 90° zero") {
   CHECK(direction(g, "extension").loss_pct == 10);
   CHECK(g.notes.size() == 1);
   // an elbow held between 100° and 120°: 20° of flexion above its 90°, extension lost
-  r.injured.rom_deg = {{"flexion", 120}, {"extension", 100}};
+  r.injured.rom_deg = {{"flexion", 120}, {"extension", -100}};
   g = gradeCn2016(r);
   CHECK(direction(g, "flexion").rom_deg == 20);
   CHECK(direction(g, "flexion").loss_pct == 50);
   CHECK(direction(g, "extension").loss_pct == 100);
-  r.injured.rom_deg = {{"flexion", 60}, {"extension", 70}};
+  r.injured.rom_deg = {{"flexion", 60}, {"extension", -70}};
   CHECK_THROWS_AS(gradeCn2016(r), GradeError);
 }
 
