@@ -260,3 +260,32 @@ TEST_CASE("report --sign-key: an institution's PKCS#12, its password from the en
   CHECK_MESSAGE(r.code == 0, r.out);
   CHECK(r.out.find("certificate: the key this store issued the report with") != std::string::npos);
 }
+
+// romscope's verifier reads signatures it did not make: the same report, unsigned, signed by
+// poppler's own `pdfsig -add-signature` with a key in an NSS database (Debian libnss3-tools).
+TEST_CASE("verify: a signature made by poppler's pdfsig is read and checked") {
+  const fs::path db = dir() / "f.db", pdf = dir() / "f.pdf", nss = dir() / "nss";
+  const fs::path unsigned_pdf = dir() / "f-unsigned.pdf", other = dir() / "f-poppler.pdf";
+  const std::int64_t exam = storeWithExam(db, "S-6");
+  REQUIRE(run("report " + std::to_string(exam) + " --output " + pdf.string(), db).code == 0);
+  const std::string bytes = slurp(pdf);
+  spit(unsigned_pdf, bytes.substr(0, bytes.find("%%EOF") + 6));
+  fs::create_directories(nss);
+  const fs::path pem = dir() / "poppler.pem", p12 = dir() / "poppler.p12";
+  shell("(certutil -N -d sql:" + nss.string() +
+        " --empty-password && openssl req -x509 -newkey "
+        "rsa:2048 -nodes -days 30 -subj '/CN=Poppler Signer/O=Elsewhere' -keyout " +
+        pem.string() + " -out " + pem.string() + " && openssl pkcs12 -export -in " + pem.string() +
+        " -out " + p12.string() + " -passout pass:pw -name popsig && pk12util -i " + p12.string() +
+        " -d sql:" + nss.string() + " -W pw && pdfsig -add-signature -nssdir sql:" + nss.string() +
+        " -nick popsig " + unsigned_pdf.string() + " " + other.string() + ")");
+  REQUIRE_MESSAGE(fs::exists(other), "certutil, pk12util (libnss3-tools) and pdfsig are needed");
+  const Result r = run("verify " + other.string(), db);
+  CHECK(r.code == 1);  // not the file this store issued, nor its key
+  CHECK_MESSAGE(r.out.find("signature: valid (adbe.pkcs7.detached") != std::string::npos, r.out);
+  CHECK(r.out.find("CN=Poppler Signer") != std::string::npos);
+  CHECK(r.out.find("signed range: the whole file") != std::string::npos);
+  CHECK(r.out.find("certificate: ANOTHER key") != std::string::npos);
+  CHECK(r.out.find("file: NOT issued by this store") != std::string::npos);
+  CHECK(r.out.find("exam data: matches the report") != std::string::npos);
+}
