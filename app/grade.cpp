@@ -13,6 +13,7 @@
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
+#include "app/grade_cli.h"
 #include "app/grade_text.h"
 #include "core/exam/exam_record.h"
 #include "core/grading/exam_grading.h"
@@ -80,16 +81,8 @@ std::vector<Item> items(const std::vector<std::string>& values, const std::strin
 DegreesByDirection degrees(const std::vector<std::string>& values, const std::string& option,
                            Joint joint, bool non_negative = false) {
   DegreesByDirection out;
-  for (const Item& it : items(values, option, joint)) {
-    char* end = nullptr;
-    const double deg = std::strtod(it.value.c_str(), &end);
-    if (it.value.empty() || *end != '\0' || !std::isfinite(deg))
-      throw UsageError(option + ": \"" + it.direction + "=" + it.value +
-                       "\": not a number of degrees");
-    if (non_negative && deg < 0)
-      throw UsageError(option + ": " + it.direction + " must be ≥ 0 (got " + it.value + ")");
-    out[it.direction] = deg;
-  }
+  for (const Item& it : items(values, option, joint))
+    out[it.direction] = gradeDegrees(option, it.direction, it.value, non_negative);
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/grade_cli.h"
+#include "app/number_checks.h"
 #include "app/records_cli.h"
 #include "app/report_cli.h"
 #include "app/sim_command.h"
@@ -28,7 +29,7 @@ int run(int argc, char** argv) {
                  "the last frame as PNG");
   auto* gui_frames =
       cli.add_option("--frames", gui.frames, "Frames for --screenshot (default 600 = 10 s)")
-          ->check(CLI::Range(1, 100000));
+          ->check(finiteIn(1, 100000));
   cli.add_option("--size", gui_size, "Window or screenshot size WxH (default 1280x720)");
   cli.add_option("--joint", gui.joint, "Joint the visualiser opens on (default elbow)");
   cli.add_option("--side", gui.side, "left or right (default right)");
@@ -63,8 +64,10 @@ int run(int argc, char** argv) {
   auto* side = analyze->add_option("--side", an.side, "left or right (with --joint)");
   analyze->add_option("--mode", an.mode,
                       "isb (ISB sequence, default) or paper (single-carrier Z-Y-X), with --joint");
-  analyze->add_option("--neutral-frames", an.neutral_frames,
-                      "Frames at the start averaged as the neutral pose (default: 1 s)");
+  analyze
+      ->add_option("--neutral-frames", an.neutral_frames,
+                   "Frames at the start averaged as the neutral pose (default: 1 s)")
+      ->check(finiteIn(1, 1e7));
   analyze->add_option("--carriers,--markerset", an.carriers_path,
                       "Carrier definitions or marker set (JSON); default: the neutral window's "
                       "marker layout");
@@ -81,11 +84,13 @@ int run(int argc, char** argv) {
       ->add_option("--max-residual-mm", an.max_residual_mm,
                    "Carrier fit residual above which a frame is invalid (default 2 mm, or the "
                    "calibration's gate)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteIn(0.01, 100, "mm"));
   analyze->add_option("--output", an.output, "Angle CSV, '-' for standard output")->required();
   analyze->add_option("--solver", an.solver, "closed-form (default) or gauss-newton");
-  analyze->add_option("--noise-mm", an.noise_mm,
-                      "Marker noise, 3D RMS mm, for the predicted SD (default 0.25)");
+  analyze
+      ->add_option("--noise-mm", an.noise_mm,
+                   "Marker noise, 3D RMS mm, for the predicted SD (default 0.25)")
+      ->check(finiteIn(0, 10, "mm"));
   seq->excludes(joint);
   joint->excludes(seq);
   side->needs(joint);
@@ -104,26 +109,39 @@ int run(int argc, char** argv) {
       ->add_option("--noise-model", ac.noise_model,
                    "polaris (volumetric distortion + AR(1) jitter; default) or white")
       ->check(CLI::IsMember({"polaris", "white"}));
-  accuracy->add_option("--noise-mm", ac.noise_mm,
-                       "white model: 3D RMS mm per marker and frame (default 0.25)");
-  accuracy->add_option("--distortion-mm", ac.distortion_mm,
-                       "polaris: distortion field, 3D RMS mm over the volume (default 0.25)");
-  accuracy->add_option("--correlation-mm", ac.correlation_mm,
-                       "polaris: the field's correlation length, mm (default 300)");
-  accuracy->add_option("--jitter-mm", ac.jitter_mm,
-                       "polaris: frame-to-frame jitter, 3D RMS mm per marker (default 0.08)");
-  accuracy->add_option("--jitter-tau-s", ac.jitter_tau_s,
-                       "polaris: jitter AR(1) time constant, s; 0 = white (default 0.1)");
-  accuracy->add_option("--max-misalignment-deg", ac.max_misalignment_deg,
-                       "Protractor axis off the carrier axis, random 0..max per trial (default 2)");
+  accuracy
+      ->add_option("--noise-mm", ac.noise_mm,
+                   "white model: 3D RMS mm per marker and frame (default 0.25)")
+      ->check(finiteIn(0, 10, "mm"));
+  accuracy
+      ->add_option("--distortion-mm", ac.distortion_mm,
+                   "polaris: distortion field, 3D RMS mm over the volume (default 0.25)")
+      ->check(finiteIn(0, 10, "mm"));
+  accuracy
+      ->add_option("--correlation-mm", ac.correlation_mm,
+                   "polaris: the field's correlation length, mm (default 300)")
+      ->check(finiteIn(1, 10000, "mm"));
+  accuracy
+      ->add_option("--jitter-mm", ac.jitter_mm,
+                   "polaris: frame-to-frame jitter, 3D RMS mm per marker (default 0.08)")
+      ->check(finiteIn(0, 10, "mm"));
+  accuracy
+      ->add_option("--jitter-tau-s", ac.jitter_tau_s,
+                   "polaris: jitter AR(1) time constant, s; 0 = white (default 0.1)")
+      ->check(finiteIn(0, 10, "s"));
+  accuracy
+      ->add_option("--max-misalignment-deg", ac.max_misalignment_deg,
+                   "Protractor axis off the carrier axis, random 0..max per trial (default 2)")
+      ->check(finiteIn(0, 45, "°"));
   accuracy
       ->add_option("--calibration", ac.calibration,
                    "Groups A-C: none, landmarks or functional (default: the set-up's)")
       ->check(CLI::IsMember({"none", "landmarks", "functional"}));
-  accuracy->add_option("--window-s", ac.window_s, "Still window, s (default 1)");
+  accuracy->add_option("--window-s", ac.window_s, "Still window, s (default 1)")
+      ->check(finiteIn(0.05, 60, "s"));
   accuracy->add_option("--trials", ac.trials, "Trials per group (default 10)")
-      ->check(CLI::Range(1, 1000));
-  accuracy->add_option("--seed", ac.seed, "Random seed");
+      ->check(finiteIn(1, 1000));
+  accuracy->add_option("--seed", ac.seed, "Random seed")->check(finiteIn(0, 4294967295));
 
   DemoOptions de;
   auto* demo =
@@ -131,8 +149,9 @@ int run(int argc, char** argv) {
   demo->add_option("--joint", de.joint, "Joint to examine (default elbow)");
   demo->add_option("--side", de.side, "left or right (default right)");
   demo->add_option("--speed", de.speed, "1 = real time (default), 0 = as fast as possible")
-      ->check(CLI::Range(0.0, 100.0));
-  demo->add_option("--seed", de.seed, "Random seed of the simulated subject");
+      ->check(finiteIn(0, 100));
+  demo->add_option("--seed", de.seed, "Random seed of the simulated subject")
+      ->check(finiteIn(0, 4294967295));
 
   MeasureOptions me;
   auto* measure = cli.add_subcommand(
@@ -149,17 +168,19 @@ int run(int argc, char** argv) {
                       "CAL.json: angles between anatomical frames; its carriers for --joint");
   measure->add_option("--zero", me.zero, "With --calibration: anatomical (default) or static")
       ->check(CLI::IsMember({"anatomical", "static"}));
-  measure->add_option("--max-residual-mm", me.max_residual_mm,
-                      "Carrier fit gate, mm (default: the calibration's)");
+  measure
+      ->add_option("--max-residual-mm", me.max_residual_mm,
+                   "Carrier fit gate, mm (default: the calibration's)")
+      ->check(finiteIn(0.01, 100, "mm"));
   measure
       ->add_option("--misalign-deg", me.misalign_deg,
                    "--device sim: carriers strapped on this far off the anatomy (default 25)")
-      ->check(CLI::Range(0.0, 90.0));
+      ->check(finiteIn(0, 90, "°"));
   measure
       ->add_option("--reach-percent", me.reach_percent,
                    "--device sim: the subject reaches this % of the normal range in each "
                    "direction (default 90; less: an injured joint)")
-      ->check(CLI::Range(5.0, 100.0));
+      ->check(finiteIn(5, 100, "%"));
   measure->add_option("--proximal", me.proximal,
                       "Carrier on the reference segment (two-carrier mode)");
   auto* mseq = measure->add_option("--sequence", me.sequence, "Euler sequence, e.g. ZYX");
@@ -167,10 +188,14 @@ int run(int argc, char** argv) {
                                      "neck, waist, shoulder, elbow, wrist, hip, knee, ankle");
   auto* mside = measure->add_option("--side", me.side, "left or right (with --joint)");
   measure->add_option("--mode", me.mode, "isb (default) or paper, with --joint");
-  measure->add_option("--neutral-seconds", me.neutral_seconds,
-                      "Seconds at the start averaged as the neutral pose (default 2)");
-  measure->add_option("--seconds", me.seconds,
-                      "Stop this long after the first tracked frame (default: Ctrl-C)");
+  measure
+      ->add_option("--neutral-seconds", me.neutral_seconds,
+                   "Seconds at the start averaged as the neutral pose (default 2)")
+      ->check(finiteIn(0.1, 60, "s"));
+  measure
+      ->add_option("--seconds", me.seconds,
+                   "Stop this long after the first tracked frame (default: Ctrl-C)")
+      ->check(finiteIn(0, 86400, "s"));
   measure->add_option("--tools", me.tools,
                       "Comma-separated .rom files tracked by the Polaris: the first is the distal "
                       "carrier, the second the proximal");
@@ -179,13 +204,16 @@ int run(int argc, char** argv) {
   measure
       ->add_option("--replay-speed", me.replay_speed,
                    "Recordings: 1 = real time (default), 0 = as fast as possible")
-      ->check(CLI::Range(0.0, 1000.0));
-  measure->add_option("--seed", me.seed, "Emulator seed (--device sim)");
+      ->check(finiteIn(0, 1000));
+  measure->add_option("--seed", me.seed, "Emulator seed (--device sim)")
+      ->check(finiteIn(0, 4294967295));
   measure->add_option("--igtl", me.igtl,
                       "Stream over OpenIGTLink (3D Slicer) on [HOST:]PORT, e.g. 18944; binds "
                       "127.0.0.1 (loopback only) unless HOST is given (0.0.0.0: every interface)");
-  measure->add_option("--igtl-rate", me.igtl_rate,
-                      "With --igtl: at most this many frames per second (default: every frame)");
+  measure
+      ->add_option("--igtl-rate", me.igtl_rate,
+                   "With --igtl: at most this many frames per second (default: every frame)")
+      ->check(finiteIn(0, 1000, "Hz"));
 
   addMeasureRecordOptions(measure, &me);
   RecordsCli records;
@@ -207,14 +235,15 @@ int run(int argc, char** argv) {
   pivot->add_option("--pointer", pv.pointer_path, "Pointer definition (JSON, markers_mm)")
       ->required();
   pivot->add_option("--seconds", pv.seconds, "How long to collect (default 15)")
-      ->check(CLI::Range(0.5, 3600.0));
+      ->check(finiteIn(0.5, 3600, "s"));
   pivot->add_option("--output", pv.output, "Pointer JSON to write, with tip_mm")->required();
   pivot->add_option("--tool", pv.tool, ".rom file: the Polaris tracks the pointer as a tool");
   pivot
       ->add_option("--replay-speed", pv.replay_speed,
                    "Recordings: 0 = as fast as possible (default), 1 = real time")
-      ->check(CLI::Range(0.0, 1000.0));
-  pivot->add_option("--seed", pv.seed, "Emulator seed (--device sim)");
+      ->check(finiteIn(0, 1000));
+  pivot->add_option("--seed", pv.seed, "Emulator seed (--device sim)")
+      ->check(finiteIn(0, 4294967295));
   mseq->excludes(mjoint);
   mjoint->excludes(mseq);
   mside->needs(mjoint);
@@ -223,10 +252,12 @@ int run(int argc, char** argv) {
   RecordOptions re;
   auto* record = cli.add_subcommand("record", "Record raw tracker frames");
   record->add_option("--device", re.device, "Serial path, tcp://HOST:PORT or sim")->required();
-  record->add_option("--seconds", re.seconds, "How long to record (default 10)");
+  record->add_option("--seconds", re.seconds, "How long to record (default 10)")
+      ->check(finiteIn(0.1, 86400, "s"));
   record->add_option("--tools", re.tools, "Comma-separated .rom files to track as tools");
   record->add_option("--output", re.output, "Recording file")->required();
-  record->add_option("--seed", re.seed, "Emulator seed (--device sim)");
+  record->add_option("--seed", re.seed, "Emulator seed (--device sim)")
+      ->check(finiteIn(0, 4294967295));
 
   CalibrateOptions ca;
   auto* calibrate_cmd = cli.add_subcommand(
@@ -242,9 +273,11 @@ int run(int argc, char** argv) {
   calibrate_cmd->add_option("--functional", ca.functional,
                             "JOINT_SIDE=FILE: hip/shoulder (SCoRE centre) or knee/elbow (SARA "
                             "axis), e.g. hip_right=circles.trc; repeatable");
-  calibrate_cmd->add_option("--still-mm", ca.still_tolerance_mm,
-                            "Static trial: a still frame keeps every marker within this of its "
-                            "median (default 5)");
+  calibrate_cmd
+      ->add_option("--still-mm", ca.still_tolerance_mm,
+                   "Static trial: a still frame keeps every marker within this of its "
+                   "median (default 5)")
+      ->check(finiteIn(0.1, 100, "mm"));
   calibrate_cmd->add_option("--pointer", ca.pointer_path,
                             "Pointer session: the pivot-calibrated pointer (JSON with tip_mm)");
   calibrate_cmd->add_option("--joint", ca.joint, "Pointer session: the joint calibrated");
@@ -256,14 +289,18 @@ int run(int argc, char** argv) {
       "synth", "Trials of a synthetic subject with misaligned carriers (to try calibrate)");
   synth_cmd->add_option("--joint", sy.joint, "Joint (default knee)");
   synth_cmd->add_option("--side", sy.side, "right (default) or left");
-  synth_cmd->add_option("--misalign-deg", sy.misalign_deg,
-                        "Carrier misalignment: 0.5-1.5x this, random axis (default 25)");
-  synth_cmd->add_option("--noise-mm", sy.noise_mm, "Marker noise, 3D RMS mm (default 0.25)");
+  synth_cmd
+      ->add_option("--misalign-deg", sy.misalign_deg,
+                   "Carrier misalignment: 0.5-1.5x this, random axis (default 25)")
+      ->check(finiteIn(0, 90, "°"));
+  synth_cmd->add_option("--noise-mm", sy.noise_mm, "Marker noise, 3D RMS mm (default 0.25)")
+      ->check(finiteIn(0, 10, "mm"));
   synth_cmd->add_option("--seconds", sy.seconds, "Motion trial length (default 16)")
-      ->check(CLI::Range(1.0, 3600.0));
+      ->check(finiteIn(1, 3600, "s"));
   synth_cmd->add_flag("--functional", sy.functional,
                       "Write a functional trial instead of the joint centre as a landmark");
-  synth_cmd->add_option("--seed", sy.seed, "Random seed (default 1)");
+  synth_cmd->add_option("--seed", sy.seed, "Random seed (default 1)")
+      ->check(finiteIn(0, 4294967295));
   synth_cmd->add_option("--output-dir", sy.output_dir, "Folder to write into")->required();
 
   ExportOptions ex;
@@ -310,32 +347,41 @@ int run(int argc, char** argv) {
   simulator->add_option("--side", si.side, "left or right (default right)");
   simulator->add_option("--carriers", si.carriers_path,
                         "Carrier definitions with \"proximal\" and \"distal\"");
-  simulator->add_option("--seed", si.seed, "Random seed");
-  simulator->add_option("--seconds", si.seconds, "Stop after this long (default: Ctrl-C)");
+  simulator->add_option("--seed", si.seed, "Random seed")->check(finiteIn(0, 4294967295));
+  simulator->add_option("--seconds", si.seconds, "Stop after this long (default: Ctrl-C)")
+      ->check(finiteIn(0, 86400, "s"));
   simulator->add_option("--truth", si.truth_csv,
                         "Write the ground truth per reported frame to this CSV");
-  simulator->add_option("--noise-mm", si.noise_mm, "White marker noise, 3D RMS mm (default 0.25)");
-  simulator->add_option("--distortion-mm", si.distortion_mm,
-                        "Smooth systematic distortion amplitude, mm");
+  simulator->add_option("--noise-mm", si.noise_mm, "White marker noise, 3D RMS mm (default 0.25)")
+      ->check(finiteIn(0, 10, "mm"));
+  simulator
+      ->add_option("--distortion-mm", si.distortion_mm,
+                   "Smooth systematic distortion amplitude, mm")
+      ->check(finiteIn(0, 10, "mm"));
   simulator->add_option("--corrupt", si.corrupt, "Probability of a corrupted reply")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finiteIn(0, 1));
   simulator->add_option("--line-noise", si.line_noise, "Probability of noise bytes before a reply")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finiteIn(0, 1));
   simulator->add_option("--stall", si.stall, "Probability of a stalled reply")
-      ->check(CLI::Range(0.0, 1.0));
-  simulator->add_option("--stall-ms", si.stall_ms, "Length of a stall (default 200 ms)");
-  simulator->add_option("--disconnect-after", si.disconnect_after,
-                        "Drop the link this many seconds into tracking");
+      ->check(finiteIn(0, 1));
+  simulator->add_option("--stall-ms", si.stall_ms, "Length of a stall (default 200 ms)")
+      ->check(finiteIn(0, 60000, "ms"));
+  simulator
+      ->add_option("--disconnect-after", si.disconnect_after,
+                   "Drop the link this many seconds into tracking")
+      ->check(finiteIn(0, 86400, "s"));
   simulator->add_flag("--broken-bx", si.broken_bx,
                       "Every BX reply with a wrong CRC (a firmware that mishandles BX; TX works)");
-  simulator->add_option("--misalign-deg", si.misalign_deg,
-                        "Carriers strapped on 0.5–1.5× this off the anatomy, random axis from "
-                        "--seed (default 25)");
+  simulator
+      ->add_option("--misalign-deg", si.misalign_deg,
+                   "Carriers strapped on 0.5–1.5× this off the anatomy, random axis from "
+                   "--seed (default 25)")
+      ->check(finiteIn(0, 90, "°"));
   simulator
       ->add_option("--reach-percent", si.reach_percent,
                    "The subject reaches this % of the normal range in each direction (default "
                    "90; less: an injured joint)")
-      ->check(CLI::Range(5.0, 100.0));
+      ->check(finiteIn(5, 100, "%"));
   simulator->add_option("--write-static", si.write_static,
                         "Write DIR/markerset.json and DIR/static.trc (landmarks, 2 mm skin "
                         "error) for romscope calibrate; serve only with --pty/--tcp");
@@ -352,7 +398,7 @@ int run(int argc, char** argv) {
   auto* bench_render = bench->add_subcommand(
       "render", "Render the visualiser offscreen on the live emulator and time its frames");
   bench_render->add_option("--frames", br.frames, "Frames to time (default 600)")
-      ->check(CLI::Range(1, 1000000));
+      ->check(finiteIn(1, 1000000));
   bench_render->add_option("--size", bench_size, "Size WxH (default 1280x720)");
   bench_render->add_flag("--json", br.json, "Print one JSON object");
   bench_render->add_flag("--window", br.window,
@@ -368,10 +414,6 @@ int run(int argc, char** argv) {
   if (*analyze) {
     if (!an.sequence && !an.joint) {
       std::fprintf(stderr, "romscope analyze: give --sequence SEQ or --joint J --side S\n");
-      return kExitUsage;
-    }
-    if (an.noise_mm < 0) {
-      std::fprintf(stderr, "romscope analyze: --noise-mm must be ≥ 0\n");
       return kExitUsage;
     }
     return runAnalyze(an);

@@ -107,6 +107,7 @@ PipelineConfig measureConfig(const MeasureOptions& o, const AngleChoice& angles,
     *calibrated =
         loadCalibratedCarriers(*o.calibration_path, *angles.preset, o.zero, o.max_residual_mm);
     config = (*calibrated)->config;
+    *carriers_json = calibratedCarriersJson(config, o.zero);  // which zero, kept with the exam
   } else {
     if (o.zero != "anatomical") throw UsageError("--zero static needs --calibration");
     if (o.distal.empty() && !o.carriers_path.empty())
@@ -377,7 +378,7 @@ int measure(const MeasureOptions& o) {
         tracked = true;
         t0 = f.host_time_ns;
         rate_t = t0;
-        started_at = utcNowIso8601();
+        started_at = runStartedAt(o.device);  // a replay: the recording's own date
         if (!record_path.empty())
           recorder = std::make_unique<RecordingWriter>(
               record_path, recordingHeaderFor(device.description, identity));

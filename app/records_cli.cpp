@@ -1,5 +1,7 @@
 #include "app/records_cli.h"
 
+#include "app/number_checks.h"
+
 namespace romscope::app {
 namespace {
 
@@ -82,7 +84,7 @@ void addRecordsCommands(CLI::App& cli, RecordsCli* records) {
 void addMeasureRecordOptions(CLI::App* m, MeasureOptions* o) {
   m->add_option("--stillness-deg", o->stillness_deg,
                 "Neutral: the still window restarts on more motion than this (default 1.5)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteIn(0.1, 90, "°"));
   auto* subject = m->add_option("--subject", o->subject,
                                 "Keep the exam in the store for this subject (saved at the end "
                                 "and on Ctrl-C); needs --joint");

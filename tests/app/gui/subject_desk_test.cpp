@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <unistd.h>
 
@@ -17,6 +19,8 @@
 #include "core/calibration/calibration.h"
 #include "core/calibration/calibration_file.h"
 #include "core/sim/exam_model.h"
+#include "core/io/sha256.h"
+#include "core/sign/pdf_signature.h"
 #include "render/report/exam_report.h"
 
 using namespace romscope;
@@ -111,6 +115,19 @@ TEST_CASE("the Subject panel saves both sides of a bilateral exam and reads the 
   CHECK(stamp->exam_ids == std::vector<std::int64_t>{id});
   CHECK(stamp->data_sha256 == reportDataDigest({*exam}));
   CHECK(desk.message().find(desk.lastReport()) != std::string::npos);
+  {  // signed with the store's key and recorded as issued, as `romscope report` does
+    std::ifstream in(desk.lastReport(), std::ios::binary);
+    const std::string pdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto signatures = sign::findPdfSignatures(pdf);
+    REQUIRE(signatures.size() == 1);
+    CHECK(signatures.front().digest_valid);
+    CHECK(signatures.front().whole_file);
+    auto store = Store::open(resolveStoreLocation(db), "", Store::Access::ReadOnly);
+    const auto issued = store->issuedReport(sha256Hex(pdf));
+    REQUIRE(issued);
+    CHECK(issued->exam_ids == std::vector<std::int64_t>{id});
+    CHECK(issued->signer_sha256 == signatures.front().signer_fingerprint);
+  }
 
   desk.newExam();
   CHECK_FALSE(desk.examId());
