@@ -1,5 +1,10 @@
 #include "app/grade_cli.h"
 
+#include <cstdlib>
+
+#include "app/angle_choice.h"
+#include "app/number_checks.h"
+
 namespace romscope::app {
 
 CLI::App* addGradeCommand(CLI::App& cli, GradeOptions* o) {
@@ -28,6 +33,17 @@ CLI::App* addGradeCommand(CLI::App& cli, GradeOptions* o) {
   grade->add_flag("--json", o->json, "JSON instead of a table");
   for (auto* option : {joint, rom, muscle, contralateral, sd}) exam->excludes(option);
   return grade;
+}
+
+double gradeDegrees(const std::string& option, const std::string& direction,
+                    const std::string& value, bool is_sd) {
+  const NumberRange range = is_sd ? NumberRange{0, kGradeSdLimitDeg, "°"}
+                                  : NumberRange{-kGradeReadingLimitDeg, kGradeReadingLimitDeg, "°"};
+  const std::string problem = numberProblem(value, range);
+  if (!problem.empty())
+    throw UsageError(option + ": " + direction + "=" + value + ": " + problem +
+                     (is_sd ? "" : "; a joint angle goes at most half a turn either way"));
+  return std::strtod(value.c_str(), nullptr);
 }
 
 }  // namespace romscope::app

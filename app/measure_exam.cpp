@@ -1,15 +1,23 @@
 #include "app/measure_exam.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <pwd.h>
 #include <unistd.h>
+
+#include <nlohmann/json.hpp>
 
 #include "app/angle_choice.h"
 #include "app/device_source.h"
 #include "core/exam/direction.h"
+#include "core/io/carrier_json.h"
 #include "core/io/json_text.h"
+#include "core/io/recording.h"
 #include "core/io/utc_time.h"
 
 namespace romscope::app {
@@ -47,7 +55,52 @@ std::filesystem::path recordingFolder(const StoreLocation& location) {
   return base / "romscope" / "recordings";
 }
 
+bool isRecordingFile(const std::string& path) {
+  // only regular files: opening a serial device (or a pty) to peek would disturb it
+  std::error_code ec;
+  if (path == "sim" || !std::filesystem::is_regular_file(path, ec)) return false;
+  std::ifstream in(path, std::ios::binary);
+  char magic[8] = {};
+  return in.read(magic, 8) && std::string(magic, 8) == "RSREC001";
+}
+
 }  // namespace
+
+std::string recordingStartedAt(const std::string& device) {
+  if (!isRecordingFile(device)) return "";
+  return readRecording(device).header.started_utc;
+}
+
+std::string runStartedAt(const std::string& device) {
+  const std::string recorded = recordingStartedAt(device);
+  return recorded.empty() ? utcNowIso8601() : recorded;
+}
+
+std::string isoPlusSeconds(const std::string& iso, double seconds) {
+  std::tm tm{};
+  int consumed = 0;
+  if (std::sscanf(iso.c_str(), "%4d-%2d-%2dT%2d:%2d:%2dZ%n", &tm.tm_year, &tm.tm_mon, &tm.tm_mday,
+                  &tm.tm_hour, &tm.tm_min, &tm.tm_sec, &consumed) != 6 ||
+      consumed != static_cast<int>(iso.size()) || !std::isfinite(seconds))
+    return iso;
+  tm.tm_year -= 1900;
+  tm.tm_mon -= 1;
+  const std::time_t t = timegm(&tm) + static_cast<std::time_t>(std::lround(seconds));
+  std::tm out{};
+  gmtime_r(&t, &out);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &out);
+  return buf;
+}
+
+std::string calibratedCarriersJson(const PipelineConfig& config, const std::string& zero) {
+  std::vector<CarrierDefinition> carriers;
+  if (config.proximal) carriers.push_back(*config.proximal);
+  carriers.push_back(config.distal);
+  nlohmann::json j = nlohmann::json::parse(formatCarriersJson(carriers));
+  j["zero"] = zero;
+  return j.dump(2) + "\n";
+}
 
 TrialSpec measureTrialSpec(const MeasureOptions& o, const JointPreset& preset) {
   TrialSpec spec;
@@ -139,7 +192,11 @@ std::int64_t ExamKeeper::save(std::vector<Measurement> trial, const TrialTrace& 
     exam.carriers_json = carriers_json;
   }
   calibrationOf(exam, preset_.side) = calibration_;  // each side keeps its own
-  exam.ended_at = ended_at;
+  // a replay ends where the recording's trial ended, not at the replay's wall-clock end
+  double trial_s = 0;
+  for (const Measurement& m : trial) trial_s = std::max(trial_s, m.duration_s);
+  exam.ended_at =
+      recordingStartedAt(options_.device).empty() ? ended_at : isoPlusSeconds(started_at, trial_s);
   appendTrial(&exam.measurements, &exam.traces, std::move(trial), trace);
   if (recording) exam.recordings.push_back(*recording);
   if (existing_) {

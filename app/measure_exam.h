@@ -17,6 +17,19 @@ namespace romscope::app {
 // Throws UsageError for a direction the joint does not have or a bad grade.
 TrialSpec measureTrialSpec(const MeasureOptions& options, const JointPreset& preset);
 
+// When a run's exam happened: a replayed recording's own start (its header's started_utc), else
+// now (ISO 8601 UTC). A replay today of last week's recording is last week's exam.
+std::string runStartedAt(const std::string& device);
+// The recording's start when `device` is a romscope recording with one in its header, else empty.
+std::string recordingStartedAt(const std::string& device);
+// "2026-12-15T17:40:00Z" + 12.6 s → "2026-12-15T17:40:12Z"; `iso` unchanged when it does not parse.
+std::string isoPlusSeconds(const std::string& iso, double seconds);
+
+// The carriers a calibrated exam used (the calibration's, for the joint) with the zero its angles
+// were read from ("anatomical" or "static"), as the exam's carriers JSON: the record keeps which
+// zero was used without a schema change ({"carriers": [...], "zero": "static"}).
+std::string calibratedCarriersJson(const PipelineConfig& config, const std::string& zero);
+
 class ExamKeeper {
  public:
   // Throws UsageError / StoreError (exit 2 / 1) before anything is written.

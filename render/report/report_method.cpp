@@ -5,28 +5,102 @@
 #include <nlohmann/json.hpp>
 
 #include "core/joints/catalogue.h"
+#include "render/report/report_text.h"
 
 namespace romscope::report {
 namespace {
 
 using json = nlohmann::json;
 
+std::string markerCount(const json& carrier, bool zh) {
+  const auto markers = carrier.contains("markers_mm") && carrier["markers_mm"].is_array()
+                           ? carrier["markers_mm"].size()
+                       : carrier.contains("labels") && carrier["labels"].is_array()
+                           ? carrier["labels"].size()
+                           : 0;
+  if (markers == 0) return "";
+  return zh ? "（" + std::to_string(markers) + " 个标记球）"
+            : " (" + std::to_string(markers) + " markers)";
+}
+
+// The carriers the exam's carriers JSON names, else (a calibrated exam measured before romscope
+// kept them) those of its calibrations' segments of this joint.
 std::string carriersLine(const ExamRecord& exam, bool zh) {
   const json j = json::parse(exam.carriers_json, nullptr, false);
   std::string names;
   if (j.is_object() && j.contains("carriers") && j["carriers"].is_array())
     for (const json& c : j["carriers"]) {
       if (!c.is_object() || !c.contains("name") || !c["name"].is_string()) continue;
-      std::string item = c["name"].get<std::string>();
-      const auto markers = c.contains("markers_mm") && c["markers_mm"].is_array()
-                               ? c["markers_mm"].size()
-                           : c.contains("labels") && c["labels"].is_array() ? c["labels"].size()
-                                                                            : 0;
-      if (markers > 0) item += " (" + std::to_string(markers) + (zh ? " 个标记球)" : " markers)");
-      names += (names.empty() ? "" : ", ") + item;
+      names += (names.empty() ? ""
+                : zh          ? "，"
+                              : ", ") +
+               c["name"].get<std::string>() + markerCount(c, zh);
     }
+  if (!names.empty()) return (zh ? "标记架：" : "Carriers: ") + names;
+  const JointPreset preset = jointPreset(exam.joint, exam.side);
+  for (const CalibrationUsed* cal : {&exam.calibration, &exam.other_side_calibration}) {
+    const json c = json::parse(cal->json, nullptr, false);
+    if (!c.is_object() || !c.contains("segments") || !c["segments"].is_array()) continue;
+    for (const json& s : c["segments"]) {
+      if (!s.is_object() || !s.contains("carrier") || !s["carrier"].is_string()) continue;
+      const std::string segment = s.value("segment", "");
+      if (segment != preset.proximal_segment && segment != preset.distal_segment) continue;
+      const std::string item = s["carrier"].get<std::string>() + markerCount(s, zh);
+      const std::string on = zh ? "，" + segmentLabel(Lang::Zh, segment) : " on the " + segment;
+      if (names.find(item) == std::string::npos)
+        names += (names.empty() ? "" : zh ? "；" : "; ") + item + on;
+    }
+  }
   if (names.empty()) return zh ? "标记架：未记录" : "Carriers: not recorded";
-  return (zh ? "标记架：" : "Carriers: ") + names;
+  return (zh ? "标记架（取自标定文件）：" : "Carriers (from the calibration): ") + names;
+}
+
+// The zero a calibrated exam's angles were read from, as measure keeps it in the carriers JSON.
+std::string zeroLine(const ExamRecord& exam, bool zh) {
+  const json j = json::parse(exam.carriers_json, nullptr, false);
+  const std::string zero = j.is_object() && j.contains("zero") && j["zero"].is_string()
+                               ? j["zero"].get<std::string>()
+                               : "";
+  if (zero == "anatomical")
+    return zh ? "零位：解剖零位（各节段解剖坐标系重合时各角为 0）"
+              : "Zero: the anatomical zero (every angle 0 where the segments' anatomical frames "
+                "coincide)";
+  if (zero == "static")
+    return zh ? "零位：标定时的静态姿势（静态试验中的体位为 0）"
+              : "Zero: the calibration's static pose (the pose of the static trial reads 0)";
+  return zh ? "零位：未记录（解剖零位或标定静态姿势，记录未保存所用的一种）"
+            : "Zero: not recorded (the anatomical zero or the calibration's static pose; the "
+              "exam does not say which)";
+}
+
+// A calibration method as CAL.json words it ("ISB femur (HJC, LE, ME); medio-lateral axis …"),
+// in Chinese: the phrases romscope's calibration writes, landmark codes kept.
+std::string methodText(const std::string& method, bool zh) {
+  if (!zh) return method;
+  static const std::pair<const char*, const char*> kPhrases[] = {
+      {"; medio-lateral axis and distal centre from the SARA hinge axis",
+       "；内外侧轴与远端中心取自 SARA 功能铰链轴"},
+      {"; non-ISB, axes as the forearm's: zero = hand in line",
+       "；非 ISB 定义，轴同前臂：手与前臂成一直线为零位"},
+      {"; zero = the static pose", "；零位为静态姿势"},
+      {"; Frankfort plane, romscope's convention", "；法兰克福平面，romscope 约定"},
+      {" (or a hip centre method)", "（或髋关节中心估计法）"},
+      {"ISB calcaneus = tibia frame at the static trial",
+       "ISB 跟骨坐标系（取静态试验时的胫骨坐标系）"},
+      {"ISB pelvis", "ISB 骨盆坐标系"},
+      {"ISB femur", "ISB 股骨坐标系"},
+      {"ISB tibia", "ISB 胫骨坐标系"},
+      {"ISB humerus", "ISB 肱骨坐标系"},
+      {"ISB forearm", "ISB 前臂坐标系"},
+      {"ISB thorax", "ISB 胸廓坐标系"},
+      {"hand (", "手坐标系 ("},
+      {"head (", "头部坐标系 ("},
+  };
+  std::string out = method;
+  for (const auto& [en, cn] : kPhrases)
+    for (auto at = out.find(en); at != std::string::npos; at = out.find(en, at + 1))
+      out.replace(at, std::string(en).size(), cn);
+  return out;
 }
 
 // One side's calibration: its SHA-256 and each carrier's misalignment. `label` names the side
@@ -54,11 +128,15 @@ void calibrationLines(const CalibrationUsed& c, const std::string& label, bool z
                            : -1;
     char buf[64] = "";
     if (mis >= 0) std::snprintf(buf, sizeof buf, "%.1f°", mis);
+    const std::string method = methodText(s.value("method", ""), zh);
     out->push_back(
-        (zh ? "  标记架 " : "  carrier ") + carrier + " → " + segment +
+        (zh ? "  标记架 " : "  carrier ") + carrier + " → " +
+        segmentLabel(zh ? Lang::Zh : Lang::En, segment) +
         (mis >= 0 ? (zh ? "，与解剖轴偏差 " : ", off the anatomical axes by ") + std::string(buf)
                   : "") +
-        " (" + s.value("method", "") + ")");
+        (method.empty() ? ""
+         : zh           ? "（" + method + "）"
+                        : " (" + method + ")"));
   }
 }
 
@@ -99,8 +177,7 @@ std::vector<std::string> methodLines(const ExamRecord& exam, bool zh) {
   out.push_back(exam.calibration.empty() && exam.other_side_calibration.empty()
                     ? (zh ? "中立位：关节静止（romscope 静止规则）时各帧的平均"
                           : "Neutral: the mean pose of a still window (romscope's stillness rule)")
-                    : (zh ? "零位：解剖零位或标定静态姿势"
-                          : "Zero: the anatomical zero or the calibration's static pose"));
+                    : zeroLine(exam, zh));
   out.push_back(zh ? "评定：《人体损伤致残程度分级》(2016) 附录 C.7：被动活动度 × 肌力 → 功能丧失 "
                      "%，减去健侧（注 3）"
                    : "Grading: CN-2016 Appendix C.7: passive ROM × muscle grade → loss %, the "

@@ -62,7 +62,7 @@ std::string formatDeg(std::optional<double> deg, int decimals) {
 void heading(Canvas& c, const std::string& text, double keep) {
   const TextStyle style{11, true};
   // the heading's own height and `keep` of what it heads, or both go to the next page
-  c.need(keep + 20);
+  c.need(6 + c.textHeight(kContentWidthPt, text, style) + 5 + keep);
   c.y += 6;
   c.y += c.text(kMarginPt, c.y, kContentWidthPt, text, style);
   c.line(kMarginPt, c.y + 1, kMarginPt + kContentWidthPt, c.y + 1, 0.6, 0.3);

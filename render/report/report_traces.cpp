@@ -13,7 +13,7 @@
 namespace romscope::report {
 namespace {
 
-constexpr double kPlotH = 112, kGap = 14;
+constexpr double kPlotH = 112, kGap = 14, kLegendH = 14;
 constexpr double kPlotW = (kContentWidthPt - kGap) / 2;
 constexpr double kColor[3][3] = {{0.12, 0.40, 0.72}, {0.90, 0.45, 0.05}, {0.15, 0.58, 0.20}};
 
@@ -26,15 +26,18 @@ struct Box {
   }
 };
 
-// The range of all three angles, widened to whole 30° steps that include 0.
-void valueRange(const TrialTrace& t, double* lo, double* hi) {
+// The range of all three angles over every trace of the exam, widened to whole 30° steps that
+// include 0: one y-scale for all of a joint's plots, so the right and the left side (and the
+// active and the passive trials) compare at a glance.
+void valueRange(const std::vector<const TrialTrace*>& traces, double* lo, double* hi) {
   double a = 0, b = 0;
-  for (const TraceBucket& k : t.buckets)
-    for (std::size_t i = 0; i < 3; ++i)
-      if (k.lo_cdeg[i] != TraceBucket::kNone) {
-        a = std::min(a, k.lo_cdeg[i] / 100.0);
-        b = std::max(b, k.hi_cdeg[i] / 100.0);
-      }
+  for (const TrialTrace* t : traces)
+    for (const TraceBucket& k : t->buckets)
+      for (std::size_t i = 0; i < 3; ++i)
+        if (k.lo_cdeg[i] != TraceBucket::kNone) {
+          a = std::min(a, k.lo_cdeg[i] / 100.0);
+          b = std::max(b, k.hi_cdeg[i] / 100.0);
+        }
   *lo = 30 * std::floor(a / 30 - 1e-9);
   *hi = 30 * std::ceil(b / 30 + 1e-9);
   if (*hi - *lo < 60) *hi = *lo + 60;
@@ -161,17 +164,16 @@ void drawLegend(Canvas& c, const ReportInput& in, const JointPreset& preset) {
     c.text(lx + 15, c.y, 150, name, {7, false, Align::Left, 0.2});
     lx += kContentWidthPt / 3;
   }
-  c.y += 14;
+  c.y += kLegendH;
 }
 
 void drawPlot(Canvas& c, double x0, const ReportInput& in, const ReportExam& x, const TrialTrace& t,
-              int n) {
+              int n, double lo_deg, double hi_deg) {
   const JointPreset preset = jointPreset(x.exam.joint, t.side);
   c.text(x0, c.y, kPlotW, trialTitle(in, x, t, n), {7, true});
-  Box b{x0 + 30, c.y + 12, kPlotW - 44, kPlotH - 30, 1, -30, 30};
+  Box b{x0 + 30, c.y + 12, kPlotW - 44, kPlotH - 30, 1, lo_deg, hi_deg};
   b.t_max_s =
       std::max(1.0, t.buckets.empty() ? 1.0 : (t.buckets.back().t_ms + t.bucket_ms) / 1000.0);
-  valueRange(t, &b.lo_deg, &b.hi_deg);
   drawAxes(c, b, labels(in.lang));
   for (std::size_t k = 0; k < 3; ++k) drawSeries(c, b, t, k);
   markReadings(c, b, in, x, t, preset);
@@ -184,7 +186,7 @@ void drawTracePlots(Canvas& c, const ReportInput& in, const ReportExam& x) {
   std::vector<const TrialTrace*> traces;
   for (const TrialTrace& t : x.exam.traces) traces.push_back(&t);
   if (x.exam.measurements.empty()) return;
-  heading(c, L.traces, traces.empty() ? 20 : kPlotH);
+  heading(c, L.traces, traces.empty() ? 20 : kLegendH + kPlotH);  // with its first row of plots
   if (traces.empty()) {
     c.y += c.text(kMarginPt, c.y, kContentWidthPt, L.traces_none, {7.5, false, Align::Left, 0.3});
     return;
@@ -202,11 +204,13 @@ void drawTracePlots(Canvas& c, const ReportInput& in, const ReportExam& x) {
       if (traces[j]->side == traces[i]->side && traces[j]->mode == traces[i]->mode) ++n;
     numbers.push_back(n);
   }
+  double lo_deg = -30, hi_deg = 30;
+  valueRange(traces, &lo_deg, &hi_deg);
   for (std::size_t i = 0; i < traces.size(); i += 2) {
     c.need(kPlotH);
-    drawPlot(c, kMarginPt, in, x, *traces[i], numbers[i]);
+    drawPlot(c, kMarginPt, in, x, *traces[i], numbers[i], lo_deg, hi_deg);
     if (i + 1 < traces.size())
-      drawPlot(c, kMarginPt + kPlotW + kGap, in, x, *traces[i + 1], numbers[i + 1]);
+      drawPlot(c, kMarginPt + kPlotW + kGap, in, x, *traces[i + 1], numbers[i + 1], lo_deg, hi_deg);
     c.y += kPlotH;
   }
 }

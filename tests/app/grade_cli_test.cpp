@@ -269,6 +269,34 @@ TEST_CASE(
         2);  // out of range
 }
 
+TEST_CASE("grade --rom: a reading past half a turn, or not finite, is refused with the range") {
+  auto refused = [](const std::string& args, const std::string& item) {
+    const Result r = runRomscope("grade --joint elbow " + args);
+    CAPTURE(args);
+    CAPTURE(r.err);
+    CHECK(r.code == 2);
+    CHECK(has(r.err, item));
+    CHECK(has(r.err, "from -180 to 180°"));
+    CHECK(r.out.empty());
+  };
+  refused("--rom flexion=1e300,extension=0", "--rom: flexion=1e300");
+  refused("--rom flexion=nan,extension=0", "flexion=nan");
+  refused("--rom flexion=120,extension=-181", "extension=-181");
+  refused(
+      "--rom flexion=120,extension=0 --contralateral "
+      "flexion=inf,extension=0",
+      "--contralateral: flexion=inf");
+  const Result sd = runRomscope(
+      "grade --joint elbow --rom flexion=120,extension=0 --sd "
+      "flexion=1e9");
+  CHECK(sd.code == 2);
+  CHECK(has(sd.err, "--sd: flexion=1e9"));
+  CHECK(has(sd.err, "from 0 to 90°"));
+  const Result ok = runRomscope("grade --joint elbow --rom flexion=180,extension=0");
+  CAPTURE(ok.err);
+  CHECK(ok.code == 0);
+}
+
 namespace {
 
 // The calibration session of `romscope sim --joint knee --side right --seed 5
