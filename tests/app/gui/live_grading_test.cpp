@@ -1,7 +1,13 @@
 // Tests app/gui/live_grading.cpp: the Subject panel's CN-2016 line follows the session's trials.
 #include "app/gui/live_grading.h"
 
+#include <array>
+#include <string>
+#include <vector>
+
 #include <doctest/doctest.h>
+
+#include "core/exam/trial_trace.h"
 
 using namespace romscope;
 using namespace romscope::app;
@@ -68,4 +74,33 @@ TEST_CASE("live grading: not graded until every direction has a passive trial, t
   CHECK_FALSE(g->not_graded.empty());
   CHECK(g->joint_not_graded);
   CHECK(g->missing.empty());
+}
+
+TEST_CASE("live grading: an uncalibrated trial whose carrying angle swung is graded uncertain") {
+  std::vector<Measurement> ms = {passive(Side::Right, "flexion", 0, 130, 130),
+                                 passive(Side::Right, "extension", 0, 130, 0)};
+  for (Measurement& m : ms) m.started_at = "2026-12-23T10:00:00Z";
+  const JointPreset p = jointPreset(Joint::Elbow, Side::Right, AngleMode::Isb);
+  TraceBuilder trace;
+  trace.reset(Side::Right, ExamMode::Passive, "2026-12-23T10:00:00Z");
+  for (int i = 0; i <= 130; ++i) {
+    std::array<double, 3> deg{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (p.angles[k].name == "flexion/extension") deg[k] = i;
+      if (p.angles[k].name == "carrying angle") deg[k] = 17 + 16.0 * i / 130;
+    }
+    trace.add(i / 60.0, deg, true);
+  }
+  const std::vector<TrialTrace> traces = {trace.trace()};
+  LiveGrader uncalibrated;
+  const LiveGrading& g = uncalibrated.update(Joint::Elbow, Side::Right, Protocol::Unilateral, ms,
+                                             traces, CalibrationUsed{});
+  REQUIRE(g.result);
+  CHECK(g.result->injured.directions[0].uncertain_reading.find("probably misaligned") !=
+        std::string::npos);
+  LiveGrader calibrated;
+  const LiveGrading& c = calibrated.update(Joint::Elbow, Side::Right, Protocol::Unilateral, ms,
+                                           traces, calibrationUsed("{}"));
+  REQUIRE(c.result);
+  CHECK(c.result->injured.directions[0].uncertain_reading.empty());
 }
