@@ -28,13 +28,13 @@ void drawRomChart(Canvas& c, const ReportInput& in, const ReportExam& x) {
     b.label = directionLabel(in.lang, x.exam.joint, slug);
     const auto p = bestTrial(x.exam.measurements, x.exam.side, slug, ExamMode::Passive);
     const auto a = bestTrial(x.exam.measurements, x.exam.side, slug, ExamMode::Active);
-    if (p)
-      b.injured = p->rom_deg;
+    if (p)  // the readings of core/exam/direction.h, as the tables show them
+      b.injured = storedReadingDeg(*p);
     else if (a)
-      b.injured = a->rom_deg;
+      b.injured = storedReadingDeg(*a);
     if (const auto q =
             bestTrial(x.exam.measurements, otherSide(x.exam.side), slug, ExamMode::Passive))
-      b.contra = q->rom_deg;
+      b.contra = storedReadingDeg(*q);
     if (const auto d = findDirection(preset, slug)) b.normal = d->normal_deg;
     scale_max = std::max({scale_max, b.normal, b.injured.value_or(0), b.contra.value_or(0)});
     bars.push_back(b);
