@@ -16,6 +16,7 @@
 #include "core/geometry/rotation.h"
 #include "core/io/input_error.h"
 #include "core/io/marker_file.h"
+#include "core/io/output_file.h"
 #include "core/io/trc.h"
 #include "core/measure/angle_csv.h"
 #include "core/measure/pipeline.h"
@@ -107,7 +108,13 @@ int analyze(const AnalyzeOptions& o) {
   if (o.proximal && *o.proximal == o.distal)
     throw UsageError("--proximal and --distal name the same carrier");
 
-  const TrcData trc = readMarkerFile(o.trc_path);
+  refuseOverwritingInput(o.output, {{o.trc_path, "the input FILE"},
+                                    {o.carriers_path.value_or(""), "--carriers"},
+                                    {o.calibration_path.value_or(""), "--calibration"},
+                                    {o.neutral_from.value_or(""), "--neutral-from"}});
+  const TrcData trc = readMarkerFile(o.trc_path, {o.allow_truncated});
+  if (const std::string w = truncationWarning(trc, o.trc_path); !w.empty())
+    std::fprintf(stderr, "romscope analyze: warning: %s\n", w.c_str());
   const std::string& src = o.trc_path;
   if (trc.frameCount() == 0) throw InputError(src, "has no data rows");
   AnalyzeSetup setup = setupAnalyze(o, trc, angles);
@@ -123,13 +130,8 @@ int analyze(const AnalyzeOptions& o) {
   captureNeutral(pipeline, setup, trc, src);
 
   std::FILE* out = stdout;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, &std::fclose);
-  if (o.output != "-") {
-    file.reset(std::fopen(o.output.c_str(), "wb"));
-    if (!file)
-      throw InputError(o.output, std::string("cannot open for writing: ") + std::strerror(errno));
-    out = file.get();
-  }
+  std::optional<AtomicOutputFile> file;  // renamed onto the output only once it is whole
+  if (o.output != "-") out = file.emplace(o.output).stream();
   const auto& preset = setup.config.preset;
   AngleCsvWriter csv(out, preset ? &*preset : nullptr, pipeline.twoCarrier());
   csv.writeHeader();
@@ -150,8 +152,7 @@ int analyze(const AnalyzeOptions& o) {
   }
   if (!csv.flush())
     throw InputError(o.output, std::string("write failed: ") + std::strerror(errno));
-  if (file && std::fclose(file.release()) != 0)
-    throw InputError(o.output, std::string("write failed: ") + std::strerror(errno));
+  if (file) file->commit();
   printSummary(pipeline, setup, trc, src, valid, reasons);
   return kExitOk;
 }
@@ -162,6 +163,9 @@ int runAnalyze(const AnalyzeOptions& options) {
   try {
     return analyze(options);
   } catch (const UsageError& e) {
+    std::fprintf(stderr, "romscope analyze: %s\n", e.what());
+    return kExitUsage;
+  } catch (const OutputRefused& e) {
     std::fprintf(stderr, "romscope analyze: %s\n", e.what());
     return kExitUsage;
   } catch (const InputError& e) {

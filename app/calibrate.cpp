@@ -15,6 +15,7 @@
 #include "core/io/input_error.h"
 #include "core/io/marker_file.h"
 #include "core/io/marker_set.h"
+#include "core/io/output_file.h"
 #include "core/io/recording.h"
 #include "core/io/sha256.h"
 #include "core/io/trc.h"
@@ -31,7 +32,7 @@ bool isRecordingPath(const std::string& path) {
 
 // Static and functional trials are TRC or C3D files. A static recording without a pointer is
 // refused with the alternatives; a functional one converts (its carriers label by layout).
-TrcData readTrial(const std::string& path, bool functional = false) {
+TrcData readTrial(const std::string& path, bool functional = false, bool allow_truncated = false) {
   if (isRecordingPath(path) && functional)
     throw InputError(path,
                      "functional trials are TRC or C3D files: convert it first (romscope "
@@ -44,7 +45,21 @@ TrcData readTrial(const std::string& path, bool functional = false) {
                      "SET.json --pointer POINTER.json --joint J --side S --output CAL.json), or "
                      "convert it (romscope convert FILE.rsrec OUT.trc --markerset SET.json), label "
                      "the landmark markers in another tool and calibrate the TRC");
-  return readMarkerFile(path);
+  TrcData data = readMarkerFile(path, {allow_truncated});
+  if (const std::string w = truncationWarning(data, path); !w.empty())
+    std::fprintf(stderr, "romscope calibrate: warning: %s\n", w.c_str());
+  return data;
+}
+
+// CAL.json never replaces one of the files it is computed from.
+void refuseInputs(const CalibrateOptions& o) {
+  std::vector<NamedInput> inputs = {{o.static_path, "the static trial"},
+                                    {o.markerset_path, "--markerset"},
+                                    {o.pointer_path, "--pointer"}};
+  for (const std::string& f : o.functional)
+    if (const auto eq = f.find('='); eq != std::string::npos)
+      inputs.push_back({f.substr(eq + 1), "a --functional trial"});
+  refuseOverwritingInput(o.output, inputs);
 }
 
 FunctionalTrial parseFunctional(const std::string& arg) {
@@ -181,6 +196,7 @@ int calibrateSession(const CalibrateOptions& o) {
 }
 
 int calibrateCommand(const CalibrateOptions& o) {
+  refuseInputs(o);
   if (isRecordingPath(o.static_path)) return calibrateSession(o);
   if (!o.pointer_path.empty() || !o.joint.empty() || !o.side.empty())
     throw UsageError("--pointer, --joint and --side are for a pointer session (SESSION.rsrec)");
@@ -189,12 +205,12 @@ int calibrateCommand(const CalibrateOptions& o) {
   for (const auto& f : o.functional) trials.push_back(parseFunctional(f));
   if (!(o.still_tolerance_mm > 0)) throw UsageError("--still-mm must be positive");
   in.marker_set = loadMarkerSet(o.markerset_path);
-  in.static_trial = readTrial(o.static_path);
+  in.static_trial = readTrial(o.static_path, false, o.allow_truncated);
   in.static_source = o.static_path;
   Calibration cal;
   cal.sources.push_back({"static", o.static_path, sha256File(o.static_path)});
   for (auto& t : trials) {
-    t.data = readTrial(t.source, true);
+    t.data = readTrial(t.source, true, o.allow_truncated);
     cal.sources.push_back(
         {"functional " + std::string(jointName(t.joint)) + "_" + std::string(sideName(t.side)),
          t.source, sha256File(t.source)});
@@ -218,6 +234,9 @@ int runCalibrate(const CalibrateOptions& options) {
   try {
     return calibrateCommand(options);
   } catch (const UsageError& e) {
+    std::fprintf(stderr, "romscope calibrate: %s\n", e.what());
+    return kExitUsage;
+  } catch (const OutputRefused& e) {
     std::fprintf(stderr, "romscope calibrate: %s\n", e.what());
     return kExitUsage;
   } catch (const InputError& e) {

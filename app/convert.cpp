@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "core/io/marker_file.h"
+#include "core/io/output_file.h"
 
 namespace romscope::app {
 namespace {
@@ -64,7 +65,14 @@ int runConvert(const ConvertOptions& o) {
   if (!o.carriers_path.empty())
     return usage("--markerset is for a recording (.rsrec); " + o.input + " is labeled already");
   try {
-    const TrcData data = readMarkerFile(o.input);
+    refuseOverwritingInput(o.output, {{o.input, "the input IN"}});
+  } catch (const OutputRefused& e) {
+    return usage(e.what());
+  }
+  try {
+    const TrcData data = readMarkerFile(o.input, {o.allow_truncated});
+    if (const std::string w = truncationWarning(data, o.input); !w.empty())
+      std::fprintf(stderr, "romscope convert: warning: %s\n", w.c_str());
     if (out_ext == ".c3d" && !timesAreRegular(data)) {
       std::fprintf(stderr,
                    "romscope convert: warning: %s has irregular times; C3D keeps frames 1/%g s "

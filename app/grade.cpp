@@ -135,7 +135,7 @@ GradeRequest requestFromOptions(const GradeOptions& o, Standard standard) {
 }
 
 GradeRequest requestFromExam(const GradeOptions& o, Standard standard) {
-  auto store = Store::open(resolveStoreLocation(o.db));
+  auto store = Store::open(resolveStoreLocation(o.db), "", Store::Access::ReadOnly);
   const auto exam = store->exam(*o.exam_id);
   if (!exam)
     throw StoreError("no exam " + std::to_string(*o.exam_id) + " in " + store->description() +

@@ -2,6 +2,8 @@
 // main() only parses the command line and hands over to one subcommand (commands.h).
 #include <cstdio>
 #include <exception>
+#include <optional>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -11,10 +13,31 @@
 #include "app/records_cli.h"
 #include "app/report_cli.h"
 #include "app/sim_command.h"
+#include "core/io/output_file.h"
 
 namespace {
 
 using namespace romscope::app;
+
+// measure's outputs (the CSV, the recording) are never its inputs, nor an existing recording
+// unless --overwrite: refused before the device is touched.
+std::optional<int> measureOutputsRefused(const MeasureOptions& me) {
+  const std::vector<romscope::NamedInput> inputs = {
+      {me.device, "the --device recording"},
+      {me.carriers_path, "--carriers"},
+      {me.calibration_path.value_or(""), "--calibration"}};
+  try {
+    romscope::refuseOverwritingInput(me.output, inputs);
+    romscope::refuseOverwritingInput(me.record, inputs);
+    if (!me.record.empty() && me.record == me.output)
+      throw romscope::OutputRefused("--output and --record name the same file " + me.record);
+    romscope::refuseExistingRecording(me.record, me.overwrite);
+  } catch (const romscope::OutputRefused& e) {
+    std::fprintf(stderr, "romscope measure: %s\n", e.what());
+    return kExitUsage;
+  }
+  return std::nullopt;
+}
 
 int run(int argc, char** argv) {
   CLI::App cli{
@@ -87,6 +110,8 @@ int run(int argc, char** argv) {
       ->check(finiteIn(0.01, 100, "mm"));
   analyze->add_option("--output", an.output, "Angle CSV, '-' for standard output")->required();
   analyze->add_option("--solver", an.solver, "closed-form (default) or gauss-newton");
+  analyze->add_flag("--allow-truncated", an.allow_truncated,
+                    "Read a TRC or C3D that holds fewer frames than its header says (warned)");
   analyze
       ->add_option("--noise-mm", an.noise_mm,
                    "Marker noise, 3D RMS mm, for the predicted SD (default 0.25)")
@@ -256,6 +281,7 @@ int run(int argc, char** argv) {
       ->check(finiteIn(0.1, 86400, "s"));
   record->add_option("--tools", re.tools, "Comma-separated .rom files to track as tools");
   record->add_option("--output", re.output, "Recording file")->required();
+  record->add_flag("--overwrite", re.overwrite, "Replace an existing recording (default: refused)");
   record->add_option("--seed", re.seed, "Emulator seed (--device sim)")
       ->check(finiteIn(0, 4294967295));
 
@@ -283,6 +309,8 @@ int run(int argc, char** argv) {
   calibrate_cmd->add_option("--joint", ca.joint, "Pointer session: the joint calibrated");
   calibrate_cmd->add_option("--side", ca.side, "Pointer session: left or right");
   calibrate_cmd->add_option("--output", ca.output, "CAL.json to write")->required();
+  calibrate_cmd->add_flag("--allow-truncated", ca.allow_truncated,
+                          "Read trials that hold fewer frames than their header says (warned)");
 
   SynthOptions sy;
   auto* synth_cmd = cli.add_subcommand(
@@ -321,6 +349,8 @@ int run(int argc, char** argv) {
   convert->add_option("--carriers,--markerset", cv.carriers_path,
                       "With a recording: carrier definitions or marker set (JSON, with "
                       "markers_mm), as export takes");
+  convert->add_flag("--allow-truncated", cv.allow_truncated,
+                    "Read a TRC or C3D that holds fewer frames than its header says (warned)");
 
   MakeRomOptions mr;
   auto* make_rom = cli.add_subcommand(
@@ -423,7 +453,10 @@ int run(int argc, char** argv) {
   if (*report) return runReport(report_options);
   if (*verify) return runVerify(verify_options);
   if (*accuracy) return runAccuracy(ac);
-  if (*measure) return runMeasure(me);
+  if (*measure) {
+    if (const auto refused = measureOutputsRefused(me)) return *refused;
+    return runMeasure(me);
+  }
   if (*pivot) return runPivot(pv);
   if (*record) return runRecord(re);
   if (*exporter) return runExport(ex);

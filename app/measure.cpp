@@ -381,7 +381,7 @@ int measure(const MeasureOptions& o) {
         started_at = runStartedAt(o.device);  // a replay: the recording's own date
         if (!record_path.empty())
           recorder = std::make_unique<RecordingWriter>(
-              record_path, recordingHeaderFor(device.description, identity));
+              record_path, recordingHeaderFor(device.description, identity), o.overwrite);
         if (run.phase() == ExamPhase::NeedsNeutral) {
           run.captureNeutral();
         } else {
@@ -446,7 +446,8 @@ int measure(const MeasureOptions& o) {
     }
   }
   status.end();
-  if (recorder) recorder->flush();
+  // closed (and, replacing one, renamed into place) before it is hashed
+  if (recorder) recorder->close();
   if (!csv.flush() || !csv_ok) {  // the exam below is still saved
     std::fprintf(stderr, "romscope measure: %s: write failed: %s\n", o.output.c_str(),
                  std::strerror(errno));

@@ -22,6 +22,7 @@
 #include "core/calibration/pointer_file.h"
 #include "core/geometry/rigid_fit.h"
 #include "core/io/input_error.h"
+#include "core/io/output_file.h"
 #include "core/io/utc_time.h"
 #include "core/measure/frame_observer.h"
 #include "core/ndi/rom_file.h"
@@ -129,6 +130,12 @@ Collected collect(const PivotOptions& o, const PointerDefinition& pointer) {
 
 int pivot(const PivotOptions& o) {
   if (!(o.seconds > 0)) throw UsageError("--seconds must be positive");
+  // --output may be --pointer itself (the tip is added to it, atomically); never the recording
+  try {
+    refuseOverwritingInput(o.output, {{o.device, "the --device recording"}, {o.tool, "--tool"}});
+  } catch (const OutputRefused& e) {
+    throw UsageError(e.what());
+  }
   PointerDefinition pointer = loadPointer(o.pointer_path);
   const Collected c = collect(o, pointer);
   std::fprintf(stderr,

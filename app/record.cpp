@@ -4,6 +4,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <thread>
 
@@ -14,6 +15,7 @@
 #include "core/io/input_error.h"
 #include "core/io/marker_file.h"
 #include "core/io/marker_set.h"
+#include "core/io/output_file.h"
 #include "core/io/recording.h"
 #include "core/io/trc.h"
 #include "core/measure/frame_observer.h"
@@ -36,6 +38,9 @@ int runRecord(const RecordOptions& o) {
       std::fprintf(stderr, "romscope record: --seconds must be positive\n");
       return kExitUsage;
     }
+    // refused before the device is touched: a recording is never written over by accident
+    refuseOverwritingInput(o.output, {{o.device, "the --device recording"}});
+    refuseExistingRecording(o.output, o.overwrite);
     DeviceSpec spec;
     spec.device = o.device;
     spec.tool_roms = splitList(o.tools);
@@ -58,7 +63,7 @@ int runRecord(const RecordOptions& o) {
         std::fprintf(stderr, "romscope record: %s\n", e.text.c_str());
         if (e.kind == AcquisitionEvent::Kind::Connected && !writer)
           writer = std::make_unique<RecordingWriter>(
-              o.output, recordingHeaderFor(device.description, e.identity));
+              o.output, recordingHeaderFor(device.description, e.identity), o.overwrite);
         if (e.kind == AcquisitionEvent::Kind::Error && t0 < 0) {
           code = kExitData;
           done = true;
@@ -73,7 +78,7 @@ int runRecord(const RecordOptions& o) {
         }
         if (!writer)  // not expected: Connected comes before the first frame
           writer = std::make_unique<RecordingWriter>(
-              o.output, recordingHeaderFor(device.description, SourceIdentity{}));
+              o.output, recordingHeaderFor(device.description, SourceIdentity{}), o.overwrite);
         writer->append(f);
       }
       if (g_record_stop) done = true;
@@ -83,7 +88,7 @@ int runRecord(const RecordOptions& o) {
       if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     acquisition.stop();
-    if (writer) writer->flush();
+    if (writer) writer->close();  // in place now (a replaced recording only now)
     const std::uint64_t recorded = writer ? writer->frames() : 0;
     std::signal(SIGINT, old_int);
     std::signal(SIGTERM, old_term);
@@ -100,6 +105,9 @@ int runRecord(const RecordOptions& o) {
       return kExitData;
     }
     return code;
+  } catch (const OutputRefused& e) {
+    std::fprintf(stderr, "romscope record: %s\n", e.what());
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "romscope record: %s\n", e.what());
     return kExitData;
@@ -107,6 +115,19 @@ int runRecord(const RecordOptions& o) {
 }
 
 int runExport(const ExportOptions& o) {
+  if (!isMarkerFile(o.trc)) {
+    std::fprintf(stderr, "romscope %s: %s must end in .trc or .c3d (it ends in '%s')\n",
+                 o.command.c_str(), o.trc.c_str(),
+                 std::filesystem::path(o.trc).extension().string().c_str());
+    return kExitUsage;
+  }
+  try {
+    refuseOverwritingInput(o.trc,
+                           {{o.recording, "the recording"}, {o.carriers_path, "--carriers"}});
+  } catch (const OutputRefused& e) {
+    std::fprintf(stderr, "romscope %s: %s\n", o.command.c_str(), e.what());
+    return kExitUsage;
+  }
   try {
     const Recording rec = readRecording(o.recording);
     // a marker set's labels name the TRC columns (default NAME_1, NAME_2, …)
@@ -136,10 +157,7 @@ int runExport(const ExportOptions& o) {
           for (int k = 0; k < 3; ++k)
             trc.coords_mm.push_back(obs[c].visible[i] ? obs[c].position_mm[i][k] : std::nan(""));
     }
-    if (isMarkerFile(o.trc))
-      writeMarkerFile(o.trc, trc);  // .trc or .c3d
-    else
-      writeTrc(o.trc, trc);
+    writeMarkerFile(o.trc, trc);  // .trc or .c3d
     std::fprintf(stderr, "romscope %s: %zu frames, %zu markers of %zu carriers → %s%s\n",
                  o.command.c_str(), trc.frameCount(), markers, defs.size(), o.trc.c_str(),
                  rec.truncated ? " (the recording was truncated; every complete frame is in)" : "");
@@ -158,14 +176,17 @@ int runMakeRom(const MakeRomOptions& o) {
       for (const auto& w : checkCarrierDefinition(d))
         std::fprintf(stderr, "romscope make-rom: warning: %s\n", w.c_str());
       const auto rom = ndi::makeRom(d, "romscope-" + d.name);
-      std::FILE* f = std::fopen(o.output.c_str(), "wb");
-      if (!f || std::fwrite(rom.data(), 1, rom.size(), f) != rom.size() || std::fclose(f) != 0)
-        throw InputError(o.output, "cannot write the tool definition");
+      refuseOverwritingInput(o.output, {{o.carriers_path, "--carriers"}});
+      writeFileAtomically(o.output,
+                          std::string_view(reinterpret_cast<const char*>(rom.data()), rom.size()));
       std::fprintf(stderr, "romscope make-rom: carrier \"%s\" (%zu markers) → %s\n", d.name.c_str(),
                    d.markers_mm.size(), o.output.c_str());
       return kExitOk;
     }
     throw InputError(o.carriers_path, "no carrier named \"" + o.carrier + "\"");
+  } catch (const OutputRefused& e) {
+    std::fprintf(stderr, "romscope make-rom: %s\n", e.what());
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "romscope make-rom: %s\n", e.what());
     return kExitData;

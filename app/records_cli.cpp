@@ -100,6 +100,8 @@ void addMeasureRecordOptions(CLI::App* m, MeasureOptions* o) {
       ->check(CLI::IsMember({"unilateral", "bilateral"}))
       ->needs(subject);
   m->add_option("--examiner", o->examiner, "Who examines (default: the login name)");
+  m->add_flag("--overwrite", o->overwrite,
+              "--record may replace an existing recording (default: refused)");
   m->add_option("--db", o->db,
                 "Store (default: $ROMSCOPE_DB, else $XDG_DATA_HOME/romscope/romscope.db)");
 }

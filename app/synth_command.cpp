@@ -12,6 +12,7 @@
 #include "core/geometry/rotation.h"
 #include "core/io/input_error.h"
 #include "core/io/marker_set.h"
+#include "core/io/output_file.h"
 #include "core/sim/anatomical_subject.h"
 
 namespace romscope::app {
@@ -37,9 +38,7 @@ Eigen::Vector3d examMotion(const JointPreset& p, double t) {
 }
 
 void writeText(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw InputError(p.string(), "cannot be written");
+  writeFileAtomically(p, text);  // whole or not at all
 }
 
 std::string truthCsv(const SubjectTrial& t, const JointPreset& preset) {

@@ -167,3 +167,88 @@ TEST_CASE("bad input to the store changes nothing") {
   CHECK(r.code == 1);
   CHECK(r.err.find("port") != std::string::npos);
 }
+
+namespace {
+
+// Runs romscope as a user who may not write what root may (nobody), or as this user when it is
+// not root: permission bits stop only a non-root writer.
+Result runAsNonRoot(const std::string& args) {
+  const fs::path io = scratchDir() / "nonroot_io";  // where nobody may write its output
+  fs::create_directories(io);
+  fs::permissions(io, fs::perms::all);
+  const auto out = io / "out.txt", err = io / "err.txt";
+  const std::string cmd =
+      std::string(ROMSCOPE_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const pid_t child = ::fork();
+  if (child == 0) {
+    if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(126);
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("reading commands on a missing store: 'no store at PATH', nothing created") {
+  const fs::path missing = scratchDir() / "typo" / "typo.db";
+  const std::string db = " --db " + missing.string();
+  const char* readers[] = {"exam list",
+                           "exam show 1",
+                           "exam export 1 --json",
+                           "history --subject P-001 --joint elbow --side right",
+                           "grade --exam 1",
+                           "report 1 --output ",
+                           "db verify",
+                           "db info",
+                           "subject list"};
+  for (const std::string reader : readers) {
+    CAPTURE(reader);
+    const std::string args =
+        reader.rfind("report", 0) == 0 ? reader + (scratchDir() / "r.pdf").string() : reader;
+    const Result r = romscope::test::runRomscope(args + db);
+    CHECK(r.code != 0);
+    CHECK(r.err.find("no store at " + missing.string()) != std::string::npos);
+    CHECK_FALSE(fs::exists(missing));
+    CHECK_FALSE(fs::exists(missing.parent_path()));
+  }
+  CHECK_FALSE(fs::exists(scratchDir() / "r.pdf"));
+}
+
+TEST_CASE("a read-only store (file 0444, folder 0555) is listed and verified, and left as it was") {
+  const fs::path folder = scratchDir() / "readonly_store", path = folder / "romscope.db";
+  fs::remove_all(folder);
+  REQUIRE(romscope::test::runRomscope("subject add RO-1 --db " + path.string()).code == 0);
+  fs::permissions(scratchDir(), fs::perms::others_exec | fs::perms::others_read,
+                  fs::perm_options::add);  // nobody reaches the folder
+  fs::permissions(path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                              fs::perms::group_exec | fs::perms::others_read |
+                              fs::perms::others_exec);
+  const std::string before = slurp(path);
+  const std::string db = " --db " + path.string();
+  Result r = runAsNonRoot("subject list" + db);
+  CHECK_MESSAGE(r.code == 0, r.err);
+  CHECK(r.out.find("RO-1") != std::string::npos);
+  r = runAsNonRoot("exam list" + db);
+  CHECK_MESSAGE(r.code == 0, r.err);
+  r = runAsNonRoot("db verify" + db);
+  CHECK_MESSAGE(r.code == 0, r.err);
+  CHECK(r.out.find("OK") != std::string::npos);
+  r = runAsNonRoot("db info" + db);
+  CHECK_MESSAGE(r.code == 0, r.err);
+  CHECK(r.out.find("1 subjects") != std::string::npos);
+  r = runAsNonRoot("subject add RO-2" + db);  // a writer still cannot write there
+  CHECK(r.code != 0);
+  CHECK(slurp(path) == before);
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(folder)) ++entries;
+  CHECK(entries == 1);  // no -wal, no -shm left beside it
+  fs::permissions(folder, fs::perms::owner_all, fs::perm_options::add);
+}
