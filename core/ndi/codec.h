@@ -121,6 +121,8 @@ std::optional<std::uint8_t> parsePhrq(std::string_view text);  // "0A" → 0x0A
 
 // Reply options of TX/BX (fact sheet §3.3).
 inline constexpr std::uint16_t kReplyTransforms = 0x0001;
+inline constexpr std::uint16_t kReplyToolInfo = 0x0002;     // tool and marker information
+inline constexpr std::uint16_t kReplyToolMarkers = 0x0008;  // BX: each tool's marker positions
 inline constexpr std::uint16_t kReplyOutOfVolume = 0x0800;
 inline constexpr std::uint16_t kReplyStrays = 0x1000;
 
@@ -130,11 +132,11 @@ inline constexpr std::uint16_t kReplyStrays = 0x1000;
 // - text is the TX reply without CRC and CR (as ReplyFramer gives it); body is the BX body
 //   (between header CRC and body CRC). tool_count, stray_count, strays_dropped and
 //   system_status are reset first; on failure *frame is left partly filled. error may be null.
-// - options: the reply options that were requested. 0x0001, 0x0002 (tool/marker information,
-//   skipped), 0x0004 (single active stray, skipped: TX `MISSING`/`DISABLED`/21 characters or
-//   IGSTK's 2 hex + 21; BX a status byte + 3 float32, which ndicapi leaves out after status 0x00
-//   and IGSTK never does; both readings are tried, §9 item 5), 0x0800 and 0x1000 are
-//   understood, in BX also 0x0008 (per-tool markers, skipped).
+// - options: the reply options that were requested. 0x0001, 0x0002 (tool and marker
+//   information: TrackedTool::tool_info and markerInfo()), 0x0004 (single active stray, skipped: TX
+//   `MISSING`/`DISABLED`/21 characters or IGSTK's 2 hex + 21; BX a status byte + 3 float32, which
+//   ndicapi leaves out after status 0x00 and IGSTK never does; both readings are tried, §9 item 5),
+//   0x0800 and 0x1000 are understood, in BX also 0x0008 (per-tool markers: see the overload below).
 // - handle status: valid 0x01 (transform, port status, frame), missing 0x02 (port status and
 //   frame only), disabled 0x04 (nothing more in BX; in TX `DISABLED` with or without 8 + 8 hex
 //   characters of port status and frame, §9 item 2). Any other BX status is read like missing.
@@ -149,6 +151,20 @@ bool parseTx(std::string_view text, std::uint16_t options, TrackerFrame* frame, 
 bool parseBx(std::span<const std::uint8_t> body, std::uint16_t options, TrackerFrame* frame,
              std::string* error);
 
+// BX option 0x0008: one tool's own markers as the device measured them (docs/polaris-emulator.md).
+struct ToolMarkerPosition {
+  float x_mm = 0, y_mm = 0, z_mm = 0;
+  bool out_of_volume = false;
+};
+struct ToolMarkers {
+  std::uint8_t handle = 0;
+  std::vector<ToolMarkerPosition> markers;  // in reply order
+};
+// The same, also keeping each tool's 0x0008 markers in *tool_markers (cleared first; one entry
+// per handle that carried the section, at most kMaxTools). tool_markers may be null.
+bool parseBx(std::span<const std::uint8_t> body, std::uint16_t options, TrackerFrame* frame,
+             std::string* error, std::vector<ToolMarkers>* tool_markers);
+
 // ---- reply formatters (the emulator's side) -------------------------------------------------
 
 std::string formatAsciiReply(std::string_view text);  // text + CRC + CR
@@ -156,12 +172,15 @@ std::string formatAsciiReply(std::string_view text);  // text + CRC + CR
 // frame (C4 A5, length, header CRC, body, body CRC). Strays are all reported with positions (as
 // with 0x0800), the TX stray count in hex. Handles with status 0x04 come out as `DISABLED` + LF
 // in TX (nothing after it) and as handle + status in BX; other non-valid handles as `MISSING`.
-// With 0x0002 the tool and marker information is all zeros; with BX 0x0008 each handle reports
-// 0 markers. With 0x0004 (after 0x0002, before 0x0008) each non-disabled handle reports no
-// active stray, as a passive tool does: TX `MISSING` (ndicapi's form; IGSTK reads it as status
-// 0), BX status 0x02 (missing) + 3 float32 zeros (read alike by ndicapi, which reads the floats
-// for any non-zero status, and IGSTK, which always reads them). TX fields are rounded and
-// clamped to their widths.
+// With 0x0002 each non-disabled tool's tool_info and marker codes go out (TX: 2 hex tool
+// information, then 20 hex digits, marker A first; BX: a byte, then 10 bytes with marker A in the
+// low nibble of the last byte, B in its high nibble, … T in the high nibble of the first, the
+// order ndicapi's ndiGetBXMarkerInfo reads); with BX 0x0008 each non-disabled handle reports the
+// markers given for it in tool_markers (none when it is not listed). With 0x0004 (after 0x0002,
+// before 0x0008) each non-disabled handle reports no active stray, as a passive tool does: TX
+// `MISSING` (ndicapi's form; IGSTK reads it as status 0), BX status 0x02 (missing) + 3 float32
+// zeros (read alike by ndicapi, which reads the floats for any non-zero status, and IGSTK, which
+// always reads them). TX fields are rounded and clamped to their widths.
 //
 // Out-of-volume bits: the fact sheet's sources do not document which bit is which marker, and
 // ndicapi stores the bits without a getter to decode them. The one decoder found is IGSTK's
@@ -170,6 +189,7 @@ std::string formatAsciiReply(std::string_view text);  // text + CRC + CR
 // bytes in marker order. romscope does the same both ways. Three strays with the first out of
 // volume → TX digit `1`, BX byte 0x01.
 std::string formatTx(const TrackerFrame& frame, std::uint16_t options);
-std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t options);
+std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t options,
+                                   std::span<const ToolMarkers> tool_markers = {});
 
 }  // namespace romscope::ndi

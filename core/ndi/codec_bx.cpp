@@ -12,12 +12,12 @@
 namespace romscope::ndi {
 namespace {
 
+using detail::bxMarkerByte;
 using detail::fail;
+using detail::kBxMarkerInfoBytes;
 using detail::kHandleDisabled;
 using detail::kHandleValid;
 using detail::kReplySingleStray;
-using detail::kReplyToolInfo;
-using detail::kReplyToolMarkers;
 using detail::resetFrame;
 
 struct Reader {
@@ -77,8 +77,38 @@ namespace {
 // parser takes ndicapi's reading first and IGSTK's when the first does not fit the body.
 constexpr std::uint8_t kSingleStrayMissing = 0x02;
 
+// Option 0x0008: a marker count, its out-of-volume bits (LSB first, as for strays), positions.
+bool parseBxToolMarkers(Reader& r, unsigned h, ToolMarkers* kept, std::string* error) {
+  if (r.left < 1) {
+    return fail(error, "BX body ends before handle %u's marker count (needs 1 byte, 0 left)", h);
+  }
+  const std::size_t m = r.u8();
+  const std::size_t need = (m + 7) / 8 + 12 * m;
+  if (r.left < need) {
+    return fail(error,
+                "BX body ends inside handle %u's %zu marker positions (needs %zu bytes, %zu "
+                "left)",
+                h, m, need, r.left);
+  }
+  if (!kept) {
+    r.skip(need);
+    return true;
+  }
+  const std::uint8_t* oov = r.p;
+  r.skip((m + 7) / 8);
+  kept->markers.resize(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    ToolMarkerPosition& p = kept->markers[i];
+    p.x_mm = r.f32();
+    p.y_mm = r.f32();
+    p.z_mm = r.f32();
+    p.out_of_volume = ((oov[i / 8] >> (i % 8)) & 1u) != 0;
+  }
+  return true;
+}
+
 bool parseBxHandle(Reader& r, std::uint16_t options, unsigned h, bool zero_stray_has_position,
-                   TrackedTool* tool, bool* reported_frame, std::string* error) {
+                   TrackedTool* tool, bool* reported_frame, std::string* error, ToolMarkers* kept) {
   if (r.left < 2) {
     return fail(error, "BX body ends inside handle %u's header (needs 2 bytes, %zu left)", h,
                 r.left);
@@ -113,7 +143,14 @@ bool parseBxHandle(Reader& r, std::uint16_t options, unsigned h, bool zero_stray
                   "%zu left)",
                   h, r.left);
     }
-    r.skip(11);
+    tool->has_marker_info = true;
+    tool->tool_info = r.u8();
+    const std::uint8_t* codes = r.p;
+    r.skip(kBxMarkerInfoBytes);
+    for (int i = 0; i < kMaxToolMarkers; ++i) {
+      const std::uint8_t b = codes[bxMarkerByte(i)];  // unsigned: never sign-extended
+      tool->setMarkerInfo(i, static_cast<std::uint8_t>(i % 2 ? b >> 4 : b & 0x0F));
+    }
   }
   if (options & kReplySingleStray) {
     if (r.left < 1) {
@@ -131,18 +168,8 @@ bool parseBxHandle(Reader& r, std::uint16_t options, unsigned h, bool zero_stray
     }
   }
   if (options & kReplyToolMarkers) {
-    if (r.left < 1) {
-      return fail(error, "BX body ends before handle %u's marker count (needs 1 byte, 0 left)", h);
-    }
-    const std::size_t m = r.u8();
-    const std::size_t need = (m + 7) / 8 + 12 * m;
-    if (r.left < need) {
-      return fail(error,
-                  "BX body ends inside handle %u's %zu marker positions (needs %zu bytes, %zu "
-                  "left)",
-                  h, m, need, r.left);
-    }
-    r.skip(need);  // not kept
+    if (kept) kept->handle = tool->handle;
+    if (!parseBxToolMarkers(r, h, kept, error)) return false;
   }
   return true;
 }
@@ -194,8 +221,10 @@ bool parseBxStrays(Reader& r, std::uint16_t options, TrackerFrame* frame, std::s
 }
 
 bool parseBxWith(std::span<const std::uint8_t> body, std::uint16_t options,
-                 bool zero_stray_has_position, TrackerFrame* frame, std::string* error) {
+                 bool zero_stray_has_position, TrackerFrame* frame, std::string* error,
+                 std::vector<ToolMarkers>* tool_markers) {
   resetFrame(frame);
+  if (tool_markers) tool_markers->clear();
   Reader r{body.data(), body.size()};
   if (r.left < 1) return fail(error, "BX body is empty (needs 1 byte for the handle count)");
   const unsigned handles = r.u8();
@@ -203,8 +232,13 @@ bool parseBxWith(std::span<const std::uint8_t> body, std::uint16_t options,
   for (unsigned h = 1; h <= handles; ++h) {
     TrackedTool tool;
     bool reported_frame = false;
-    if (!parseBxHandle(r, options, h, zero_stray_has_position, &tool, &reported_frame, error))
+    ToolMarkers kept;
+    const bool keep = tool_markers && (options & kReplyToolMarkers) &&
+                      tool_markers->size() < static_cast<std::size_t>(kMaxTools);
+    if (!parseBxHandle(r, options, h, zero_stray_has_position, &tool, &reported_frame, error,
+                       keep ? &kept : nullptr))
       return false;
+    if (keep && tool.status != kHandleDisabled) tool_markers->push_back(std::move(kept));
     if (frame->tool_count < kMaxTools) frame->tools[frame->tool_count++] = tool;
     if (reported_frame && !have_frame) {
       frame->device_frame = tool.frame;
@@ -225,14 +259,55 @@ bool parseBxWith(std::span<const std::uint8_t> body, std::uint16_t options,
 }  // namespace
 
 bool parseBx(std::span<const std::uint8_t> body, std::uint16_t options, TrackerFrame* frame,
-             std::string* error) {
-  if (parseBxWith(body, options, false, frame, error)) return true;
+             std::string* error, std::vector<ToolMarkers>* tool_markers) {
+  if (parseBxWith(body, options, false, frame, error, tool_markers)) return true;
   if (!(options & kReplySingleStray)) return false;
   // a 0x00 single-stray status with its position (IGSTK's reading); keep the first error
-  return parseBxWith(body, options, true, frame, nullptr);
+  return parseBxWith(body, options, true, frame, nullptr, tool_markers);
 }
 
-std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t options) {
+bool parseBx(std::span<const std::uint8_t> body, std::uint16_t options, TrackerFrame* frame,
+             std::string* error) {
+  return parseBx(body, options, frame, error, nullptr);
+}
+
+namespace {
+
+void putToolInfo(std::vector<std::uint8_t>& out, const TrackedTool& t) {
+  out.push_back(t.tool_info);
+  std::uint8_t codes[kBxMarkerInfoBytes] = {};
+  for (int i = 0; i < kMaxToolMarkers; ++i) {
+    const std::uint8_t c = t.markerInfo(i);
+    codes[bxMarkerByte(i)] |= static_cast<std::uint8_t>(i % 2 ? c << 4 : c);
+  }
+  out.insert(out.end(), codes, codes + kBxMarkerInfoBytes);
+}
+
+void putToolMarkers(std::vector<std::uint8_t>& out, std::uint8_t handle,
+                    std::span<const ToolMarkers> tool_markers) {
+  const ToolMarkers* found = nullptr;
+  for (const ToolMarkers& t : tool_markers)
+    if (t.handle == handle) found = &t;
+  const std::size_t n = found ? std::min<std::size_t>(found->markers.size(), 255) : 0;
+  out.push_back(static_cast<std::uint8_t>(n));
+  for (std::size_t byte = 0; byte < (n + 7) / 8; ++byte) {
+    std::uint8_t bits = 0;
+    for (std::size_t b = 0; b < 8 && 8 * byte + b < n; ++b)
+      if (found->markers[8 * byte + b].out_of_volume)
+        bits = static_cast<std::uint8_t>(bits | (1u << b));
+    out.push_back(bits);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    putF32(out, found->markers[i].x_mm);
+    putF32(out, found->markers[i].y_mm);
+    putF32(out, found->markers[i].z_mm);
+  }
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t options,
+                                   std::span<const ToolMarkers> tool_markers) {
   const int tools = std::min<int>(frame.tool_count, kMaxTools);
   const int strays = std::min<int>(frame.stray_count, kMaxStrays);
   std::vector<std::uint8_t> out;
@@ -254,12 +329,12 @@ std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t opti
       putU32(out, t.port_status);
       putU32(out, t.frame);
     }
-    if (options & kReplyToolInfo) out.insert(out.end(), 11, 0);
+    if (options & kReplyToolInfo) putToolInfo(out, t);
     if (options & kReplySingleStray) {
       out.push_back(kSingleStrayMissing);  // a passive tool has no active stray
       for (int k = 0; k < 3; ++k) putF32(out, 0.0f);
     }
-    if (options & kReplyToolMarkers) out.push_back(0);  // no marker positions
+    if (options & kReplyToolMarkers) putToolMarkers(out, t.handle, tool_markers);
   }
   if (options & kReplyStrays) {
     out.push_back(static_cast<std::uint8_t>(strays));

@@ -17,8 +17,6 @@ using detail::kHandleDisabled;
 using detail::kHandleMissing;
 using detail::kHandleValid;
 using detail::kReplySingleStray;
-using detail::kReplyToolInfo;
-using detail::kReplyToolMarkers;
 using detail::resetFrame;
 
 // ---- TX helpers ------------------------------------------------------------------------------
@@ -78,6 +76,23 @@ void addStray(TrackerFrame* frame, long x, long y, long z, bool oov) {
   } else {
     ++frame->strays_dropped;
   }
+}
+
+// Option 0x0002: 2 hex tool information, then one hex digit per marker, A first (fact sheet
+// §4; IGSTK's GetTXMarkerInfo reads digit 2 + i for marker i). false leaves the tool as it was.
+bool parseToolInfo(std::string_view rec, TrackedTool* t) {
+  std::uint32_t info = 0;
+  if (!hexField(rec, 0, 2, &info)) return false;
+  std::uint8_t codes[kMaxToolMarkers];
+  for (int i = 0; i < kMaxToolMarkers; ++i) {
+    std::uint32_t c = 0;
+    if (!hexField(rec, 2 + static_cast<std::size_t>(i), 1, &c)) return false;
+    codes[i] = static_cast<std::uint8_t>(c);
+  }
+  t->has_marker_info = true;
+  t->tool_info = static_cast<std::uint8_t>(info);
+  for (int i = 0; i < kMaxToolMarkers; ++i) t->setMarkerInfo(i, codes[i]);
+  return true;
 }
 
 // Option 0x0004 (single active stray), after 0x0002: ndicapi's ndiTXHelper reads `MISSING`,
@@ -247,7 +262,8 @@ bool parseTx(std::string_view text, std::uint16_t options, TrackerFrame* frame,
         rec.remove_prefix(16);
       }
     }
-    if ((options & kReplyToolInfo) && rec.size() >= 22) rec.remove_prefix(22);  // not kept
+    if ((options & kReplyToolInfo) && rec.size() >= 22 && parseToolInfo(rec, &tool))
+      rec.remove_prefix(22);
     if ((options & kReplySingleStray) && !rec.empty() && !skipTxSingleStray(&rec)) {
       return fail(error, "TX handle %u: malformed single active stray (option 0x0004)", h);
     }
@@ -310,7 +326,10 @@ std::string formatTx(const TrackerFrame& frame, std::uint16_t options) {
         appendHex(out, t.frame, 8);
       }
     }
-    if ((options & kReplyToolInfo) && !disabled) out.append(22, '0');
+    if ((options & kReplyToolInfo) && !disabled) {
+      appendHex(out, t.tool_info, 2);
+      for (int k = 0; k < kMaxToolMarkers; ++k) out.push_back(kHexDigits[t.markerInfo(k)]);
+    }
     if ((options & kReplySingleStray) && !disabled) out.append("MISSING");  // no active stray
     out.push_back('\n');
   }

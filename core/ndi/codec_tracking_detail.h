@@ -9,9 +9,12 @@
 
 namespace romscope::ndi::detail {
 
-inline constexpr std::uint16_t kReplyToolInfo = 0x0002;
 inline constexpr std::uint16_t kReplySingleStray = 0x0004;
-inline constexpr std::uint16_t kReplyToolMarkers = 0x0008;
+// BX marker information: 10 bytes, marker i in byte 9 − i / 2, low nibble for even i
+inline constexpr std::size_t kBxMarkerInfoBytes = 10;
+inline std::size_t bxMarkerByte(int i) {
+  return kBxMarkerInfoBytes - 1 - static_cast<std::size_t>(i / 2);
+}
 inline constexpr std::uint8_t kHandleValid = 0x01;
 inline constexpr std::uint8_t kHandleMissing = 0x02;
 inline constexpr std::uint8_t kHandleDisabled = 0x04;

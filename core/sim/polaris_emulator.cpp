@@ -135,6 +135,7 @@ void PolarisEmulator::State::freeHandles() {
 void PolarisEmulator::State::reset() {
   tracking = false;
   initialised = false;
+  diagnostic = ir_initialised = false;
   baud = 9600;
   rate_index = 0;
   selected_volume = 0;

@@ -118,6 +118,7 @@ void PolarisEmulator::State::dispatch(const std::string& m, std::string_view p, 
 
   if (m == "INIT") {
     tracking = false;
+    diagnostic = ir_initialised = false;
     initialised = true;
     freeHandles();
     return ok();
@@ -362,6 +363,7 @@ void PolarisEmulator::State::dispatch(const std::string& m, std::string_view p, 
   }
   if (m == "TSTART") {
     if (!p.empty() && p != "80") return err(0x07);
+    if (diagnostic) return err(0x0C);  // DSTOP first: diagnostic mode is not setup mode
     if (!tracking) armed_at = now;
     tracking = true;
     if (p == "80") zeroFrameCounter();
@@ -384,7 +386,10 @@ void PolarisEmulator::State::dispatch(const std::string& m, std::string_view p, 
       const std::string r = ndi::formatTx(last_frame, static_cast<std::uint16_t>(options));
       return emit(std::vector<std::uint8_t>(r.begin(), r.end()), now, out);
     }
-    std::vector<std::uint8_t> bx = ndi::formatBx(last_frame, static_cast<std::uint16_t>(options));
+    const auto markers =
+        (options & ndi::kReplyToolMarkers) ? toolMarkersFor(s) : std::vector<ndi::ToolMarkers>{};
+    std::vector<std::uint8_t> bx =
+        ndi::formatBx(last_frame, static_cast<std::uint16_t>(options), markers);
     if (config.faults.broken_bx) bx.back() ^= 0x5A;  // the body CRC's high byte: never valid
     return emit(std::move(bx), now, out);
   }

@@ -37,6 +37,8 @@ Eigen::Vector3d distortion(const Eigen::Vector3d& p, double amplitude_mm) {
   return amplitude_mm * v;
 }
 
+constexpr std::uint8_t kToolTooFewMarkers = 0x02;  // tool information: too few markers
+
 StrayMarker strayAt(const Eigen::Vector3d& p) {
   using T = decltype(StrayMarker::x_mm);
   StrayMarker m;
@@ -144,12 +146,15 @@ const Scene& PolarisEmulator::State::currentScene() {
     if (hd.carrier >= 0) {
       const auto c = static_cast<std::size_t>(hd.carrier);
       std::vector<Eigen::Vector3d> model, measured;
+      ts.markers.resize(hd.map.size());
       for (std::size_t j = 0; j < hd.map.size(); ++j) {
         const auto k = static_cast<std::size_t>(hd.map[j]);
         if (static_cast<int>(k) >= sim.carrier_count[c] || !sim.carrier_visible[c][k]) continue;
         model.push_back(hd.def.markers_mm[j]);
         measured.push_back(pos[c][k]);
-        ts.visible_out += inMeasurementVolume(pos[c][k]) ? 0 : 1;
+        const bool out = !inMeasurementVolume(pos[c][k]);
+        ts.visible_out += out ? 1 : 0;
+        ts.markers[j] = {true, out, pos[c][k]};
       }
       ts.visible = static_cast<int>(model.size());
       if (ts.visible >= 3) {
@@ -202,6 +207,12 @@ TrackerFrame PolarisEmulator::State::frameFor(const Scene& s, std::uint16_t opti
       }
     }
     t.status = valid ? 0x01 : 0x02;
+    // tool and marker information (0x0002): every seen marker goes into the fit, so it is used;
+    // below three seen markers nothing is used and the tool has too few acceptable markers
+    t.has_marker_info = true;
+    t.tool_info = ts.found ? 0x00 : kToolTooFewMarkers;
+    for (std::size_t j = 0; j < ts.markers.size(); ++j)
+      if (ts.found && ts.markers[j].seen) t.setMarkerInfo(static_cast<int>(j), kMarkerUsed);
     if (valid) {
       Eigen::Quaterniond q(ts.fit.R);
       q.normalize();
@@ -222,6 +233,25 @@ TrackerFrame PolarisEmulator::State::frameFor(const Scene& s, std::uint16_t opti
     }
   }
   return f;
+}
+
+std::vector<ndi::ToolMarkers> PolarisEmulator::State::toolMarkersFor(const Scene& s) const {
+  std::vector<ndi::ToolMarkers> all;
+  for (const ToolScene& ts : s.tools) {
+    ndi::ToolMarkers t;
+    t.handle = ts.handle;
+    for (const detail::ToolMarkerScene& m : ts.markers) {
+      if (!m.seen) continue;
+      ndi::ToolMarkerPosition p;
+      p.x_mm = static_cast<float>(m.position_mm.x());
+      p.y_mm = static_cast<float>(m.position_mm.y());
+      p.z_mm = static_cast<float>(m.position_mm.z());
+      p.out_of_volume = m.out_of_volume;
+      t.markers.push_back(p);
+    }
+    all.push_back(std::move(t));
+  }
+  return all;
 }
 
 void PolarisEmulator::State::writeTruth(const Scene& s) {

@@ -9,24 +9,28 @@
 // without a handle is DISABLED in GX and UNOCCUPIED in PSTAT.
 // GX (tracking mode only, else ERROR0C; default mode 0x0001), section by section, each ending
 // in LF: 0x0001 three active transforms + 8 hex status (2 system status, then ports 3, 2, 1);
-// 0x0002 three × 12 characters of tool/marker information (zeros); 0x0004 three active single
-// strays; 0x0008 three 8-hex frame numbers; then, with 0x8000, per group of three passive ports
-// three transforms (51 characters, MISSING or DISABLED) + 8 hex status (system, then the third,
-// second, first port of the group, 2 hex each: the TX port status' low byte), 0x0002 and 0x0008
-// per passive port, and 0x1000 the passive strays as ndiGetGXPassiveStray reads them: a signed
-// 3-character count (at most 20), then 21 characters per marker; only markers inside the volume
-// (GX has no option 0x0800), so no out-of-volume bits.
-// PSTAT (any mode, default 0x0001): one LF-terminated record per port, active 1–3 then, with
-// 0x8000, passive A–C (A–I with 0x2000): 0x0001 30 characters of tool information (ndicapi's
-// getters give only the total: here 8 tool type, 12 manufacturer, 3 revision, 7 serial) + 2 hex
-// port status, 0x0002 8 hex current test, 0x0004 20-character part number, 0x0008 2 hex
-// accessories, 0x0010 2 hex marker type; `UNOCCUPIED` alone for a port without a tool.
-// SSTAT:mmmm: 2 hex per requested bit (0x0001 control processor, 0x0002 sensors, 0x0004 TIU),
-// all 00: the bits are fault flags (ndicapi.h), and nothing is faulty here.
-// IRCHK (default 0x0001; not in tracking mode: ERROR0C): 0x0001 '0' (no infrared detected: the
-// emulator has no infrared fault), 0x0002 the source lists "+00+00" (left, then right sensor: a
-// signed 3-character count, then 6 characters per source). ndicapi documents DSTART before
-// IRCHK; the emulator answers DSTART/DSTOP with OKAY and does not insist on them.
+// 0x0002 three × 12 characters of tool/marker information (zeros: no active tools); 0x0004 three
+// active single strays; 0x0008 three 8-hex frame numbers; then, with 0x8000, per group of three
+// passive ports three transforms (51 characters, MISSING or DISABLED) + 8 hex status (system, then
+// the third, second, first port of the group, 2 hex each: the TX port status' low byte), 0x0002
+// (see Modes below) and 0x0008 per passive port, and 0x1000 the passive strays as
+// ndiGetGXPassiveStray reads them: a signed 3-character count (at most 20), then 21 characters per
+// marker; only markers inside the volume (GX has no option 0x0800), so no out-of-volume bits. PSTAT
+// (any mode, default 0x0001): one LF-terminated record per port, active 1–3 then, with 0x8000,
+// passive A–C (A–I with 0x2000): 0x0001 30 characters of tool information (ndicapi's getters give
+// only the total: here 8 tool type, 12 manufacturer, 3 revision, 7 serial) + 2 hex port status,
+// 0x0002 8 hex current test, 0x0004 20-character part number, 0x0008 2 hex accessories, 0x0010 2
+// hex marker type; `UNOCCUPIED` alone for a port without a tool. SSTAT:mmmm: 2 hex per requested
+// bit (0x0001 control processor, 0x0002 sensors, 0x0004 TIU), all 00: the bits are fault flags
+// (ndicapi.h), and nothing is faulty here. IRCHK (default 0x0001): 0x0001 '0' (no infrared
+// detected: the emulator has no infrared fault), 0x0002 the source lists "+00+00" (left, then right
+// sensor: a signed 3-character count, then 6 characters per source). Modes (ndicapi.h, the only
+// source; docs/polaris-emulator.md): DSTART (not in tracking: ERROR0C) enters diagnostic mode,
+// DSTOP leaves it, INIT and RESET too; in diagnostic mode TSTART answers ERROR0C. IRINIT answers
+// OKAY in diagnostic mode, else ERROR0C. IRCHK answers only in diagnostic mode after IRINIT, else
+// ERROR0C. PSTAT and SSTAT answer ERROR0C in tracking mode. GX: 0x0002 gives per passive port 2 hex
+// tool information and 10 hex marker codes, marker J first and A last (ndiGetGXMarkerInfo reads
+// marker A at character 11).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -82,7 +86,26 @@ std::string romText(const Handle& h, std::size_t at, std::size_t len) {
   return s;
 }
 
+// GX 0x0002 for one passive port: 2 hex tool information, then markers J … A (A last)
+std::string gxToolInfo(const TrackedTool* tool) {
+  if (!tool) return std::string(12, '0');
+  std::string s = hex2(tool->tool_info);
+  for (int i = 9; i >= 0; --i) s += "0123456789ABCDEF"[tool->markerInfo(i)];
+  return s;
+}
+
 }  // namespace
+
+const TrackedTool* PolarisEmulator::State::toolOfPort(const std::vector<const Handle*>& ports,
+                                                      int i) const {
+  const auto k = static_cast<std::size_t>(i);
+  if (k >= ports.size()) return nullptr;
+  const auto handle = static_cast<std::uint8_t>(detail::kFirstHandle + (ports[k] - handles.data()));
+  for (int j = 0; j < last_frame.tool_count; ++j)
+    if (last_frame.tools[static_cast<std::size_t>(j)].handle == handle)
+      return &last_frame.tools[static_cast<std::size_t>(j)];
+  return nullptr;
+}
 
 std::vector<const Handle*> PolarisEmulator::State::passivePorts() const {
   std::vector<const Handle*> ports;
@@ -127,7 +150,10 @@ std::string PolarisEmulator::State::gxReply(std::uint32_t mode) {
       t += system + status + "\n";
     }
   }
-  if (mode & kModeInfo) t += std::string(12 * static_cast<std::size_t>(passive), '0') + "\n";
+  if (mode & kModeInfo) {
+    for (int i = 0; i < passive; ++i) t += gxToolInfo(toolOfPort(ports, i));
+    t += "\n";
+  }
   if (mode & kModeFrame) {
     for (int i = 0; i < passive; ++i) t += frame;
     t += "\n";
@@ -171,7 +197,8 @@ std::string PolarisEmulator::State::pstatReply(std::uint32_t mode) const {
 }
 
 bool detail::isLegacyCommand(std::string_view m) {
-  return m == "GX" || m == "PSTAT" || m == "SSTAT" || m == "IRCHK" || m == "DSTART" || m == "DSTOP";
+  return m == "GX" || m == "PSTAT" || m == "SSTAT" || m == "IRINIT" || m == "IRCHK" ||
+         m == "DSTART" || m == "DSTOP";
 }
 
 void PolarisEmulator::State::legacyCommand(const std::string& m, std::string_view p, double now,
@@ -183,6 +210,8 @@ void PolarisEmulator::State::legacyCommand(const std::string& m, std::string_vie
     if (!tracking) return err(0x0C);
     return emitText(gxReply(mode), now, out);
   }
+  // ndicapi.h: PSTAT and SSTAT are "not available during tracking mode"
+  if ((m == "PSTAT" || m == "SSTAT") && tracking) return err(0x0C);
   if (m == "PSTAT") return emitText(pstatReply(mode), now, out);
   if (m == "SSTAT") {
     if (p.empty()) return err(0x07);  // SSTAT has no default mode
@@ -194,13 +223,23 @@ void PolarisEmulator::State::legacyCommand(const std::string& m, std::string_vie
   }
   if (tracking) return err(0x0C);  // IRCHK and the diagnostic mode are not for tracking mode
   if (m == "IRCHK") {
+    // ndicapi.h: "only valid in diagnostic mode after an IRINIT command"
+    if (!diagnostic || !ir_initialised) return err(0x0C);
     if (!(mode & 0x0003)) return err(0x23);
     std::string t;
     if (mode & 0x0001) t += "0";       // no infrared detected
     if (mode & 0x0002) t += "+00+00";  // no sources seen by the left and the right sensor
     return emitText(t, now, out);
   }
-  if (!p.empty()) return err(0x07);  // DSTART, DSTOP
+  if (!p.empty()) return err(0x07);  // IRINIT, DSTART, DSTOP take no parameters
+  if (m == "IRINIT") {
+    if (!diagnostic) return err(0x0C);  // ndicapi.h: IRINIT comes before IRCHK, in diagnostic mode
+    ir_initialised = true;
+  } else if (m == "DSTART") {
+    diagnostic = true;
+  } else {  // DSTOP: back to setup mode; a new DSTART needs a new IRINIT
+    diagnostic = ir_initialised = false;
+  }
   emitText("OKAY", now, out);
 }
 

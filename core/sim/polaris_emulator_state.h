@@ -82,11 +82,19 @@ struct Handle {
   std::vector<int> map;  // rom marker j → carrier marker map[j]
 };
 
+// One marker of a tool's .rom in this frame: seen or not, where, inside the volume or not.
+struct ToolMarkerScene {
+  bool seen = false;
+  bool out_of_volume = false;
+  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();
+};
+
 struct ToolScene {
   std::uint8_t handle = 0;
   bool found = false;
   int visible_out = 0, visible = 0;  // out of volume / all visible markers used in the fit
   RigidFit fit;
+  std::vector<ToolMarkerScene> markers;  // the .rom's markers A, B, … (empty: no carrier)
 };
 
 struct Scene {
@@ -110,7 +118,8 @@ struct Param {
   std::function<int(std::string_view)> set;  // → 0 OK or an error code
 };
 
-bool isLegacyCommand(std::string_view mnemonic);  // GX, PSTAT, SSTAT, IRCHK, DSTART, DSTOP
+// GX, PSTAT, SSTAT, IRINIT, IRCHK, DSTART, DSTOP
+bool isLegacyCommand(std::string_view mnemonic);
 
 }  // namespace detail
 
@@ -131,6 +140,8 @@ struct PolarisEmulator::State {
   bool line_overflow = false;
   int baud = 9600;
   bool initialised = false, tracking = false;
+  // diagnostic mode (DSTART … DSTOP) and whether IRINIT ran in it (IRCHK needs both)
+  bool diagnostic = false, ir_initialised = false;
   int rate_index = 0;
   int selected_volume = 0;
   std::array<detail::Handle, detail::kMaxHandles> handles;
@@ -168,6 +179,8 @@ struct PolarisEmulator::State {
   bool anyToolEnabled() const;
   const detail::Scene& currentScene();
   TrackerFrame frameFor(const detail::Scene& s, std::uint16_t options) const;
+  // BX option 0x0008: each tool's seen markers in .rom order, out-of-volume ones flagged.
+  std::vector<ndi::ToolMarkers> toolMarkersFor(const detail::Scene& s) const;
   void writeTruth(const detail::Scene& s);
 
   // ---- replies and faults (polaris_emulator_faults.cpp) ---------------------------------------
@@ -197,6 +210,8 @@ struct PolarisEmulator::State {
                      std::vector<std::uint8_t>* out);
   std::vector<const detail::Handle*> passivePorts() const;  // allocated handles → ports A, B, …
   std::string gxReply(std::uint32_t mode);
+  // the tool last reported for passive port i (ports from passivePorts()), null when none
+  const TrackedTool* toolOfPort(const std::vector<const detail::Handle*>& ports, int i) const;
   std::string pstatReply(std::uint32_t mode) const;
 
   void dispatch(const std::string& m, std::string_view p, double now,
