@@ -1,5 +1,6 @@
 #include "render/report/report_assembly.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +44,38 @@ ReportSettings parseSettings(const std::string& text, const std::string& source)
   return s;
 }
 
+// Why an exam cannot be graded, in Chinese (the grading core words it in English): each side's
+// directions without a passive trial, or a joint the standard does not grade.
+std::string gradeErrorZh(const ExamRecord& exam, Standard standard) {
+  const std::string id = std::to_string(exam.id);
+  const std::vector<std::string> graded = gradedDirections(exam.joint);
+  if (standard == Standard::Cn2016 && graded.empty())
+    return "检查 " + id + " 为" + jointLabel(Lang::Zh, exam.joint) +
+           "，本标准不评定（仅评定肩、肘、腕、髋、膝、踝关节）";
+  std::string out;
+  for (const Side side : {exam.side, otherSide(exam.side)}) {
+    const auto measured = [&](const std::string& direction, bool passive) {
+      return std::any_of(exam.measurements.begin(), exam.measurements.end(), [&](const auto& m) {
+        return m.side == side && m.direction == direction &&
+               (!passive || m.mode == ExamMode::Passive);
+      });
+    };
+    bool any = false;
+    std::string missing;
+    for (const std::string& d : graded) {
+      any = any || measured(d, false);
+      if (!measured(d, true))
+        missing += (missing.empty() ? "" : "、") + directionLabel(Lang::Zh, exam.joint, d);
+    }
+    if (side != exam.side && (!any || exam.protocol != Protocol::Bilateral)) continue;
+    if (!missing.empty())
+      out += (out.empty() ? "" : "；") + sideJointLabel(Lang::Zh, side, exam.joint) +
+             "缺少被动测量：" + missing;
+  }
+  if (out.empty()) out = "所需的被动测量不完整";
+  return "检查 " + id + "：" + out + "（romscope measure --exam " + id + " --passive）";
+}
+
 ReportExam gradedExam(const ExamRecord& exam, Standard standard, Lang lang) {
   ReportExam x;
   x.exam = exam;
@@ -53,7 +86,7 @@ ReportExam gradedExam(const ExamRecord& exam, Standard standard, Lang lang) {
     else
       x.aaos = gradeAaos(request);
   } catch (const GradeError& e) {  // the report still shows what was measured, and why not
-    x.grade_error = e.what();
+    x.grade_error = lang == Lang::Zh ? gradeErrorZh(exam, standard) : e.what();
   }
   x.method = methodLines(exam, lang == Lang::Zh);
   // methodLines ends with CN-2016's grading method: an AAOS report states its own

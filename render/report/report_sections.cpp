@@ -129,7 +129,7 @@ void drawIdentity(Canvas& c, const ReportInput& in) {
        {{L.exam, examIds(in)},
         {L.exam_date, first ? dateOf(first->started_at) : ""},
         {L.examiner, examinerOf(in)}},
-       {{L.device, first ? first->device.model : ""},
+       {{L.device, first ? deviceLabel(in.lang, first->device.model) : ""},
         {L.serial, first ? first->device.serial : ""},
         {L.firmware, first ? first->device.firmware : ""},
         {L.software, "romscope " + (first ? first->software_version : in.software_version)}}});
@@ -153,8 +153,8 @@ void drawExamHeading(Canvas& c, const ReportInput& in, const ReportExam& x) {
   c.y += 24;
   c.y += c.text(kMarginPt, c.y, kContentWidthPt,
                 std::string(L.protocol) + ": " + protocol + " · " + L.examiner + ": " +
-                    examinerOf(in, e) + " · " + L.device + ": " + e.device.model + " " +
-                    e.device.serial,
+                    examinerOf(in, e) + " · " + L.device + ": " +
+                    deviceLabel(in.lang, e.device.model) + " " + e.device.serial,
                 {8.5, false, Align::Left, 0.25});
   if (!e.notes.empty())
     c.y += c.text(kMarginPt, c.y, kContentWidthPt, std::string(L.notes) + ": " + e.notes, {8.5});

@@ -209,6 +209,16 @@ std::string standardLabel(Lang lang, Standard standard) {
   return lang == Lang::Zh ? "《人体损伤致残程度分级》（2016）附录 C.7" : "CN-2016 Appendix C.7";
 }
 
+std::string deviceLabel(Lang lang, const std::string& model) {
+  if (lang == Lang::En) return model;
+  const std::string emulator = "romscope emulator (", recording = "recording of ";
+  if (model.rfind(emulator, 0) == 0 && model.back() == ')')
+    return "romscope 仿真器（" + model.substr(emulator.size(), model.size() - emulator.size() - 1) +
+           "）";
+  if (model.rfind(recording, 0) == 0) return "记录文件：" + model.substr(recording.size());
+  return model;
+}
+
 std::string segmentLabel(Lang lang, const std::string& segment) {
   if (lang == Lang::En) return segment;
   static const std::map<std::string, std::string> zh = {

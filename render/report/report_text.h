@@ -85,6 +85,9 @@ std::string directionLabel(Lang lang, Joint joint, const std::string& slug);
 std::string sexLabel(Lang lang, char sex);
 // "CN-2016", "《人体损伤致残程度分级》(2016)", "AAOS", …: the standard a grading follows.
 std::string standardLabel(Lang lang, Standard standard);
+// The device as the exam names it, the words romscope itself adds translated: "romscope emulator
+// (Polaris Vega)" → "romscope 仿真器（Polaris Vega）", "recording of X" → "记录文件：X".
+std::string deviceLabel(Lang lang, const std::string& model);
 // "femur" → "股骨"; a name the report does not know is kept as given.
 std::string segmentLabel(Lang lang, const std::string& segment);
 

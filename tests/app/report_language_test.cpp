@@ -267,3 +267,24 @@ TEST_CASE("report: no heading is left alone at the foot of a page") {
           }
   }
 }
+
+TEST_CASE("report --lang zh: why an exam is not graded, and the emulator, in Chinese") {
+  reports();  // the store and its subject
+  auto store =
+      Store::open(StoreLocation{StoreLocation::Kind::Sqlite, (dir() / "store.db").string()});
+  ExamRecord e = calibratedKnee("");
+  e.device.model = "romscope emulator (Polaris Vega)";
+  for (Measurement& m : e.measurements) m.mode = ExamMode::Active;  // no passive trial: ungraded
+  for (TrialTrace& t : e.traces) t.mode = ExamMode::Active;
+  const auto id = store->saveExam(e);
+  const fs::path pdf = dir() / "ungraded.pdf";
+  const Result res = romscope::test::runRomscope("report " + std::to_string(id) + " --lang zh" +
+                                                 " --output " + pdf.string() + dbArg());
+  REQUIRE_MESSAGE(res.code == 0, res.err);
+  const std::string zh = text(pdf);
+  for (const char* english : {"emulator", "passive trial", "has no", "the left knee"})
+    CHECK_MESSAGE(zh.find(english) == std::string::npos, "English left: " << english);
+  CHECK(zh.find("romscope 仿真器（Polaris Vega）") != std::string::npos);
+  CHECK(zh.find("左膝关节缺少被动测量：屈曲、伸展") != std::string::npos);
+  CHECK(zh.find("右膝关节缺少被动测量：屈曲、伸展") != std::string::npos);
+}
