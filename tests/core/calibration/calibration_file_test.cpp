@@ -2,11 +2,13 @@
 // the files it refuses.
 #include "core/calibration/calibration_file.h"
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <random>
 #include <string>
+#include <sys/resource.h>
 
 #include <Eigen/Geometry>
 #include <doctest/doctest.h>
@@ -336,15 +338,27 @@ TEST_CASE("writeCalibration to an unwritable path throws and leaves no file behi
     CHECK(std::filesystem::is_directory(path / "keep"));
     CHECK_FALSE(std::filesystem::exists(path.string() + ".tmp"));
   }
-  {  // an existing file is not touched by a failed write (its temporary cannot be created)
+  {  // an existing file is not touched by a failed write (the file size limit stops it)
     const auto path = dir / "old.json";
     { std::ofstream(path) << "previous"; }
-    std::filesystem::create_directories(path.string() + ".tmp");  // blocks the temporary file
-    CHECK(contains(errorOf([&] { writeCalibration(path, sample()); }), "cannot be written"));
+    rlimit old_limit{};
+    REQUIRE(::getrlimit(RLIMIT_FSIZE, &old_limit) == 0);
+    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of the signal
+    rlimit small = old_limit;
+    small.rlim_cur = 64;
+    REQUIRE(::setrlimit(RLIMIT_FSIZE, &small) == 0);
+    const std::string e = errorOf([&] { writeCalibration(path, sample()); });
+    ::setrlimit(RLIMIT_FSIZE, &old_limit);
+    std::signal(SIGXFSZ, old_handler);
+    CHECK(contains(e, "write failed"));
     std::ifstream in(path);
     std::string text;
     std::getline(in, text);
     CHECK(text == "previous");
+    std::size_t left = 0;  // nor is the temporary left beside it
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+      left += entry.path().filename().string().rfind(".old.json.tmp", 0) == 0 ? 1 : 0;
+    CHECK(left == 0);
   }
   std::filesystem::remove_all(dir);
 }
