@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/exam/direction.h"
+
 namespace romscope {
 namespace {
 
@@ -15,7 +17,10 @@ double rounded(double v, double scale = 1000.0) {
   return std::isfinite(v) ? std::round(v * scale) / scale : 0.0;
 }
 
-ordered_json measurementJson(const Measurement& m) {
+// rom_deg and confined are the direction's one reading (docs/readings.md), also for exams saved
+// before the stored value was that reading.
+ordered_json measurementJson(Joint joint, const Measurement& m) {
+  const DirectionReading reading = measurementReading(joint, m);
   ordered_json j;
   j["side"] = std::string(sideName(m.side));
   j["direction"] = m.direction;
@@ -23,8 +28,8 @@ ordered_json measurementJson(const Measurement& m) {
   j["trial"] = m.trial;
   j["min_deg"] = rounded(m.min_deg);
   j["max_deg"] = rounded(m.max_deg);
-  j["rom_deg"] = rounded(m.rom_deg);
-  j["confined"] = m.confined;
+  j["rom_deg"] = rounded(reading.deg);
+  j["confined"] = reading.confined;
   j["sd_deg"] = rounded(m.sd_deg);
   j["muscle"] = m.muscle ? ordered_json(muscleGradeName(*m.muscle)) : ordered_json(nullptr);
   j["valid_fraction"] = rounded(m.valid_fraction, 10000.0);
@@ -99,7 +104,7 @@ std::string examToJson(const ExamRecord& e, int indent, bool full) {
   if (full) j["carriers"] = embedded(e.carriers_json);
   j["notes"] = e.notes;
   j["measurements"] = ordered_json::array();
-  for (const auto& m : e.measurements) j["measurements"].push_back(measurementJson(m));
+  for (const auto& m : e.measurements) j["measurements"].push_back(measurementJson(e.joint, m));
   j["recordings"] = ordered_json::array();
   for (const auto& r : e.recordings)
     j["recordings"].push_back({{"path", r.path}, {"sha256", r.sha256}, {"frames", r.frames}});
@@ -113,9 +118,10 @@ std::string examToCsv(const ExamRecord& e) {
       "exam,subject,started_at,joint,side,direction,mode,trial,min_deg,max_deg,rom_deg,confined,"
       "sd_deg,muscle,valid_fraction,frames\n";
   for (const auto& m : e.measurements) {
+    const DirectionReading reading = measurementReading(e.joint, m);
     char numbers[192];
     std::snprintf(numbers, sizeof numbers, "%d,%.3f,%.3f,%.3f,%d,%.3f,", m.trial, m.min_deg,
-                  m.max_deg, m.rom_deg, m.confined ? 1 : 0, m.sd_deg);
+                  m.max_deg, reading.deg, reading.confined ? 1 : 0, m.sd_deg);
     char tail[64];
     std::snprintf(tail, sizeof tail, ",%.4f,%ld\n", m.valid_fraction, m.frames);
     out += std::to_string(e.id) + "," + csvField(e.subject) + "," + e.started_at + "," +

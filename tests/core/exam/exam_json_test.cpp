@@ -29,14 +29,14 @@ ExamRecord sample() {
   m.trial = 2;
   m.min_deg = 10.00049;
   m.max_deg = 50;
-  m.rom_deg = 40;
+  m.rom_deg = 50;  // the reading: the end position from the zero
   m.sd_deg = 0.31;
   m.muscle = 4;
   m.valid_fraction = 0.98765;
   m.frames = 600;
   e.measurements.push_back(m);
   m.direction = "extension";
-  m.rom_deg = 0;
+  m.rom_deg = -10.00049;  // never reached neutral: note (2)
   m.confined = true;
   m.muscle.reset();
   e.measurements.push_back(m);
@@ -63,7 +63,7 @@ TEST_CASE("exam JSON carries the contract's fields") {
   CHECK(m["mode"] == "passive");
   CHECK(m["trial"] == 2);
   CHECK(m["min_deg"].get<double>() == doctest::Approx(10.0));  // 0.001° in files
-  CHECK(m["rom_deg"].get<double>() == 40);
+  CHECK(m["rom_deg"].get<double>() == 50);
   CHECK(m["muscle"] == "M4");
   CHECK(j["measurements"][1]["muscle"].is_null());
   CHECK(j["measurements"][1]["confined"] == true);
@@ -104,7 +104,21 @@ TEST_CASE("exam CSV: one row per measurement, quoted where needed") {
                   "rom_deg,confined,sd_deg,muscle,valid_fraction,frames\n",
                   0) == 0);
   CHECK(csv.find("7,\"P,1\",2026-12-15T10:00:00Z,wrist,left,flexion,passive,2,10.000,50.000,"
-                 "40.000,0,0.310,M4,0.9877,600\n") != std::string::npos);
-  CHECK(csv.find(",extension,passive,2,10.000,50.000,0.000,1,0.310,,0.9877,600\n") !=
+                 "50.000,0,0.310,M4,0.9877,600\n") != std::string::npos);
+  CHECK(csv.find(",extension,passive,2,10.000,50.000,-10.000,1,0.310,,0.9877,600\n") !=
         std::string::npos);
+}
+
+TEST_CASE("exam JSON and CSV of an exam saved before the reading was the end position") {
+  ExamRecord e = sample();  // rom_deg then held the arc, and 0 where note (2) confined it
+  e.measurements[0].min_deg = e.measurements[1].min_deg = 10;
+  e.measurements[0].rom_deg = 40;
+  e.measurements[1].rom_deg = 0;
+  const auto j = nlohmann::json::parse(examToJson(e));
+  CHECK(j["measurements"][0]["rom_deg"].get<double>() == 50);
+  CHECK(j["measurements"][1]["rom_deg"].get<double>() == -10);
+  CHECK(j["measurements"][1]["confined"] == true);
+  const std::string csv = examToCsv(e);
+  CHECK(csv.find(",flexion,passive,2,10.000,50.000,50.000,0,") != std::string::npos);
+  CHECK(csv.find(",extension,passive,2,10.000,50.000,-10.000,1,") != std::string::npos);
 }
