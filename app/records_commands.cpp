@@ -12,13 +12,13 @@
 #include "app/commands.h"
 #include "app/exam_text.h"
 #include "app/guarded.h"
-#include "core/sign/signing_key.h"
-#include "core/sign/store_key.h"
 #include "core/exam/exam_json.h"
 #include "core/io/input_error.h"
 #include "core/io/output_file.h"
 #include "core/io/utc_time.h"
 #include "core/records/store.h"
+#include "core/sign/signing_key.h"
+#include "core/sign/store_key.h"
 #include "render/report/history_plot.h"
 
 namespace romscope::app {
@@ -90,7 +90,8 @@ int subjectCommand(const SubjectOptions& o) {
 }
 
 int examCommand(const ExamOptions& o) {
-  if (o.action == "export" && o.json == o.csv) throw UsageError("exam export: give --json or --csv");
+  if (o.action == "export" && o.json == o.csv)
+    throw UsageError("exam export: give --json or --csv");
   auto store = openStore(o.db, Store::Access::ReadOnly);
   if (o.action == "list") {
     if (o.subject && !store->subject(*o.subject))
@@ -139,7 +140,10 @@ int historyCommand(const HistoryOptions& o) {
                   : historyText(o.subject, *joint, *side, points),
            "-");
   if (!o.plot.empty()) {
-    report::writeHistoryPlot(o.plot, o.subject, jointPreset(*joint, *side), points);
+    AtomicOutputFile png(o.plot);  // cairo writes the temporary by its path; renamed when whole
+    report::writeHistoryPlot(png.tempPath().string(), o.subject, jointPreset(*joint, *side),
+                             points);
+    png.commit();
     std::fprintf(stderr, "romscope history: plot written to %s\n", o.plot.c_str());
   }
   return kExitOk;
@@ -161,8 +165,7 @@ int dbCommand(const DbOptions& o) {
   auto store = openStore(o.db, Store::Access::ReadOnly);
   if (o.action == "info") {
     std::printf("%s\nschema version %d\n%zu subjects, %zu exams\n", store->description().c_str(),
-                store->schemaVersion(), store->subjects().size(),
-                store->examCount(std::nullopt));
+                store->schemaVersion(), store->subjects().size(), store->examCount(std::nullopt));
     printSigningKey(*store, resolveStoreLocation(o.db));
     return kExitOk;
   }
