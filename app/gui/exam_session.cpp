@@ -201,6 +201,7 @@ void ExamSession::process(const TrackerFrame& frame) {
   if (t0_ns_ < 0) t0_ns_ = frame.host_time_ns;
   time_s_ = static_cast<double>(frame.host_time_ns - t0_ns_) * 1e-9;
   device_frame_ = frame.device_frame;
+  last_tracker_frame_ = frame;
   ++frames_;
   const LabelingResult& labels = observer_->observe(frame, &obs_);
   updateDiagnostics(frame, labels);

@@ -132,6 +132,8 @@ class ExamSession {
   const std::optional<Eigen::Matrix3d>& jointRotation() const { return joint_rotation_; }
   double timeS() const { return time_s_; }
   std::uint32_t deviceFrame() const { return device_frame_; }
+  // the last frame as the tracker sent it (its tools' marker information, for the Markers panel)
+  const TrackerFrame& lastTrackerFrame() const { return last_tracker_frame_; }
   std::uint64_t frames() const { return frames_; }
   const std::vector<MarkerDiagnostic>& markers() const { return markers_; }
   const std::vector<CarrierDiagnostic>& carriers() const { return carrier_diag_; }
@@ -179,6 +181,7 @@ class ExamSession {
   std::int64_t t0_ns_ = -1;
   double time_s_ = 0;
   std::uint32_t device_frame_ = 0;
+  TrackerFrame last_tracker_frame_;
   std::uint64_t frames_ = 0;
   std::vector<MarkerDiagnostic> markers_;
   std::vector<CarrierDiagnostic> carrier_diag_;

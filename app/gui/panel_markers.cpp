@@ -1,6 +1,7 @@
 // Markers, for the technician: every marker in the tracker frame inside the measurement volume,
 // labelled and coloured by carrier, per-marker residuals and distance errors against the
-// definition, the visibility history, and the warnings that need a hand on the carriers.
+// definition, the visibility history, the warnings that need a hand on the carriers, and for
+// tools the tracker follows itself which of their markers it used (its marker information).
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -78,6 +79,41 @@ void visibilityStrip(const CarrierDiagnostic& d, int marker, ImU32 colour) {
     }
   }
   ImGui::Dummy(ImVec2(w, h));
+}
+
+// The tracker's own marker information (reply option 0x0002) for each tool it tracks: which of
+// the tool's markers went into its transform. A tool's markers are lettered A, B, … in the order
+// of its .rom.
+void trackerMarkerUse(PanelContext& ctx) {
+  const Translator& tr = ctx.tr;
+  const TrackerFrame& f = ctx.session.lastTrackerFrame();
+  bool heading = false;
+  for (int k = 0; k < f.tool_count; ++k) {
+    const TrackedTool& t = f.tools[static_cast<std::size_t>(k)];
+    if (!t.has_marker_info) continue;
+    if (!heading) {
+      ImGui::Separator();
+      ImGui::TextUnformatted(tr("markers the tracker used (tools)"));
+      heading = true;
+    }
+    std::uint8_t codes[kMaxToolMarkers];
+    for (int i = 0; i < kMaxToolMarkers; ++i) codes[i] = t.markerInfo(i);
+    ImGui::Text("%s %02X%s", tr("tool"), t.handle, t.valid() ? "" : tr(" (missing)"));
+    const int n = plot::trackerMarkersToShow(codes, kMaxToolMarkers);
+    for (int i = 0; i < n; ++i) {
+      const plot::TrackerMarkerUse use = plot::trackerMarkerUse(codes[i]);
+      ImGui::SameLine();
+      ImGui::PushStyleColor(ImGuiCol_Text,
+                            ImGui::ColorConvertU32ToFloat4(plot::trackerMarkerUseColour(use)));
+      ImGui::Text("%c", static_cast<char>('A' + i));
+      ImGui::PopStyleColor();
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%c: %s", static_cast<char>('A' + i),
+                          tr(plot::trackerMarkerUseName(use)));
+    }
+    if (t.tool_info & 0x02) warning(tr("too few acceptable markers"));
+    if (t.tool_info & 0x01) warning(tr("bad transformation fit"));
+  }
 }
 
 }  // namespace
@@ -180,6 +216,7 @@ void drawMarkersPanel(PanelContext& ctx) {
     }
     ImGui::EndTable();
   }
+  trackerMarkerUse(ctx);
 }
 
 }  // namespace romscope::app

@@ -59,7 +59,8 @@ const LabelingResult& FrameObserver::observe(const TrackerFrame& frame,
     const Eigen::Vector3d p(t.t_mm[0], t.t_mm[1], t.t_mm[2]);
     for (std::size_t i = 0; i < def.markers_mm.size(); ++i) {
       obs.position_mm[i] = R * def.markers_mm[i] + p;
-      obs.visible[i] = true;
+      // with marker information (reply option 0x0002) only the markers the tracker used
+      obs.visible[i] = !t.has_marker_info || t.markerInfo(static_cast<int>(i)) == kMarkerUsed;
     }
   }
   return last_;

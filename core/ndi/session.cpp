@@ -289,7 +289,9 @@ void Session::open() {
       log_.push_back("could not set the illuminator rate: " + describeReply(irate));
   }
   loadTools();
-  bx_options_ = kReplyTransforms | (config_.strays ? (kReplyStrays | kReplyOutOfVolume) : 0);
+  // 0x0002: which of each tool's markers the tracker used (FrameObserver shows the rest unseen)
+  bx_options_ =
+      kReplyTransforms | kReplyToolInfo | (config_.strays ? (kReplyStrays | kReplyOutOfVolume) : 0);
   bx_command_ = formatCommand("BX", hex4(bx_options_));
   tx_command_ = formatCommand("TX", hex4(bx_options_));
   frame_step_ = rate_code == 2 ? 1 : rate_code == 1 ? 2 : 3;  // the counter runs at 60 Hz

@@ -342,4 +342,46 @@ void drawMarkerView(const char* id, ImVec2 size, const MarkerViewInput& in,
   }
 }
 
+TrackerMarkerUse trackerMarkerUse(std::uint8_t code) {
+  return code <= 3 ? static_cast<TrackerMarkerUse>(code) : TrackerMarkerUse::Unknown;
+}
+
+const char* trackerMarkerUseName(TrackerMarkerUse use) {
+  switch (use) {
+    case TrackerMarkerUse::Used:
+      return "used";
+    case TrackerMarkerUse::Missing:
+      return "missing";
+    case TrackerMarkerUse::MaxAngle:
+      return "beyond its maximum angle";
+    case TrackerMarkerUse::MaxError:
+      return "beyond the maximum 3D error";
+    case TrackerMarkerUse::Unknown:
+      break;
+  }
+  return "unknown code";
+}
+
+ImU32 trackerMarkerUseColour(TrackerMarkerUse use) {
+  switch (use) {
+    case TrackerMarkerUse::Used:
+      return IM_COL32(0, 158, 115, 255);  // bluish green (Okabe-Ito)
+    case TrackerMarkerUse::Missing:
+      return IM_COL32(213, 94, 0, 255);  // vermillion
+    case TrackerMarkerUse::MaxAngle:
+    case TrackerMarkerUse::MaxError:
+      return IM_COL32(230, 159, 0, 255);  // orange
+    case TrackerMarkerUse::Unknown:
+      break;
+  }
+  return IM_COL32(150, 150, 150, 255);
+}
+
+int trackerMarkersToShow(const std::uint8_t* codes, int n) {
+  int last = 0;
+  for (int i = 0; i < n; ++i)
+    if (codes[i] != 0) last = i + 1;
+  return std::min(n, std::max(3, last));
+}
+
 }  // namespace romscope::plot

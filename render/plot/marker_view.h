@@ -4,6 +4,7 @@
 // with their labels, each carrier's polygon and fitted frame. Drawn with ImDrawList and a
 // perspective projection of our own; orbit with left-drag, pan with right-drag, zoom with the
 // wheel, double-click resets. Warnings are the app's job.
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <imgui.h>
 #include <limits>
@@ -112,5 +113,15 @@ void resetMarkerView(MarkerViewState* state);
 void fitMarkerViewToMarkers(MarkerViewState* state, std::span<const MarkerViewMarker> markers);
 
 void drawMarkerView(const char* id, ImVec2 size, const MarkerViewInput& in, MarkerViewState* state);
+
+// A tool's marker as the tracker reported it in its marker information (reply option 0x0002):
+// used for the transform, or why not (codes 0–3, docs/polaris-emulator.md); others Unknown.
+enum class TrackerMarkerUse { Missing, MaxAngle, MaxError, Used, Unknown };
+TrackerMarkerUse trackerMarkerUse(std::uint8_t code);
+const char* trackerMarkerUseName(TrackerMarkerUse use);  // English, for the app to translate
+ImU32 trackerMarkerUseColour(TrackerMarkerUse use);
+// How many of a tool's markers A, B, … to list: through the last one with a non-zero code, at
+// least 3 (the reply does not say how many markers the tool has).
+int trackerMarkersToShow(const std::uint8_t* codes, int n);
 
 }  // namespace romscope::plot

@@ -2,12 +2,17 @@
 // transport that behaves like a real serial line: a break resets the device, and bytes only get
 // through when host and device use the same baud rate.
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <thread>
+#include <unistd.h>
 
 #include <doctest/doctest.h>
 
+#include "core/ndi/rom_file.h"
 #include "core/ndi/session.h"
+#include "core/sim/exam_model.h"
 #include "core/sim/polaris_emulator.h"
 
 using namespace romscope;
@@ -105,4 +110,40 @@ TEST_CASE("serial session: when the host cannot follow the device to a rate, it 
   for (const auto& l : session.log())
     fell_back = fell_back || l.find("could not use 1228739") != std::string::npos;
   CHECK(fell_back);
+}
+
+TEST_CASE("serial session: the driver reads each tool's marker information (option 0x0002)") {
+  const CarrierDefinition distal = ExamConfig::defaultDistalCarrier();
+  const std::filesystem::path rom = std::filesystem::temp_directory_path() /
+                                    ("romscope_h4_distal_" + std::to_string(::getpid()) + ".rom");
+  {
+    const std::vector<std::uint8_t> bytes = ndi::makeRom(distal, "distal");
+    std::ofstream(rom, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
+  }
+  sim::PolarisEmulator device(sim::EmulatorConfig{});
+  ndi::SessionConfig config;
+  config.tool_roms = {rom};
+  ndi::Session session(
+      config, [&] { return std::make_unique<EmulatedSerialLine>(&device, std::set<int>{}); });
+  session.open();
+  TrackerFrame f;
+  int checked = 0;
+  // poll() is false until the device has a new frame (20 Hz here), so allow many polls
+  for (int i = 0; i < 100000 && checked < 5; ++i) {
+    if (!session.poll(&f) || f.tool_count < 1 || !f.tools[0].valid()) continue;
+    const TrackedTool& t = f.tools[0];
+    REQUIRE(t.has_marker_info);
+    const TrackedTool& sent = device.lastFrame().tools[0];  // what the emulator reported
+    for (int m = 0; m < kMaxToolMarkers; ++m) CHECK(t.markerInfo(m) == sent.markerInfo(m));
+    int used = 0;
+    for (int m = 0; m < kMaxToolMarkers; ++m) used += t.markerInfo(m) == kMarkerUsed ? 1 : 0;
+    CHECK(used >= 3);
+    CHECK(used <= static_cast<int>(distal.markers_mm.size()));
+    ++checked;
+  }
+  CHECK(checked == 5);
+  session.close();
+  std::filesystem::remove(rom);
 }

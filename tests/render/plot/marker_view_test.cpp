@@ -123,3 +123,22 @@ TEST_CASE("labels of markers seen on top of each other take the free places arou
   REQUIRE(far);
   CHECK(far->min == glm::vec2(310.0f, 90.0f));
 }
+
+TEST_CASE("the tracker's marker information: codes 0-3 named and coloured, others unknown") {
+  CHECK(trackerMarkerUse(3) == TrackerMarkerUse::Used);
+  CHECK(trackerMarkerUse(0) == TrackerMarkerUse::Missing);
+  CHECK(trackerMarkerUse(1) == TrackerMarkerUse::MaxAngle);
+  CHECK(trackerMarkerUse(2) == TrackerMarkerUse::MaxError);
+  CHECK(trackerMarkerUse(0x0F) == TrackerMarkerUse::Unknown);
+  CHECK(std::string_view(trackerMarkerUseName(TrackerMarkerUse::Used)) == "used");
+  CHECK(std::string_view(trackerMarkerUseName(TrackerMarkerUse::Missing)) == "missing");
+  CHECK(trackerMarkerUseColour(TrackerMarkerUse::Used) !=
+        trackerMarkerUseColour(TrackerMarkerUse::Missing));
+  // markers listed through the last one reported, at least three
+  const std::uint8_t four[20] = {3, 0, 3, 3};
+  CHECK(trackerMarkersToShow(four, 20) == 4);
+  const std::uint8_t none[20] = {};
+  CHECK(trackerMarkersToShow(none, 20) == 3);
+  const std::uint8_t last[20] = {3, 3, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2};
+  CHECK(trackerMarkersToShow(last, 20) == 20);
+}
