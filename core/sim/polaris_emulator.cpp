@@ -21,8 +21,10 @@
 //   PHINF (modes 0001–0040).
 //   TSTART / TSTART:80 (zeroes the frame counter), TSTOP, TX:oooo / BX:oooo (any option bits are
 //   accepted; the codec's formatters decide what each produces; 0x0004 reports "no active
-//   stray" per handle, as for a passive tool). GX, PSTAT, SSTAT, IRCHK, DSTART, DSTOP: the
-//   legacy layouts ndicapi parses (polaris_emulator_legacy.cpp); GX outside tracking → ERROR0C.
+//   stray" per handle, as for a passive tool; 0x0002 the markers of each tool's .rom it used,
+//   BX 0x0008 the markers it saw: docs/polaris-emulator.md). GX, PSTAT, SSTAT, IRINIT, IRCHK,
+//   DSTART, DSTOP: the legacy layouts ndicapi parses and the mode rules of ndicapi.h
+//   (polaris_emulator_legacy.cpp); GX outside tracking → ERROR0C.
 // Frame counter. Counts 60 Hz ticks of emulated time whatever the illuminator rate (fact sheet
 // §4/§6, the API guide as quoted by sks: "incremented by 1 at a constant rate of 60 Hz"); a
 // frame is taken every 60/rate ticks (20/30/60 Hz; 20 Hz after reset), so at 20 Hz consecutive
