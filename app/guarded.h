@@ -6,6 +6,7 @@
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
+#include "core/io/output_file.h"
 
 namespace romscope::app {
 
@@ -14,6 +15,9 @@ int guarded(const char* name, int (*body)(const Options&), const Options& o) {
   try {
     return body(o);
   } catch (const UsageError& e) {
+    std::fprintf(stderr, "romscope %s: %s\n", name, e.what());
+    return kExitUsage;
+  } catch (const OutputRefused& e) {  // an output that would destroy an input: a usage error
     std::fprintf(stderr, "romscope %s: %s\n", name, e.what());
     return kExitUsage;
   } catch (const std::exception& e) {

@@ -10,6 +10,7 @@
 #include "core/io/input_error.h"
 #include "core/io/output_file.h"
 #include "core/records/store.h"
+#include "core/sign/store_key.h"
 #include "render/report/exam_report.h"
 #include "render/report/report_assembly.h"
 #include "render/report/report_issue.h"
@@ -30,8 +31,11 @@ int reportCommand(const ReportOptions& o) {
   for (const long long id : o.exam_ids) request.exam_ids.push_back(id);
   const StoreLocation location = resolveStoreLocation(o.db);
   // a report is recorded in the store it reports from: an existing one, never made here
-  std::vector<NamedInput> inputs = {{o.sign_key, "--sign-key"}, {o.settings, "--settings"}};
-  if (location.kind == StoreLocation::Kind::Sqlite) inputs.push_back({location.path_or_dsn, "the store"});
+  std::vector<NamedInput> inputs = {
+      {o.sign_key.empty() ? sign::storeKeyPath(location) : o.sign_key, "the signing key"},
+      {o.settings, "--settings"}};
+  if (location.kind == StoreLocation::Kind::Sqlite)
+    inputs.push_back({location.path_or_dsn, "the store"});
   refuseOverwritingInput(o.output, inputs);
   auto store = Store::open(location, "", Store::Access::Existing);
   const sign::SigningKey key = reportSigningKey(o.sign_key, location);

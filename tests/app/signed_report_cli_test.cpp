@@ -160,6 +160,18 @@ TEST_CASE("report: signed with the store's own key, valid and total for pdfsig, 
   CHECK(r.out.find("for exam " + std::to_string(exam)) != std::string::npos);
   CHECK(r.out.find("VERIFIED") != std::string::npos);
   CHECK(run("db verify", db).code == 0);
+
+  // the report is never written over the store, the key or the settings it reads
+  const std::string store_before = slurp(db), key_before = slurp(key);
+  r = run("report " + std::to_string(exam) + " --output " + (dir() / "." / "a.db").string(), db);
+  CHECK(r.code == 2);
+  CHECK(r.err.find("is the store") != std::string::npos);
+  r = run("report " + std::to_string(exam) + " --output " + key.string(), db);
+  CHECK(r.code == 2);
+  CHECK(slurp(key) == key_before);
+  CHECK(slurp(db) == store_before);
+  CHECK(run("report 1 --output x.pdf", dir() / "no-such.db").code == 1);
+  CHECK_FALSE(fs::exists(dir() / "no-such.db"));
 }
 
 TEST_CASE("verify: a revision painted over the figures is altered after signing") {
