@@ -159,7 +159,7 @@ int runExport(const ExportOptions& options);
 struct ConvertOptions {
   std::string input;
   std::string output;
-  std::string carriers_path;  // required for a recording, refused otherwise
+  std::string carriers_path;     // required for a recording, refused otherwise
   bool allow_truncated = false;  // read a cut TRC/C3D, with a warning
 };
 int runConvert(const ConvertOptions& options);

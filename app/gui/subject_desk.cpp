@@ -6,10 +6,10 @@
 
 #include "core/io/carrier_json.h"
 #include "core/io/utc_time.h"
+#include "core/sign/store_key.h"
 #include "render/report/exam_report.h"
 #include "render/report/report_assembly.h"
 #include "render/report/report_issue.h"
-#include "core/sign/store_key.h"
 
 namespace romscope::app {
 

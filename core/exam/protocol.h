@@ -34,7 +34,8 @@ std::vector<ProtocolItem> protocolChecklist(const ProtocolSpec& spec,
 // Those not yet complete.
 std::vector<ProtocolItem> protocolMissing(const ProtocolSpec& spec,
                                           const std::vector<Measurement>& measurements);
-// The trial with the largest reading (storedReadingDeg) of (side, direction, mode); nullopt when none was taken.
+// The trial with the largest reading (storedReadingDeg) of (side, direction, mode); nullopt when
+// none was taken.
 std::optional<Measurement> bestTrial(const std::vector<Measurement>& measurements, Side side,
                                      const std::string& direction_slug, ExamMode mode);
 

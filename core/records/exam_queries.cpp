@@ -293,13 +293,12 @@ std::vector<HistoryPoint> loadHistory(Db& db, const std::string& subject, Joint 
       (db.sql.prepare << "SELECT e.id, e.started_at, m.direction, m.mode, m.rom_deg, m.sd_deg, "
                          "m.min_deg, m.max_deg, " +
                              std::string(db.version >= 2 ? "m.confined " : "0 ") +
-                         "FROM exams e JOIN measurements m ON m.exam_id = e.id "
-                         "WHERE e.subject = :subject AND e.joint = :joint AND m.side = :side "
-                         "ORDER BY e.started_at, e.id, m.id",
+                             "FROM exams e JOIN measurements m ON m.exam_id = e.id "
+                             "WHERE e.subject = :subject AND e.joint = :joint AND m.side = :side "
+                             "ORDER BY e.started_at, e.id, m.id",
        soci::into(exam), soci::into(started), soci::into(direction), soci::into(mode),
        soci::into(rom), soci::into(sd), soci::into(lo), soci::into(hi), soci::into(confined),
-       soci::use(subject), soci::use(joint_name),
-       soci::use(side_name));
+       soci::use(subject), soci::use(joint_name), soci::use(side_name));
   st.execute();
   std::vector<HistoryPoint> out;
   std::size_t exam_start = 0;  // this exam's points begin here

@@ -121,11 +121,8 @@ void redigestExams(Db& db, const std::string& actor) {
 }
 
 const Migration kMigrations[] = {
-    {1, version1, nullptr},
-    {2, version2, redigestExams},
-    {3, version3, nullptr},
-    {4, version4, nullptr},
-    {5, version5, nullptr},
+    {1, version1, nullptr}, {2, version2, redigestExams}, {3, version3, nullptr},
+    {4, version4, nullptr}, {5, version5, nullptr},
 };
 static_assert(std::size(kMigrations) == Store::kSchemaVersion);
 

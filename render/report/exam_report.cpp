@@ -53,7 +53,8 @@ std::string formatStamp(const ReportStamp& stamp) {
   std::string ids;
   for (std::int64_t id : stamp.exam_ids) ids += (ids.empty() ? "" : ",") + std::to_string(id);
   return kStampPrefix + ids + " data-sha256=" + stamp.data_sha256 +
-         (stamp.measurement_sha256.empty() ? "" : " measurements-sha256=" + stamp.measurement_sha256);
+         (stamp.measurement_sha256.empty() ? ""
+                                           : " measurements-sha256=" + stamp.measurement_sha256);
 }
 
 std::optional<ReportStamp> findStamp(std::string_view bytes) {

@@ -18,9 +18,9 @@
 #include "app/gui/scripted_exam.h"
 #include "core/calibration/calibration.h"
 #include "core/calibration/calibration_file.h"
-#include "core/sim/exam_model.h"
 #include "core/io/sha256.h"
 #include "core/sign/pdf_signature.h"
+#include "core/sim/exam_model.h"
 #include "render/report/exam_report.h"
 
 using namespace romscope;
