@@ -217,16 +217,8 @@ void printSummary(const ExamRun& run, const std::optional<JointPreset>& preset,
     std::fprintf(stderr, "  %-24s %s ROM %6.1f° ±%.1f%s\n", m.direction.c_str(),
                  examModeName(m.mode).data(), m.rom_deg, m.sd_deg,
                  m.confined ? "  (confined: never reached this side of neutral)" : "");
-  // carrier-relative angles only: a calibration reads the anatomy's (core/exam/plausibility.h)
-  if (!preset || !run.pipeline().twoCarrier() || run.pipeline().config().anatomy) return;
-  std::array<AngleSweep, 3> sweeps;
-  for (std::size_t k = 0; k < 3; ++k) {
-    const TrialExtent& t = run.trialExtents()[k];
-    if (!t.extent.empty())
-      sweeps[k] = {true, t.extent.min_deg, t.extent.max_deg,
-                   std::max(t.sd_at_min_deg, t.sd_at_max_deg)};
-  }
-  if (const auto f = checkAlignment(*preset, sweeps))
+  if (!preset) return;
+  if (const auto f = checkRunAlignment(run, *preset))
     std::fprintf(stderr, "romscope measure: warning: %s (the readings are uncertain)\n",
                  misalignmentText(*f).c_str());
 }

@@ -18,15 +18,8 @@ namespace {
 void misalignmentWarning(PanelContext& ctx) {
   const ExamSession& session = ctx.session;
   const ExamRun& run = session.run();
-  if (session.calibrated() || !run.pipeline().twoCarrier() || !session.preset()) return;
-  std::array<AngleSweep, 3> sweeps;
-  for (std::size_t k = 0; k < 3; ++k) {
-    const TrialExtent& t = run.trialExtents()[k];
-    if (!t.extent.empty())
-      sweeps[k] = {true, t.extent.min_deg, t.extent.max_deg,
-                   std::max(t.sd_at_min_deg, t.sd_at_max_deg)};
-  }
-  const auto f = checkAlignment(*session.preset(), sweeps);
+  if (session.calibrated() || !session.preset()) return;
+  const auto f = checkRunAlignment(run, *session.preset());
   if (!f) return;
   const Translator& tr = ctx.tr;
   std::string angle = f->angle;  // in the panel's language

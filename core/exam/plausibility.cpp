@@ -115,4 +115,18 @@ std::string misalignmentText(const MisalignmentFinding& f) {
          "removes it";
 }
 
+std::optional<MisalignmentFinding> checkRunAlignment(const ExamRun& run,
+                                                     const JointPreset& preset) {
+  // carrier-relative angles only: a calibration reads the anatomy's
+  if (!run.pipeline().twoCarrier() || run.pipeline().config().anatomy) return std::nullopt;
+  std::array<AngleSweep, 3> sweeps;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const TrialExtent& t = run.trialExtents()[k];
+    if (!t.extent.empty())
+      sweeps[k] = {true, t.extent.min_deg, t.extent.max_deg,
+                   std::max(t.sd_at_min_deg, t.sd_at_max_deg)};
+  }
+  return checkAlignment(preset, sweeps);
+}
+
 }  // namespace romscope

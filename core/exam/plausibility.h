@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/exam/exam_record.h"
+#include "core/exam/exam_run.h"
 #include "core/joints/catalogue.h"
 
 namespace romscope {
@@ -41,6 +42,10 @@ struct MisalignmentFinding {
 // (the ISB shoulder's plane of elevation is one). The driven one: the widest of the others.
 std::optional<MisalignmentFinding> checkAlignment(const JointPreset& preset,
                                                   const std::array<AngleSweep, 3>& sweeps);
+
+// The running (or last) trial of a live exam, read the same way by `measure` and the visualiser;
+// nullopt for a calibrated or single-carrier run, or one that looks aligned.
+std::optional<MisalignmentFinding> checkRunAlignment(const ExamRun& run, const JointPreset& preset);
 
 // Every trial of the sides of `exam` measured without a calibration, from its trace (all three
 // angles' extents); the SD is the largest predicted SD of the trial's measurements. The preset is
