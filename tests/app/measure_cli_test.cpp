@@ -245,3 +245,19 @@ TEST_CASE("measure: the angle file failing mid-run still saves the exam, and exi
   CHECK(r.err.find("exam 1 saved") != std::string::npos);
   CHECK(run("exam show 1 --db " + db.string()).code == 0);
 }
+
+// An uncalibrated two-carrier exam on carriers strapped on 25° off the anatomy: the carrying angle
+// swings with flexion, and measure says the carriers are probably misaligned (docs/readings.md);
+// on carriers put on straight it says nothing.
+TEST_CASE("measure --device sim: misaligned carriers are named, aligned ones are not") {
+  const fs::path csv = dir() / "misaligned.csv";
+  Result r = run("measure --device sim" + kElbow + " --neutral-seconds 1 --seconds 7 --output " +
+                 csv.string());
+  REQUIRE(r.code == 0);
+  CHECK_MESSAGE(r.err.find("warning: carrying angle swung") != std::string::npos, r.err);
+  CHECK(r.err.find("probably misaligned with the anatomy") != std::string::npos);
+  r = run("measure --device sim" + kElbow + " --misalign-deg 0 --neutral-seconds 1 --seconds 7 " +
+          "--output " + csv.string());
+  REQUIRE(r.code == 0);
+  CHECK_MESSAGE(r.err.find("probably misaligned") == std::string::npos, r.err);
+}
