@@ -177,8 +177,13 @@ Result runAsNonRoot(const std::string& args) {
   fs::create_directories(io);
   fs::permissions(io, fs::perms::all);
   const auto out = io / "out.txt", err = io / "err.txt";
-  const std::string cmd =
-      std::string(ROMSCOPE_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  // a copy nobody can reach: the build tree may lie in a folder only its owner may enter
+  // (a CI clone in `mktemp -d`, mode 0700)
+  const fs::path exe = io / "romscope";
+  if (!fs::exists(exe)) fs::copy_file(ROMSCOPE_EXE, exe);
+  fs::permissions(exe, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                           fs::perms::others_read | fs::perms::others_exec);
+  const std::string cmd = exe.string() + " " + args + " >" + out.string() + " 2>" + err.string();
   const pid_t child = ::fork();
   if (child == 0) {
     if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(126);
