@@ -386,7 +386,8 @@ TEST_CASE("the calibrated seed-5 knee reads one flexion and one extension everyw
   // the stored reading (exam show --json, exam export)
   r = runRomscope("exam show 1 --json" + db);
   REQUIRE_MESSAGE(r.code == 0, r.err);
-  for (const auto& m : nlohmann::json::parse(r.out)["measurements"]) {
+  const nlohmann::json shown = nlohmann::json::parse(r.out);  // kept: the loop reads into it
+  for (const auto& m : shown["measurements"]) {
     const double want = m["direction"] == "flexion" ? flexion : extension;
     CHECK(m["rom_deg"].get<double>() == doctest::Approx(want).epsilon(0.001));
     CHECK_FALSE(m["confined"].get<bool>());
@@ -394,7 +395,8 @@ TEST_CASE("the calibrated seed-5 knee reads one flexion and one extension everyw
   // history
   r = runRomscope("history --subject K5 --joint knee --side right --json" + db);
   REQUIRE_MESSAGE(r.code == 0, r.err);
-  for (const auto& p : nlohmann::json::parse(r.out)["points"]) {
+  const nlohmann::json history = nlohmann::json::parse(r.out);
+  for (const auto& p : history["points"]) {
     const double want = p["direction"] == "flexion" ? flexion : extension;
     CHECK(p["rom_deg"].get<double>() == doctest::Approx(want).epsilon(0.001));
   }
