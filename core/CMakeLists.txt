@@ -2,6 +2,7 @@
 # Each folder is one static library romscope_<folder> (alias romscope::<folder>);
 # romscope::core links them all.
 
+add_subdirectory(error)
 add_subdirectory(geometry)
 add_subdirectory(tracking)
 add_subdirectory(joints)
@@ -19,6 +20,6 @@ add_subdirectory(stream)
 
 add_library(romscope_core INTERFACE)
 add_library(romscope::core ALIAS romscope_core)
-target_link_libraries(romscope_core INTERFACE romscope::geometry romscope::tracking
+target_link_libraries(romscope_core INTERFACE romscope::error romscope::geometry romscope::tracking
                       romscope::joints romscope::io romscope::calibration romscope::ndi romscope::acquisition romscope::measure romscope::sim
                       romscope::exam romscope::grading romscope::records romscope::sign romscope::stream)
