@@ -7,6 +7,11 @@ target_compile_definitions(romscope_doctest_main PUBLIC
   ROMSCOPE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ROMSCOPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
+# The shared test support (tests/support/: errorOf, ScratchDir, waitUntil, ManualClock,
+# runRomscope), header-only, included as "support/<name>.h"; every test executable links it.
+add_library(romscope_test_support INTERFACE)
+target_include_directories(romscope_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
 # romscope_test(name [DISPLAY] DEPS libs... SOURCES files...)
 # DISPLAY: a GL test, run on the current X display or under Xvfb with Mesa's software renderer
 # (run_with_display.sh); Mesa's own allocations are not ours to leak-check.
@@ -16,7 +21,8 @@ function(romscope_test name)
     return()
   endif()
   add_executable(romscope_test_${name} ${ARG_SOURCES})
-  target_link_libraries(romscope_test_${name} PRIVATE romscope_doctest_main ${ARG_DEPS})
+  target_link_libraries(romscope_test_${name} PRIVATE romscope_doctest_main romscope_test_support
+                        ${ARG_DEPS})
   romscope_warnings(romscope_test_${name})
   if(ARG_DISPLAY)
     add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh
@@ -46,13 +52,16 @@ file(GLOB humanoid_tests CONFIGURE_DEPENDS render/humanoid/*_test.cpp)
 file(GLOB plot_tests CONFIGURE_DEPENDS render/plot/*_test.cpp)
 file(GLOB render_gl_tests CONFIGURE_DEPENDS render/gl/*_test.cpp)
 file(GLOB gui_tests CONFIGURE_DEPENDS app/gui/*_test.cpp)
+file(GLOB session_tests CONFIGURE_DEPENDS app/session/*_test.cpp)
 file(GLOB stream_tests CONFIGURE_DEPENDS core/stream/*_test.cpp)
 file(GLOB sign_tests CONFIGURE_DEPENDS core/sign/*_test.cpp)
 
 romscope_test(error SOURCES ${error_tests} DEPS romscope::error)
 romscope_test(geometry SOURCES ${geometry_tests} DEPS romscope::geometry)
 romscope_test(tracking SOURCES ${tracking_tests} DEPS romscope::tracking)
-romscope_test(joints SOURCES ${joints_tests} DEPS romscope::joints)
+# vocabulary_test checks that the visualiser's translator and the report name a term alike
+romscope_test(joints SOURCES ${joints_tests} ${PROJECT_SOURCE_DIR}/app/gui/i18n.cpp
+              DEPS romscope::joints romscope::report)
 romscope_test(io SOURCES ${io_tests} DEPS romscope::io)
 romscope_test(calibration SOURCES ${calibration_tests} DEPS romscope::calibration romscope::measure romscope::io romscope::sim)
 romscope_test(ndi SOURCES ${ndi_tests} DEPS romscope::ndi)
@@ -67,6 +76,7 @@ romscope_test(records SOURCES ${records_tests} DEPS romscope::records romscope::
 romscope_test(sign SOURCES ${sign_tests} DEPS romscope::sign)
 romscope_test(grading SOURCES ${grading_tests} DEPS romscope::grading romscope::exam)
 romscope_test(app SOURCES ${app_tests} DEPS romscope::core)
+romscope_test(session SOURCES ${session_tests} DEPS romscope::session)
 romscope_test(humanoid SOURCES ${humanoid_tests} DEPS romscope::humanoid)
 romscope_test(plot SOURCES ${plot_tests} DEPS romscope::plot)
 romscope_test(stream SOURCES ${stream_tests}

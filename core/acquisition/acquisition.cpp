@@ -100,6 +100,7 @@ void AcquisitionThread::publish(AcquisitionEvent::Kind kind, std::string text,
 }
 
 bool AcquisitionThread::waitFor(double seconds) {
+  if (options_.on_backoff) options_.on_backoff(seconds);
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < until) {
     if (stop_.load(std::memory_order_acquire)) return false;

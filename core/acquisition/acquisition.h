@@ -89,6 +89,9 @@ struct AcquisitionOptions {
   double reconnect_initial_s = 0.25;  // backoff doubles up to the maximum
   double reconnect_max_s = 4.0;
   bool reconnect = true;  // false: a lost link ends the thread (Finished)
+  // Called on the acquisition thread with each backoff's length (s) before it waits: tests
+  // check the sequence of backoffs instead of counting opens in a timed window.
+  std::function<void(double seconds)> on_backoff;
 };
 
 class AcquisitionThread {

@@ -78,8 +78,13 @@ struct EmulatorServer::Impl {
     if (listen_fd >= 0) ::close(listen_fd);
   }
 
-  double now() const {
-    return time_scale * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // the device's time (fault timers, frame counter): the injected clock where there is one
+  double now() const { return config.clock ? config.clock() : lineNow(); }
+
+  // the line's time (serial pacing): always the steady clock
+  double lineNow() const {
+    return time_scale *
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
   void closeClient() {
@@ -152,13 +157,13 @@ struct EmulatorServer::Impl {
   void servePty() {
     const int fd = pty.master_fd;
     std::uint8_t buf[4096];
-    credit_t = now();
+    credit_t = lineNow();
     while (!stopping.load(std::memory_order_relaxed)) {
       const double t = now();
       int timeout = pollTimeoutMs(t);
       bool can_write = !pending.empty();
       if (can_write && paced()) {
-        updateCredit(t);
+        updateCredit(lineNow());
         if (credit < 1) {  // wait for the line, not for POLLOUT (the pty is always writable)
           can_write = false;
           const double ms = std::ceil((1 - credit) / bytesPerSecond() * 1000.0);
@@ -192,7 +197,7 @@ struct EmulatorServer::Impl {
         pending.clear();
         continue;
       }
-      if (paced()) updateCredit(now());
+      if (paced()) updateCredit(lineNow());
       flush(fd);
     }
   }

@@ -5,6 +5,7 @@
 // over a pseudo-terminal or TCP from its own thread for `romscope sim` and for driver tests.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -52,6 +53,11 @@ struct EmulatorConfig {
   // Emulated seconds per real second (the server's clock): 10 runs a 10-minute session in one
   // minute at 600 frames/s, for accelerated soak tests. Pair it with SessionConfig::rate_hz.
   double time_scale = 1.0;
+  // The server's clock (EmulatorServer): emulated seconds from any origin, read by its thread.
+  // Empty: the steady clock × time_scale. A test passes a clock it moves by hand, so the fault
+  // timers (disconnect_after_s, link_down_s, stalls) fire when the test says, not after a sleep.
+  // Serial pacing stays on the steady clock: it is the line's speed, not the device's time.
+  std::function<double()> clock;
 };
 
 struct EmulatorCounters {

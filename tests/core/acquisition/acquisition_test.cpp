@@ -4,17 +4,36 @@
 
 #include <atomic>
 #include <chrono>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include <doctest/doctest.h>
 
 #include "core/acquisition/recording_source.h"
+#include "support/wait_until.h"
 
 using namespace romscope;
 using namespace std::chrono_literals;
 
 namespace {
+
+// The backoffs the thread waited, in order (AcquisitionOptions::on_backoff, on its thread).
+struct BackoffLog {
+  mutable std::mutex mutex;
+  std::vector<double> waits;
+  std::function<void(double)> recorder() {
+    return [this](double s) {
+      std::lock_guard lock(mutex);
+      waits.push_back(s);
+    };
+  }
+  std::vector<double> snapshot() const {
+    std::lock_guard lock(mutex);
+    return waits;
+  }
+};
 
 // A source producing frames at a fixed rate; optionally fails after some frames or at open.
 struct TestSource : FrameSource {
@@ -66,15 +85,10 @@ TEST_CASE("400 Hz producer, stalled consumer: the queue fills, drops are counted
         return s;
       },
       opt);
-  const auto t0 = std::chrono::steady_clock::now();
   acq.start();
-  // consumer stalls: read nothing until the producer is done
-  while (acq.state() != AcquisitionState::Finished && std::chrono::steady_clock::now() - t0 < 5s)
-    std::this_thread::sleep_for(5ms);
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  CHECK(acq.state() == AcquisitionState::Finished);
-  CHECK(elapsed < 3.0);  // the producer kept its pace (1 s of frames) instead of waiting for room
+  // consumer stalls: read nothing until the producer is done. A producer that waited for room
+  // would never finish (the queue holds 64–256 of the 400 frames), so this wait would fail.
+  CHECK(test::waitUntil([&] { return acq.state() == AcquisitionState::Finished; }));
   const AcquisitionCounters c = acq.counters();
   CHECK(c.frames + c.dropped == 400);
   CHECK(c.dropped > 200);  // the queue holds at least its capacity (rounded up to its block size)
@@ -116,7 +130,7 @@ TEST_CASE("a consumer draining at 60 Hz loses nothing from a 400 Hz producer wit
       last = f.device_frame;
       ++got;
     }
-    std::this_thread::sleep_for(16ms);
+    std::this_thread::sleep_for(16ms);  // the behaviour under test: a consumer at 60 Hz
   }
   CHECK(got == 200);
   CHECK(ordered);
@@ -137,13 +151,12 @@ TEST_CASE("a lost link reconnects with backoff and goes on") {
       },
       opt);
   acq.start();
-  const auto t0 = std::chrono::steady_clock::now();
-  while (acq.counters().reconnects < 3 && std::chrono::steady_clock::now() - t0 < 5s) {
+  CHECK(test::waitUntil([&] {
     TrackerFrame f;
     while (acq.tryPop(&f)) {
     }
-    std::this_thread::sleep_for(2ms);
-  }
+    return acq.counters().reconnects >= 3;
+  }));
   acq.stop();
   CHECK(acq.counters().reconnects >= 3);
   CHECK(opens.load() >= 4);
@@ -158,25 +171,46 @@ TEST_CASE("a lost link reconnects with backoff and goes on") {
 }
 
 TEST_CASE("a device that cannot be opened is retried until stop, which joins promptly") {
+  auto failingOpen = [](std::atomic<int>* opens) {
+    return [opens] {
+      auto s = std::make_unique<TestSource>();
+      s->fail_open = true;
+      s->opens = opens;
+      return s;
+    };
+  };
+  {  // short backoffs: open after open, each after its wait
+    std::atomic<int> opens{0};
+    BackoffLog backoffs;
+    AcquisitionOptions opt;
+    opt.reconnect_initial_s = 0.01;
+    opt.reconnect_max_s = 0.05;
+    opt.on_backoff = backoffs.recorder();
+    AcquisitionThread acq(failingOpen(&opens), opt);
+    acq.start();
+    CHECK(test::waitUntil([&] { return opens.load() >= 3; }));
+    acq.stop();
+    CHECK(backoffs.snapshot().size() >= 2);
+    AcquisitionEvent e;
+    REQUIRE(acq.pollEvent(&e));
+    CHECK(e.kind == AcquisitionEvent::Kind::Error);
+    CHECK(e.text == "no device");
+  }
+  // an hour's backoff: stop() cuts it short
+  std::atomic<int> opens{0};
+  BackoffLog backoffs;
   AcquisitionOptions opt;
-  opt.reconnect_initial_s = 0.01;
-  opt.reconnect_max_s = 0.05;
-  AcquisitionThread acq(
-      [] {
-        auto s = std::make_unique<TestSource>();
-        s->fail_open = true;
-        return s;
-      },
-      opt);
+  opt.reconnect_initial_s = 3600;
+  opt.reconnect_max_s = 3600;
+  opt.on_backoff = backoffs.recorder();
+  AcquisitionThread acq(failingOpen(&opens), opt);
   acq.start();
-  std::this_thread::sleep_for(100ms);
+  CHECK(test::waitUntil([&] { return !backoffs.snapshot().empty(); }));  // in the wait
   const auto t0 = std::chrono::steady_clock::now();
   acq.stop();
-  CHECK(std::chrono::steady_clock::now() - t0 < 500ms);
-  AcquisitionEvent e;
-  REQUIRE(acq.pollEvent(&e));
-  CHECK(e.kind == AcquisitionEvent::Kind::Error);
-  CHECK(e.text == "no device");
+  // not a timing check: a stop() that waited out the backoff would take an hour, not a minute
+  CHECK(std::chrono::steady_clock::now() - t0 < 60s);
+  CHECK(opens.load() == 1);
 }
 
 TEST_CASE("a recording's header names the device as VER did and the rate set on it") {
@@ -194,9 +228,11 @@ TEST_CASE("a recording's header names the device as VER did and the rate set on 
 
 TEST_CASE("a link that dies at once backs off further each time") {
   std::atomic<int> opens{0};
+  BackoffLog backoffs;
   AcquisitionOptions opt;
   opt.reconnect_initial_s = 0.02;
   opt.reconnect_max_s = 0.16;
+  opt.on_backoff = backoffs.recorder();
   AcquisitionThread acq(
       [&] {
         auto s = std::make_unique<TestSource>();
@@ -206,11 +242,14 @@ TEST_CASE("a link that dies at once backs off further each time") {
       },
       opt);
   acq.start();
-  std::this_thread::sleep_for(600ms);
+  CHECK(test::waitUntil([&] { return backoffs.snapshot().size() >= 6; }));
   acq.stop();
-  // 0.02 + 0.04 + 0.08 + 0.16 + 0.16 … s: about 6 opens in 0.6 s; without the backoff, ~30
-  CHECK(opens.load() >= 3);
-  CHECK(opens.load() <= 10);
+  // each link delivers nothing, so the backoff doubles up to its maximum and stays there
+  const std::vector<double> waits = backoffs.snapshot();
+  const std::vector<double> expected{0.02, 0.04, 0.08, 0.16, 0.16, 0.16};
+  REQUIRE(waits.size() >= expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) CHECK(waits[i] == doctest::Approx(expected[i]));
+  CHECK(opens.load() >= 6);
   CHECK(acq.state() == AcquisitionState::Stopped);
 }
 
@@ -227,18 +266,14 @@ TEST_CASE("a link lost without reconnecting ends in Finished; the thread runs un
       },
       opt);
   acq.start();
-  const auto t0 = std::chrono::steady_clock::now();
-  while (acq.state() != AcquisitionState::Finished && std::chrono::steady_clock::now() - t0 < 5s)
-    std::this_thread::sleep_for(2ms);
-  CHECK(acq.state() == AcquisitionState::Finished);
+  CHECK(test::waitUntil([&] { return acq.state() == AcquisitionState::Finished; }));
   CHECK(acq.running());  // until stop() joins it: a second start() is not a second thread
   acq.start();
   CHECK(opens.load() == 1);
   acq.stop();
   CHECK_FALSE(acq.running());
   acq.start();  // after stop, a new thread and a new link
-  while (opens.load() < 2 && std::chrono::steady_clock::now() - t0 < 5s)
-    std::this_thread::sleep_for(2ms);
+  CHECK(test::waitUntil([&] { return opens.load() >= 2; }));
   acq.stop();
   CHECK(opens.load() == 2);
 }

@@ -17,38 +17,38 @@ using namespace romscope;
 
 namespace {
 
-// A link straight into the emulator, its clock running 10× faster than real time (600 frames/s).
+// A link straight into the emulator on an emulated clock of its own: every read moves it on by
+// kReadStep_s, and a read that finds nothing steps it on until a reply is due or its timeout (in
+// emulated time) is spent. Nothing waits for real time, so the test runs alike on any load.
 class InProcessLink : public ndi::Transport {
  public:
+  static constexpr double kReadStep_s = 0.001;
   explicit InProcessLink(sim::PolarisEmulator* device) : device_(device) {}
   ndi::IoResult write(std::span<const std::uint8_t> bytes, int) override {
-    device_->receive(bytes, now(), &pending_);
+    device_->receive(bytes, now_, &pending_);
     return {ndi::IoResult::Status::Ok, bytes.size(), {}};
   }
   ndi::IoResult read(std::span<std::uint8_t> buffer, int timeout_ms) override {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    const double until = now_ + timeout_ms / 1000.0;
     for (;;) {
-      device_->advance(now(), &pending_);
+      now_ += kReadStep_s;
+      device_->advance(now_, &pending_);
       if (!pending_.empty()) {
         const std::size_t n = std::min(buffer.size(), pending_.size());
         std::copy_n(pending_.begin(), n, buffer.begin());
         pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
         return {ndi::IoResult::Status::Ok, n, {}};
       }
-      if (std::chrono::steady_clock::now() >= until) return {ndi::IoResult::Status::Timeout, 0, {}};
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      if (now_ >= until) return {ndi::IoResult::Status::Timeout, 0, {}};
     }
   }
   void discardInput() override { pending_.clear(); }
   std::string describe() const override { return "in-process emulator"; }
 
  private:
-  double now() const {
-    return 10 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-  }
   sim::PolarisEmulator* device_;
   std::vector<std::uint8_t> pending_;
-  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+  double now_ = 0;  // emulated seconds
 };
 
 sim::EmulatorConfig brokenBx() {
@@ -61,13 +61,10 @@ sim::EmulatorConfig brokenBx() {
 int pollAndCompare(ndi::Session& session, sim::PolarisEmulator& device, int wanted) {
   int delivered = 0;
   TrackerFrame f;
-  // a generous bound (not a timing check): 600 frames/s of emulated time need ~1 s per 600
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (delivered < wanted && std::chrono::steady_clock::now() < give_up) {
-    if (!session.poll(&f)) {  // nothing new yet (the same frame again): wait a little
-      std::this_thread::sleep_for(std::chrono::microseconds(300));
-      continue;
-    }
+  // each poll moves the link's clock on (InProcessLink), so a new frame comes within a few
+  // polls; the bound only stops a broken session from looping for ever
+  for (int polls = 0; delivered < wanted && polls < 100 * wanted; ++polls) {
+    if (!session.poll(&f)) continue;  // nothing new yet (the same frame again)
     ++delivered;
     const TrackerFrame& truth = device.lastFrame();
     REQUIRE(f.device_frame == truth.device_frame);

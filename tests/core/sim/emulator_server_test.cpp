@@ -11,6 +11,8 @@
 #include "core/ndi/rom_file.h"
 #include "core/ndi/transport.h"
 #include "core/sim/polaris_emulator.h"
+#include "support/manual_clock.h"
+#include "support/wait_until.h"
 
 using namespace romscope;
 using namespace std::chrono_literals;
@@ -68,6 +70,14 @@ sim::EmulatorConfig quiet() {
   sim::EmulatorConfig cfg;
   cfg.phantom_rate_hz = 0;
   return cfg;
+}
+
+// true once the server thread has read the clock four times more: it reads it before and after
+// each poll, so a whole turn of its loop (poll, read, act) has begun and ended since the call; it
+// has seen the time set and the bytes written before it
+bool seenBy(const test::ManualClock& clock) {
+  const auto before = clock.reads();
+  return test::waitUntil([&] { return clock.reads() >= before + 4; });
 }
 
 double stopSeconds(sim::EmulatorServer& server) {
@@ -142,49 +152,71 @@ TEST_CASE("tcp: port 0 picks a port; INIT round trip; the next client after a cl
   CHECK(stopSeconds(*server) < 0.2);
 }
 
+// The fault timers run on a test clock (EmulatorConfig::clock): time passes only when the test
+// advances it, so the fault fires at the step the test chose however loaded the machine is.
 TEST_CASE("tcp: the disconnect fault closes the connection; the next client is accepted") {
+  test::ManualClock clock;
   sim::EmulatorConfig cfg = quiet();
   cfg.faults.disconnect_after_s = 0.3;
+  cfg.clock = clock.reader();
   auto server = sim::EmulatorServer::startTcp(cfg, "127.0.0.1", 0);
   const int port = std::stoi(server->address().substr(server->address().rfind(':') + 1));
   auto tcp = ndi::openTcp("127.0.0.1", port);
   startTracking(*tcp);
+  clock.advance(0.29);  // not yet: the link stays up
+  CHECK(seenBy(clock));
   CHECK(ask(*tcp, "BX", "0801"));
-  std::this_thread::sleep_for(450ms);
+  CHECK(server->counters().disconnects == 0);
+  clock.advance(0.02);  // 0.31 s of tracking: the fault fires
+  CHECK(test::waitUntil([&] { return server->counters().disconnects == 1; }));
   std::uint8_t buf[64];
   const auto r = tcp->read(buf, 1000);
   CHECK(r.status == ndi::IoResult::Status::Closed);
-  CHECK(server->counters().disconnects == 1);
-  // the device is still tracking; a client arriving later gets its own countdown
-  std::this_thread::sleep_for(400ms);
+  // the device is still tracking; a client arriving later gets its own countdown (counted from
+  // the drop, 0.4 s > 0.3 s would close the new link at once)
+  clock.advance(0.4);
+  CHECK(seenBy(clock));
   auto again = ndi::openTcp("127.0.0.1", port);
-  CHECK(text(*again, "INIT") == "OKAY");
+  const auto bx = ask(*again, "BX", "0801");
+  REQUIRE(bx);
+  CHECK(bx->type == ndi::ReplyFrame::Type::Binary);  // still tracking: the device never noticed
   CHECK(server->counters().disconnects == 1);
+  clock.advance(0.31);  // the new link's own 0.3 s
+  CHECK(test::waitUntil([&] { return server->counters().disconnects == 2; }));
   server->stop();
 }
 
 TEST_CASE("pty: the disconnect fault is a silent link for link_down_s, then it is back") {
+  test::ManualClock clock;
   sim::EmulatorConfig cfg = quiet();
   cfg.faults.disconnect_after_s = 0.3;
   cfg.faults.link_down_s = 0.6;
+  cfg.clock = clock.reader();
   auto server = sim::EmulatorServer::startPty(cfg);
   auto serial = ndi::openSerial(server->address());
   startTracking(*serial);
-  const auto t0 = Clock::now();
-  std::this_thread::sleep_for(400ms);
-  CHECK(server->counters().disconnects == 1);
+  clock.advance(0.31);
+  CHECK(test::waitUntil([&] { return server->counters().disconnects == 1; }));
   CHECK_FALSE(ask(*serial, "BX", "0801", 150));  // silence
-  std::this_thread::sleep_for(
-      std::chrono::duration_cast<std::chrono::milliseconds>(t0 + 1100ms - Clock::now()));
+  clock.advance(0.5);                            // 0.5 of the 0.6 s down: still silent
+  CHECK(seenBy(clock));
+  serial->discardInput();
+  CHECK_FALSE(ask(*serial, "BX", "0801", 150));
+  clock.advance(0.2);  // past link_down_s: the link is back
+  CHECK(seenBy(clock));
   serial->discardInput();
   const auto back = ask(*serial, "BX", "0801");  // still tracking: the device never noticed
   REQUIRE(back);
   CHECK(back->type == ndi::ReplyFrame::Type::Binary);
+  CHECK(server->counters().disconnects == 1);
   server->stop();
 }
 
 TEST_CASE("stop() joins promptly with a client connected and mid-command") {
-  auto server = sim::EmulatorServer::startTcp(quiet(), "127.0.0.1", 0);
+  test::ManualClock clock;
+  sim::EmulatorConfig cfg = quiet();
+  cfg.clock = clock.reader();
+  auto server = sim::EmulatorServer::startTcp(cfg, "127.0.0.1", 0);
   const int port = std::stoi(server->address().substr(server->address().rfind(':') + 1));
   auto tcp = ndi::openTcp("127.0.0.1", port);
   const std::string half = "INIT:E3";
@@ -192,7 +224,7 @@ TEST_CASE("stop() joins promptly with a client connected and mid-command") {
                                                  half.size()),
                    100)
             .ok());
-  std::this_thread::sleep_for(20ms);
+  CHECK(seenBy(clock));  // the server holds the half command
   CHECK(stopSeconds(*server) < 0.2);
   server.reset();  // destructor after stop
   auto pty = sim::EmulatorServer::startPty(quiet());
