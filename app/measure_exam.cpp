@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/angle_choice.h"
-#include "app/device_source.h"
+#include "app/session/device_source.h"
 #include "core/exam/direction.h"
 #include "core/io/carrier_json.h"
 #include "core/io/json_text.h"

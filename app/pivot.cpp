@@ -16,7 +16,7 @@
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
-#include "app/device_source.h"
+#include "app/session/device_source.h"
 #include "core/acquisition/acquisition.h"
 #include "core/calibration/calibration_error.h"
 #include "core/calibration/pointer_file.h"

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "app/commands.h"
-#include "app/device_source.h"
+#include "app/session/device_source.h"
 #include "core/acquisition/recording_source.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"

@@ -4,8 +4,7 @@ romscope_library(gui SOURCES
   panel_device.cpp panel_exam.cpp panel_layout.cpp panel_markers.cpp panel_plots.cpp
   panel_recording.cpp panel_teaching.cpp panel_calibration.cpp panel_calibration_live.cpp calibration_workflow.cpp scripted_exam.cpp source_control.cpp window.cpp
   subject_desk.cpp live_grading.cpp panel_subject.cpp panel_history.cpp stream_control.cpp
-  ../device_source.cpp
-  DEPS romscope::core romscope::render romscope::report romscope::plot romscope::humanoid PkgConfig::IMGUI PkgConfig::FONTCONFIG glfw
+  DEPS romscope::session romscope::core romscope::render romscope::report romscope::plot romscope::humanoid PkgConfig::IMGUI PkgConfig::FONTCONFIG glfw
        OpenGL::GL)
 target_compile_definitions(romscope_gui PRIVATE
   ROMSCOPE_SOURCE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "app/device_source.h"
+#include "app/session/device_source.h"
 #include "app/gui/exam_session.h"
 #include "core/acquisition/acquisition.h"
 #include "core/acquisition/recording_player.h"

@@ -1,4 +1,4 @@
-#include "app/device_source.h"
+#include "app/session/device_source.h"
 
 #include <filesystem>
 #include <fstream>
