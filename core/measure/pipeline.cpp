@@ -66,8 +66,10 @@ InvalidReason MeasurementPipeline::gateVerdict(int which, const CarrierObservati
                                                const CarrierPose& pose) const {
   if (pose.visible < 3) return InvalidReason::Occluded;
   if (!pose.valid) return InvalidReason::IllConditioned;
-  if (!config_.gate) return InvalidReason::None;
-  if (pose.rms_mm > config_.gate->max_residual_mm) return InvalidReason::Residual;
+  const std::optional<FrameGate>& own =
+      which == 1 && config_.proximal_gate ? config_.proximal_gate : config_.gate;
+  if (!own) return InvalidReason::None;
+  if (pose.rms_mm > own->max_residual_mm) return InvalidReason::Residual;
   const CarrierModel& m = models_[static_cast<std::size_t>(which)];
   const int n = std::min<int>(obs.count, static_cast<int>(m.def.markers_mm.size()));
   for (int i = 0; i < n; ++i) {
@@ -77,7 +79,7 @@ InvalidReason MeasurementPipeline::gateVerdict(int which, const CarrierObservati
       const auto uj = static_cast<std::size_t>(j);
       if (!obs.visible[uj] || !obs.position_mm[uj].allFinite()) continue;
       const double d = (obs.position_mm[ui] - obs.position_mm[uj]).norm();
-      if (std::abs(d - m.distance_mm[ui][uj]) > config_.gate->max_distance_error_mm)
+      if (std::abs(d - m.distance_mm[ui][uj]) > own->max_distance_error_mm)
         return InvalidReason::Distance;
     }
   }

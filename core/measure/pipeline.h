@@ -43,6 +43,9 @@ struct PipelineConfig {
   double marker_sigma_mm = perAxisSigmaDefault();  // per-axis noise for predicted uncertainty
   std::optional<AnatomicalAlignment> anatomy;      // set: angles between anatomical frames
   std::optional<FrameGate> gate;                   // set: residual / distance gate per carrier
+  // set: the proximal carrier's own gate (a skin cluster's differs from a rigid carrier's);
+  // unset: `gate` serves both
+  std::optional<FrameGate> proximal_gate;
   static double perAxisSigmaDefault() { return 0.25 / 1.7320508075688772; }  // 0.25 mm 3D RMS
 };
 
