@@ -20,6 +20,7 @@
 #include "core/io/trc.h"
 #include "core/measure/angle_csv.h"
 #include "core/measure/pipeline.h"
+#include "core/measure/trial_setup.h"
 #include "core/tracking/labeling.h"
 
 namespace romscope::app {
@@ -50,12 +51,12 @@ void captureNeutral(MeasurementPipeline& pipeline, const AnalyzeSetup& s, const 
     pipeline.addNeutral(s.calibrated_neutral->first, &s.calibrated_neutral->second);
   } else {
     const TrcData& n = s.static_trial ? *s.static_trial : trc;
-    const auto& dc = s.static_trial ? s.static_distal_cols : s.distal_cols;
-    const auto& pc = s.static_trial ? s.static_proximal_cols : s.proximal_cols;
-    for (std::size_t f = 0; f < s.neutral_frames; ++f) {
-      const auto d = observe(n, f, dc);
+    const auto& dc = s.trial.neutral_distal_cols;
+    const auto& pc = s.trial.neutral_proximal_cols;
+    for (std::size_t f = 0; f < s.trial.neutral_frames; ++f) {
+      const auto d = observeCarrier(n, f, dc);
       if (pipeline.twoCarrier()) {
-        const auto p = observe(n, f, pc);
+        const auto p = observeCarrier(n, f, pc);
         pipeline.addNeutral(d, &p);
       } else {
         pipeline.addNeutral(d);
@@ -64,7 +65,7 @@ void captureNeutral(MeasurementPipeline& pipeline, const AnalyzeSetup& s, const 
   }
   if (!pipeline.finishNeutral())
     throw InputError(src, "no frame of the neutral window (frames 1–" +
-                              std::to_string(s.neutral_frames) +
+                              std::to_string(s.trial.neutral_frames) +
                               ") shows 3 or more markers of every carrier");
 }
 
@@ -76,7 +77,8 @@ void printSummary(const MeasurementPipeline& pipeline, const AnalyzeSetup& setup
                src.c_str(), trc.frameCount(), valid, 100.0 * valid / trc.frameCount(),
                pipeline.sequence().name().c_str(), preset ? ", " : "",
                preset ? preset->name.c_str() : "");
-  std::fprintf(stderr, "  %s\n", setup.description.c_str());
+  std::fprintf(stderr, "  %s\n", setup.trial.description.c_str());
+  for (const auto& g : setup.trial.gate_notes) std::fprintf(stderr, "  %s\n", g.c_str());
   if (trc.zero_gaps)
     std::fprintf(stderr, "  %zu marker samples written as 0 0 0 read as gaps\n", trc.zero_gaps);
   std::string invalid;
@@ -87,8 +89,9 @@ void printSummary(const MeasurementPipeline& pipeline, const AnalyzeSetup& setup
   if (!invalid.empty()) std::fprintf(stderr, "  flagged frames: %s\n", invalid.c_str());
   if (pipeline.needsNeutral()) {
     const NeutralPose& n = pipeline.neutralDistal();
-    std::fprintf(stderr, "  neutral: %d frames, stillness %.3f°%s\n", n.frames, n.stillness_deg,
-                 n.stillness_deg > 2.0 ? " (the segment moved during the neutral window)" : "");
+    std::fprintf(stderr, "  neutral: %d frames, stillness %.3f°\n", n.frames, n.stillness_deg);
+    if (n.stillness_deg > kStillNeutralDeg)
+      std::fprintf(stderr, "  hint: %s\n", movingNeutralHint(n.stillness_deg).c_str());
   }
   if (preset && !preset->note.empty()) std::fprintf(stderr, "  note: %s\n", preset->note.c_str());
   std::fprintf(stderr, "  ROM:\n");
@@ -118,30 +121,30 @@ int analyze(const AnalyzeOptions& o) {
   const std::string& src = o.trc_path;
   if (trc.frameCount() == 0) throw InputError(src, "has no data rows");
   AnalyzeSetup setup = setupAnalyze(o, trc, angles);
-  setup.config.solver = solver;
-  setup.config.marker_sigma_mm = o.noise_mm / std::sqrt(3.0);
-  for (const auto* def :
-       {&setup.config.distal, setup.config.proximal ? &*setup.config.proximal : nullptr})
+  PipelineConfig& config = setup.trial.config;
+  config.solver = solver;
+  config.marker_sigma_mm = o.noise_mm / std::sqrt(3.0);
+  for (const auto* def : {&config.distal, config.proximal ? &*config.proximal : nullptr})
     if (def)
       for (const auto& w : checkCarrierDefinition(*def))
         std::fprintf(stderr, "romscope: warning: %s\n", w.c_str());
 
-  MeasurementPipeline pipeline(setup.config);
+  MeasurementPipeline pipeline(config);
   captureNeutral(pipeline, setup, trc, src);
 
   std::FILE* out = stdout;
   std::optional<AtomicOutputFile> file;  // renamed onto the output only once it is whole
   if (o.output != "-") out = file.emplace(o.output).stream();
-  const auto& preset = setup.config.preset;
+  const auto& preset = config.preset;
   AngleCsvWriter csv(out, preset ? &*preset : nullptr, pipeline.twoCarrier());
   csv.writeHeader();
   long valid = 0;
   std::array<long, 7> reasons{};
   for (std::size_t f = 0; f < trc.frameCount(); ++f) {
-    const auto d = observe(trc, f, setup.distal_cols);
+    const auto d = observeCarrier(trc, f, setup.trial.distal_cols);
     AngleFrame a;
     if (pipeline.twoCarrier()) {
-      const auto p = observe(trc, f, setup.proximal_cols);
+      const auto p = observeCarrier(trc, f, setup.trial.proximal_cols);
       a = pipeline.process(d, &p, trc.frame_numbers[f], trc.times_s[f]);
     } else {
       a = pipeline.process(d, nullptr, trc.frame_numbers[f], trc.times_s[f]);
