@@ -53,11 +53,10 @@ file(GLOB plot_tests CONFIGURE_DEPENDS render/plot/*_test.cpp)
 file(GLOB render_gl_tests CONFIGURE_DEPENDS render/gl/*_test.cpp)
 file(GLOB gui_tests CONFIGURE_DEPENDS app/gui/*_test.cpp)
 file(GLOB session_tests CONFIGURE_DEPENDS app/session/*_test.cpp)
-file(GLOB session_tests CONFIGURE_DEPENDS app/session/*_test.cpp)
 file(GLOB stream_tests CONFIGURE_DEPENDS core/stream/*_test.cpp)
 file(GLOB sign_tests CONFIGURE_DEPENDS core/sign/*_test.cpp)
 
-romscope_test(error SOURCES ${error_tests} DEPS romscope::error)
+romscope_test(error SOURCES ${error_tests} DEPS romscope::core)
 romscope_test(geometry SOURCES ${geometry_tests} DEPS romscope::geometry)
 romscope_test(tracking SOURCES ${tracking_tests} DEPS romscope::tracking)
 # vocabulary_test checks that the visualiser's translator and the report name a term alike
@@ -76,8 +75,7 @@ romscope_test(exam SOURCES ${exam_tests} DEPS romscope::exam romscope::measure r
 romscope_test(records SOURCES ${records_tests} DEPS romscope::records romscope::exam romscope::io)
 romscope_test(sign SOURCES ${sign_tests} DEPS romscope::sign)
 romscope_test(grading SOURCES ${grading_tests} DEPS romscope::grading romscope::exam)
-romscope_test(app SOURCES ${app_tests} DEPS romscope::core)
-romscope_test(session SOURCES ${session_tests} DEPS romscope::session)
+romscope_test(app SOURCES ${app_tests} ${PROJECT_SOURCE_DIR}/app/command_guard.cpp DEPS romscope::core)
 romscope_test(session SOURCES ${session_tests} DEPS romscope::session)
 romscope_test(humanoid SOURCES ${humanoid_tests} DEPS romscope::humanoid)
 romscope_test(plot SOURCES ${plot_tests} DEPS romscope::plot)
@@ -135,7 +133,8 @@ romscope_warnings(romscope_make_trc)
 
 # the acquisition targets (README "Measured figures"), end to end against the emulator
 add_executable(romscope_acquisition_bench tools/acquisition_bench.cpp)
-target_link_libraries(romscope_acquisition_bench PRIVATE romscope::acquisition romscope::sim)
+target_link_libraries(romscope_acquisition_bench PRIVATE romscope::acquisition romscope::sim
+                                                         romscope_test_support)
 romscope_warnings(romscope_acquisition_bench)
 
 # the streaming targets (issue 11): frame → bytes read by four clients at 400 Hz, a stalled client

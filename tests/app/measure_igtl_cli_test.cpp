@@ -14,7 +14,8 @@
 
 #include "core/stream/igtl_server.h"
 #include "core/stream/igtl_wire.h"
-#include "run_romscope.h"
+#include "support/run_romscope.h"
+#include "support/wait_until.h"
 
 namespace {
 
@@ -80,18 +81,17 @@ TEST_CASE("measure --device sim --igtl PORT streams the exam to a client") {
                                     std::to_string(port));
   });
   int fd = -1;
-  for (int attempt = 0; attempt < 200 && fd < 0; ++attempt) {  // until measure listens
+  romscope::test::waitUntil([&] {  // until measure listens (a refused connect: not yet)
     fd = ::socket(AF_INET, SOCK_STREAM, 0);
     sockaddr_in sa{};
     sa.sin_family = AF_INET;
     sa.sin_port = htons(static_cast<std::uint16_t>(port));
     sa.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (::connect(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0) {
-      ::close(fd);
-      fd = -1;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  }
+    if (::connect(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) == 0) return true;
+    ::close(fd);
+    fd = -1;
+    return false;
+  });
   REQUIRE(fd >= 0);
   std::map<std::string, int> seen;  // "TYPE NAME" → count
   int bad_crc = 0;

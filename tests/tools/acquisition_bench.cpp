@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <unistd.h>
@@ -33,6 +34,7 @@
 #include "core/acquisition/session_source.h"
 #include "core/sim/polaris_emulator.h"
 #include "rss_kb.h"
+#include "support/wait_until.h"
 
 namespace {
 
@@ -44,8 +46,8 @@ double pct(const std::vector<double>& v, double p) {
 }
 
 void waitTracking(const AcquisitionThread& acq) {
-  while (acq.state() != AcquisitionState::Tracking)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (!test::waitUntil([&] { return acq.state() == AcquisitionState::Tracking; }))
+    throw std::runtime_error("the emulator never started tracking (10 s)");
 }
 
 int latency(double seconds, double scale) {
@@ -66,7 +68,8 @@ int latency(double seconds, double scale) {
   while (std::chrono::steady_clock::now() - t0 < std::chrono::duration<double>(seconds)) {
     TrackerFrame f;
     if (scale > 1) {
-      // accelerated: drain like a 60 Hz frame loop, everything queued at once
+      // accelerated: drain like a 60 Hz frame loop, everything queued at once (the sleep is the
+      // frame loop being measured, not a wait for an event)
       std::this_thread::sleep_for(std::chrono::microseconds(16667));
       while (acq.tryPop(&f)) {
         if (last != 0 && f.device_frame != last + 1) ++gaps;

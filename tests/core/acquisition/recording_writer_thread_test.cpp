@@ -14,6 +14,7 @@
 #include <doctest/doctest.h>
 
 #include "core/io/input_error.h"
+#include "support/wait_until.h"
 
 using namespace romscope;
 namespace fs = std::filesystem;
@@ -33,12 +34,10 @@ TrackerFrame frameNo(std::uint32_t n) {
   return f;
 }
 
-// waits for a condition the writer thread brings about (generous bound: not a timing check)
+// waits for a condition the writer thread brings about (the shared wait with a deadline)
 template <typename F>
 bool eventually(F done) {
-  for (int i = 0; i < 2000 && !done(); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  return done();
+  return test::waitUntil(done);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "core/ndi/rom_file.h"
 #include "core/ndi/session.h"
 #include "core/sim/polaris_emulator.h"
+#include "support/wait_until.h"
 
 using namespace romscope;
 using namespace std::chrono_literals;
@@ -223,12 +224,11 @@ TEST_CASE("a disconnect mid-stream: the acquisition thread reconnects and goes o
   AcquisitionThread acq([sc] { return std::make_unique<SessionSource>(sc); }, opt);
   acq.start();
   std::uint64_t got = 0;
-  const auto until = std::chrono::steady_clock::now() + 6s;
-  while (std::chrono::steady_clock::now() < until && acq.counters().reconnects < 2) {
+  CHECK(test::waitUntil([&] {
     TrackerFrame f;
     while (acq.tryPop(&f)) ++got;
-    std::this_thread::sleep_for(5ms);
-  }
+    return acq.counters().reconnects >= 1 && got > 60;  // frames from before and after the drop
+  }));
   acq.stop();
   CHECK(acq.counters().reconnects >= 1);
   CHECK(got > 60);

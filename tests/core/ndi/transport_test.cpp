@@ -27,6 +27,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/wait_until.h"
+
 namespace ndi = romscope::ndi;
 using Status = ndi::IoResult::Status;
 using Clock = std::chrono::steady_clock;
@@ -282,13 +284,16 @@ TEST_SUITE("transport") {
 
     ndi::IoResult r;
     long ms = 0;
+    std::atomic<bool> reading{false};
     std::thread reader([&] {
       std::vector<std::uint8_t> buf(64);
       const auto t0 = Clock::now();
+      reading = true;
       r = serial->read(buf, 5000);
       ms = msSince(t0);
     });
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // whether the close comes before or during the read, the read must say Closed
+    REQUIRE(romscope::test::waitUntil([&] { return reading.load(); }));
     device.reset();  // closes the master fd
     reader.join();
     CHECK(r.status == Status::Closed);
@@ -408,16 +413,26 @@ TEST_SUITE("transport") {
   TEST_CASE("transport: discardInput drops what is waiting") {
     ndi::PseudoTerminal pty = ndi::openPseudoTerminal();
     auto serial = ndi::openSerial(pty.slave_path);
+    const int master_fd = pty.master_fd;  // still open: the device transport owns it
     auto device = masterOf(pty);
+    // a second descriptor on the slave, only to poll it: the tty has delivered the bytes once
+    // poll() says so (the event, not a guessed time)
+    const int slave_watch = ::open(pty.slave_path.c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK);
+    REQUIRE(slave_watch >= 0);
+    auto readable = [](int fd) {
+      pollfd p{fd, POLLIN, 0};
+      return ::poll(&p, 1, 10000) == 1 && (p.revents & POLLIN);
+    };
     std::vector<std::uint8_t> buf(64);
 
     REQUIRE(device->write(bytesOf("stale reply\r"), 1000).ok());
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the tty deliver it
+    REQUIRE(readable(slave_watch));
     serial->discardInput();
     CHECK(serial->read(buf, 100).status == Status::Timeout);
+    ::close(slave_watch);
 
     REQUIRE(serial->write(bytesOf("stale command\r"), 1000).ok());
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    REQUIRE(readable(master_fd));
     device->discardInput();
     CHECK(device->read(buf, 100).status == Status::Timeout);
 
@@ -562,11 +577,13 @@ TEST_SUITE("transport") {
     CHECK(client->read(buf, 3000).status == Status::Closed);
     CHECK(msSince(t0) < 1000);
     // Writing to the gone peer ends in Closed (EPIPE/ECONNRESET), without SIGPIPE killing us.
+    // The first writes may still succeed (the peer's reset has not come back yet): write until
+    // one fails, within the deadline.
     Status last = Status::Ok;
-    for (int i = 0; i < 100 && last == Status::Ok; ++i) {
+    CHECK(romscope::test::waitUntil([&] {
       last = client->write(bytesOf("TX:0801\r"), 1000).status;
-      if (last == Status::Ok) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+      return last != Status::Ok;
+    }));
     CHECK(last == Status::Closed);
   }
 

@@ -63,17 +63,19 @@ TEST_CASE("a writer killed mid-save leaves only whole exams and a store that ver
     REQUIRE(::pipe(ready) == 0);
     const pid_t child = test::startChild([&] {
       auto store = Store::open(location);
-      store->saveExam(exam);
       const char byte = 1;
-      if (::write(ready[1], &byte, 1) != 1) return false;
-      for (;;) store->saveExam(exam);
+      for (;;) {  // one byte after each save: the parent counts the saves
+        store->saveExam(exam);
+        if (::write(ready[1], &byte, 1) != 1) return false;
+      }
     });
     ::close(ready[1]);
+    // the kill lands in the save after a random count of them (1–5): mid-stream, not by a timer
+    const int saves = 1 + static_cast<int>(rng() % 5);
     char byte = 0;
-    REQUIRE(::read(ready[0], &byte, 1) == 1);  // it has saved one: now mid-stream
-    ::close(ready[0]);
-    std::this_thread::sleep_for(std::chrono::microseconds(rng() % 30000));
+    for (int n = 0; n < saves; ++n) REQUIRE(::read(ready[0], &byte, 1) == 1);
     ::kill(child, SIGKILL);
+    ::close(ready[0]);  // after the kill: a child writing to a closed pipe would die of SIGPIPE
     CHECK(test::waitChild(child) == -1);
   }
   auto store = Store::open(location);

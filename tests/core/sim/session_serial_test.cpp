@@ -19,34 +19,38 @@ using namespace romscope;
 
 namespace {
 
+// The line runs on an emulated clock of its own: every read moves it on by kReadStep_s, and a read
+// that finds nothing steps it on until a reply is due or its timeout (in emulated time) is spent.
+// Nothing waits for real time, so the driver's timeouts run out alike on any load.
 class EmulatedSerialLine : public ndi::Transport {
  public:
+  static constexpr double kReadStep_s = 0.001;
   EmulatedSerialLine(sim::PolarisEmulator* device, std::set<int> host_cannot)
       : device_(device), host_cannot_(std::move(host_cannot)) {}
 
   ndi::IoResult write(std::span<const std::uint8_t> bytes, int) override {
     // at mismatched rates the device sees garbage: nothing it can answer
-    if (host_baud_ == device_->baudRate()) device_->receive(bytes, now(), &pending_);
+    if (host_baud_ == device_->baudRate()) device_->receive(bytes, now_, &pending_);
     return {ndi::IoResult::Status::Ok, bytes.size(), {}};
   }
   ndi::IoResult read(std::span<std::uint8_t> buffer, int timeout_ms) override {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    const double until = now_ + timeout_ms / 1000.0;
     for (;;) {
-      device_->advance(now(), &pending_);
+      now_ += kReadStep_s;
+      device_->advance(now_, &pending_);
       if (!pending_.empty()) {
         const std::size_t n = std::min(buffer.size(), pending_.size());
         std::copy_n(pending_.begin(), n, buffer.begin());
         pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
         return {ndi::IoResult::Status::Ok, n, {}};
       }
-      if (std::chrono::steady_clock::now() >= until) return {ndi::IoResult::Status::Timeout, 0, {}};
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      if (now_ >= until) return {ndi::IoResult::Status::Timeout, 0, {}};
     }
   }
   bool sendBreak() override {
     ++breaks;
     pending_.clear();
-    device_->receiveBreak(now(), &pending_);
+    device_->receiveBreak(now_, &pending_);
     return true;
   }
   bool setBaudRate(int baud) override {
@@ -63,14 +67,11 @@ class EmulatedSerialLine : public ndi::Transport {
   int breaks = 0;
 
  private:
-  double now() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-  }
   sim::PolarisEmulator* device_;
   std::set<int> host_cannot_;
   std::vector<std::uint8_t> pending_;
   int host_baud_ = 9600;
-  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+  double now_ = 0;  // emulated seconds
 };
 
 }  // namespace

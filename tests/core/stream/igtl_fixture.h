@@ -6,6 +6,7 @@
 
 #include "core/stream/igtl_frame.h"
 #include "core/stream/igtl_server.h"
+#include "support/wait_until.h"
 
 namespace romscope::test {
 
@@ -23,14 +24,7 @@ inline IgtlFrame syntheticFrame(std::uint32_t i, double rate_hz = 400) {
   return f;
 }
 
-inline bool waitUntil(const std::function<bool()>& done, double seconds = 5) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return true;
-}
+// waitUntil: the shared wait on an event with a deadline (tests/support/wait_until.h)
 
 inline IgtlServerOptions loopbackAnyPort() {
   IgtlServerOptions o;

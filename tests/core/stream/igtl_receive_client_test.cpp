@@ -27,7 +27,8 @@ int countOf(const std::string& text, const std::string& what) {
 // Waits for the child up to seconds; kills it after that. Its exit code, or -1.
 int waitChild(pid_t pid, double seconds) {
   int status = 0;
-  const bool exited = waitUntil([&] { return ::waitpid(pid, &status, WNOHANG) == pid; }, seconds);
+  const bool exited = waitUntil([&] { return ::waitpid(pid, &status, WNOHANG) == pid; },
+                                std::chrono::milliseconds(static_cast<int>(seconds * 1000)));
   if (!exited) {
     ::kill(pid, SIGKILL);
     ::waitpid(pid, &status, 0);
@@ -55,7 +56,7 @@ TEST_CASE("Debian's ReceiveClient reads every message with a correct CRC") {
   REQUIRE(posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv, environ) == 0);
   posix_spawn_file_actions_destroy(&actions);
 
-  REQUIRE(waitUntil([&] { return server->hasClients(); }, 10));
+  REQUIRE(waitUntil([&] { return server->hasClients(); }));
   constexpr int kFrames = 20;
   for (int i = 0; i < kFrames; ++i) {
     IgtlFrame f = syntheticFrame(static_cast<std::uint32_t>(i));
