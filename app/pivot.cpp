@@ -6,17 +6,14 @@
 // the rotation, and writes the pointer JSON with tip_mm and a "pivot" record.
 #include "core/calibration/pivot.h"
 
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <ctime>
-#include <thread>
 #include <vector>
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
-#include "app/session/device_source.h"
+#include "app/session/live_session.h"
 #include "core/acquisition/acquisition.h"
 #include "core/calibration/calibration_error.h"
 #include "core/calibration/pointer_file.h"
@@ -32,30 +29,36 @@ namespace {
 
 constexpr double kMaxFitRmsMm = 1.0;  // a frame whose markers fit the layout worse is dropped
 
-volatile std::sig_atomic_t g_pivot_stop = 0;
-extern "C" void onPivotSignal(int) {
-  g_pivot_stop = 1;
-}
-
 struct Collected {
   std::vector<PoseSample> poses;
   long frames = 0, unseen = 0, poor_fit = 0;
   bool tracked = false;
 };
 
-Collected collect(const PivotOptions& o, const PointerDefinition& pointer) {
-  std::vector<int> tool_of = {-1};
+// One frame's pointer pose, when at least 3 of its markers are seen and fit its layout.
+void takePose(const PointerDefinition& pointer, const CarrierObservation& seen, Collected* c) {
+  std::vector<Eigen::Vector3d> model, measured;
+  for (int i = 0; i < seen.count; ++i)
+    if (seen.visible[static_cast<std::size_t>(i)]) {
+      model.push_back(pointer.carrier.markers_mm[static_cast<std::size_t>(i)]);
+      measured.push_back(seen.position_mm[static_cast<std::size_t>(i)]);
+    }
+  if (model.size() < 3) {
+    ++c->unseen;
+    return;
+  }
+  const RigidFit fit = fitRigidClosedForm(model, measured, {}, false);
+  if (!fit.ok || fit.rms_mm > kMaxFitRmsMm) {
+    ++c->poor_fit;
+    return;
+  }
+  c->poses.push_back({fit.R, fit.t});  // definition coordinates → tracker
+}
+
+DeviceSpec pivotDevice(const PivotOptions& o, const PointerDefinition& pointer) {
   DeviceSpec spec;
   spec.device = o.device;
-  if (!o.tool.empty()) {
-    const CarrierDefinition rom = ndi::loadRom(o.tool);
-    if (rom.markers_mm.size() != pointer.carrier.markers_mm.size())
-      throw InputError(o.tool, "has " + std::to_string(rom.markers_mm.size()) +
-                                   " markers but the pointer has " +
-                                   std::to_string(pointer.carrier.markers_mm.size()));
-    spec.tool_roms = {o.tool};
-    tool_of = {0};
-  }
+  if (!o.tool.empty()) spec.tool_roms = {o.tool};
   spec.seed = o.seed;
   spec.noise_mm = o.noise_mm;
   spec.replay_speed = o.replay_speed;
@@ -63,67 +66,42 @@ Collected collect(const PivotOptions& o, const PointerDefinition& pointer) {
   // definition's origin
   spec.sim_pointer = pointer.carrier;
   spec.sim_pointer_tip_mm = pointer.tip_mm.value_or(Eigen::Vector3d::Zero());
-  DeviceSource device = openDevice(spec);
-  FrameObserver observer({pointer.carrier}, tool_of);
-  AcquisitionThread acquisition(device.factory);
-  g_pivot_stop = 0;
-  auto old_int = std::signal(SIGINT, onPivotSignal);
-  auto old_term = std::signal(SIGTERM, onPivotSignal);
+  return spec;
+}
+
+// The pointer's poses over the session: until --seconds, the end of a replay, Ctrl-C or SIGTERM
+// (what came until then is solved).
+Collected collect(const PivotOptions& o, const PointerDefinition& pointer) {
+  LiveSessionOptions options;
+  options.seconds = o.seconds;
+  options.observed = {pointer.carrier};
+  options.tool_of = {-1};
+  if (!o.tool.empty()) {
+    const CarrierDefinition rom = ndi::loadRom(o.tool);
+    if (rom.markers_mm.size() != pointer.carrier.markers_mm.size())
+      throw InputError(o.tool, "has " + std::to_string(rom.markers_mm.size()) +
+                                   " markers but the pointer has " +
+                                   std::to_string(pointer.carrier.markers_mm.size()));
+    options.tool_of = {0};
+  }
+  LiveSession session(openDevice(pivotDevice(o, pointer)), options);
   std::fprintf(stderr,
                "romscope pivot: connecting to %s; keep the tip in the divot and rotate "
                "the pointer about two axes\n",
-               device.description.c_str());
-  acquisition.start();
+               session.description().c_str());
   Collected c;
-  std::int64_t t0 = 0;
   std::vector<CarrierObservation> obs;
-  std::vector<Eigen::Vector3d> model, measured;
-  bool done = false;
-  while (!done) {
-    AcquisitionEvent e;
-    while (acquisition.pollEvent(&e)) {
-      std::fprintf(stderr, "romscope pivot: %s\n", e.text.c_str());
-      if (e.kind == AcquisitionEvent::Kind::Error && !c.tracked) done = true;
-    }
-    TrackerFrame f;
-    while (!done && acquisition.tryPop(&f)) {
-      if (!c.tracked) {
-        c.tracked = true;
-        t0 = f.host_time_ns;
-      }
-      if (static_cast<double>(f.host_time_ns - t0) * 1e-9 > o.seconds) {
-        done = true;
-        break;
-      }
-      ++c.frames;
-      observer.observe(f, &obs);
-      model.clear();
-      measured.clear();
-      for (int i = 0; i < obs[0].count; ++i)
-        if (obs[0].visible[static_cast<std::size_t>(i)]) {
-          model.push_back(pointer.carrier.markers_mm[static_cast<std::size_t>(i)]);
-          measured.push_back(obs[0].position_mm[static_cast<std::size_t>(i)]);
-        }
-      if (model.size() < 3) {
-        ++c.unseen;
-        continue;
-      }
-      const RigidFit fit = fitRigidClosedForm(model, measured, {}, false);
-      if (!fit.ok || fit.rms_mm > kMaxFitRmsMm) {
-        ++c.poor_fit;
-        continue;
-      }
-      c.poses.push_back({fit.R, fit.t});  // definition coordinates → tracker
-    }
-    if (g_pivot_stop) done = true;
-    if (device.replay && acquisition.state() == AcquisitionState::Finished &&
-        acquisition.queued() == 0)
-      done = true;
-    if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  acquisition.stop();
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
+  LiveSessionHooks hooks;
+  hooks.event = [](const AcquisitionEvent& e) {
+    std::fprintf(stderr, "romscope pivot: %s\n", e.text.c_str());
+  };
+  hooks.frame = [&](const TrackerFrame& f) {
+    ++c.frames;
+    session.observer()->observe(f, &obs);
+    takePose(pointer, obs[0], &c);
+  };
+  session.run(hooks);
+  c.tracked = session.tracked();
   if (!c.tracked) throw InputError(o.device, "no frame was received");
   return c;
 }

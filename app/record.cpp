@@ -1,15 +1,13 @@
 // romscope record: raw tracker frames into a recording; romscope export: a recording labeled to
 // carriers and written as TRC.
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <thread>
 
+#include "app/angle_choice.h"
 #include "app/commands.h"
-#include "app/session/device_source.h"
+#include "app/session/live_session.h"
 #include "core/acquisition/recording_source.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
@@ -25,86 +23,51 @@
 namespace romscope::app {
 namespace {
 
-volatile std::sig_atomic_t g_record_stop = 0;
-extern "C" void onRecordSignal(int) {
-  g_record_stop = 1;
+// Every frame of the session into the recording, until --seconds, the end of a replay, Ctrl-C
+// or SIGTERM; the session closes the file before it returns.
+int record(const RecordOptions& o) {
+  if (o.seconds <= 0) throw UsageError("--seconds must be positive");
+  // refused before the device is touched: a recording is never written over by accident
+  refuseOverwritingInput(o.output, {{o.device, "the --device recording"}});
+  refuseExistingRecording(o.output, o.overwrite);
+  DeviceSpec spec;
+  spec.device = o.device;
+  spec.tool_roms = splitList(o.tools);
+  spec.seed = o.seed;
+  LiveSessionOptions options;
+  options.seconds = o.seconds;
+  // its header names the device as VER did, its firmware and the rate set on it (as measure's)
+  options.record_path = o.output;
+  options.overwrite = o.overwrite;
+  LiveSession session(openDevice(spec), options);
+  LiveSessionHooks hooks;
+  hooks.event = [](const AcquisitionEvent& e) {
+    std::fprintf(stderr, "romscope record: %s\n", e.text.c_str());
+  };
+  const StopReason reason = session.run(hooks);
+  const AcquisitionCounters c = session.acquisition().counters();
+  std::fprintf(
+      stderr,
+      "romscope record: %llu frames in %s (%llu dropped, %llu CRC errors, %llu reconnects)\n",
+      static_cast<unsigned long long>(session.recordedFrames()), o.output.c_str(),
+      static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.crc_errors),
+      static_cast<unsigned long long>(c.reconnects));
+  if (reason != StopReason::NoDevice && session.recordedFrames() == 0) {
+    std::fprintf(stderr, "romscope record: no frame was received from %s\n",
+                 session.description().c_str());
+    return kExitData;
+  }
+  return reason == StopReason::NoDevice ? kExitData : kExitOk;
 }
 
 }  // namespace
 
 int runRecord(const RecordOptions& o) {
   try {
-    if (o.seconds <= 0) {
-      std::fprintf(stderr, "romscope record: --seconds must be positive\n");
-      return kExitUsage;
-    }
-    // refused before the device is touched: a recording is never written over by accident
-    refuseOverwritingInput(o.output, {{o.device, "the --device recording"}});
-    refuseExistingRecording(o.output, o.overwrite);
-    DeviceSpec spec;
-    spec.device = o.device;
-    spec.tool_roms = splitList(o.tools);
-    spec.seed = o.seed;
-    DeviceSource device = openDevice(spec);
-    // created once the source is connected: the header names the device as VER did, its firmware
-    // and the rate set on it (recordingHeaderFor, as measure does)
-    std::unique_ptr<RecordingWriter> writer;
-    AcquisitionThread acquisition(device.factory);
-    g_record_stop = 0;
-    auto old_int = std::signal(SIGINT, onRecordSignal);
-    auto old_term = std::signal(SIGTERM, onRecordSignal);
-    acquisition.start();
-    std::int64_t t0 = -1;
-    bool done = false;
-    int code = kExitOk;
-    while (!done) {
-      AcquisitionEvent e;
-      while (acquisition.pollEvent(&e)) {
-        std::fprintf(stderr, "romscope record: %s\n", e.text.c_str());
-        if (e.kind == AcquisitionEvent::Kind::Connected && !writer)
-          writer = std::make_unique<RecordingWriter>(
-              o.output, recordingHeaderFor(device.description, e.identity), o.overwrite);
-        if (e.kind == AcquisitionEvent::Kind::Error && t0 < 0) {
-          code = kExitData;
-          done = true;
-        }
-      }
-      TrackerFrame f;
-      while (acquisition.tryPop(&f)) {
-        if (t0 < 0) t0 = f.host_time_ns;
-        if (static_cast<double>(f.host_time_ns - t0) * 1e-9 > o.seconds) {
-          done = true;
-          break;
-        }
-        if (!writer)  // not expected: Connected comes before the first frame
-          writer = std::make_unique<RecordingWriter>(
-              o.output, recordingHeaderFor(device.description, SourceIdentity{}), o.overwrite);
-        writer->append(f);
-      }
-      if (g_record_stop) done = true;
-      if (device.replay && acquisition.state() == AcquisitionState::Finished &&
-          acquisition.queued() == 0)
-        done = true;
-      if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    acquisition.stop();
-    if (writer) writer->close();  // in place now (a replaced recording only now)
-    const std::uint64_t recorded = writer ? writer->frames() : 0;
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
-    const AcquisitionCounters c = acquisition.counters();
-    std::fprintf(
-        stderr,
-        "romscope record: %llu frames in %s (%llu dropped, %llu CRC errors, %llu reconnects)\n",
-        static_cast<unsigned long long>(recorded), o.output.c_str(),
-        static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.crc_errors),
-        static_cast<unsigned long long>(c.reconnects));
-    if (code == kExitOk && recorded == 0) {
-      std::fprintf(stderr, "romscope record: no frame was received from %s\n",
-                   device.description.c_str());
-      return kExitData;
-    }
-    return code;
+    return record(o);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "romscope record: %s\n", e.what());
+    return kExitUsage;
   } catch (const OutputRefused& e) {
     std::fprintf(stderr, "romscope record: %s\n", e.what());
     return kExitUsage;

@@ -2,6 +2,7 @@
 // → analyze, replay through the same pipeline, `romscope sim --pty` driven by `romscope measure`
 // from another process, and bad devices, files and arguments.
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,8 +15,10 @@
 
 #include <doctest/doctest.h>
 
+#include "app/session/romscope_child.h"
 #include "core/io/recording.h"
 #include "run_romscope.h"
+#include "support/wait_until.h"
 
 namespace fs = std::filesystem;
 
@@ -166,23 +169,68 @@ TEST_CASE("tool mode from the command line: make-rom, then measure with --tools"
   CHECK(run("make-rom --carriers " + kCarriers + " --carrier nothing --output x.rom").code == 1);
 }
 
-TEST_CASE("Ctrl-C stops measure cleanly with everything flushed") {
-  const fs::path csv = dir() / "sigint.csv", err = dir() / "sigint_err.txt",
-                 pid = dir() / "sigint.pid";
-  const std::string cmd = std::string(ROMSCOPE_EXE) + " measure --device sim" + kElbow +
-                          " --neutral-seconds 1 --output " + csv.string() + " 2>" + err.string() +
-                          " & echo $! >" + pid.string();
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(3500));
-  const std::string p = slurp(pid);
-  REQUIRE(!p.empty());
-  REQUIRE(std::system(("kill -INT " + p).c_str()) == 0);
-  for (int i = 0; i < 100 && slurp(err).find("frames written") == std::string::npos; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  CHECK(slurp(err).find("frames written") != std::string::npos);
-  const auto t = rows(slurp(csv));
-  CHECK(t.size() > 60);
-  CHECK(t.back().size() == t.front().size());  // the last row is complete
+// The number before `marker` in `text` ("1234 frames in"), or -1.
+long numberBefore(const std::string& text, const std::string& marker) {
+  const auto at = text.find(marker);
+  if (at == std::string::npos) return -1;
+  auto start = text.rfind(' ', at - 1);
+  start = start == std::string::npos ? 0 : start + 1;
+  return std::stol(text.substr(start, at - start));
+}
+
+// frames in the recording so far (0 while it does not exist or has no complete header)
+std::size_t recordedFrames(const fs::path& path) {
+  try {
+    return romscope::readRecording(path).frames.size();
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+TEST_CASE("SIGINT and SIGTERM stop measure cleanly: every row flushed, the exam saved") {
+  for (const int signal_number : {SIGINT, SIGTERM}) {
+    CAPTURE(signal_number);
+    const std::string tag = "measure_sig" + std::to_string(signal_number);
+    const fs::path csv = dir() / (tag + ".csv"), db = dir() / (tag + ".db");
+    fs::remove(db);
+    REQUIRE(run("subject add SIG-1 --db " + db.string()).code == 0);
+    romscope::test::RomscopeChild child("measure --device sim" + kElbow +
+                                            " --neutral-seconds 1 --subject SIG-1 --db " +
+                                            db.string() + " --output " + csv.string(),
+                                        dir(), tag);
+    REQUIRE(child.started());
+    REQUIRE(child.waitForErr("neutral pose from"));  // the trial runs
+    child.signal(signal_number);
+    CHECK(child.waitForExit() == 0);
+    const std::string err = child.err();
+    CHECK(err.find("frames written") != std::string::npos);
+    CHECK(err.find("exam 1 saved for subject SIG-1") != std::string::npos);
+    const auto t = rows(slurp(csv));
+    CHECK(static_cast<long>(t.size()) - 1 == numberBefore(err, " frames written"));
+    CHECK(t.back().size() == t.front().size());  // the last row is complete
+    CHECK(run("exam show 1 --db " + db.string()).code == 0);
+  }
+}
+
+TEST_CASE("SIGINT and SIGTERM stop record cleanly: the recording holds every frame to the stop") {
+  for (const int signal_number : {SIGINT, SIGTERM}) {
+    CAPTURE(signal_number);
+    const std::string tag = "record_sig" + std::to_string(signal_number);
+    const fs::path rec = dir() / (tag + ".rsrec");
+    fs::remove(rec);
+    romscope::test::RomscopeChild child(
+        "record --device sim --seconds 600 --output " + rec.string(), dir(), tag);
+    REQUIRE(child.started());
+    // the file appears with frames in it (flushed twice a second)
+    REQUIRE(romscope::test::waitUntil([&] { return recordedFrames(rec) >= 30; }));
+    child.signal(signal_number);
+    CHECK(child.waitForExit() == 0);
+    const long said = numberBefore(child.err(), " frames in");
+    const romscope::Recording recording = romscope::readRecording(rec);
+    CHECK_FALSE(recording.truncated);
+    CHECK(recording.frames.size() >= 30);
+    CHECK(static_cast<long>(recording.frames.size()) == said);
+  }
 }
 
 TEST_CASE("measure: a subject never still enough for the neutral still gets every row, invalid") {
@@ -210,18 +258,18 @@ TEST_CASE("measure: a subject never still enough for the neutral still gets ever
 }
 
 TEST_CASE("measure killed with SIGKILL: the angle rows and the recording reach their files") {
-  const fs::path csv = dir() / "sigkill.csv", rec = dir() / "sigkill.rsrec",
-                 pid = dir() / "sigkill.pid";
-  const std::string cmd = std::string(ROMSCOPE_EXE) + " measure --device sim" + kElbow +
-                          " --neutral-seconds 1 --output " + csv.string() + " --record " +
-                          rec.string() + " 2>/dev/null & echo $! >" + pid.string();
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(4000));
-  const std::string p = slurp(pid);
-  REQUIRE(!p.empty());
-  REQUIRE(std::system(("kill -KILL " + p).c_str()) == 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  // ~4 s at 60 Hz went by, less start-up (under ASan, seconds); at most 0.5 s of rows is lost
+  const fs::path csv = dir() / "sigkill.csv", rec = dir() / "sigkill.rsrec";
+  romscope::test::RomscopeChild child("measure --device sim" + kElbow +
+                                          " --neutral-seconds 1 --output " + csv.string() +
+                                          " --record " + rec.string(),
+                                      dir(), "sigkill");
+  REQUIRE(child.started());
+  // killed once both files hold more than a second of frames
+  REQUIRE(romscope::test::waitUntil(
+      [&] { return rows(slurp(csv)).size() > 60 && recordedFrames(rec) > 60; }));
+  child.signal(SIGKILL);
+  CHECK(child.waitForExit() == 128 + SIGKILL);
+  // what was flushed before the kill is there
   const auto t = rows(slurp(csv));
   CHECK(t.size() > 60);
   const romscope::Recording recording =

@@ -1,12 +1,14 @@
 // romscope pivot: the pivot calibration of a pointer against the emulator's examiner, who holds
 // the tip in a divot and rotates the pointer about two axes, and its refusals on bad data.
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include <doctest/doctest.h>
 
+#include "app/session/romscope_child.h"
 #include "core/calibration/pointer_file.h"
 #include "core/io/recording.h"
 #include "core/sim/exam_model.h"
@@ -101,4 +103,34 @@ TEST_CASE("pivot refuses too little rotation, too few frames, bad files") {
   CHECK(r.err.find("bad.json") != std::string::npos);
   r = run("pivot --device sim --pointer " + ptr);
   CHECK(r.code == 2);
+}
+
+// Stopped early, pivot solves what it collected: the result, or a clear refusal (too few frames,
+// too little rotation), never a lost run; the exit code is that of the solve, not of the signal.
+TEST_CASE("SIGINT and SIGTERM stop pivot cleanly: it solves what it collected") {
+  const fs::path dir = scratchDir() / "pivot_signals";
+  fs::create_directories(dir);
+  const std::string ptr = pointerFile(dir / "pointer.json", nullptr);
+  for (const int signal_number : {SIGINT, SIGTERM}) {
+    CAPTURE(signal_number);
+    const std::string tag = "pivot_sig" + std::to_string(signal_number);
+    const fs::path out = dir / (tag + ".json");
+    fs::remove(out);
+    romscope::test::RomscopeChild child(
+        "pivot --device sim --seconds 600 --pointer " + ptr + " --output " + out.string(), dir,
+        tag);
+    REQUIRE(child.started());
+    REQUIRE(child.waitForErr("romscope pivot: /dev/pts/"));  // tracking
+    child.signal(signal_number);
+    const int code = child.waitForExit();
+    const std::string err = child.err();
+    CHECK(err.find(" frames, ") != std::string::npos);  // collect() returned: the summary line
+    if (code == 0) {
+      CHECK(romscope::loadPointer(out.string()).tip_mm.has_value());
+    } else {
+      CHECK(code == 1);
+      CHECK(err.find("refused") != std::string::npos);
+      CHECK_FALSE(fs::exists(out));
+    }
+  }
 }
