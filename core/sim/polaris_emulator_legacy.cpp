@@ -196,22 +196,13 @@ std::string PolarisEmulator::State::pstatReply(std::uint32_t mode) const {
   return t;
 }
 
-bool detail::isLegacyCommand(std::string_view m) {
-  return m == "GX" || m == "PSTAT" || m == "SSTAT" || m == "IRINIT" || m == "IRCHK" ||
-         m == "DSTART" || m == "DSTOP";
-}
-
 void PolarisEmulator::State::legacyCommand(const std::string& m, std::string_view p, double now,
                                            std::vector<std::uint8_t>* out) {
   auto err = [&](int code) { emitError(code, now, out); };
   std::uint32_t mode = 0x0001;
   if (!p.empty() && !parseHexExact(p, 4, &mode)) return err(0x07);
-  if (m == "GX") {
-    if (!tracking) return err(0x0C);
-    return emitText(gxReply(mode), now, out);
-  }
-  // ndicapi.h: PSTAT and SSTAT are "not available during tracking mode"
-  if ((m == "PSTAT" || m == "SSTAT") && tracking) return err(0x0C);
+  // the modes each answers in are the command table's (polaris_emulator_commands.cpp)
+  if (m == "GX") return emitText(gxReply(mode), now, out);
   if (m == "PSTAT") return emitText(pstatReply(mode), now, out);
   if (m == "SSTAT") {
     if (p.empty()) return err(0x07);  // SSTAT has no default mode
@@ -221,7 +212,6 @@ void PolarisEmulator::State::legacyCommand(const std::string& m, std::string_vie
       if (mode & bit) t += "00";  // control processor, sensors, TIU: no fault bit set
     return emitText(t, now, out);
   }
-  if (tracking) return err(0x0C);  // IRCHK and the diagnostic mode are not for tracking mode
   if (m == "IRCHK") {
     // ndicapi.h: "only valid in diagnostic mode after an IRINIT command"
     if (!diagnostic || !ir_initialised) return err(0x0C);

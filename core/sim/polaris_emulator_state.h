@@ -119,7 +119,6 @@ struct Param {
 };
 
 // GX, PSTAT, SSTAT, IRINIT, IRCHK, DSTART, DSTOP
-bool isLegacyCommand(std::string_view mnemonic);
 
 }  // namespace detail
 
@@ -204,6 +203,62 @@ struct PolarisEmulator::State {
   // ---- commands (polaris_emulator_commands.cpp) -----------------------------------------------
 
   void processLine(std::string_view text, double now, std::vector<std::uint8_t>* out);
+  // The modes a command may answer in (Command::modes); mode() is the one the device is in.
+  enum Mode : unsigned { kSetup = 1, kTracking = 2, kDiagnostic = 4 };
+  unsigned mode() const;
+  using Handler = void (State::*)(const std::string& m, std::string_view p, double now,
+                                  std::vector<std::uint8_t>* out);
+  struct Command {
+    std::string_view mnemonic;
+    unsigned modes = 0;                            // Mode bits it answers in; ERROR0C in the others
+    bool needs_init = false;                       // ERROR10 before INIT
+    bool (*syntax)(std::string_view p) = nullptr;  // checked before the mode (ERROR07); may be null
+    Handler handler = nullptr;
+  };
+  // the command table's entry for a mnemonic; null when the device does not know it
+  static const Command* findCommand(std::string_view mnemonic);
+  void dispatch(const std::string& m, std::string_view p, double now,
+                std::vector<std::uint8_t>* out);
+  // the handlers, one per command (or pair): called by dispatch() once the table's checks passed
+  void cmdInit(const std::string& m, std::string_view p, double now,
+               std::vector<std::uint8_t>* out);
+  void cmdReset(const std::string& m, std::string_view p, double now,
+                std::vector<std::uint8_t>* out);
+  void cmdComm(const std::string& m, std::string_view p, double now,
+               std::vector<std::uint8_t>* out);
+  void cmdVer(const std::string& m, std::string_view p, double now, std::vector<std::uint8_t>* out);
+  void cmdApirev(const std::string& m, std::string_view p, double now,
+                 std::vector<std::uint8_t>* out);
+  void cmdBeep(const std::string& m, std::string_view p, double now,
+               std::vector<std::uint8_t>* out);
+  void cmdGet(const std::string& m, std::string_view p, double now, std::vector<std::uint8_t>* out);
+  void cmdSet(const std::string& m, std::string_view p, double now, std::vector<std::uint8_t>* out);
+  void cmdIrate(const std::string& m, std::string_view p, double now,
+                std::vector<std::uint8_t>* out);
+  void cmdVsel(const std::string& m, std::string_view p, double now,
+               std::vector<std::uint8_t>* out);
+  void cmdSflist(const std::string& m, std::string_view p, double now,
+                 std::vector<std::uint8_t>* out);
+  void cmdPhsr(const std::string& m, std::string_view p, double now,
+               std::vector<std::uint8_t>* out);
+  void cmdPhrq(const std::string& m, std::string_view p, double now,
+               std::vector<std::uint8_t>* out);
+  void cmdPvwr(const std::string& m, std::string_view p, double now,
+               std::vector<std::uint8_t>* out);
+  void cmdPinit(const std::string& m, std::string_view p, double now,
+                std::vector<std::uint8_t>* out);
+  void cmdPena(const std::string& m, std::string_view p, double now,
+               std::vector<std::uint8_t>* out);
+  void cmdPdisOrPhf(const std::string& m, std::string_view p, double now,
+                    std::vector<std::uint8_t>* out);
+  void cmdPhinf(const std::string& m, std::string_view p, double now,
+                std::vector<std::uint8_t>* out);
+  void cmdTstart(const std::string& m, std::string_view p, double now,
+                 std::vector<std::uint8_t>* out);
+  void cmdTstop(const std::string& m, std::string_view p, double now,
+                std::vector<std::uint8_t>* out);
+  void cmdTxOrBx(const std::string& m, std::string_view p, double now,
+                 std::vector<std::uint8_t>* out);
   // ---- legacy commands GX, PSTAT, SSTAT, IRCHK, DSTART, DSTOP (polaris_emulator_legacy.cpp) --
 
   void legacyCommand(const std::string& m, std::string_view p, double now,
@@ -213,9 +268,6 @@ struct PolarisEmulator::State {
   // the tool last reported for passive port i (ports from passivePorts()), null when none
   const TrackedTool* toolOfPort(const std::vector<const detail::Handle*>& ports, int i) const;
   std::string pstatReply(std::uint32_t mode) const;
-
-  void dispatch(const std::string& m, std::string_view p, double now,
-                std::vector<std::uint8_t>* out);
 };
 
 }  // namespace romscope::sim
