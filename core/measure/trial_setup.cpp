@@ -185,32 +185,53 @@ RigidMean rigidMeanLayout(const std::string& name, std::span<const CarrierObserv
   return out;
 }
 
+namespace {
+
+// One frame's residual and largest distance error against the layout (none under 3 markers).
+void addFrameSpread(const CarrierDefinition& layout, const CarrierObservation& obs,
+                    CarrierSpread& s) {
+  Points model, measured;
+  std::array<std::size_t, kMaxCarrierMarkers> index{};
+  std::size_t n = 0;
+  const std::size_t count = layout.markers_mm.size();
+  for (std::size_t i = 0; i < count && i < static_cast<std::size_t>(obs.count); ++i)
+    if (obs.visible[i] && obs.position_mm[i].allFinite()) {
+      model[n] = layout.markers_mm[i];
+      measured[n] = obs.position_mm[i];
+      index[n++] = i;
+    }
+  if (n < 3) return;
+  FitOptions options;
+  options.compute_conditioning = false;
+  const RigidFit fit =
+      fitRigid(std::span(model.data(), n), std::span(measured.data(), n), {}, options);
+  if (!fit.ok) return;
+  double worst = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      worst = std::max(
+          worst, std::abs((measured[a] - measured[b]).norm() -
+                          (layout.markers_mm[index[a]] - layout.markers_mm[index[b]]).norm()));
+  s.residual_mm.push_back(fit.rms_mm);
+  s.distance_error_mm.push_back(worst);
+}
+
+}  // namespace
+
 CarrierSpread carrierSpread(const CarrierDefinition& layout,
                             std::span<const CarrierObservation> frames) {
   CarrierSpread s;
-  const std::size_t count = layout.markers_mm.size();
-  for (const auto& obs : frames) {
-    Points model, measured;
-    std::array<std::size_t, kMaxCarrierMarkers> index{};
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < count && i < static_cast<std::size_t>(obs.count); ++i)
-      if (obs.visible[i] && obs.position_mm[i].allFinite()) {
-        model[n] = layout.markers_mm[i];
-        measured[n] = obs.position_mm[i];
-        index[n++] = i;
-      }
-    if (n < 3) continue;
-    const RigidFit fit = fitRigid(std::span(model.data(), n), std::span(measured.data(), n));
-    if (!fit.ok) continue;
-    double worst = 0;
-    for (std::size_t a = 0; a < n; ++a)
-      for (std::size_t b = a + 1; b < n; ++b)
-        worst = std::max(
-            worst, std::abs((measured[a] - measured[b]).norm() -
-                            (layout.markers_mm[index[a]] - layout.markers_mm[index[b]]).norm()));
-    s.residual_mm.push_back(fit.rms_mm);
-    s.distance_error_mm.push_back(worst);
-  }
+  for (const auto& obs : frames) addFrameSpread(layout, obs, s);
+  return s;
+}
+
+CarrierSpread carrierSpread(const CarrierDefinition& layout, const TrcData& trial,
+                            const std::vector<std::size_t>& columns) {
+  CarrierSpread s;
+  s.residual_mm.reserve(trial.frameCount());
+  s.distance_error_mm.reserve(trial.frameCount());
+  for (std::size_t f = 0; f < trial.frameCount(); ++f)
+    addFrameSpread(layout, observeCarrier(trial, f, columns), s);
   return s;
 }
 
@@ -291,8 +312,7 @@ std::pair<CarrierDefinition, CarrierGate> layoutAndGate(const TrialRequest& r,
               .layout;
   if (r.max_residual_mm) return {def, userGate(*r.max_residual_mm)};
   if (c.hasLayout()) return {def, rigidCarrierGate()};
-  const auto frames = observeCarrier(*r.motion, 0, r.motion->frameCount(), cols);
-  return {def, clusterGate(carrierSpread(def, frames))};
+  return {def, clusterGate(carrierSpread(def, *r.motion, cols))};
 }
 
 }  // namespace

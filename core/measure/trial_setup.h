@@ -51,6 +51,9 @@ struct CarrierSpread {
 };
 CarrierSpread carrierSpread(const CarrierDefinition& layout,
                             std::span<const CarrierObservation> frames);
+// The same over every frame of a trial (columns in layout order), without holding the frames.
+CarrierSpread carrierSpread(const CarrierDefinition& layout, const TrcData& trial,
+                            const std::vector<std::size_t>& columns);
 
 // The gate of a carrier and why (for the analyze summary).
 struct CarrierGate {
