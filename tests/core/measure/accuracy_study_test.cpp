@@ -3,6 +3,7 @@
 // carrier axis, a calibration that is not applied.
 #include "core/measure/accuracy_study.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -63,7 +64,15 @@ TEST_CASE("white model, protractor on the axis: the old targets, the predicted S
     INFO("group " << g.name);
     CHECK(g.trials.size() == 10);
     CHECK(g.window.driven.max_deg <= 0.10);
-    CHECK(g.window.driven.mean_deg <= g.window.driven.max_deg);
+    // the stats are those of the trials' own driven errors, recomputed here
+    double sum = 0, largest = 0;
+    for (const auto& t : g.trials) {
+      const double e = std::abs(t.window_error_deg[g.angle_index]);
+      sum += e;
+      largest = std::max(largest, e);
+    }
+    CHECK(g.window.driven.mean_deg == doctest::Approx(sum / static_cast<double>(g.trials.size())));
+    CHECK(g.window.driven.max_deg == doctest::Approx(largest));
     CHECK(g.observed_frame_sd_deg == doctest::Approx(g.predicted_frame_sd_deg).epsilon(0.10));
     for (const auto& t : g.trials) CHECK(t.axis_offset_deg < 1e-9);
   }

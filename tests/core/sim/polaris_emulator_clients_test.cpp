@@ -144,8 +144,8 @@ TEST_CASE("ndicapi-style session: BX:1805 and TX:1805 parse handle by handle") {
       CHECK((x.port_status & 0x31) == 0x31);
       valid += x.status == 0x01 ? 1 : 0;
     }
-    CHECK(bx.strays >= 0);
-    CHECK(bx.strays < 60);  // a stray count read as a status gave −60 before
+    // the count the emulator reported (a stray count read as a status gave −60 before)
+    CHECK(bx.strays == static_cast<int>(h.emu.lastFrame().stray_count));
 
     const std::string tx = h.command("TX:%04X", 0x1805);
     REQUIRE(h.error == 0);
