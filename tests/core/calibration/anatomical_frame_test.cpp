@@ -16,6 +16,7 @@
 #include "core/calibration/calibration_error.h"
 #include "core/geometry/rotation.h"
 #include "core/geometry/test_points.h"
+#include "support/error_of.h"
 
 using namespace romscope;
 
@@ -25,14 +26,7 @@ using V = Eigen::Vector3d;
 const V kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
 
 std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const CalibrationError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("<wrong exception type> ") + e.what();
-  }
-  return "<no exception>";
+  return test::errorOf<CalibrationError>(f);
 }
 
 bool contains(const std::string& s, const std::string& part) {

@@ -16,6 +16,7 @@
 #include "core/joints/landmark.h"
 #include "core/measure/calibrated.h"
 #include "core/sim/anatomical_subject.h"
+#include "support/error_of.h"
 
 using namespace romscope;
 
@@ -24,12 +25,7 @@ namespace {
 using V = Eigen::Vector3d;
 
 std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "<no exception>";
+  return test::errorOf<std::exception>(f);
 }
 
 template <class E>

@@ -7,18 +7,14 @@
 #include <doctest/doctest.h>
 
 #include "core/io/input_error.h"
+#include "support/error_of.h"
 
 using namespace romscope;
 
 namespace {
 
 std::string errorOf(const std::string& text) {
-  try {
-    parsePointerJson(text, "probe.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::errorOf<InputError>([&] { (void)parsePointerJson(text, "probe.json"); });
 }
 
 }  // namespace

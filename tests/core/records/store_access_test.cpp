@@ -10,6 +10,7 @@
 #include <doctest/doctest.h>
 
 #include "store_fixture.h"
+#include "support/error_of.h"
 
 using namespace romscope;
 namespace fs = std::filesystem;
@@ -17,12 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const StoreError& e) {
-    return e.what();
-  }
-  return "<no error>";
+  return test::errorOf<StoreError>(f);
 }
 
 std::string fileBytes(const fs::path& path) {

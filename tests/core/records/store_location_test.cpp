@@ -8,18 +8,14 @@
 
 #include "core/records/location.h"
 #include "core/records/store.h"
+#include "support/error_of.h"
 
 using namespace romscope;
 
 namespace {
 
 std::string errorOf(const std::string& option) {
-  try {
-    resolveStoreLocation(option);
-  } catch (const StoreError& e) {
-    return e.what();
-  }
-  return "<no error>";
+  return test::errorOf<StoreError>([&] { (void)resolveStoreLocation(option); });
 }
 
 // Sets (or unsets, value null) an environment variable for one scope.

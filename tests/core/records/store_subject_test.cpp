@@ -3,18 +3,14 @@
 #include <doctest/doctest.h>
 
 #include "store_fixture.h"
+#include "support/error_of.h"
 
 using namespace romscope;
 
 namespace {
 
 std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const StoreError& e) {
-    return e.what();
-  }
-  return "<no error>";
+  return test::errorOf<StoreError>(f);
 }
 
 }  // namespace
