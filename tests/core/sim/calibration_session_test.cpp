@@ -316,8 +316,8 @@ TEST_CASE(
   }
   const double max_lift = min_lift;
   CHECK(max_lift == doctest::Approx(cfg.landmark_lift_mm).epsilon(0.1));
-  CHECK(max_still_angle < 1e-9);  // at the anatomical zero
-  CHECK(max_flexion == doctest::Approx(90).epsilon(0.01));
+  CHECK(max_still_angle < 1e-9);             // at the anatomical zero
+  CHECK(std::abs(max_flexion - 90) <= 0.1);  // the truth, sampled near its 90° peak
 }
 
 TEST_CASE("calibration session, right knee: every landmark digitised; the exam reads the truth") {

@@ -2,6 +2,7 @@
 // to the simulator's ground truth within the predicted noise, on both sides.
 #include "core/sim/exam_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <doctest/doctest.h>
@@ -18,6 +19,9 @@ struct ExamOutcome {
   long valid = 0, frames = 0;
   double worst_sigma = 0;
   RomCapture rom;
+  // per angle, over the valid frames: the truth's extremes and the largest predicted SD
+  double truth_max[3] = {-1e9, -1e9, -1e9}, truth_min[3] = {1e9, 1e9, 1e9};
+  double sd_max[3] = {0, 0, 0};
 };
 
 ExamOutcome runExam(Joint joint, Side side, double reach_fraction = 0.9) {
@@ -52,6 +56,11 @@ ExamOutcome runExam(Joint joint, Side side, double reach_fraction = 0.9) {
     ++out.frames;
     if (!a.valid) continue;
     ++out.valid;
+    for (int k = 0; k < 3; ++k) {
+      out.truth_max[k] = std::max(out.truth_max[k], f.truth_clinical_deg[k]);
+      out.truth_min[k] = std::min(out.truth_min[k], f.truth_clinical_deg[k]);
+      if (std::isfinite(a.sd_deg[k])) out.sd_max[k] = std::max(out.sd_max[k], a.sd_deg[k]);
+    }
     for (int k = 0; k < 3; ++k)
       if (std::isfinite(a.sd_deg[k]))
         out.worst_sigma = std::max(
@@ -59,6 +68,23 @@ ExamOutcome runExam(Joint joint, Side side, double reach_fraction = 0.9) {
   }
   out.rom = pipeline.rom();
   return out;
+}
+
+// The ROM's extremes against the truth's, with an absolute tolerance from the noise model: the
+// extreme reading is the truth's extreme plus one frame's error, and every frame's error is under
+// 5 predicted SD (worst_sigma < 5, checked beside); the exam model has no systematic bias (rigid
+// carriers, the neutral taken from the same noisy subject), so no bias term is added.
+void checkExtremes(const ExamOutcome& r, int k) {
+  CAPTURE(k);
+  CAPTURE(r.sd_max[k]);
+  CHECK(std::abs(r.rom.extents()[k].max_deg - r.truth_max[k]) <= 5 * r.sd_max[k]);
+  CHECK(std::abs(r.rom.extents()[k].min_deg - r.truth_min[k]) <= 5 * r.sd_max[k]);
+}
+
+// the subject's programmed extreme, sampled at the exam's frame rate: the peak falls between two
+// frames at most, so the truth's sampled extreme is within 0.1° of the programmed one
+void checkProgrammed(double truth_extreme, double programmed_deg) {
+  CHECK(std::abs(truth_extreme - programmed_deg) <= 0.1);
 }
 
 }  // namespace
@@ -70,9 +96,10 @@ TEST_CASE(
     CHECK(r.valid == r.frames);  // the occluded marker leaves 3 of 4
     CHECK(r.worst_sigma < 5.0);
     // 90 % of the normal ranges: flexion 135°, pronation and supination 72°
-    CHECK(r.rom.extents()[0].max_deg == doctest::Approx(135).epsilon(0.01));
-    CHECK(r.rom.extents()[2].max_deg == doctest::Approx(72).epsilon(0.02));
-    CHECK(r.rom.extents()[2].min_deg == doctest::Approx(-72).epsilon(0.02));
+    checkProgrammed(r.truth_max[0], 135);
+    checkProgrammed(r.truth_max[2], 72);
+    checkProgrammed(r.truth_min[2], -72);
+    for (int k : {0, 2}) checkExtremes(r, k);
   }
 }
 
@@ -80,9 +107,10 @@ TEST_CASE("an injured subject reaches its fraction of the normal range") {
   // a stiff elbow at half the normal range: flexion 75°, pronation and supination 40°
   const ExamOutcome r = runExam(Joint::Elbow, Side::Left, 0.5);
   CHECK(r.valid == r.frames);
-  CHECK(r.rom.extents()[0].max_deg == doctest::Approx(75).epsilon(0.01));
-  CHECK(r.rom.extents()[2].max_deg == doctest::Approx(40).epsilon(0.02));
-  CHECK(r.rom.extents()[2].min_deg == doctest::Approx(-40).epsilon(0.02));
+  checkProgrammed(r.truth_max[0], 75);
+  checkProgrammed(r.truth_max[2], 40);
+  checkProgrammed(r.truth_min[2], -40);
+  for (int k : {0, 2}) checkExtremes(r, k);
 }
 
 TEST_CASE("simulated exams of the lower limb follow the same chain") {
