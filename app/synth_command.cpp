@@ -14,6 +14,7 @@
 #include "core/io/marker_set.h"
 #include "core/io/output_file.h"
 #include "core/sim/anatomical_subject.h"
+#include "core/tracking/marker_noise.h"
 
 namespace romscope::app {
 namespace {
@@ -69,7 +70,7 @@ int synth(const SynthOptions& o) {
   c.side = *side;
   c.misalign_min_deg = 0.5 * o.misalign_deg;
   c.misalign_max_deg = 1.5 * o.misalign_deg;
-  c.noise_mm = o.noise_mm / std::sqrt(3.0);
+  c.noise_mm = MarkerNoiseSpec{o.noise_mm}.perAxisSdMm();  // --noise-mm is 3D RMS
   c.seed = o.seed;
   c.landmark_joint_centres = !o.functional;
   const AnatomicalSubject subject(c);

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "core/tracking/marker_noise.h"
+
 namespace romscope {
 
 double NoiseConfig::frameRms3dMm() const {
@@ -17,7 +19,7 @@ std::string NoiseConfig::describe() const {
                   "white: isotropic Gaussian noise on every marker coordinate, %.3f mm 3D RMS per "
                   "marker per frame (sigma %.4f mm per axis), independent between markers and "
                   "frames (an idealised tracker: averaging N frames removes it as 1/sqrt(N))",
-                  white_rms3d_mm, white_rms3d_mm / std::sqrt(3.0));
+                  white_rms3d_mm, MarkerNoiseSpec{white_rms3d_mm}.perAxisSdMm());
   } else {
     std::snprintf(
         text, sizeof text,
@@ -97,11 +99,11 @@ MarkerNoise::MarkerNoise(const NoiseConfig& config, double rate_hz, const Distor
                          std::mt19937& rng)
     : config_(config), rng_(&rng) {
   if (config.model == NoiseModel::White) {
-    sigma_ = config.white_rms3d_mm / std::sqrt(3.0);
+    sigma_ = MarkerNoiseSpec{config.white_rms3d_mm}.perAxisSdMm();
     return;
   }
   field_ = field;
-  sigma_ = config.jitter_rms3d_mm / std::sqrt(3.0);
+  sigma_ = MarkerNoiseSpec{config.jitter_rms3d_mm}.perAxisSdMm();
   rho_ = config.jitter_tau_s > 0 ? std::exp(-1.0 / (rate_hz * config.jitter_tau_s)) : 0.0;
 }
 

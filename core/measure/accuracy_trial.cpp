@@ -9,6 +9,7 @@
 #include "core/geometry/euler.h"
 #include "core/geometry/rotation.h"
 #include "core/measure/pipeline.h"
+#include "core/tracking/marker_noise.h"
 
 namespace romscope::accuracy {
 namespace {
@@ -96,7 +97,7 @@ PipelineConfig pipelineConfig(const AccuracyConfig& cfg) {
   pc.sequence = *parseEulerSequence("ZYX");
   pc.distal = cfg.phantom;
   pc.solver = cfg.solver;
-  pc.marker_sigma_mm = cfg.noise.frameRms3dMm() / std::sqrt(3.0);
+  pc.marker_sigma_mm = MarkerNoiseSpec{cfg.noise.frameRms3dMm()}.perAxisSdMm();
   return pc;
 }
 
@@ -104,7 +105,7 @@ PipelineConfig pipelineConfig(const AccuracyConfig& cfg) {
 // pointer's error, put into the carrier frame by the measured neutral pose C0m.
 Eigen::Matrix3d landmarkFrame(const AccuracyConfig& cfg, const Scene& s, int axis,
                               const Eigen::Matrix3d& C0m, std::mt19937& rng) {
-  std::normal_distribution<double> err(0.0, cfg.pointer_rms3d_mm / std::sqrt(3.0));
+  std::normal_distribution<double> err(0.0, MarkerNoiseSpec{cfg.pointer_rms3d_mm}.perAxisSdMm());
   const auto digitise = [&](const Eigen::Vector3d& p) {
     return Eigen::Vector3d(p + Eigen::Vector3d(err(rng), err(rng), err(rng)));
   };

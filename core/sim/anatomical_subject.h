@@ -23,7 +23,9 @@ struct AnatomicalSubjectConfig {
   Side side = Side::Right;
   double misalign_min_deg = 20.0;  // each carrier is turned off its segment's axes by an angle
   double misalign_max_deg = 60.0;  // drawn uniformly in this range, about a random axis
-  double noise_mm = 0.0;           // isotropic Gaussian per marker coordinate (per-axis SD)
+  // isotropic Gaussian per marker coordinate: a per-axis SD, not a 3D RMS (from a 3D RMS figure:
+  // MarkerNoiseSpec{rms}.perAxisSdMm(), core/tracking/marker_noise.h)
+  double noise_mm = 0.0;
   double rate_hz = 60.0;
   std::uint32_t seed = 1;
   bool landmark_joint_centres = true;  // write HJC/GH as static-trial landmarks

@@ -11,6 +11,7 @@
 #include "core/geometry/euler.h"
 #include "core/geometry/rotation.h"
 #include "core/sim/anatomical_subject.h"
+#include "core/tracking/marker_noise.h"
 
 namespace romscope {
 namespace {
@@ -348,7 +349,7 @@ bool ExamSimulator::next(SimFrame* out) {
   }
   const std::size_t last_distal = offset[kDistalCarrier] + pl.markers[kDistalCarrier].size() - 1;
 
-  std::normal_distribution<double> noise(0, config_.noise_rms3d_mm / std::sqrt(3.0));
+  std::normal_distribution<double> noise(0, MarkerNoiseSpec{config_.noise_rms3d_mm}.perAxisSdMm());
   std::vector<Eigen::Vector3d> strays;
   const bool occluded =
       config_.occlusion &&
@@ -439,7 +440,7 @@ ExamStaticTrial examStaticTrial(const ExamConfig& config, double seconds, double
     skin_offset.emplace_back(skin(rng), skin(rng), skin(rng));
   }
   out.trial.data_rate_hz = out.trial.camera_rate_hz = c.rate_hz;
-  std::normal_distribution<double> noise(0, c.noise_rms3d_mm / std::sqrt(3.0));
+  std::normal_distribution<double> noise(0, MarkerNoiseSpec{c.noise_rms3d_mm}.perAxisSdMm());
   const auto frames = static_cast<long>(std::lround(seconds * c.rate_hz));
   for (long f = 0; f < frames; ++f) {
     const double t = static_cast<double>(f) / c.rate_hz;

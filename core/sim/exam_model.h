@@ -39,7 +39,7 @@ struct ExamConfig {
   CarrierDefinition proximal = defaultProximalCarrier();
   CarrierDefinition distal = defaultDistalCarrier();
   double rate_hz = 60.0;
-  double noise_rms3d_mm = 0.25;       // white noise per marker, 3D RMS
+  double noise_rms3d_mm = 0.25;       // white noise per marker, 3D RMS (MarkerNoiseSpec)
   double speed_deg_s = 60.0;          // joint speed during a move
   double neutral_hold_s = 2.0;        // still at the start (the neutral window)
   double phantom_probability = 0.02;  // chance per frame of one phantom reflection
