@@ -9,6 +9,7 @@
 #include "app/report_signing.h"
 #include "core/io/input_error.h"
 #include "core/io/output_file.h"
+#include "core/joints/language.h"
 #include "core/records/store.h"
 #include "core/sign/store_key.h"
 #include "render/report/exam_report.h"
@@ -20,9 +21,9 @@ namespace {
 
 int reportCommand(const ReportOptions& o) {
   report::ReportRequest request;
-  if (o.lang != "en" && o.lang != "zh")
-    throw UsageError("--lang is en or zh (got \"" + o.lang + "\")");
-  request.lang = o.lang == "zh" ? report::Lang::Zh : report::Lang::En;
+  const auto lang = parseLanguage(o.lang);
+  if (!lang) throw UsageError("--lang is en or zh (got \"" + o.lang + "\")");
+  request.lang = *lang;
   const auto standard = parseStandard(o.standard);
   if (!standard) throw UsageError("--standard is cn2016 or aaos (got \"" + o.standard + "\")");
   request.standard = *standard;

@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <vector>
+
+#include "core/joints/vocabulary.h"
 
 namespace romscope::app {
 namespace {
 
 using Pair = std::pair<std::string_view, std::string_view>;
 
-// Sorted by the English text at first use (lookups binary-search a sorted copy).
+// The visualiser's own words. Clinical names (joints, sides, directions, segments) are not here:
+// they come from core/joints/vocabulary.h, shared with the report and the catalogue.
 constexpr std::array kTable = {
     Pair{"% of normal", "占正常值%"},
     Pair{"Back to the emulator", "返回仿真器"},
@@ -61,7 +65,6 @@ constexpr std::array kTable = {
     Pair{"Teaching", "教学"},
     Pair{"View", "视图"},
     Pair{"ambiguous labeling (symmetric layout?)", "标记识别有歧义（布局对称？）"},
-    Pair{"ankle", "踝"},
     Pair{"automatic", "自动"},
     Pair{"axes", "坐标轴"},
     Pair{"carriers JSON file", "载体定义 JSON 文件"},
@@ -71,7 +74,6 @@ constexpr std::array kTable = {
     Pair{"distal", "远端"},
     Pair{"distance error", "间距误差"},
     Pair{"dropped", "丢帧"},
-    Pair{"elbow", "肘"},
     Pair{"finished", "已结束"},
     Pair{"fit residual", "拟合残差"},
     Pair{"frame", "帧号"},
@@ -79,13 +81,10 @@ constexpr std::array kTable = {
     Pair{"ghost", "中立位虚影"},
     Pair{"gimbal lock", "万向节锁"},
     Pair{"gimbal margin", "万向节余量"},
-    Pair{"hip", "髋"},
     Pair{"hold still · motion", "请保持静止 · 运动"},
     Pair{"ill-conditioned: visible markers nearly collinear", "病态：可见标记点接近共线"},
     Pair{"joint", "关节"},
-    Pair{"knee", "膝"},
     Pair{"labels", "标签"},
-    Pair{"left", "左"},
     Pair{"link lost", "连接中断"},
     Pair{"margin", "余量"},
     Pair{"marker", "标记点"},
@@ -114,7 +113,6 @@ constexpr std::array kTable = {
     Pair{"still without a passive trial:", "尚无被动试次："},
     Pair{"min / max", "最小 / 最大"},
     Pair{"motion", "运动"},
-    Pair{"neck", "颈"},
     Pair{"neutral ready · stillness", "中立位就绪 · 静止度"},
     Pair{"no /dev/serial/by-id, ttyUSB or ttyACM", "未找到 /dev/serial/by-id、ttyUSB 或 ttyACM"},
     Pair{"no neutral yet", "尚无中立位"},
@@ -141,9 +139,7 @@ constexpr std::array kTable = {
     Pair{"residual", "残差"},
     Pair{"residual jump: marker or carrier slipped?", "残差突增：标记点或载体滑动？"},
     Pair{"resyncs", "重同步"},
-    Pair{"right", "右"},
     Pair{"seconds shown", "显示秒数"},
-    Pair{"shoulder", "肩"},
     Pair{"single carrier (paper)", "单载体（论文）"},
     Pair{"speed", "速度"},
     Pair{"stopped", "已停止"},
@@ -154,33 +150,11 @@ constexpr std::array kTable = {
     Pair{"unassigned strays (phantoms, other objects)", "个未分配的散点（伪影或其他物体）"},
     Pair{"visibility (4 s)", "可见性（4 秒）"},
     Pair{"volume", "测量范围"},
-    Pair{"waist", "腰"},
-    Pair{"wrist", "腕"},
     Pair{"tracker", "跟踪器"},
     Pair{"drag: rotate  right-drag: pan  wheel: zoom  double-click: reset",
          "拖动：旋转  右键拖动：平移  滚轮：缩放  双击：复位"},
     Pair{"display", "显示"},
     Pair{"latency", "延迟"},
-    Pair{"flexion", "屈曲"},
-    Pair{"extension", "伸展"},
-    Pair{"varus", "内翻"},
-    Pair{"valgus", "外翻"},
-    Pair{"pronation", "旋前"},
-    Pair{"supination", "旋后"},
-    Pair{"right lateral flexion", "右侧屈"},
-    Pair{"left lateral flexion", "左侧屈"},
-    Pair{"right rotation", "右旋"},
-    Pair{"left rotation", "左旋"},
-    Pair{"adduction", "内收"},
-    Pair{"abduction", "外展"},
-    Pair{"internal rotation", "内旋"},
-    Pair{"external rotation", "外旋"},
-    Pair{"ulnar deviation", "尺偏"},
-    Pair{"radial deviation", "桡偏"},
-    Pair{"inversion", "内翻"},
-    Pair{"eversion", "外翻"},
-    Pair{"dorsiflexion", "背屈"},
-    Pair{"plantarflexion", "跖屈"},
     // Calibration panel
     Pair{"Calibration", "标定"},
     Pair{"Clear", "清除"},
@@ -198,15 +172,6 @@ constexpr std::array kTable = {
     Pair{"No calibration: angles are read on the carriers' own axes, relative to the neutral. "
          "Make one with romscope calibrate.",
          "未标定：角度按载体自身坐标轴、相对中立位读取。可用 romscope calibrate 生成标定。"},
-    Pair{"pelvis", "骨盆"},
-    Pair{"thorax", "胸廓"},
-    Pair{"head", "头"},
-    Pair{"humerus", "肱骨"},
-    Pair{"forearm", "前臂"},
-    Pair{"hand", "手"},
-    Pair{"femur", "股骨"},
-    Pair{"tibia", "胫骨"},
-    Pair{"foot", "足"},
     Pair{"Calibrate with a pointer", "用探针标定"},
     Pair{"Compute calibration", "计算标定"},
     Pair{"Digitise now", "立即采点"},
@@ -277,9 +242,6 @@ constexpr std::array kTable = {
          "passive ROM). Start and stop the exam for each trial; the side is the Exam panel's.",
          "主动：受检者自行活动。被动：检查者活动放松的肢体（CN-2016 "
          "按被动活动度评定）。每个试次开始并停止一次检查；侧别取自检查面板。"},
-    Pair{"elevation", "上举"},
-    Pair{"toward flexion plane", "偏前屈平面"},
-    Pair{"behind abduction plane", "偏后伸平面"},
     Pair{"store:", "数据库："},
     Pair{"no such subject, create it:", "无此受检者，请新建："},
     Pair{"choose a subject first", "请先选择受检者"},
@@ -316,10 +278,14 @@ constexpr std::array kTable = {
     Pair{"queued", "排队"},
 };
 
-const std::array<Pair, kTable.size()>& sortedTable() {
-  static const auto sorted = [] {
-    auto t = kTable;
-    std::sort(t.begin(), t.end(), [](const Pair& a, const Pair& b) { return a.first < b.first; });
+// The visualiser's own words and the clinical terms that do not depend on the joint
+// (core/joints/vocabulary.h), sorted by the English text for binary search.
+const std::vector<Pair>& sortedTable() {
+  static const std::vector<Pair> sorted = [] {
+    std::vector<Pair> t(kTable.begin(), kTable.end());
+    for (const Term& term : clinicalTerms()) t.emplace_back(term.english, term.chinese);
+    std::stable_sort(t.begin(), t.end(),
+                     [](const Pair& a, const Pair& b) { return a.first < b.first; });
     return t;
   }();
   return sorted;
@@ -328,7 +294,12 @@ const std::array<Pair, kTable.size()>& sortedTable() {
 }  // namespace
 
 std::span<const std::pair<std::string_view, std::string_view>> translationTable() {
-  return kTable;
+  static const std::vector<Pair> all = [] {
+    std::vector<Pair> t(kTable.begin(), kTable.end());
+    for (const Term& term : everyClinicalTerm()) t.emplace_back(term.english, term.chinese);
+    return t;
+  }();
+  return all;
 }
 
 const char* Translator::operator()(const char* english) const {
@@ -343,6 +314,10 @@ const char* Translator::operator()(const char* english) const {
 
 std::string Translator::window(const char* english, const char* id) const {
   return std::string((*this)(english)) + id;
+}
+
+std::string Translator::direction(Joint joint, std::string_view direction) const {
+  return directionLabel(joint, direction, language_);
 }
 
 }  // namespace romscope::app

@@ -55,9 +55,11 @@ void drawAnglesPanel(PanelContext& ctx) {
       ImGui::PushStyleColor(ImGuiCol_Text, plot::carrierColour(k));
       ImGui::TextUnformatted(session.angleName(k, tr.chinese()).c_str());
       ImGui::PopStyleColor();
-      if (c)
-        ImGui::TextDisabled("+ %s  \xE2\x88\x92 %s", tr(c->positive.c_str()),
-                            tr(c->negative.c_str()));
+      if (c) {
+        const Joint joint = session.preset()->joint;  // c is this preset's angle
+        ImGui::TextDisabled("+ %s  \xE2\x88\x92 %s", tr.direction(joint, c->positive).c_str(),
+                            tr.direction(joint, c->negative).c_str());
+      }
       ImGui::TableNextColumn();
       ImGui::PushFont(ctx.fonts.large);
       ImGui::TextUnformatted(a.valid ? formatDeg(a.clinical_deg[k]).c_str() : "\xE2\x80\x94");

@@ -60,7 +60,8 @@ void romTable(PanelContext& ctx) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
     const std::string name = ctx.session.angleName(k, tr.chinese());
-    ImGui::TextUnformatted(a ? tr(a->positive.c_str()) : name.c_str());
+    const Joint joint = ctx.session.isbPreset().joint;  // the exam's joint, in either mode
+    ImGui::TextUnformatted(a ? tr.direction(joint, a->positive).c_str() : name.c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", name.c_str(), tr("% of normal"));
     ImGui::TableNextColumn();
     if (e.empty()) {
@@ -73,8 +74,8 @@ void romTable(PanelContext& ctx) {
       ImGui::Text("\xE2\x88\x92%.0f / +%.0f", a->normal.negative_deg, a->normal.positive_deg);
       if (ImGui::IsItemHovered() && !a->normal.source.empty())
         ImGui::SetTooltip("%s: %s \xE2\x88\x92 / %s +\n%s", tr("normal range"),
-                          tr(a->negative.c_str()), tr(a->positive.c_str()),
-                          a->normal.source.c_str());
+                          tr.direction(joint, a->negative).c_str(),
+                          tr.direction(joint, a->positive).c_str(), a->normal.source.c_str());
     } else {
       ImGui::TextDisabled("\xE2\x80\x94");
     }

@@ -41,7 +41,7 @@ void drawPlotsPanel(PanelContext& ctx) {
     plot::StripChartInput in;
     labels[k] = session.angleName(k, tr.chinese());
     const ClinicalAngle* c = session.clinical(k);
-    if (c) labels[k] += std::string("  (+ ") + tr(c->positive.c_str()) + ")";
+    if (c) labels[k] += "  (+ " + tr.direction(session.preset()->joint, c->positive) + ")";
     in.series.samples = &session.series(k);
     in.series.colour = plot::carrierColour(k);
     in.series.label = labels[k].c_str();

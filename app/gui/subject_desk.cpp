@@ -156,7 +156,7 @@ bool SubjectDesk::writeReport(bool chinese) {
   try {
     report::ReportRequest request;
     request.exam_ids = {*exam_id_};
-    request.lang = chinese ? report::Lang::Zh : report::Lang::En;
+    request.lang = chinese ? Language::Chinese : Language::English;
     request.settings = report::loadReportSettings("");
     request.software_version = ROMSCOPE_VERSION_STRING;
     const report::ReportInput input = report::assembleReport(*store_, request);

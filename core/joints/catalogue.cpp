@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "core/joints/vocabulary.h"
+
 namespace romscope {
 namespace {
 
@@ -17,7 +19,6 @@ struct AxisMotion {
   const char* name;
   const char* positive;
   const char* negative;
-  const char* name_zh;
   double sign;  // +1: the right-hand rotation about the ISB axis is the positive motion
   double normal_positive;
   double normal_negative;
@@ -40,60 +41,56 @@ const JointAxes kJoints[] = {
     {Joint::Neck,
      "thorax",
      "head",
-     {"lateral flexion", "right lateral flexion", "left lateral flexion", "侧屈", 1, 45, 45,
+     {"lateral flexion", "right lateral flexion", "left lateral flexion", 1, 45, 45,
       kAaosUnconfirmed},
-     {"rotation", "right rotation", "left rotation", "旋转", -1, 60, 60, kAaosUnconfirmed},
-     {"flexion/extension", "flexion", "extension", "前屈/后伸", -1, 45, 45, kAaosUnconfirmed}},
+     {"rotation", "right rotation", "left rotation", -1, 60, 60, kAaosUnconfirmed},
+     {"flexion/extension", "flexion", "extension", -1, 45, 45, kAaosUnconfirmed}},
     {Joint::Waist,
      "pelvis",
      "thorax",
-     {"lateral flexion", "right lateral flexion", "left lateral flexion", "侧屈", 1, 30, 30,
-      kCnPractice},
-     {"rotation", "right rotation", "left rotation", "旋转", -1, 30, 30, kCnPractice},
-     {"flexion/extension", "flexion", "extension", "前屈/后伸", -1, 90, 30, kCnPractice}},
+     {"lateral flexion", "right lateral flexion", "left lateral flexion", 1, 30, 30, kCnPractice},
+     {"rotation", "right rotation", "left rotation", -1, 30, 30, kCnPractice},
+     {"flexion/extension", "flexion", "extension", -1, 90, 30, kCnPractice}},
     {Joint::Shoulder,
      "thorax",
      "humerus",
-     {"adduction/abduction", "adduction", "abduction", "内收/外展", 1, 45, 180, kAaos},
-     {"internal/external rotation", "internal rotation", "external rotation", "内旋/外旋", 1, 70,
-      90, kAaos},
-     {"flexion/extension", "flexion", "extension", "前屈/后伸", 1, 180, 60, kAaos}},
+     {"adduction/abduction", "adduction", "abduction", 1, 45, 180, kAaos},
+     {"internal/external rotation", "internal rotation", "external rotation", 1, 70, 90, kAaos},
+     {"flexion/extension", "flexion", "extension", 1, 180, 60, kAaos}},
     {Joint::Elbow,
      "humerus",
      "forearm",
-     {"carrying angle", "varus", "valgus", "提携角", 1, 0, 0, "no clinical norm"},
-     {"pronation/supination", "pronation", "supination", "旋前/旋后", 1, 80, 80, kAaos},
-     {"flexion/extension", "flexion", "extension", "屈曲/伸展", 1, 150, 0, kAaos}},
+     {"carrying angle", "varus", "valgus", 1, 0, 0, "no clinical norm"},
+     {"pronation/supination", "pronation", "supination", 1, 80, 80, kAaos},
+     {"flexion/extension", "flexion", "extension", 1, 150, 0, kAaos}},
     {Joint::Wrist,
      "forearm",
      "hand",
-     {"ulnar/radial deviation", "ulnar deviation", "radial deviation", "尺偏/桡偏", 1, 30, 20,
-      kAaos},
-     {"axial rotation", "pronation", "supination", "轴向旋转", 1, 0, 0, "no clinical norm"},
-     {"flexion/extension", "flexion", "extension", "掌屈/背伸", 1, 80, 70, kAaos}},
+     {"ulnar/radial deviation", "ulnar deviation", "radial deviation", 1, 30, 20, kAaos},
+     {"axial rotation", "pronation", "supination", 1, 0, 0, "no clinical norm"},
+     {"flexion/extension", "flexion", "extension", 1, 80, 70, kAaos}},
     {Joint::Hip,
      "pelvis",
      "femur",
-     {"adduction/abduction", "adduction", "abduction", "内收/外展", 1, 30, 45, kAaosUnconfirmed},
-     {"internal/external rotation", "internal rotation", "external rotation", "内旋/外旋", 1, 45,
-      45, kAaosUnconfirmed},
-     {"flexion/extension", "flexion", "extension", "前屈/后伸", 1, 120, 30,
+     {"adduction/abduction", "adduction", "abduction", 1, 30, 45, kAaosUnconfirmed},
+     {"internal/external rotation", "internal rotation", "external rotation", 1, 45, 45,
+      kAaosUnconfirmed},
+     {"flexion/extension", "flexion", "extension", 1, 120, 30,
       "AAOS (physio-pedia); extension unconfirmed"}},
     {Joint::Knee,
      "femur",
      "tibia",
-     {"varus/valgus", "varus", "valgus", "内翻/外翻", 1, 0, 0, "not graded clinically"},
-     {"internal/external rotation", "internal rotation", "external rotation", "内旋/外旋", 1, 0, 0,
+     {"varus/valgus", "varus", "valgus", 1, 0, 0, "not graded clinically"},
+     {"internal/external rotation", "internal rotation", "external rotation", 1, 0, 0,
       "not graded clinically"},
-     {"flexion/extension", "flexion", "extension", "屈曲/伸展", -1, 135, 0,
-      "AAOS (goniometer.io)"}},
+     {"flexion/extension", "flexion", "extension", -1, 135, 0, "AAOS (goniometer.io)"}},
     {Joint::Ankle,
      "tibia",
      "foot",
-     {"inversion/eversion", "inversion", "eversion", "内翻/外翻", 1, 35, 15, kAaosUnconfirmed},
-     {"internal/external rotation", "internal rotation", "external rotation", "内旋/外旋", 1, 0, 0,
+     {"inversion/eversion", "inversion", "eversion", 1, 35, 15, kAaosUnconfirmed},
+     {"internal/external rotation", "internal rotation", "external rotation", 1, 0, 0,
       "not graded clinically"},
-     {"dorsiflexion/plantarflexion", "dorsiflexion", "plantarflexion", "背屈/跖屈", 1, 20, 50,
+     {"dorsiflexion/plantarflexion", "dorsiflexion", "plantarflexion", 1, 20, 50,
       kAaosUnconfirmed}},
 };
 
@@ -111,12 +108,12 @@ std::string columnName(std::string_view positive, std::string_view negative) {
   return col + "_deg";
 }
 
-ClinicalAngle fromAxis(const AxisMotion& m, int raw_index) {
+ClinicalAngle fromAxis(Joint joint, const AxisMotion& m, int raw_index) {
   ClinicalAngle a;
   a.name = m.name;
   a.positive = m.positive;
   a.negative = m.negative;
-  a.name_zh = m.name_zh;
+  a.name_zh = axisLabel(joint, m.name, Language::Chinese);
   a.column = columnName(m.positive, m.negative);
   a.coefficient[static_cast<std::size_t>(raw_index)] = m.sign;
   a.normal = {m.normal_positive, m.normal_negative, m.source};
@@ -195,7 +192,7 @@ JointPreset jointPreset(Joint joint, Side side, AngleMode mode) {
     p.sequence = *parseEulerSequence("ZYX");
     for (int k = 0; k < 3; ++k)
       p.angles[static_cast<std::size_t>(k)] =
-          fromAxis(motionAbout(axes, p.sequence.axes[static_cast<std::size_t>(k)]), k);
+          fromAxis(joint, motionAbout(axes, p.sequence.axes[static_cast<std::size_t>(k)]), k);
     return p;
   }
   if (joint == Joint::Shoulder) {
@@ -206,14 +203,15 @@ JointPreset jointPreset(Joint joint, Side side, AngleMode mode) {
     ClinicalAngle plane{"plane of elevation",
                         "toward flexion plane",
                         "behind abduction plane",
-                        "抬高平面",
+                        axisLabel(joint, "plane of elevation", Language::Chinese),
                         "plane_of_elevation_deg",
                         {1, 0, 0},
                         180.0,
                         {90, 0, "0° = abduction plane, 90° = flexion plane (Wu 2005)"}};
-    ClinicalAngle elevation{"elevation",     "elevation", "", "抬高",
-                            "elevation_deg", {0, 1, 0},   0,  {180, 0, kAaos}};
-    ClinicalAngle rotation = fromAxis(axes.y, 0);
+    ClinicalAngle elevation{
+        "elevation",     "elevation", "", axisLabel(joint, "elevation", Language::Chinese),
+        "elevation_deg", {0, 1, 0},   0,  {180, 0, kAaos}};
+    ClinicalAngle rotation = fromAxis(joint, axes.y, 0);
     rotation.coefficient = {1, 0, 1};
     p.angles = {plane, elevation, rotation};
     p.note =
@@ -227,7 +225,7 @@ JointPreset jointPreset(Joint joint, Side side, AngleMode mode) {
   p.sequence = *parseEulerSequence("ZXY");
   for (int k = 0; k < 3; ++k)
     p.angles[static_cast<std::size_t>(k)] =
-        fromAxis(motionAbout(axes, p.sequence.axes[static_cast<std::size_t>(k)]), k);
+        fromAxis(joint, motionAbout(axes, p.sequence.axes[static_cast<std::size_t>(k)]), k);
   return p;
 }
 

@@ -37,7 +37,7 @@ struct ClinicalAngle {
   std::string name;      // "flexion/extension"
   std::string positive;  // motion reported as positive, e.g. "flexion"
   std::string negative;  // motion reported as negative, e.g. "extension"
-  std::string name_zh;   // 简体中文, e.g. "屈曲/伸展"
+  std::string name_zh;   // 简体中文 from core/joints/vocabulary.h, e.g. "屈曲/伸展"
   std::string column;    // CSV column, e.g. "flexion_extension_deg"
   std::array<double, 3> coefficient{0, 0, 0};
   double offset_deg = 0;

@@ -26,8 +26,9 @@ struct ContextFree {
 
 // Pinned families (fontconfig would otherwise substitute silently): DejaVu for Latin, WenQuanYi
 // Micro Hei (Debian fonts-wqy-microhei) for CJK, each the other's fallback.
-const char* fontFamilies(Lang lang) {
-  return lang == Lang::Zh ? "WenQuanYi Micro Hei, DejaVu Sans" : "DejaVu Sans, WenQuanYi Micro Hei";
+const char* fontFamilies(Language lang) {
+  return lang == Language::Chinese ? "WenQuanYi Micro Hei, DejaVu Sans"
+                                   : "DejaVu Sans, WenQuanYi Micro Hei";
 }
 
 void setMetadata(cairo_surface_t* surface, const ReportInput& in) {

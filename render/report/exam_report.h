@@ -12,11 +12,10 @@
 
 #include "core/exam/exam_record.h"
 #include "core/grading/grade.h"
+#include "core/joints/language.h"
 #include "core/records/store.h"
 
 namespace romscope::report {
-
-enum class Lang { En, Zh };
 
 // From the settings file (institution, examiner; `report --settings`).
 struct ReportSettings {
@@ -37,7 +36,7 @@ struct ReportExam {
 };
 
 struct ReportInput {
-  Lang lang = Lang::En;
+  Language lang = Language::English;
   Standard standard = Standard::Cn2016;
   ReportSettings settings;
   SubjectRecord subject;

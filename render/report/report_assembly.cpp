@@ -50,7 +50,7 @@ std::string gradeErrorZh(const ExamRecord& exam, Standard standard) {
   const std::string id = std::to_string(exam.id);
   const std::vector<std::string> graded = gradedDirections(exam.joint);
   if (standard == Standard::Cn2016 && graded.empty())
-    return "检查 " + id + " 为" + jointLabel(Lang::Zh, exam.joint) +
+    return "检查 " + id + " 为" + jointLabel(Language::Chinese, exam.joint) +
            "，本标准不评定（仅评定肩、肘、腕、髋、膝、踝关节）";
   std::string out;
   for (const Side side : {exam.side, otherSide(exam.side)}) {
@@ -65,18 +65,18 @@ std::string gradeErrorZh(const ExamRecord& exam, Standard standard) {
     for (const std::string& d : graded) {
       any = any || measured(d, false);
       if (!measured(d, true))
-        missing += (missing.empty() ? "" : "、") + directionLabel(Lang::Zh, exam.joint, d);
+        missing += (missing.empty() ? "" : "、") + directionLabel(Language::Chinese, exam.joint, d);
     }
     if (side != exam.side && (!any || exam.protocol != Protocol::Bilateral)) continue;
     if (!missing.empty())
-      out += (out.empty() ? "" : "；") + sideJointLabel(Lang::Zh, side, exam.joint) +
+      out += (out.empty() ? "" : "；") + sideJointLabel(Language::Chinese, side, exam.joint) +
              "缺少被动测量：" + missing;
   }
   if (out.empty()) out = "所需的被动测量不完整";
   return "检查 " + id + "：" + out + "（romscope measure --exam " + id + " --passive）";
 }
 
-ReportExam gradedExam(const ExamRecord& exam, Standard standard, Lang lang) {
+ReportExam gradedExam(const ExamRecord& exam, Standard standard, Language lang) {
   ReportExam x;
   x.exam = exam;
   try {
@@ -86,9 +86,9 @@ ReportExam gradedExam(const ExamRecord& exam, Standard standard, Lang lang) {
     else
       x.aaos = gradeAaos(request);
   } catch (const GradeError& e) {  // the report still shows what was measured, and why not
-    x.grade_error = lang == Lang::Zh ? gradeErrorZh(exam, standard) : e.what();
+    x.grade_error = lang == Language::Chinese ? gradeErrorZh(exam, standard) : e.what();
   }
-  x.method = methodLines(exam, lang == Lang::Zh);
+  x.method = methodLines(exam, lang == Language::Chinese);
   // methodLines ends with CN-2016's grading method: an AAOS report states its own
   if (standard == Standard::Aaos && !x.method.empty()) x.method.back() = aaosLabels(lang).method;
   return x;

@@ -16,7 +16,7 @@ ReportSettings loadReportSettings(const std::string& path);
 
 struct ReportRequest {
   std::vector<std::int64_t> exam_ids;
-  Lang lang = Lang::En;
+  Language lang = Language::English;
   Standard standard = Standard::Cn2016;
   ReportSettings settings;
   std::string software_version;

@@ -46,7 +46,8 @@ std::string carriersLine(const ExamRecord& exam, bool zh) {
       const std::string segment = s.value("segment", "");
       if (segment != preset.proximal_segment && segment != preset.distal_segment) continue;
       const std::string item = s["carrier"].get<std::string>() + markerCount(s, zh);
-      const std::string on = zh ? "，" + segmentLabel(Lang::Zh, segment) : " on the " + segment;
+      const std::string on =
+          zh ? "，" + segmentLabel(Language::Chinese, segment) : " on the " + segment;
       if (names.find(item) == std::string::npos)
         names += (names.empty() ? "" : zh ? "；" : "; ") + item + on;
     }
@@ -131,7 +132,7 @@ void calibrationLines(const CalibrationUsed& c, const std::string& label, bool z
     const std::string method = methodText(s.value("method", ""), zh);
     out->push_back(
         (zh ? "  标记架 " : "  carrier ") + carrier + " → " +
-        segmentLabel(zh ? Lang::Zh : Lang::En, segment) +
+        segmentLabel(zh ? Language::Chinese : Language::English, segment) +
         (mis >= 0 ? (zh ? "，与解剖轴偏差 " : ", off the anatomical axes by ") + std::string(buf)
                   : "") +
         (method.empty() ? ""

@@ -54,8 +54,8 @@ std::string pct(double v) {
   return buf;
 }
 
-std::string gradeName(Lang lang, int grade) {
-  if (lang == Lang::En) return "grade " + std::to_string(grade);
+std::string gradeName(Language lang, int grade) {
+  if (lang == Language::English) return "grade " + std::to_string(grade);
   static const char* zh[] = {"",     "一级", "二级", "三级", "四级", "五级",
                              "六级", "七级", "八级", "九级", "十级"};
   return grade >= 1 && grade <= 10 ? zh[grade] : std::to_string(grade);
@@ -213,8 +213,8 @@ void drawRomTable(Canvas& c, const ReportInput& in, const ReportExam& x) {
 void drawGrading(Canvas& c, const ReportInput& in, const ReportExam& x) {
   const ReportLabels& L = labels(in.lang);
   heading(c,
-          std::string(L.grading) + (in.lang == Lang::Zh ? "（" : " (") +
-              standardLabel(in.lang, in.standard) + (in.lang == Lang::Zh ? "）" : ")"),
+          std::string(L.grading) + (in.lang == Language::Chinese ? "（" : " (") +
+              standardLabel(in.lang, in.standard) + (in.lang == Language::Chinese ? "）" : ")"),
           60);
   const TextStyle body{9};
   drawPlausibility(c, in, x);
@@ -250,7 +250,7 @@ void drawGrading(Canvas& c, const ReportInput& in, const ReportExam& x) {
     c.need(14);
     c.y += c.text(kMarginPt + 10, c.y, kContentWidthPt - 10,
                   cl.id + " (" + gradeName(in.lang, cl.grade) + ", ≥ " + pct(cl.threshold_pct) +
-                      " %): " + (in.lang == Lang::Zh ? cl.text_zh : cl.text),
+                      " %): " + (in.lang == Language::Chinese ? cl.text_zh : cl.text),
                   body);
   }
   if (!g.notes.empty()) {
@@ -259,7 +259,8 @@ void drawGrading(Canvas& c, const ReportInput& in, const ReportExam& x) {
     for (const std::string& note : g.notes) {
       if (plausibilityNote(g, note)) continue;  // drawPlausibility said it in the report's words
       c.need(12);
-      const std::string shown = in.lang == Lang::Zh ? std::string(noteInChinese(note)) : note;
+      const std::string shown =
+          in.lang == Language::Chinese ? std::string(noteInChinese(note)) : note;
       c.y += c.text(kMarginPt + 10, c.y, kContentWidthPt - 10, "• " + shown,
                     {7.5, false, Align::Left, 0.25});
     }

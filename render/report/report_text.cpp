@@ -1,8 +1,10 @@
 #include "render/report/report_text.h"
 
+#include <cctype>
 #include <cstdio>
-#include <map>
 #include <utility>
+
+#include "core/joints/vocabulary.h"
 
 namespace romscope::report {
 namespace {
@@ -145,72 +147,45 @@ const ReportLabels kChinese = {
 
 }  // namespace
 
-const ReportLabels& labels(Lang lang) {
-  return lang == Lang::Zh ? kChinese : kEnglish;
+const ReportLabels& labels(Language lang) {
+  return lang == Language::Chinese ? kChinese : kEnglish;
 }
 
-std::string jointLabel(Lang lang, Joint joint) {
-  if (lang == Lang::En) return std::string(jointName(joint));
-  static const char* zh[] = {"颈部",   "腰部",   "肩关节", "肘关节",
-                             "腕关节", "髋关节", "膝关节", "踝关节"};
-  return zh[static_cast<int>(joint)];
+// Joints, sides and directions are the shared vocabulary's (core/joints/vocabulary.h): the report
+// capitalises the English side and writes the long Chinese joint name ("肘关节").
+std::string jointLabel(Language lang, Joint joint) {
+  return std::string(romscope::jointLabel(joint, lang));
 }
 
-std::string sideLabel(Lang lang, Side side) {
-  if (lang == Lang::En) return side == Side::Right ? "Right" : "Left";
-  return side == Side::Right ? "右" : "左";
+std::string sideLabel(Language lang, Side side) {
+  std::string out(romscope::sideLabel(side, lang));
+  if (lang == Language::English) out[0] = static_cast<char>(std::toupper(out[0]));
+  return out;
 }
 
-std::string sideJointLabel(Lang lang, Side side, Joint joint) {
-  return sideLabel(lang, side) + (lang == Lang::Zh ? "" : " ") + jointLabel(lang, joint);
+std::string sideJointLabel(Language lang, Side side, Joint joint) {
+  return sideLabel(lang, side) + (lang == Language::Chinese ? "" : " ") + jointLabel(lang, joint);
 }
 
-std::string directionLabel(Lang lang, Joint joint, const std::string& slug) {
-  if (lang == Lang::En) {
-    std::string out = slug;
-    for (char& c : out)
-      if (c == '_') c = ' ';
-    return out;
-  }
-  const bool sagittal_forward = joint == Joint::Shoulder || joint == Joint::Hip ||
-                                joint == Joint::Neck || joint == Joint::Waist;
-  static const std::map<std::string, std::string> zh = {{"abduction", "外展"},
-                                                        {"adduction", "内收"},
-                                                        {"internal_rotation", "内旋"},
-                                                        {"external_rotation", "外旋"},
-                                                        {"radial_deviation", "桡偏"},
-                                                        {"ulnar_deviation", "尺偏"},
-                                                        {"dorsiflexion", "背屈"},
-                                                        {"plantarflexion", "跖屈"},
-                                                        {"pronation", "旋前"},
-                                                        {"supination", "旋后"},
-                                                        {"inversion", "内翻"},
-                                                        {"eversion", "外翻"},
-                                                        {"right_lateral_flexion", "右侧屈"},
-                                                        {"left_lateral_flexion", "左侧屈"},
-                                                        {"right_rotation", "右旋"},
-                                                        {"left_rotation", "左旋"}};
-  if (slug == "flexion") return joint == Joint::Wrist ? "掌屈" : sagittal_forward ? "前屈" : "屈曲";
-  if (slug == "extension")
-    return joint == Joint::Wrist ? "背伸" : sagittal_forward ? "后伸" : "伸展";
-  const auto it = zh.find(slug);
-  return it != zh.end() ? it->second : slug;
+std::string directionLabel(Language lang, Joint joint, const std::string& slug) {
+  return romscope::directionLabel(joint, slug, lang);
 }
 
-std::string sexLabel(Lang lang, char sex) {
-  if (lang == Lang::Zh && (sex == 'F' || sex == 'f')) return "女";
-  if (lang == Lang::Zh && (sex == 'M' || sex == 'm')) return "男";
+std::string sexLabel(Language lang, char sex) {
+  if (lang == Language::Chinese && (sex == 'F' || sex == 'f')) return "女";
+  if (lang == Language::Chinese && (sex == 'M' || sex == 'm')) return "男";
   return std::string(1, sex);
 }
 
-std::string standardLabel(Lang lang, Standard standard) {
+std::string standardLabel(Language lang, Standard standard) {
   if (standard == Standard::Aaos)
-    return lang == Lang::Zh ? "美国骨科医师学会正常值（AAOS）" : "AAOS normal ranges";
-  return lang == Lang::Zh ? "《人体损伤致残程度分级》（2016）附录 C.7" : "CN-2016 Appendix C.7";
+    return lang == Language::Chinese ? "美国骨科医师学会正常值（AAOS）" : "AAOS normal ranges";
+  return lang == Language::Chinese ? "《人体损伤致残程度分级》（2016）附录 C.7"
+                                   : "CN-2016 Appendix C.7";
 }
 
-std::string deviceLabel(Lang lang, const std::string& model) {
-  if (lang == Lang::En) return model;
+std::string deviceLabel(Language lang, const std::string& model) {
+  if (lang == Language::English) return model;
   const std::string emulator = "romscope emulator (", recording = "recording of ";
   if (model.rfind(emulator, 0) == 0 && model.back() == ')')
     return "romscope 仿真器（" + model.substr(emulator.size(), model.size() - emulator.size() - 1) +
@@ -219,17 +194,11 @@ std::string deviceLabel(Lang lang, const std::string& model) {
   return model;
 }
 
-std::string segmentLabel(Lang lang, const std::string& segment) {
-  if (lang == Lang::En) return segment;
-  static const std::map<std::string, std::string> zh = {
-      {"pelvis", "骨盆"},  {"thorax", "胸廓"},  {"head", "头部"},
-      {"humerus", "肱骨"}, {"forearm", "前臂"}, {"hand", "手"},
-      {"femur", "股骨"},   {"tibia", "胫骨"},   {"foot", "足"}};
-  const auto it = zh.find(segment);
-  return it != zh.end() ? it->second : segment;
+std::string segmentLabel(Language lang, const std::string& segment) {
+  return romscope::segmentLabel(segment, lang);
 }
 
-const AaosLabels& aaosLabels(Lang lang) {
+const AaosLabels& aaosLabels(Language lang) {
   static const AaosLabels en = {
       "Grading: AAOS (American Academy of Orthopaedic Surgeons, normal ranges via Norkin & "
       "White): each direction's passive reading from the neutral zero as a % of its normal range "
@@ -253,13 +222,13 @@ const AaosLabels& aaosLabels(Lang lang) {
       "伸展欠缺",
       "占健侧 %",
       "读数：自零位起的终末位置（被动，无则主动）；占正常 % 以被动读数计。±SD = 2 × 预测标准差。"};
-  return lang == Lang::Zh ? zh : en;
+  return lang == Language::Chinese ? zh : en;
 }
 
-std::string misalignmentLabel(Lang lang, const std::string& trial, double range_deg,
+std::string misalignmentLabel(Language lang, const std::string& trial, double range_deg,
                               double limit_deg, double driven_deg) {
   char buf[512];
-  if (lang == Lang::Zh)
+  if (lang == Language::Chinese)
     std::snprintf(
         buf, sizeof buf,
         "%s：未驱动的角度摆动 %.1f°（上限 %.1f°），而驱动的角度扫过 %.1f°：载体很可能与解剖"
@@ -274,8 +243,8 @@ std::string misalignmentLabel(Lang lang, const std::string& trial, double range_
   return buf;
 }
 
-const char* uncertainReadingLabel(Lang lang) {
-  return lang == Lang::Zh ? "读数不确定" : "reading uncertain";
+const char* uncertainReadingLabel(Language lang) {
+  return lang == Language::Chinese ? "读数不确定" : "reading uncertain";
 }
 
 }  // namespace romscope::report

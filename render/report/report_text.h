@@ -76,20 +76,20 @@ struct ReportLabels {
   const char* band_note2;  // the band of a confined direction (CN-2016 C.7 note 2)
 };
 
-const ReportLabels& labels(Lang lang);
-std::string jointLabel(Lang lang, Joint joint);
-std::string sideLabel(Lang lang, Side side);
-std::string sideJointLabel(Lang lang, Side side, Joint joint);  // "Right elbow", "右肘关节"
-std::string directionLabel(Lang lang, Joint joint, const std::string& slug);
+const ReportLabels& labels(Language lang);
+std::string jointLabel(Language lang, Joint joint);
+std::string sideLabel(Language lang, Side side);
+std::string sideJointLabel(Language lang, Side side, Joint joint);  // "Right elbow", "右肘关节"
+std::string directionLabel(Language lang, Joint joint, const std::string& slug);
 // Chinese: "F" → "女", "M" → "男"; English and other values as given.
-std::string sexLabel(Lang lang, char sex);
+std::string sexLabel(Language lang, char sex);
 // "CN-2016", "《人体损伤致残程度分级》(2016)", "AAOS", …: the standard a grading follows.
-std::string standardLabel(Lang lang, Standard standard);
+std::string standardLabel(Language lang, Standard standard);
 // The device as the exam names it, the words romscope itself adds translated: "romscope emulator
 // (Polaris Vega)" → "romscope 仿真器（Polaris Vega）", "recording of X" → "记录文件：X".
-std::string deviceLabel(Lang lang, const std::string& model);
+std::string deviceLabel(Language lang, const std::string& model);
 // "femur" → "股骨"; a name the report does not know is kept as given.
-std::string segmentLabel(Lang lang, const std::string& segment);
+std::string segmentLabel(Language lang, const std::string& segment);
 
 // The AAOS grading's words: its method statement and the ROM table's own columns.
 struct AaosLabels {
@@ -101,10 +101,10 @@ struct AaosLabels {
   const char* percent_contralateral;
   const char* note;  // under the table
 };
-const AaosLabels& aaosLabels(Lang lang);
+const AaosLabels& aaosLabels(Language lang);
 // The plausibility warning (core/exam/plausibility.h), and the mark of an uncertain reading.
-std::string misalignmentLabel(Lang lang, const std::string& trial, double range_deg,
+std::string misalignmentLabel(Language lang, const std::string& trial, double range_deg,
                               double limit_deg, double driven_deg);
-const char* uncertainReadingLabel(Lang lang);
+const char* uncertainReadingLabel(Language lang);
 
 }  // namespace romscope::report

@@ -159,7 +159,8 @@ std::string trialTitle(const ReportInput& in, const ReportExam& x, const TrialTr
 void drawLegend(Canvas& c, const ReportInput& in, const JointPreset& preset) {
   double lx = kMarginPt;
   for (std::size_t k = 0; k < 3; ++k) {
-    const std::string name = in.lang == Lang::Zh ? preset.angles[k].name_zh : preset.angles[k].name;
+    const std::string name =
+        in.lang == Language::Chinese ? preset.angles[k].name_zh : preset.angles[k].name;
     c.fillRect(lx, c.y + 4, 12, 2.5, kColor[k][0], kColor[k][1], kColor[k][2]);
     c.text(lx + 15, c.y, 150, name, {7, false, Align::Left, 0.2});
     lx += kContentWidthPt / 3;
