@@ -114,6 +114,159 @@ void formatValue(char* buf, std::size_t n, double v, int decimals, const char* u
   }
 }
 
+// The chart's plot rectangle and the time window it shows.
+struct ChartArea {
+  float font = 0;
+  ImVec2 p0, p1;  // the plot rectangle, inside the tick-label margins
+  float width = 0;
+  double now_s = 0, t_left = 0, t_right = 0, span_s = 1;
+  float x(double t) const { return p0.x + static_cast<float>((t - t_left) / span_s) * width; }
+};
+
+// The y range: the view's fixed one, or fitted to the data (with the neutral, the ROM and, when
+// asked, the normal limits) and kept in ImGui's storage so it changes with hysteresis.
+ValueRange chartYRange(const StripChartInput& in, const StripChartView& view, ValueRange data) {
+  if (view.y_mode != YRangeMode::Auto) return view.fixed_y;
+  auto include = [&data](double v) {
+    data.min = std::min(data.min, v);
+    data.max = std::max(data.max, v);
+  };
+  if (data.max >= data.min) {  // only around real data: an empty chart keeps its last range
+    if (in.neutral) include(*in.neutral);
+    if (in.rom) include(in.rom->min), include(in.rom->max);
+    if (in.normal && view.auto_includes_normal) include(in.normal->min), include(in.normal->max);
+  }
+  ImGuiStorage* storage = ImGui::GetStateStorage();
+  const ImGuiID lo_key = ImGui::GetID("##y_lo"), hi_key = ImGui::GetID("##y_hi");
+  const ValueRange stored{storage->GetFloat(lo_key, 0.0f), storage->GetFloat(hi_key, 0.0f)};
+  const ValueRange y_range = autoYRange(stored, data, kMinAutoExtent);
+  storage->SetFloat(lo_key, static_cast<float>(y_range.min));
+  storage->SetFloat(hi_key, static_cast<float>(y_range.max));
+  return y_range;
+}
+
+void drawNormalBand(ImDrawList* dl, const ChartArea& a, const YMap& y, const StripChartInput& in) {
+  dl->PushClipRect(a.p0, a.p1, true);
+  if (in.normal) {
+    const float ya = y(in.normal->max), yb = y(in.normal->min);
+    dl->AddRectFilled({a.p0.x, ya}, {a.p1.x, yb}, kNormalRangeFill);
+    addDashedHorizontal(dl, a.p0.x, a.p1.x, ya, kNormalRangeLine);
+    addDashedHorizontal(dl, a.p0.x, a.p1.x, yb, kNormalRangeLine);
+  }
+  dl->PopClipRect();
+}
+
+// Value grid with its tick labels, time grid labelled in seconds relative to now.
+void drawGrid(ImDrawList* dl, const ChartArea& a, const YMap& y, ValueRange y_range) {
+  char buf[64];
+  const double y_step = niceTickStep((y_range.max - y_range.min) * 28.0 / (a.p1.y - a.p0.y));
+  for (double v = std::ceil(y_range.min / y_step) * y_step; v <= y_range.max + 1e-9; v += y_step) {
+    const float py = y(v);
+    dl->AddLine({a.p0.x, py}, {a.p1.x, py}, kGridLine);
+    std::snprintf(buf, sizeof buf, y_step >= 1 ? "%.0f" : "%.1f", std::abs(v) < 1e-9 ? 0.0 : v);
+    addRightAlignedText(dl, a.p0.x - 4.0f, py - 0.5f * a.font, kAxisText, buf);
+  }
+  const double t_step = niceTickStep(a.span_s * 90.0 / a.width);
+  for (double r = std::ceil((a.t_left - a.now_s) / t_step) * t_step;
+       r <= a.t_right - a.now_s + 1e-9; r += t_step) {
+    const float px = a.x(a.now_s + r);
+    dl->AddLine({px, a.p0.y}, {px, a.p1.y}, kGridLine);
+    std::snprintf(buf, sizeof buf, "%g s", std::abs(r) < 1e-9 ? 0.0 : r);
+    const float w = ImGui::CalcTextSize(buf).x;
+    dl->AddText({std::clamp(px - 0.5f * w, a.p0.x, a.p1.x - w), a.p1.y + 2.0f}, kAxisText, buf);
+  }
+}
+
+// The ROM reached as a translucent band with thin edges, and the neutral line (clipped by the
+// caller).
+void drawRomBand(ImDrawList* dl, const ChartArea& a, const YMap& y, const StripChartInput& in) {
+  if (in.rom) {
+    const float ya = y(in.rom->max), yb = y(in.rom->min);
+    dl->AddRectFilled({a.p0.x, ya}, {a.p1.x, yb}, withAlpha(in.series.colour, 34));
+    dl->AddLine({a.p0.x, ya}, {a.p1.x, ya}, withAlpha(in.series.colour, 150));
+    dl->AddLine({a.p0.x, yb}, {a.p1.x, yb}, withAlpha(in.series.colour, 150));
+  }
+  if (in.neutral)
+    dl->AddLine({a.p0.x, y(*in.neutral)}, {a.p1.x, y(*in.neutral)}, kNeutralLine, 1.0f);
+}
+
+// ROM labels at the right, the legend with the newest value at the top left, the paused mark.
+void drawLabels(ImDrawList* dl, const ChartArea& a, const YMap& y, const StripChartInput& in,
+                bool paused) {
+  char buf[64];
+  if (in.rom) {
+    formatValue(buf, sizeof buf, in.rom->max, in.decimals, in.series.unit);
+    addRightAlignedText(dl, a.p1.x - 3.0f, y(in.rom->max) - a.font - 1.0f, in.series.colour, buf);
+    formatValue(buf, sizeof buf, in.rom->min, in.decimals, in.series.unit);
+    addRightAlignedText(dl, a.p1.x - 3.0f, y(in.rom->min) + 1.0f, in.series.colour, buf);
+  }
+  const TimeSeries* samples = in.series.samples;
+  const double newest = samples && !samples->empty() ? samples->newest().value : NAN;
+  formatValue(buf, sizeof buf, newest, in.decimals, in.series.unit);
+  const ImVec2 legend{a.p0.x + 6.0f, a.p0.y + 3.0f};
+  dl->AddRectFilled(legend, {legend.x + 10.0f, legend.y + a.font - 2.0f}, in.series.colour);
+  dl->AddText({legend.x + 14.0f, legend.y - 1.0f}, kAxisText, in.series.label);
+  const float label_w = ImGui::CalcTextSize(in.series.label).x;
+  dl->AddText({legend.x + 22.0f + label_w, legend.y - 1.0f}, in.series.colour, buf);
+  if (paused) {
+    std::snprintf(buf, sizeof buf, "PAUSED  %.1f s", a.t_right - a.now_s);
+    addRightAlignedText(dl, a.p1.x - 4.0f, a.p0.y + 3.0f, kWarningRed, buf);
+  }
+}
+
+// The sample nearest the mouse time, within the gap that breaks the line (or two pixels).
+StripChartHover hoverAt(const StripChartInput& in, const ChartArea& a, float mouse_x) {
+  StripChartHover h;
+  h.time_s = a.t_left + (mouse_x - a.p0.x) / a.width * a.span_s;
+  const TimeSeries* samples = in.series.samples;
+  if (samples && !samples->empty()) {
+    const TimedSample& s = (*samples)[samples->nearest(h.time_s)];
+    const double tolerance = std::max(in.max_gap_s, 2.0 * a.span_s / a.width);
+    if (std::abs(s.time_s - h.time_s) <= tolerance && std::isfinite(s.value)) {
+      h.sample_time_s = s.time_s;
+      h.value = s.value;
+      h.has_sample = true;
+    }
+  }
+  return h;
+}
+
+void hoverTooltip(const StripChartInput& in, const StripChartHover& h, double now_s) {
+  char buf[64];
+  ImGui::BeginTooltip();
+  ImGui::TextUnformatted(in.series.label);
+  if (h.has_sample) {
+    formatValue(buf, sizeof buf, h.value, in.decimals, in.series.unit);
+    ImGui::TextUnformatted(buf);
+  } else {
+    ImGui::TextUnformatted("no valid sample");
+  }
+  const double t = h.has_sample ? h.sample_time_s : h.time_s;
+  ImGui::Text("t %.2f s (%.1f s)", t, t - now_s);
+  ImGui::EndTooltip();
+}
+
+// Hover readout on the chart under the mouse; the other charts of the view draw a faint linked
+// cursor.
+void drawHover(ImDrawList* dl, const ChartArea& a, const YMap& y, const StripChartInput& in,
+               ImGuiID chart_id, bool hovered, StripChartView* view) {
+  const int frame = ImGui::GetFrameCount();
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  if (hovered && mouse.x >= a.p0.x && mouse.x <= a.p1.x) {
+    StripChartHover& h = view->hover;
+    h = hoverAt(in, a, mouse.x);
+    h.frame = frame;
+    h.chart = chart_id;
+    dl->AddLine({mouse.x, a.p0.y}, {mouse.x, a.p1.y}, kCursorLine);
+    if (h.has_sample) dl->AddCircle({a.x(h.sample_time_s), y(h.value)}, 4.0f, kCursorLine);
+    hoverTooltip(in, h, a.now_s);
+  } else if (view->hover.frame >= frame - 1 && view->hover.chart != chart_id &&
+             view->hover.time_s >= a.t_left && view->hover.time_s <= a.t_right) {
+    const float px = a.x(view->hover.time_s);
+    dl->AddLine({px, a.p0.y}, {px, a.p1.y}, withAlpha(kCursorLine, 70));
+  }
+}
+
 }  // namespace
 
 void toggleStripChartPause(StripChartView* view, double now_s) {
@@ -227,147 +380,43 @@ void drawStripChart(const char* id, ImVec2 size, const StripChartInput& in, Stri
 
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const bool pressed = ImGui::InvisibleButton("##chart", size);
-  const ImVec2 p0{origin.x + kLeftMargin, origin.y + kTopMargin};
-  const ImVec2 p1{origin.x + size.x - kRightMargin, origin.y + size.y - font - 4.0f};
-  const float plot_w = p1.x - p0.x;
+  ChartArea area;
+  area.font = font;
+  area.p0 = {origin.x + kLeftMargin, origin.y + kTopMargin};
+  area.p1 = {origin.x + size.x - kRightMargin, origin.y + size.y - font - 4.0f};
+  area.width = area.p1.x - area.p0.x;
   const TimeSeries* samples = in.series.samples;
-  handleInput(chart_id, pressed, plot_w, samples, view, now_s);
+  handleInput(chart_id, pressed, area.width, samples, view, now_s);
   const bool hovered = ImGui::IsItemHovered();
 
-  const double t_right = stripChartRightEdge(*view, now_s);
-  const double t_left = t_right - view->span_s;
+  area.now_s = now_s;
+  area.t_right = stripChartRightEdge(*view, now_s);
+  area.t_left = area.t_right - view->span_s;
+  area.span_s = view->span_s;
   std::vector<PlotPoint>& points = view->scratch.points;
   ValueRange data{HUGE_VAL, -HUGE_VAL};
   if (samples) {
-    const int columns = std::max(1, static_cast<int>(plot_w));
-    data = decimateMinMax(*samples, t_left, t_right, plot_w, columns, in.max_gap_s, &points);
+    const int columns = std::max(1, static_cast<int>(area.width));
+    data = decimateMinMax(*samples, area.t_left, area.t_right, area.width, columns, in.max_gap_s,
+                          &points);
   } else {
     points.clear();
   }
-
-  // y range
-  ValueRange y_range = view->fixed_y;
-  if (view->y_mode == YRangeMode::Auto) {
-    auto include = [&data](double v) {
-      data.min = std::min(data.min, v);
-      data.max = std::max(data.max, v);
-    };
-    if (data.max >= data.min) {  // only around real data: an empty chart keeps its last range
-      if (in.neutral) include(*in.neutral);
-      if (in.rom) include(in.rom->min), include(in.rom->max);
-      if (in.normal && view->auto_includes_normal) include(in.normal->min), include(in.normal->max);
-    }
-    ImGuiStorage* storage = ImGui::GetStateStorage();
-    const ImGuiID lo_key = ImGui::GetID("##y_lo"), hi_key = ImGui::GetID("##y_hi");
-    const ValueRange stored{storage->GetFloat(lo_key, 0.0f), storage->GetFloat(hi_key, 0.0f)};
-    y_range = autoYRange(stored, data, kMinAutoExtent);
-    storage->SetFloat(lo_key, static_cast<float>(y_range.min));
-    storage->SetFloat(hi_key, static_cast<float>(y_range.max));
-  }
+  ValueRange y_range = chartYRange(in, *view, data);
   if (!(y_range.max > y_range.min)) y_range = {y_range.min - 1, y_range.min + 1};
-  const YMap y{p0.y, p1.y, y_range.min, y_range.max};
-  auto x_of = [&](double t) {
-    return p0.x + static_cast<float>((t - t_left) / view->span_s) * plot_w;
-  };
+  const YMap y{area.p0.y, area.p1.y, y_range.min, y_range.max};
 
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  char buf[64];
-  dl->AddRectFilled(p0, p1, kPlotBackground);
-  dl->PushClipRect(p0, p1, true);
-  if (in.normal) {
-    const float ya = y(in.normal->max), yb = y(in.normal->min);
-    dl->AddRectFilled({p0.x, ya}, {p1.x, yb}, kNormalRangeFill);
-    addDashedHorizontal(dl, p0.x, p1.x, ya, kNormalRangeLine);
-    addDashedHorizontal(dl, p0.x, p1.x, yb, kNormalRangeLine);
-  }
+  dl->AddRectFilled(area.p0, area.p1, kPlotBackground);
+  drawNormalBand(dl, area, y, in);
+  drawGrid(dl, area, y, y_range);
+  dl->PushClipRect(area.p0, area.p1, true);
+  drawRomBand(dl, area, y, in);
+  drawSeries(dl, points, area.p0.x, y, in.series.colour, &view->scratch.screen);
   dl->PopClipRect();
-
-  // y grid and tick labels
-  const double y_step = niceTickStep((y_range.max - y_range.min) * 28.0 / (p1.y - p0.y));
-  for (double v = std::ceil(y_range.min / y_step) * y_step; v <= y_range.max + 1e-9; v += y_step) {
-    const float py = y(v);
-    dl->AddLine({p0.x, py}, {p1.x, py}, kGridLine);
-    std::snprintf(buf, sizeof buf, y_step >= 1 ? "%.0f" : "%.1f", std::abs(v) < 1e-9 ? 0.0 : v);
-    addRightAlignedText(dl, p0.x - 4.0f, py - 0.5f * font, kAxisText, buf);
-  }
-  // time grid: labels in seconds relative to now
-  const double t_step = niceTickStep(view->span_s * 90.0 / plot_w);
-  for (double r = std::ceil((t_left - now_s) / t_step) * t_step; r <= t_right - now_s + 1e-9;
-       r += t_step) {
-    const float px = x_of(now_s + r);
-    dl->AddLine({px, p0.y}, {px, p1.y}, kGridLine);
-    std::snprintf(buf, sizeof buf, "%g s", std::abs(r) < 1e-9 ? 0.0 : r);
-    const float w = ImGui::CalcTextSize(buf).x;
-    dl->AddText({std::clamp(px - 0.5f * w, p0.x, p1.x - w), p1.y + 2.0f}, kAxisText, buf);
-  }
-
-  dl->PushClipRect(p0, p1, true);
-  if (in.rom) {
-    const float ya = y(in.rom->max), yb = y(in.rom->min);
-    dl->AddRectFilled({p0.x, ya}, {p1.x, yb}, withAlpha(in.series.colour, 34));
-    dl->AddLine({p0.x, ya}, {p1.x, ya}, withAlpha(in.series.colour, 150));
-    dl->AddLine({p0.x, yb}, {p1.x, yb}, withAlpha(in.series.colour, 150));
-  }
-  if (in.neutral) dl->AddLine({p0.x, y(*in.neutral)}, {p1.x, y(*in.neutral)}, kNeutralLine, 1.0f);
-  drawSeries(dl, points, p0.x, y, in.series.colour, &view->scratch.screen);
-  dl->PopClipRect();
-
-  // ROM labels at the right, legend with the newest value at the top left
-  if (in.rom) {
-    formatValue(buf, sizeof buf, in.rom->max, in.decimals, in.series.unit);
-    addRightAlignedText(dl, p1.x - 3.0f, y(in.rom->max) - font - 1.0f, in.series.colour, buf);
-    formatValue(buf, sizeof buf, in.rom->min, in.decimals, in.series.unit);
-    addRightAlignedText(dl, p1.x - 3.0f, y(in.rom->min) + 1.0f, in.series.colour, buf);
-  }
-  const double newest = samples && !samples->empty() ? samples->newest().value : NAN;
-  formatValue(buf, sizeof buf, newest, in.decimals, in.series.unit);
-  const ImVec2 legend{p0.x + 6.0f, p0.y + 3.0f};
-  dl->AddRectFilled(legend, {legend.x + 10.0f, legend.y + font - 2.0f}, in.series.colour);
-  dl->AddText({legend.x + 14.0f, legend.y - 1.0f}, kAxisText, in.series.label);
-  const float label_w = ImGui::CalcTextSize(in.series.label).x;
-  dl->AddText({legend.x + 22.0f + label_w, legend.y - 1.0f}, in.series.colour, buf);
-  if (view->paused) {
-    std::snprintf(buf, sizeof buf, "PAUSED  %.1f s", t_right - now_s);
-    addRightAlignedText(dl, p1.x - 4.0f, p0.y + 3.0f, kWarningRed, buf);
-  }
-  dl->AddRect(p0, p1, kPlotBorder);
-
-  // hover readout; the other charts of the view draw a faint linked cursor
-  const int frame = ImGui::GetFrameCount();
-  const ImVec2 mouse = ImGui::GetIO().MousePos;
-  if (hovered && mouse.x >= p0.x && mouse.x <= p1.x) {
-    StripChartHover& h = view->hover;
-    h = StripChartHover{};
-    h.frame = frame;
-    h.chart = chart_id;
-    h.time_s = t_left + (mouse.x - p0.x) / plot_w * view->span_s;
-    if (samples && !samples->empty()) {
-      const TimedSample& s = (*samples)[samples->nearest(h.time_s)];
-      const double tolerance = std::max(in.max_gap_s, 2.0 * view->span_s / plot_w);
-      if (std::abs(s.time_s - h.time_s) <= tolerance && std::isfinite(s.value)) {
-        h.sample_time_s = s.time_s;
-        h.value = s.value;
-        h.has_sample = true;
-      }
-    }
-    dl->AddLine({mouse.x, p0.y}, {mouse.x, p1.y}, kCursorLine);
-    if (h.has_sample) dl->AddCircle({x_of(h.sample_time_s), y(h.value)}, 4.0f, kCursorLine);
-    ImGui::BeginTooltip();
-    ImGui::TextUnformatted(in.series.label);
-    if (h.has_sample) {
-      formatValue(buf, sizeof buf, h.value, in.decimals, in.series.unit);
-      ImGui::TextUnformatted(buf);
-    } else {
-      ImGui::TextUnformatted("no valid sample");
-    }
-    ImGui::Text("t %.2f s (%.1f s)", h.has_sample ? h.sample_time_s : h.time_s,
-                (h.has_sample ? h.sample_time_s : h.time_s) - now_s);
-    ImGui::EndTooltip();
-  } else if (view->hover.frame >= frame - 1 && view->hover.chart != chart_id &&
-             view->hover.time_s >= t_left && view->hover.time_s <= t_right) {
-    const float px = x_of(view->hover.time_s);
-    dl->AddLine({px, p0.y}, {px, p1.y}, withAlpha(kCursorLine, 70));
-  }
+  drawLabels(dl, area, y, in, view->paused);
+  dl->AddRect(area.p0, area.p1, kPlotBorder);
+  drawHover(dl, area, y, in, chart_id, hovered, view);
   ImGui::PopID();
 }
 
