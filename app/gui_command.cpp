@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -17,6 +16,7 @@
 #include "app/gui/app.h"
 #include "app/gui/humanoid_view.h"
 #include "app/gui/window.h"
+#include "app/session/signal_guard.h"
 #include "core/calibration/calibration_file.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
@@ -25,12 +25,6 @@
 
 namespace romscope::app {
 namespace {
-
-// Set from the signal handler (a handler can reach no object): Ctrl-C closes the window cleanly.
-volatile std::sig_atomic_t g_gui_stop = 0;
-extern "C" void onGuiSignal(int) {
-  g_gui_stop = 1;
-}
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
@@ -165,13 +159,9 @@ int runGui(const GuiOptions& o) {
       return terminalFallback(e.what(), o);
     }
     App& app = *created;
-    g_gui_stop = 0;
-    const auto old_int = std::signal(SIGINT, onGuiSignal);
-    const auto old_term = std::signal(SIGTERM, onGuiSignal);
-    const int code = app.run([] { return g_gui_stop != 0; });
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
-    return code;
+    // Ctrl-C or SIGTERM closes the window cleanly, as it stops every live session
+    const SignalGuard signals;
+    return app.run([&signals] { return signals.stopRequested(); });
   }
   a.offscreen = true;
   a.scripted = true;
@@ -186,6 +176,110 @@ int runGui(const GuiOptions& o) {
   std::printf("%s: %dx%d, %d frames (%.1f s of the emulator's exam)\n", o.screenshot.c_str(),
               app.width(), app.height(), o.frames, o.frames / 60.0);
   return kExitOk;
+}
+
+// The bench's samples: per-frame times of the main pass and of the split-GL pass.
+struct BenchSamples {
+  std::vector<double> total, cpu, drain, ui, gl, scene, platform, latency, split_gl;
+  long drained = 0, late = 0;
+  double wall_s = 0, fps = 0, gpu_ms = 0, cpu_ms = 0;
+  bool exam_running = false;
+  std::string errors;
+};
+
+BenchSamples sampleFrames(App& app, const BenchRenderOptions& o) {
+  BenchSamples b;
+  b.exam_running = app.session().examRunning();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < o.frames; ++i) {
+    const FrameTiming t = app.frame();
+    b.total.push_back(t.total_ms);
+    b.cpu.push_back(t.drain_solve_ms + t.ui_build_ms);
+    b.drain.push_back(t.drain_solve_ms);
+    b.ui.push_back(t.ui_build_ms);
+    b.gl.push_back(t.gl_ms);
+    b.platform.push_back(t.platform_ms);
+    if (t.queue_to_screen_ms >= 0) b.latency.push_back(t.queue_to_screen_ms);
+    b.drained += t.frames_drained;
+    b.late += t.late_frames;
+  }
+  b.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // a shorter pass with a sync point between the scene and the panels, for the GL breakdown
+  app.setSplitGlTiming(true);
+  for (int i = 0; i < (o.window ? 0 : std::min(o.frames, 120)); ++i) {
+    const FrameTiming t = app.frame();
+    b.scene.push_back(t.scene_ms);
+    b.split_gl.push_back(t.gl_ms);
+  }
+  app.setSplitGlTiming(false);
+  b.gpu_ms = app.humanoid().gpuSkinningMs(50);
+  b.cpu_ms = app.humanoid().cpuSkinningMs(50);
+  b.errors = app.glErrors();
+  b.fps = o.frames / b.wall_s;
+  return b;
+}
+
+void printBenchJson(App& app, const BenchRenderOptions& o, const BenchSamples& b) {
+  const auto& mesh = app.humanoid().mesh();
+  const auto ms = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+  nlohmann::ordered_json j;
+  j["frames"] = o.frames;
+  j["width"] = app.width();
+  j["height"] = app.height();
+  j["fps"] = std::round(b.fps * 10.0) / 10.0;
+  j["frame_ms_p50"] = ms(percentile(b.total, 0.5));
+  j["frame_ms_p99"] = ms(percentile(b.total, 0.99));
+  j["cpu_ms_p50"] = ms(percentile(b.cpu, 0.5));  // drain + solve + UI build: the ≤ 1 ms target
+  j["cpu_ms_p99"] = ms(percentile(b.cpu, 0.99));
+  j["drain_solve_ms_p50"] = ms(percentile(b.drain, 0.5));
+  j["drain_solve_ms_p99"] = ms(percentile(b.drain, 0.99));
+  j["ui_build_ms_p50"] = ms(percentile(b.ui, 0.5));
+  j["ui_build_ms_p99"] = ms(percentile(b.ui, 0.99));
+  j["platform_ms_p50"] = ms(percentile(b.platform, 0.5));
+  j["platform_ms_p99"] = ms(percentile(b.platform, 0.99));
+  j["window"] = o.window;  // true: frames end at the buffer swap of a real window
+  j["gl_ms_p50"] = ms(percentile(b.gl, 0.5));
+  j["scene_gl_ms_p50"] = ms(percentile(b.scene, 0.5));  // from the split pass
+  j["panels_gl_ms_p50"] = ms(percentile(b.split_gl, 0.5) - percentile(b.scene, 0.5));
+  j["queue_to_screen_ms_p50"] = ms(percentile(b.latency, 0.5));
+  j["queue_to_screen_ms_p99"] = ms(percentile(b.latency, 0.99));
+  j["tracker_frames"] = b.drained;
+  j["late_frames"] = b.late;
+  j["gpu_skinning_ms"] = ms(b.gpu_ms);
+  j["cpu_skinning_ms"] = ms(b.cpu_ms);
+  j["vertices"] = mesh.vertices.size();
+  j["triangles"] = mesh.indices.size() / 3;
+  j["exam_running"] = b.exam_running;
+  j["renderer"] = render::glRendererString();
+  j["gl_errors"] = b.errors;
+  std::printf("%s\n", j.dump().c_str());
+}
+
+void printBenchText(App& app, const BenchRenderOptions& o, const BenchSamples& b) {
+  const auto& mesh = app.humanoid().mesh();
+  std::printf("romscope bench render: %d frames at %dx%d on %s, %s\n", o.frames, app.width(),
+              app.height(), render::glRendererString().c_str(),
+              o.window ? "a real window, each frame ending at its buffer swap"
+                       : "offscreen, each frame ending at glFinish");
+  std::printf("  %.1f frames/s; frame p50 %.2f ms, p99 %.2f ms\n", b.fps, percentile(b.total, 0.5),
+              percentile(b.total, 0.99));
+  std::printf("  CPU work other than GL (drain + solve + UI build): p50 %.3f ms, p99 %.3f ms\n",
+              percentile(b.cpu, 0.5), percentile(b.cpu, 0.99));
+  if (o.window)
+    std::printf("  GL + swap: p50 %.2f ms\n", percentile(b.gl, 0.5));
+  else
+    std::printf(
+        "  GL: p50 %.2f ms; split by a sync point: the 3D scene %.2f ms, the panels %.2f ms\n",
+        percentile(b.gl, 0.5), percentile(b.scene, 0.5),
+        percentile(b.split_gl, 0.5) - percentile(b.scene, 0.5));
+  std::printf("  GLFW events + backends' new frame (X server): p50 %.3f ms, p99 %.3f ms\n",
+              percentile(b.platform, 0.5), percentile(b.platform, 0.99));
+  std::printf(
+      "  queue → screen: p50 %.2f ms, p99 %.2f ms; %ld of %ld tracker frames waited "
+      "longer than one displayed frame\n",
+      percentile(b.latency, 0.5), percentile(b.latency, 0.99), b.late, b.drained);
+  std::printf("  skinning %zu vertices: GPU %.3f ms, CPU %.3f ms\n", mesh.vertices.size(), b.gpu_ms,
+              b.cpu_ms);
 }
 
 int runBenchRender(const BenchRenderOptions& o) {
@@ -210,98 +304,13 @@ int runBenchRender(const BenchRenderOptions& o) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - warm_start).count() > 1.0)
       break;
   }
-  const bool exam_running = app.session().examRunning();
-  std::vector<double> total, cpu, drain, ui, gl, scene, platform, latency;
-  long drained = 0, late = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < o.frames; ++i) {
-    const FrameTiming t = app.frame();
-    total.push_back(t.total_ms);
-    cpu.push_back(t.drain_solve_ms + t.ui_build_ms);
-    drain.push_back(t.drain_solve_ms);
-    ui.push_back(t.ui_build_ms);
-    gl.push_back(t.gl_ms);
-    platform.push_back(t.platform_ms);
-    if (t.queue_to_screen_ms >= 0) latency.push_back(t.queue_to_screen_ms);
-    drained += t.frames_drained;
-    late += t.late_frames;
-  }
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // a shorter pass with a sync point between the scene and the panels, for the GL breakdown
-  app.setSplitGlTiming(true);
-  std::vector<double> split_gl;
-  for (int i = 0; i < (o.window ? 0 : std::min(o.frames, 120)); ++i) {
-    const FrameTiming t = app.frame();
-    scene.push_back(t.scene_ms);
-    split_gl.push_back(t.gl_ms);
-  }
-  app.setSplitGlTiming(false);
-  const double gpu_ms = app.humanoid().gpuSkinningMs(50);
-  const double cpu_ms = app.humanoid().cpuSkinningMs(50);
-  const std::string errors = app.glErrors();
-  const double fps = o.frames / wall_s;
-  const auto& mesh = app.humanoid().mesh();
-  if (o.json) {
-    const auto ms = [](double v) { return std::round(v * 1000.0) / 1000.0; };
-    nlohmann::ordered_json j;
-    j["frames"] = o.frames;
-    j["width"] = app.width();
-    j["height"] = app.height();
-    j["fps"] = std::round(fps * 10.0) / 10.0;
-    j["frame_ms_p50"] = ms(percentile(total, 0.5));
-    j["frame_ms_p99"] = ms(percentile(total, 0.99));
-    j["cpu_ms_p50"] = ms(percentile(cpu, 0.5));  // drain + solve + UI build: the ≤ 1 ms target
-    j["cpu_ms_p99"] = ms(percentile(cpu, 0.99));
-    j["drain_solve_ms_p50"] = ms(percentile(drain, 0.5));
-    j["drain_solve_ms_p99"] = ms(percentile(drain, 0.99));
-    j["ui_build_ms_p50"] = ms(percentile(ui, 0.5));
-    j["ui_build_ms_p99"] = ms(percentile(ui, 0.99));
-    j["platform_ms_p50"] = ms(percentile(platform, 0.5));
-    j["platform_ms_p99"] = ms(percentile(platform, 0.99));
-    j["window"] = o.window;  // true: frames end at the buffer swap of a real window
-    j["gl_ms_p50"] = ms(percentile(gl, 0.5));
-    j["scene_gl_ms_p50"] = ms(percentile(scene, 0.5));  // from the split pass
-    j["panels_gl_ms_p50"] = ms(percentile(split_gl, 0.5) - percentile(scene, 0.5));
-    j["queue_to_screen_ms_p50"] = ms(percentile(latency, 0.5));
-    j["queue_to_screen_ms_p99"] = ms(percentile(latency, 0.99));
-    j["tracker_frames"] = drained;
-    j["late_frames"] = late;
-    j["gpu_skinning_ms"] = ms(gpu_ms);
-    j["cpu_skinning_ms"] = ms(cpu_ms);
-    j["vertices"] = mesh.vertices.size();
-    j["triangles"] = mesh.indices.size() / 3;
-    j["exam_running"] = exam_running;
-    j["renderer"] = render::glRendererString();
-    j["gl_errors"] = errors;
-    std::printf("%s\n", j.dump().c_str());
-  } else {
-    std::printf("romscope bench render: %d frames at %dx%d on %s, %s\n", o.frames, app.width(),
-                app.height(), render::glRendererString().c_str(),
-                o.window ? "a real window, each frame ending at its buffer swap"
-                         : "offscreen, each frame ending at glFinish");
-    std::printf("  %.1f frames/s; frame p50 %.2f ms, p99 %.2f ms\n", fps, percentile(total, 0.5),
-                percentile(total, 0.99));
-    std::printf("  CPU work other than GL (drain + solve + UI build): p50 %.3f ms, p99 %.3f ms\n",
-                percentile(cpu, 0.5), percentile(cpu, 0.99));
-    if (o.window)
-      std::printf("  GL + swap: p50 %.2f ms\n", percentile(gl, 0.5));
-    else
-      std::printf(
-          "  GL: p50 %.2f ms; split by a sync point: the 3D scene %.2f ms, the panels %.2f ms\n",
-          percentile(gl, 0.5), percentile(scene, 0.5),
-          percentile(split_gl, 0.5) - percentile(scene, 0.5));
-    std::printf("  GLFW events + backends' new frame (X server): p50 %.3f ms, p99 %.3f ms\n",
-                percentile(platform, 0.5), percentile(platform, 0.99));
-    std::printf(
-        "  queue → screen: p50 %.2f ms, p99 %.2f ms; %ld of %ld tracker frames waited "
-        "longer than one displayed frame\n",
-        percentile(latency, 0.5), percentile(latency, 0.99), late, drained);
-    std::printf("  skinning %zu vertices: GPU %.3f ms, CPU %.3f ms\n", mesh.vertices.size(), gpu_ms,
-                cpu_ms);
-  }
-  if (!errors.empty()) {
-    std::fprintf(stderr, "romscope bench render: GL errors: %s\n", errors.c_str());
+  const BenchSamples b = sampleFrames(app, o);
+  if (o.json)
+    printBenchJson(app, o, b);
+  else
+    printBenchText(app, o, b);
+  if (!b.errors.empty()) {
+    std::fprintf(stderr, "romscope bench render: GL errors: %s\n", b.errors.c_str());
     return kExitData;
   }
   return kExitOk;

@@ -1,9 +1,10 @@
-# romscope::gui — the visualiser: window, frame loop, panels, the exam model they show.
+# romscope::gui — the visualiser: window, frame loop, panels, drawing only; the models it draws
+# are in romscope::session (app/session).
 romscope_library(gui SOURCES
-  app.cpp exam_session.cpp fonts.cpp humanoid_view.cpp i18n.cpp panel_angles.cpp
+  app.cpp fonts.cpp humanoid_view.cpp i18n.cpp panel_angles.cpp
   panel_device.cpp panel_exam.cpp panel_layout.cpp panel_markers.cpp panel_plots.cpp
-  panel_recording.cpp panel_teaching.cpp panel_calibration.cpp panel_calibration_live.cpp calibration_workflow.cpp scripted_exam.cpp source_control.cpp window.cpp
-  subject_desk.cpp live_grading.cpp panel_subject.cpp panel_history.cpp stream_control.cpp
+  panel_recording.cpp panel_teaching.cpp panel_calibration.cpp panel_calibration_live.cpp window.cpp
+  subject_desk.cpp panel_subject.cpp panel_history.cpp
   DEPS romscope::session romscope::core romscope::render romscope::report romscope::plot romscope::humanoid PkgConfig::IMGUI PkgConfig::FONTCONFIG glfw
        OpenGL::GL)
 target_compile_definitions(romscope_gui PRIVATE

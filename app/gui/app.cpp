@@ -192,6 +192,30 @@ void App::buildUi() {
   handleCamera();
 }
 
+// "automatic": the neutral captured and the exam started as soon as frames arrive
+void App::startExamAutomatically() {
+  if (!panels_.auto_exam || !session_.hasFrame()) return;
+  if (session_.neutralState() == NeutralState::None) session_.captureNeutral();
+  if (session_.neutralState() == NeutralState::Ready && !session_.examRunning() &&
+      !panels_.auto_exam_started) {
+    session_.startExam();
+    panels_.auto_exam_started = true;
+  }
+}
+
+// Once: glyphs are drawn at their rasterised size on whole pixels, so nearest sampling shows the
+// same text; on a software renderer it halves the cost of every UI fragment.
+void App::tuneFontTexture() {
+  if (font_texture_tuned_) return;
+  const auto texture =
+      static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  font_texture_tuned_ = true;
+}
+
 FrameTiming App::frame() {
   FrameTiming t;
   const std::int64_t start = steadyNowNs();
@@ -219,14 +243,7 @@ FrameTiming App::frame() {
   if (oldest_queued > 0 && previous_drain_ns_ > 0 && oldest_queued < previous_drain_ns_)
     t.late_frames = 1;  // it was already queued when the previous frame drained: it waited a frame
   previous_drain_ns_ = t_drain;
-  if (panels_.auto_exam && session_.hasFrame()) {
-    if (session_.neutralState() == NeutralState::None) session_.captureNeutral();
-    if (session_.neutralState() == NeutralState::Ready && !session_.examRunning() &&
-        !panels_.auto_exam_started) {
-      session_.startExam();
-      panels_.auto_exam_started = true;
-    }
-  }
+  startExamAutomatically();
   humanoid_->update(session_, panels_);
   panels_.stream.publish(session_);  // OpenIGTLink: never waits for a client
   t.drain_solve_ms = msSince(t_drain);
@@ -242,17 +259,7 @@ FrameTiming App::frame() {
   const std::int64_t t_backend = steadyNowNs();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();  // asks the X server for the window and cursor: platform time
-  if (!font_texture_tuned_) {
-    // glyphs are drawn at their rasterised size on whole pixels, so nearest sampling shows the
-    // same text; on a software renderer it halves the cost of every UI fragment
-    const auto texture =
-        static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
-    glBindTexture(GL_TEXTURE_2D, texture);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    font_texture_tuned_ = true;
-  }
+  tuneFontTexture();
   if (target_) {  // a hidden window: the offscreen target is the display
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));

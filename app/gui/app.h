@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "app/gui/exam_session.h"
 #include "app/gui/fonts.h"
 #include "app/gui/i18n.h"
 #include "app/gui/panels.h"
-#include "app/gui/scripted_exam.h"
-#include "app/gui/source_control.h"
+#include "app/session/exam_session.h"
+#include "app/session/scripted_exam.h"
+#include "app/session/source_control.h"
 
 namespace romscope::render {
 class OffscreenTarget;
@@ -98,6 +98,8 @@ class App {
   void buildUi();
   void handleCamera();
   void applyPendingEdits();
+  void startExamAutomatically();
+  void tuneFontTexture();
 
   AppOptions options_;
   std::unique_ptr<Window> window_;

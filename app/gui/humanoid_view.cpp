@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/gui/exam_session.h"
+#include "app/session/exam_session.h"
 #include "app/gui/panels.h"
 #include "core/geometry/euler.h"
 #include "render/gl/frames.h"

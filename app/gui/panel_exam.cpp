@@ -7,6 +7,7 @@
 
 #include "app/gui/panels.h"
 #include "core/io/carrier_json.h"
+#include "core/io/input_error.h"
 
 namespace romscope::app {
 namespace {
@@ -100,17 +101,16 @@ void romTable(PanelContext& ctx) {
   ImGui::EndTable();
 }
 
-}  // namespace
+// The settings being edited this frame and what the edit touched.
+struct SettingsEdit {
+  ExamSettings e;
+  bool changed = false;
+  bool subject = false;  // the subject's exam changes too (joint, side, carriers)
+};
 
-void drawExamPanel(PanelContext& ctx) {
-  PanelState& s = ctx.state;
+void jointAndSide(PanelContext& ctx, SettingsEdit& edit) {
   const Translator& tr = ctx.tr;
-  const PanelWindow window(ctx, "Exam", "###exam", kExamPanel, &s.show_exam);
-  if (!window) return;
-  ExamSession& session = ctx.session;
-  ExamSettings e = session.settings();
-  bool changed = false, subject = false;
-
+  ExamSettings& e = edit.e;
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
   const auto& joints = allJoints();
   int joint = 0;
@@ -121,7 +121,7 @@ void drawExamPanel(PanelContext& ctx) {
       const std::string name(jointName(joints[static_cast<std::size_t>(i)]));
       if (ImGui::Selectable(tr(name.c_str()), i == joint)) {
         e.joint = joints[static_cast<std::size_t>(i)];
-        changed = subject = true;
+        edit.changed = edit.subject = true;
       }
     }
     ImGui::EndCombo();
@@ -134,9 +134,14 @@ void drawExamPanel(PanelContext& ctx) {
   side_changed |= ImGui::RadioButton(tr("left"), &side, 1);
   if (side_changed) {
     e.side = side == 1 ? Side::Left : Side::Right;
-    changed = subject = true;
+    edit.changed = edit.subject = true;
   }
+}
 
+// two carriers (ISB) or one (paper); the sequence: the joint's preset or any of the 12
+void modeAndSequence(PanelContext& ctx, SettingsEdit& edit) {
+  const Translator& tr = ctx.tr;
+  ExamSettings& e = edit.e;
   const char* modes[] = {tr("two carriers (ISB)"), tr("single carrier (paper)")};
   int mode = e.two_carrier && e.mode == AngleMode::Isb ? 0 : 1;
   ImGui::SetNextItemWidth(-1);
@@ -144,93 +149,93 @@ void drawExamPanel(PanelContext& ctx) {
     e.two_carrier = mode == 0;
     e.mode = mode == 0 ? AngleMode::Isb : AngleMode::Paper;
     e.custom_sequence.reset();
-    changed = true;
+    edit.changed = true;
   }
-  // sequence: the joint's preset or any of the 12
   std::string current = e.custom_sequence
                             ? e.custom_sequence->name()
                             : tr(e.mode == AngleMode::Isb ? "ISB preset" : "paper Z-Y-X");
-  if (!e.custom_sequence) current += " (" + session.sequence().name() + ")";
+  if (!e.custom_sequence) current += " (" + ctx.session.sequence().name() + ")";
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::BeginCombo("##sequence", current.c_str())) {
-    if (ImGui::Selectable(tr("ISB preset"), !e.custom_sequence && e.mode == AngleMode::Isb)) {
-      e.custom_sequence.reset();
-      e.mode = AngleMode::Isb;
-      changed = true;
-    }
-    if (ImGui::Selectable(tr("paper Z-Y-X"), !e.custom_sequence && e.mode == AngleMode::Paper)) {
-      e.custom_sequence.reset();
-      e.mode = AngleMode::Paper;
-      e.two_carrier = false;
-      changed = true;
-    }
-    for (const auto& seq : allEulerSequences()) {
-      const std::string name = seq.name();
-      if (ImGui::Selectable(name.c_str(), e.custom_sequence && e.custom_sequence->name() == name)) {
-        e.custom_sequence = seq;
-        changed = true;
-      }
-    }
-    ImGui::EndCombo();
+  if (!ImGui::BeginCombo("##sequence", current.c_str())) return;
+  if (ImGui::Selectable(tr("ISB preset"), !e.custom_sequence && e.mode == AngleMode::Isb)) {
+    e.custom_sequence.reset();
+    e.mode = AngleMode::Isb;
+    edit.changed = true;
   }
-
-  // carriers: which is distal and proximal, and a definitions file
-  const int n = static_cast<int>(e.carriers.size());
-  auto carrierCombo = [&](const char* label, const char* id, int* index) {
-    // the built-in carriers' names ("distal", "proximal") in the interface's language
-    const char* preview =
-        n > 0 ? ctx.tr(e.carriers[static_cast<std::size_t>(*index)].name.c_str()) : "";
-    ImGui::AlignTextToFramePadding();
-    ImGui::TextUnformatted(label);
-    ImGui::SameLine(ImGui::GetFontSize() * 4.5f);
-    ImGui::SetNextItemWidth(-1);
-    if (ImGui::BeginCombo(id, preview)) {
-      for (int i = 0; i < n; ++i)
-        if (ImGui::Selectable(ctx.tr(e.carriers[static_cast<std::size_t>(i)].name.c_str()),
-                              i == *index)) {
-          *index = i;
-          changed = subject = true;
-        }
-      ImGui::EndCombo();
+  if (ImGui::Selectable(tr("paper Z-Y-X"), !e.custom_sequence && e.mode == AngleMode::Paper)) {
+    e.custom_sequence.reset();
+    e.mode = AngleMode::Paper;
+    e.two_carrier = false;
+    edit.changed = true;
+  }
+  for (const auto& seq : allEulerSequences()) {
+    const std::string name = seq.name();
+    if (ImGui::Selectable(name.c_str(), e.custom_sequence && e.custom_sequence->name() == name)) {
+      e.custom_sequence = seq;
+      edit.changed = true;
     }
-  };
-  carrierCombo(tr("distal"), "##distal", &e.distal);
-  if (e.two_carrier) carrierCombo(tr("proximal"), "##proximal", &e.proximal);
+  }
+  ImGui::EndCombo();
+}
+
+void carrierCombo(PanelContext& ctx, SettingsEdit& edit, const char* label, const char* id,
+                  int* index) {
+  const auto& carriers = edit.e.carriers;
+  const int n = static_cast<int>(carriers.size());
+  // the built-in carriers' names ("distal", "proximal") in the interface's language
+  const char* preview =
+      n > 0 ? ctx.tr(carriers[static_cast<std::size_t>(*index)].name.c_str()) : "";
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted(label);
+  ImGui::SameLine(ImGui::GetFontSize() * 4.5f);
+  ImGui::SetNextItemWidth(-1);
+  if (!ImGui::BeginCombo(id, preview)) return;
+  for (int i = 0; i < n; ++i)
+    if (ImGui::Selectable(ctx.tr(carriers[static_cast<std::size_t>(i)].name.c_str()),
+                          i == *index)) {
+      *index = i;
+      edit.changed = edit.subject = true;
+    }
+  ImGui::EndCombo();
+}
+
+// The carriers file named in the panel, loaded; its message (or why not) shown under it.
+void loadCarriers(PanelContext& ctx, SettingsEdit& edit) {
+  PanelState& s = ctx.state;
+  const std::string path = s.carriers_path.data();
+  try {
+    auto defs = loadCarriersJson(path);
+    if (defs.empty()) throw InputError(path, "no carriers");
+    if (defs.size() > static_cast<std::size_t>(kMaxCarriers))
+      throw InputError(path, std::to_string(defs.size()) + " carriers; at most " +
+                                 std::to_string(kMaxCarriers) + " can be labeled at once");
+    edit.e.carriers = std::move(defs);
+    edit.e.proximal = 0;
+    edit.e.distal = edit.e.carriers.size() > 1 ? 1 : 0;
+    s.carriers_message = std::to_string(edit.e.carriers.size()) + " " + ctx.tr("carriers loaded");
+    edit.changed = edit.subject = true;
+  } catch (const std::exception& ex) {
+    s.carriers_message = ex.what();
+  }
+}
+
+// carriers: which is distal and proximal, and a definitions file
+void carrierChoice(PanelContext& ctx, SettingsEdit& edit) {
+  PanelState& s = ctx.state;
+  const Translator& tr = ctx.tr;
+  carrierCombo(ctx, edit, tr("distal"), "##distal", &edit.e.distal);
+  if (edit.e.two_carrier) carrierCombo(ctx, edit, tr("proximal"), "##proximal", &edit.e.proximal);
   ImGui::SetNextItemWidth(-60);
   ImGui::InputTextWithHint("##carriers", tr("carriers JSON file"), s.carriers_path.data(),
                            s.carriers_path.size());
   ImGui::SameLine();
-  if (ImGui::Button(tr("Load"))) {
-    try {
-      auto defs = loadCarriersJson(s.carriers_path.data());
-      if (defs.empty())
-        throw std::runtime_error(std::string(s.carriers_path.data()) + ": no carriers");
-      if (defs.size() > static_cast<std::size_t>(kMaxCarriers))
-        throw std::runtime_error(std::string(s.carriers_path.data()) + ": " +
-                                 std::to_string(defs.size()) + " carriers; at most " +
-                                 std::to_string(kMaxCarriers) + " can be labeled at once");
-      e.carriers = std::move(defs);
-      e.proximal = 0;
-      e.distal = e.carriers.size() > 1 ? 1 : 0;
-      s.carriers_message = std::to_string(e.carriers.size()) + " " + tr("carriers loaded");
-      changed = subject = true;
-    } catch (const std::exception& ex) {
-      s.carriers_message = ex.what();
-    }
-  }
+  if (ImGui::Button(tr("Load"))) loadCarriers(ctx, edit);
   if (!s.carriers_message.empty()) ImGui::TextWrapped("%s", s.carriers_message.c_str());
-  if (changed) {
-    rebuildWith(ctx, e, subject);
-    s.auto_exam_started = false;
-  }
-  if (session.preset() && !session.preset()->note.empty()) {
-    ImGui::PushTextWrapPos();
-    ImGui::TextColored(ImVec4(0.9f, 0.8f, 0.4f, 1), "%s", session.preset()->note.c_str());
-    ImGui::PopTextWrapPos();
-  }
+}
 
-  ImGui::Separator();
-  // neutral capture
+void neutralProgress(PanelContext& ctx) {
+  const Translator& tr = ctx.tr;
+  ExamSession& session = ctx.session;
   if (ImGui::Button(tr("Capture neutral"))) session.captureNeutral();
   ImGui::SameLine();
   char overlay[96];
@@ -248,6 +253,11 @@ void drawExamPanel(PanelContext& ctx) {
       break;
   }
   ImGui::ProgressBar(static_cast<float>(session.neutralProgress()), ImVec2(-1, 0), overlay);
+}
+
+void examControls(PanelContext& ctx) {
+  const Translator& tr = ctx.tr;
+  ExamSession& session = ctx.session;
   ImGui::BeginDisabled(session.neutralState() != NeutralState::Ready);
   if (!session.examRunning()) {
     if (ImGui::Button(tr("Start exam"))) session.startExam();
@@ -256,12 +266,37 @@ void drawExamPanel(PanelContext& ctx) {
   }
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::Checkbox(tr("automatic"), &s.auto_exam);
+  ImGui::Checkbox(tr("automatic"), &ctx.state.auto_exam);
   helpMarker(tr("Capture the neutral pose and start the exam as soon as frames arrive"));
   if (session.examRunning()) {  // (SameLine only here: the table below starts a line of its own)
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1), "\xE2\x97\x8F %s", tr("measuring"));
   }
+}
+
+}  // namespace
+
+void drawExamPanel(PanelContext& ctx) {
+  PanelState& s = ctx.state;
+  const PanelWindow window(ctx, "Exam", "###exam", kExamPanel, &s.show_exam);
+  if (!window) return;
+  ExamSession& session = ctx.session;
+  SettingsEdit edit{session.settings()};
+  jointAndSide(ctx, edit);
+  modeAndSequence(ctx, edit);
+  carrierChoice(ctx, edit);
+  if (edit.changed) {
+    rebuildWith(ctx, edit.e, edit.subject);
+    s.auto_exam_started = false;
+  }
+  if (session.preset() && !session.preset()->note.empty()) {
+    ImGui::PushTextWrapPos();
+    ImGui::TextColored(ImVec4(0.9f, 0.8f, 0.4f, 1), "%s", session.preset()->note.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::Separator();
+  neutralProgress(ctx);
+  examControls(ctx);
   calibrationRefusal(session, ctx.tr);
   romTable(ctx);
 }

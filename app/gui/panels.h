@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "app/gui/exam_session.h"
+#include "app/session/exam_session.h"
 #include "app/gui/fonts.h"
 #include "app/gui/i18n.h"
-#include "app/gui/source_control.h"
-#include "app/gui/stream_control.h"
+#include "app/session/source_control.h"
+#include "app/session/stream_control.h"
 #include "app/gui/subject_desk.h"
 #include "core/sim/exam_model.h"
 #include "render/plot/marker_view.h"

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "app/gui/exam_session.h"
-#include "app/gui/live_grading.h"
+#include "app/session/exam_session.h"
+#include "app/session/live_grading.h"
 #include "core/acquisition/acquisition.h"
 #include "core/records/store.h"
 

@@ -2,4 +2,6 @@
 # and the models without a window: no ImGui or GL in here (app/gui draws them).
 romscope_library(session SOURCES
   device_source.cpp live_session.cpp signal_guard.cpp
-  DEPS romscope::core)
+  calibration_workflow.cpp exam_session.cpp live_grading.cpp scripted_exam.cpp source_control.cpp
+  stream_control.cpp
+  DEPS romscope::core romscope::plot)  # plot: exam_session's ring buffers (header only)

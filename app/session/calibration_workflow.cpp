@@ -1,4 +1,4 @@
-#include "app/gui/calibration_workflow.h"
+#include "app/session/calibration_workflow.h"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "app/gui/exam_session.h"
+#include "app/session/exam_session.h"
 
 #include <algorithm>
 #include <cmath>

@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "app/gui/calibration_workflow.h"
+#include "app/session/calibration_workflow.h"
 #include "core/calibration/calibration.h"
 #include "core/calibration/pointer_file.h"
 #include "core/exam/exam_run.h"

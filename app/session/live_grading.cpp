@@ -1,4 +1,4 @@
-#include "app/gui/live_grading.h"
+#include "app/session/live_grading.h"
 
 #include "core/grading/exam_grading.h"
 

@@ -1,4 +1,4 @@
-#include "app/gui/scripted_exam.h"
+#include "app/session/scripted_exam.h"
 
 #include <chrono>
 #include <cmath>

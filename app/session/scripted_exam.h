@@ -4,7 +4,7 @@
 // so that frame N always shows the same moment of the same exam, whatever the machine's speed.
 #include <cstdint>
 
-#include "app/gui/exam_session.h"
+#include "app/session/exam_session.h"
 #include "core/sim/exam_model.h"
 
 namespace romscope::app {

@@ -1,4 +1,4 @@
-#include "app/gui/source_control.h"
+#include "app/session/source_control.h"
 
 #include <algorithm>
 #include <chrono>

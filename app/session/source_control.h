@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "app/session/device_source.h"
-#include "app/gui/exam_session.h"
+#include "app/session/exam_session.h"
 #include "core/acquisition/acquisition.h"
 #include "core/acquisition/recording_player.h"
 #include "core/acquisition/recording_source.h"

@@ -1,4 +1,4 @@
-#include "app/gui/stream_control.h"
+#include "app/session/stream_control.h"
 
 #include <array>
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "app/gui/exam_session.h"
+#include "app/session/exam_session.h"
 #include "core/stream/igtl_frame.h"
 #include "core/stream/igtl_server.h"
 

@@ -1,11 +1,11 @@
 // The Calibration panel's workflow without a window: pivot the pointer, digitise the joint's
 // landmarks in the guided order, compute; the calibration finds the carriers' true misalignment.
-#include "app/gui/calibration_workflow.h"
+#include "app/session/calibration_workflow.h"
 
 #include <doctest/doctest.h>
 
-#include "app/gui/exam_session.h"
-#include "app/gui/scripted_exam.h"
+#include "app/session/exam_session.h"
+#include "app/session/scripted_exam.h"
 #include "core/calibration/trial_poses.h"
 #include "core/geometry/rotation.h"
 #include "core/sim/anatomical_subject.h"

@@ -1,14 +1,14 @@
 // The visualiser's exam model without any window: neutral capture with its stillness check, the
 // ROM of a started exam, marker diagnostics, and replay through SourceControl.
-#include "app/gui/exam_session.h"
+#include "app/session/exam_session.h"
 
 #include <cmath>
 #include <filesystem>
 
 #include <doctest/doctest.h>
 
-#include "app/gui/scripted_exam.h"
-#include "app/gui/source_control.h"
+#include "app/session/scripted_exam.h"
+#include "app/session/source_control.h"
 #include "core/io/recording.h"
 
 using namespace romscope;

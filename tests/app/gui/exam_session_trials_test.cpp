@@ -2,8 +2,8 @@
 // per direction, numbered trial by trial, kept across a change of side.
 #include <doctest/doctest.h>
 
-#include "app/gui/exam_session.h"
-#include "app/gui/scripted_exam.h"
+#include "app/session/exam_session.h"
+#include "app/session/scripted_exam.h"
 #include "core/exam/protocol.h"
 
 using namespace romscope;

@@ -1,5 +1,5 @@
 // Tests app/gui/live_grading.cpp: the Subject panel's CN-2016 line follows the session's trials.
-#include "app/gui/live_grading.h"
+#include "app/session/live_grading.h"
 
 #include <array>
 #include <string>

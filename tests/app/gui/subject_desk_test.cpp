@@ -14,8 +14,8 @@
 #include <climits>
 #include <doctest/doctest.h>
 
-#include "app/gui/exam_session.h"
-#include "app/gui/scripted_exam.h"
+#include "app/session/exam_session.h"
+#include "app/session/scripted_exam.h"
 #include "core/calibration/calibration.h"
 #include "core/calibration/calibration_file.h"
 #include "core/io/sha256.h"
