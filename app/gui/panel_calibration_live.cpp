@@ -1,5 +1,5 @@
 // Calibration panel, live part: pivot the pointer, digitise the joint's landmarks (guided), record
-// the functional movement, compute and save CAL.json (app/gui/calibration_workflow.h).
+// the functional movement, compute and save CAL.json (app/session/calibration_workflow.h).
 #include <cstdio>
 #include <memory>
 
