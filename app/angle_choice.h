@@ -1,18 +1,16 @@
 #pragma once
 // The angle convention a command asks for: --sequence SEQ, or --joint J --side S [--mode M].
 #include <optional>
-#include <stdexcept>
 #include <string>
 
+#include "core/error/error.h"
 #include "core/geometry/euler.h"
 #include "core/joints/catalogue.h"
 
 namespace romscope::app {
 
-// A bad command-line value: the command prints it and exits 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// A bad command-line value (core/error/error.h): the guard prints it and exits 2.
+using romscope::UsageError;
 
 struct AngleChoice {
   EulerSequence sequence;

@@ -56,7 +56,7 @@ file(GLOB session_tests CONFIGURE_DEPENDS app/session/*_test.cpp)
 file(GLOB stream_tests CONFIGURE_DEPENDS core/stream/*_test.cpp)
 file(GLOB sign_tests CONFIGURE_DEPENDS core/sign/*_test.cpp)
 
-romscope_test(error SOURCES ${error_tests} DEPS romscope::error)
+romscope_test(error SOURCES ${error_tests} DEPS romscope::core)
 romscope_test(geometry SOURCES ${geometry_tests} DEPS romscope::geometry)
 romscope_test(tracking SOURCES ${tracking_tests} DEPS romscope::tracking)
 # vocabulary_test checks that the visualiser's translator and the report name a term alike

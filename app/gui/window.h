@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/error/error.h"
+
 struct GLFWwindow;
 
 namespace romscope::app {
@@ -11,8 +13,9 @@ namespace romscope::app {
 bool displayNamed();
 
 // GLFW could not reach a display (none named, or the one named does not answer).
-struct NoDisplay : std::runtime_error {
-  using std::runtime_error::runtime_error;
+class NoDisplay : public Error {
+ public:
+  explicit NoDisplay(const std::string& what) : Error(ErrorKind::Display, what) {}
 };
 
 class Window {

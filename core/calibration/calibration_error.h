@@ -1,14 +1,15 @@
 #pragma once
 // A calibration that cannot be determined from its data (too little motion, missing landmarks,
 // collinear points…). The message says what and, where it applies, which segment or trial.
-#include <stdexcept>
 #include <string>
+
+#include "core/error/error.h"
 
 namespace romscope {
 
-class CalibrationError : public std::runtime_error {
+class CalibrationError : public Error {
  public:
-  explicit CalibrationError(const std::string& what) : std::runtime_error(what) {}
+  explicit CalibrationError(const std::string& what) : Error(ErrorKind::Calibration, what) {}
 };
 
 }  // namespace romscope

@@ -2,43 +2,30 @@
 
 namespace romscope {
 
-namespace {
-
-struct KindRow {
-  ErrorKind kind;
-  const char* name;
-  int exit_code;
-};
-
-// The one exit-code table (docs/errors.md). 0 is success; these codes are documented and
-// scripts depend on them: change them only together with the docs.
-constexpr KindRow kKinds[] = {
-    {ErrorKind::Input, "input", 1},
-    {ErrorKind::Usage, "usage", 2},
-    {ErrorKind::Device, "device", 1},
-    {ErrorKind::Store, "store", 1},
-    {ErrorKind::Calibration, "calibration", 1},
-    {ErrorKind::Grade, "grade", 1},
-    {ErrorKind::Stream, "stream", 1},
-    {ErrorKind::Signing, "signing", 1},
-    {ErrorKind::Display, "display", 1},
-    {ErrorKind::Internal, "internal", 1},
-};
-
-const KindRow& row(ErrorKind kind) {
-  for (const KindRow& r : kKinds)
-    if (r.kind == kind) return r;
-  return kKinds[sizeof kKinds / sizeof kKinds[0] - 1];  // not reached: every kind has a row
-}
-
-}  // namespace
-
-int exitCode(ErrorKind kind) {
-  return row(kind).exit_code;
-}
-
 const char* kindName(ErrorKind kind) {
-  return row(kind).name;
+  switch (kind) {
+    case ErrorKind::Input:
+      return "input";
+    case ErrorKind::Usage:
+      return "usage";
+    case ErrorKind::Device:
+      return "device";
+    case ErrorKind::Store:
+      return "store";
+    case ErrorKind::Calibration:
+      return "calibration";
+    case ErrorKind::Grade:
+      return "grade";
+    case ErrorKind::Stream:
+      return "stream";
+    case ErrorKind::Signing:
+      return "signing";
+    case ErrorKind::Display:
+      return "display";
+    case ErrorKind::Internal:
+      return "internal";
+  }
+  return "internal";  // not reached: every kind has a name
 }
 
 }  // namespace romscope

@@ -21,8 +21,11 @@ enum class ErrorKind {
   Internal,     // anything else (out of memory, a bug)
 };
 
-// The process exit code for an error of this kind: 2 for Usage, 1 for every other kind.
-int exitCode(ErrorKind kind);
+// The one exit-code table: 0 is success; 2 a usage error; 1 every other kind. These codes are
+// documented (docs/errors.md) and scripts depend on them: change them only with the docs.
+constexpr int exitCode(ErrorKind kind) {
+  return kind == ErrorKind::Usage ? 2 : 1;
+}
 // "input", "usage", ...: the kind's name as docs/errors.md lists it.
 const char* kindName(ErrorKind kind);
 
@@ -47,6 +50,12 @@ class Error : public std::runtime_error {
   ErrorKind kind_;
   std::string source_;
   std::size_t line_ = 0;
+};
+
+// A command line that asks for something impossible or contradictory; exit 2.
+class UsageError : public Error {
+ public:
+  explicit UsageError(const std::string& what) : Error(ErrorKind::Usage, what) {}
 };
 
 }  // namespace romscope

@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/error/error.h"
 #include "core/joints/catalogue.h"
 
 namespace romscope {
@@ -32,9 +33,9 @@ std::string_view standardName(Standard standard);
 
 // A request that cannot be graded (a direction the joint lacks, one missing, readings that
 // contradict each other); the message names the direction.
-class GradeError : public std::runtime_error {
+class GradeError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit GradeError(const std::string& what) : Error(ErrorKind::Grade, what) {}
 };
 
 using DegreesByDirection = std::map<std::string, double>;  // slug → degrees

@@ -2,17 +2,18 @@
 // The one exception type for bad input: files, command-line values, carrier definitions.
 // what() is a complete sentence that names the source and, where known, the line.
 #include <cstddef>
-#include <stdexcept>
 #include <string>
+
+#include "core/error/error.h"
 
 namespace romscope {
 
-class InputError : public std::runtime_error {
+class InputError : public Error {
  public:
   InputError(const std::string& source, const std::string& message)
-      : std::runtime_error(source + ": " + message) {}
+      : Error(ErrorKind::Input, source, message) {}
   InputError(const std::string& source, std::size_t line, const std::string& message)
-      : std::runtime_error(source + ":" + std::to_string(line) + ": " + message) {}
+      : Error(ErrorKind::Input, source, line, message) {}
 };
 
 }  // namespace romscope

@@ -23,10 +23,6 @@ std::string carrierLabel(std::size_t index, const std::string& name) {
 std::vector<Eigen::Vector3d> parseMarkers(const nlohmann::json& arr, const std::string& source,
                                           const std::string& label) {
   const std::size_t n = arr.size();
-  if (n < 3 || n > static_cast<std::size_t>(kMaxCarrierMarkers))
-    throw InputError(source, label + " has " + std::to_string(n) +
-                                 " markers; a carrier needs 3 to " +
-                                 std::to_string(kMaxCarrierMarkers));
   std::vector<Eigen::Vector3d> markers;
   for (std::size_t m = 0; m < n; ++m) {
     double p[3];
@@ -36,10 +32,9 @@ std::vector<Eigen::Vector3d> parseMarkers(const nlohmann::json& arr, const std::
                                    describe(arr[m]));
     markers.emplace_back(p[0], p[1], p[2]);
   }
-  if (!carrierFrame(markers))
-    throw InputError(source, label +
-                                 ": its first three markers are (nearly) collinear or "
-                                 "coincident, so they do not define a carrier frame");
+  // the one rule for carriers (core/tracking/carrier.h): count, finite, a carrier frame
+  if (const auto problem = carrierDefinitionProblem({label, markers}))
+    throw InputError(source, label + " " + *problem);
   return markers;
 }
 

@@ -10,13 +10,15 @@
 #include <string_view>
 #include <vector>
 
+#include "core/error/error.h"
+
 namespace romscope {
 
 // An output the command must not write (one of its inputs, an existing recording): a usage
 // error, the message says which file and why.
-class OutputRefused : public std::runtime_error {
+class OutputRefused : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit OutputRefused(const std::string& what) : Error(ErrorKind::Usage, what) {}
 };
 
 // The same file by device and inode (hard links, symbolic links, "sub/../x" all count); false

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error/error.h"
 #include "core/ndi/codec.h"
 #include "core/ndi/transport.h"
 #include "core/tracking/carrier.h"
@@ -42,9 +43,9 @@ struct SessionConfig {
   int tracking_timeout_ms = 250;  // one BX reply while tracking
 };
 
-class SessionError : public std::runtime_error {
+class SessionError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit SessionError(const std::string& what) : Error(ErrorKind::Device, what) {}
 };
 
 struct SessionCounters {

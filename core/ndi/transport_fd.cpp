@@ -20,6 +20,7 @@
 
 #include <climits>
 
+#include "core/error/error.h"
 #include "core/ndi/fd_io.h"
 #include "core/ndi/transport.h"
 
@@ -185,9 +186,10 @@ bool waitOutputDrained(int fd, int timeout_ms) {
 
 FdTransport::FdTransport(UniqueFd fd, std::string description)
     : fd_(std::move(fd)), description_(std::move(description)) {
-  if (!fd_) throw std::runtime_error(description_ + ": no file descriptor");
+  if (!fd_) throw Error(ErrorKind::Device, description_ + ": no file descriptor");
   if (const int err = makeNonBlocking(fd_.get()); err != 0) {
-    throw std::runtime_error(description_ + ": cannot make it non-blocking: " + errnoText(err));
+    throw Error(ErrorKind::Device,
+                description_ + ": cannot make it non-blocking: " + errnoText(err));
   }
   kind_ = classifyFd(fd_.get());
 }
@@ -265,21 +267,21 @@ PseudoTerminal::~PseudoTerminal() {
 PseudoTerminal openPseudoTerminal(bool hold_slave_open) {
   detail::UniqueFd master(::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC));
   if (!master) {
-    throw std::runtime_error("cannot open a pseudo-terminal (posix_openpt): " +
-                             detail::errnoText(errno));
+    throw Error(ErrorKind::Device,
+                "cannot open a pseudo-terminal (posix_openpt): " + detail::errnoText(errno));
   }
   if (::grantpt(master.get()) != 0) {
-    throw std::runtime_error("cannot open a pseudo-terminal (grantpt): " +
-                             detail::errnoText(errno));
+    throw Error(ErrorKind::Device,
+                "cannot open a pseudo-terminal (grantpt): " + detail::errnoText(errno));
   }
   if (::unlockpt(master.get()) != 0) {
-    throw std::runtime_error("cannot open a pseudo-terminal (unlockpt): " +
-                             detail::errnoText(errno));
+    throw Error(ErrorKind::Device,
+                "cannot open a pseudo-terminal (unlockpt): " + detail::errnoText(errno));
   }
   std::array<char, 128> name{};
   if (const int err = ::ptsname_r(master.get(), name.data(), name.size()); err != 0) {
-    throw std::runtime_error("cannot open a pseudo-terminal (ptsname_r): " +
-                             detail::errnoText(err));
+    throw Error(ErrorKind::Device,
+                "cannot open a pseudo-terminal (ptsname_r): " + detail::errnoText(err));
   }
   // Raw, so no byte of the protocol is translated, echoed or taken as a signal. On Linux the
   // termios calls on a master act on the slave's settings (the master's own line discipline is
@@ -296,7 +298,8 @@ PseudoTerminal openPseudoTerminal(bool hold_slave_open) {
   if (hold_slave_open) {
     pty.slave_hold_fd = ::open(name.data(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
     if (pty.slave_hold_fd < 0) {
-      throw std::runtime_error("cannot open " + pty.slave_path + ": " + detail::errnoText(errno));
+      throw Error(ErrorKind::Device,
+                  "cannot open " + pty.slave_path + ": " + detail::errnoText(errno));
     }
   }
   pty.master_fd = master.release();

@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <utility>
 
+#include "core/error/error.h"
 #include "core/ndi/fd_io.h"
 #include "core/ndi/transport.h"
 
@@ -162,13 +163,13 @@ class SerialTransport final : public detail::FdTransport {
 };
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw std::runtime_error("serial port " + path + ": " + what);
+  throw Error(ErrorKind::Device, "serial port " + path + ": " + what);
 }
 
 }  // namespace
 
 std::unique_ptr<Transport> openSerial(const std::string& path) {
-  if (path.empty()) throw std::runtime_error("serial port: no path given");
+  if (path.empty()) throw Error(ErrorKind::Device, "serial port: no path given");
   UniqueFd fd(::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC));
   if (!fd) {
     const int err = errno;
@@ -180,7 +181,7 @@ std::unique_ptr<Transport> openSerial(const std::string& path) {
     } else if (err == EBUSY) {
       msg += " (it is in use by another program)";
     }
-    throw std::runtime_error(msg);
+    throw Error(ErrorKind::Device, msg);
   }
   if (::isatty(fd.get()) != 1) fail(path, "not a serial port (not a terminal device)");
 

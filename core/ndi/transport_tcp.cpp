@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <utility>
 
+#include "core/error/error.h"
 #include "core/ndi/fd_io.h"
 #include "core/ndi/transport.h"
 
@@ -97,7 +98,7 @@ std::unique_ptr<Transport> openTcp(const std::string& host_in, int port, int tim
   }
   const std::string url = urlOf(host, port);
   const auto fail = [&](const std::string& why) -> std::unique_ptr<Transport> {
-    throw std::runtime_error("cannot connect to " + url + ": " + why);
+    throw Error(ErrorKind::Device, "cannot connect to " + url + ": " + why);
   };
   if (host.empty()) return fail("no host name given");
   if (port < 1 || port > 65535) return fail("port out of range (1…65535)");

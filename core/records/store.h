@@ -12,14 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "core/error/error.h"
 #include "core/exam/exam_record.h"
 
 namespace romscope {
 
 // A store that cannot be opened or used (bad DSN, newer schema, I/O); the message says which.
-class StoreError : public std::runtime_error {
+class StoreError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit StoreError(const std::string& what) : Error(ErrorKind::Store, what) {}
 };
 
 struct SubjectRecord {

@@ -6,12 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/error/error.h"
+
 namespace romscope::sign {
 
 // A key that cannot be loaded, made or used; the message names the file and why.
-class SigningError : public std::runtime_error {
+class SigningError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit SigningError(const std::string& what) : Error(ErrorKind::Signing, what) {}
 };
 
 struct SigningKeyData;  // OpenSSL's key, certificate and chain

@@ -13,13 +13,14 @@
 #include <string_view>
 #include <vector>
 
+#include "core/error/error.h"
 #include "core/stream/igtl_frame.h"
 
 namespace romscope {
 
-class IgtlError : public std::runtime_error {
+class IgtlError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit IgtlError(const std::string& what) : Error(ErrorKind::Stream, what) {}
 };
 
 inline constexpr int kIgtlDefaultPort = 18944;  // 3D Slicer's default

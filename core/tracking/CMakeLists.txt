@@ -1,3 +1,3 @@
 romscope_library(tracking
   SOURCES carrier.cpp labeling.cpp carrier_check.cpp
-  DEPS romscope::geometry)
+  DEPS romscope::error romscope::geometry)

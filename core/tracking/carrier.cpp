@@ -2,7 +2,27 @@
 
 #include <Eigen/Geometry>
 
+#include "core/error/error.h"
+
 namespace romscope {
+
+std::optional<std::string> carrierDefinitionProblem(const CarrierDefinition& carrier) {
+  const auto& m = carrier.markers_mm;
+  if (m.size() < 3 || m.size() > static_cast<std::size_t>(kMaxCarrierMarkers))
+    return "has " + std::to_string(m.size()) + " markers; a carrier needs at least 3 and at most " +
+           std::to_string(kMaxCarrierMarkers);
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (!m[i].allFinite()) return "has a non-finite coordinate in marker " + std::to_string(i + 1);
+  if (!carrierFrame(m))
+    return "has markers 1, 2 and 3 collinear or coincident; the carrier frame (from the first "
+           "three markers) is undefined";
+  return std::nullopt;
+}
+
+void requireTrackableCarrier(const CarrierDefinition& carrier, const std::string& source) {
+  if (const auto problem = carrierDefinitionProblem(carrier))
+    throw Error(ErrorKind::Input, source, "carrier \"" + carrier.name + "\" " + *problem);
+}
 
 std::optional<Eigen::Matrix3d> carrierFrame(std::span<const Eigen::Vector3d> markers) {
   if (markers.size() < 3) return std::nullopt;

@@ -25,6 +25,16 @@ struct CarrierDefinition {
 // Y = Z × X; columns X, Y, Z. nullopt when the three are (near) collinear or coincident.
 std::optional<Eigen::Matrix3d> carrierFrame(std::span<const Eigen::Vector3d> markers);
 
+// The one check that a carrier definition can be tracked (the file readers, the labeler and
+// checkCarrierDefinition all use it): 3 to kMaxCarrierMarkers markers, finite coordinates, a
+// carrier frame from the first three. nullopt when it can; else what is wrong, to follow the
+// carrier's name: "has 2 markers; a carrier needs at least 3 and at most 8".
+std::optional<std::string> carrierDefinitionProblem(const CarrierDefinition& carrier);
+
+// Throws romscope::Error (ErrorKind::Input) "SOURCE: carrier "NAME" has …" when
+// carrierDefinitionProblem finds one.
+void requireTrackableCarrier(const CarrierDefinition& carrier, const std::string& source);
+
 // Markers of one carrier in one frame, in definition order; visible[i] false = not seen.
 struct CarrierObservation {
   std::array<Eigen::Vector3d, kMaxCarrierMarkers> position_mm{};

@@ -87,53 +87,10 @@ struct SymmetrySearch {
   }
 };
 
-}  // namespace
-
-std::vector<std::string> checkCarrierDefinition(const CarrierDefinition& carrier,
-                                                double distance_tolerance_mm) {
-  std::vector<std::string> warnings;
-  const std::string who = "carrier \"" + carrier.name + "\": ";
-  const auto& m = carrier.markers_mm;
-  const int n = static_cast<int>(m.size());
-  const double tol = std::max(distance_tolerance_mm, 0.0);
-  if (n < 3) {
-    warnings.push_back(who + std::to_string(n) +
-                       " markers; at least 3 are needed for a carrier frame");
-    return warnings;
-  }
-  if (n > kMaxCarrierMarkers)
-    warnings.push_back(who + std::to_string(n) + " markers; labeling supports at most " +
-                       std::to_string(kMaxCarrierMarkers));
-  for (int i = 0; i < n; ++i)
-    if (!m[static_cast<std::size_t>(i)].allFinite()) {
-      warnings.push_back(who + "marker " + std::to_string(i + 1) + " has a non-finite coordinate");
-      return warnings;
-    }
-
-  std::vector<std::vector<double>> d(static_cast<std::size_t>(n),
-                                     std::vector<double>(static_cast<std::size_t>(n), 0.0));
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      d[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
-          (m[static_cast<std::size_t>(i)] - m[static_cast<std::size_t>(j)]).norm();
-
-  // markers too close together
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      const double dij = d[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
-      if (dij < kMinMarkerSpacingMm)
-        warnings.push_back(who + "markers " + std::to_string(i + 1) + " and " +
-                           std::to_string(j + 1) + " are " + mm(dij) +
-                           " mm apart (closer than 10 mm); the tracker may merge or swap them");
-    }
-
-  // carrier frame from the first three markers
-  if (!carrierFrame(std::span<const Eigen::Vector3d>(m.data(), 3)))
-    warnings.push_back(who +
-                       "markers 1, 2 and 3 are collinear or coincident; the carrier frame (from "
-                       "the first three markers) is undefined");
-
-  // near-equal pairwise distances
+// Pairs of markers whose distances differ by less than 2×tolerance: the labeler can confuse them.
+void warnNearEqualDistances(const std::string& who, const std::vector<std::vector<double>>& d,
+                            double tol, std::vector<std::string>& warnings) {
+  const int n = static_cast<int>(d.size());
   struct Pair {
     int a, b;
     double d;
@@ -166,62 +123,100 @@ std::vector<std::string> checkCarrierDefinition(const CarrierDefinition& carrier
                          pairName(y.a, y.b) + " (" + mm(y.d) +
                          " mm) differ by less than 2×tolerance; " + what);
     }
+}
 
-  // symmetry: a nontrivial relabeling that keeps every distance within tolerance
-  if (n <= kMaxCarrierMarkers) {
-    SymmetrySearch s;
-    s.n = n;
-    s.tol = tol;
-    s.d = &d;
-    s.m = &m;
-    s.moved.assign(static_cast<std::size_t>(n), false);
-    // most non-coplanar quadruple (largest |volume| over its largest face) for handedness
-    double best = 0;
-    const double robust_height = std::max(1.0, 0.5 * tol);
-    for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b)
-        for (int c = b + 1; c < n; ++c)
-          for (int e = c + 1; e < n; ++e) {
-            const auto &pa = m[static_cast<std::size_t>(a)], &pb = m[static_cast<std::size_t>(b)],
-                       &pc = m[static_cast<std::size_t>(c)], &pe = m[static_cast<std::size_t>(e)];
-            const double v = (pb - pa).dot((pc - pa).cross(pe - pa));
-            const double face =
-                std::max({(pb - pa).cross(pc - pa).norm(), (pb - pa).cross(pe - pa).norm(),
-                          (pc - pa).cross(pe - pa).norm(), (pc - pb).cross(pe - pb).norm()});
-            if (face <= 0) continue;
-            const double h = std::abs(v) / face;
-            if (h >= robust_height && h > best) {
-              best = h;
-              s.quad = {a, b, c, e};
-              s.quad_sign = v;
-              s.chiral = true;
-            }
+// A nontrivial relabeling that keeps every distance within tolerance: a symmetric layout.
+void warnSymmetry(const std::string& who, const std::vector<Eigen::Vector3d>& m,
+                  const std::vector<std::vector<double>>& d, double tol,
+                  std::vector<std::string>& warnings) {
+  const int n = static_cast<int>(m.size());
+  SymmetrySearch s;
+  s.n = n;
+  s.tol = tol;
+  s.d = &d;
+  s.m = &m;
+  s.moved.assign(static_cast<std::size_t>(n), false);
+  // most non-coplanar quadruple (largest |volume| over its largest face) for handedness
+  double best = 0;
+  const double robust_height = std::max(1.0, 0.5 * tol);
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      for (int c = b + 1; c < n; ++c)
+        for (int e = c + 1; e < n; ++e) {
+          const auto &pa = m[static_cast<std::size_t>(a)], &pb = m[static_cast<std::size_t>(b)],
+                     &pc = m[static_cast<std::size_t>(c)], &pe = m[static_cast<std::size_t>(e)];
+          const double v = (pb - pa).dot((pc - pa).cross(pe - pa));
+          const double face =
+              std::max({(pb - pa).cross(pc - pa).norm(), (pb - pa).cross(pe - pa).norm(),
+                        (pc - pa).cross(pe - pa).norm(), (pc - pb).cross(pe - pb).norm()});
+          if (face <= 0) continue;
+          const double h = std::abs(v) / face;
+          if (h >= robust_height && h > best) {
+            best = h;
+            s.quad = {a, b, c, e};
+            s.quad_sign = v;
+            s.chiral = true;
           }
-    s.run(0, 0u);
-    if (s.nontrivial > 0) {
-      std::string example;
-      for (int k = 0; k < n; ++k) {
-        const int to = s.example[static_cast<std::size_t>(k)];
-        if (to == k) continue;
-        if (!example.empty()) example += ", ";
-        example += std::to_string(k + 1) + "→" + std::to_string(to + 1);
-      }
-      std::vector<int> moved;
-      for (int k = 0; k < n; ++k)
-        if (s.moved[static_cast<std::size_t>(k)]) moved.push_back(k);
-      std::string kind;
-      if (s.chiral && s.proper == 0)
-        kind = "mirror symmetry; only the handedness check tells the labelings apart";
-      else if (s.chiral && s.mirror > 0)
-        kind = "rotational and mirror symmetry";
-      else
-        kind = "symmetric layout";
-      warnings.push_back(
-          who + "relabeling " + example + " preserves every pairwise distance within tolerance (" +
-          kind + ", " + std::to_string(s.nontrivial) + " such relabeling" +
-          (s.nontrivial > 1 ? "s" : "") + "); markers " + markerList(moved) + " can be confused");
+        }
+  s.run(0, 0u);
+  if (s.nontrivial > 0) {
+    std::string example;
+    for (int k = 0; k < n; ++k) {
+      const int to = s.example[static_cast<std::size_t>(k)];
+      if (to == k) continue;
+      if (!example.empty()) example += ", ";
+      example += std::to_string(k + 1) + "→" + std::to_string(to + 1);
     }
+    std::vector<int> moved;
+    for (int k = 0; k < n; ++k)
+      if (s.moved[static_cast<std::size_t>(k)]) moved.push_back(k);
+    std::string kind;
+    if (s.chiral && s.proper == 0)
+      kind = "mirror symmetry; only the handedness check tells the labelings apart";
+    else if (s.chiral && s.mirror > 0)
+      kind = "rotational and mirror symmetry";
+    else
+      kind = "symmetric layout";
+    warnings.push_back(
+        who + "relabeling " + example + " preserves every pairwise distance within tolerance (" +
+        kind + ", " + std::to_string(s.nontrivial) + " such relabeling" +
+        (s.nontrivial > 1 ? "s" : "") + "); markers " + markerList(moved) + " can be confused");
   }
+}
+
+}  // namespace
+
+std::vector<std::string> checkCarrierDefinition(const CarrierDefinition& carrier,
+                                                double distance_tolerance_mm) {
+  std::vector<std::string> warnings;
+  const std::string who = "carrier \"" + carrier.name + "\": ";
+  const auto& m = carrier.markers_mm;
+  const int n = static_cast<int>(m.size());
+  const double tol = std::max(distance_tolerance_mm, 0.0);
+  if (const auto problem = carrierDefinitionProblem(carrier)) {
+    warnings.push_back("carrier \"" + carrier.name + "\" " + *problem);
+    return warnings;
+  }
+
+  std::vector<std::vector<double>> d(static_cast<std::size_t>(n),
+                                     std::vector<double>(static_cast<std::size_t>(n), 0.0));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      d[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+          (m[static_cast<std::size_t>(i)] - m[static_cast<std::size_t>(j)]).norm();
+
+  // markers too close together
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double dij = d[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+      if (dij < kMinMarkerSpacingMm)
+        warnings.push_back(who + "markers " + std::to_string(i + 1) + " and " +
+                           std::to_string(j + 1) + " are " + mm(dij) +
+                           " mm apart (closer than 10 mm); the tracker may merge or swap them");
+    }
+
+  warnNearEqualDistances(who, d, tol, warnings);
+  warnSymmetry(who, m, d, tol, warnings);
   return warnings;
 }
 

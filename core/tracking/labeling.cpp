@@ -4,9 +4,10 @@
 #include <bit>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include <Eigen/Geometry>
+
+#include "core/error/error.h"
 
 // Scoring and decision rules (all distances in mm, scores in mm²):
 //
@@ -109,22 +110,15 @@ struct StrayLabeler::Search {
 StrayLabeler::StrayLabeler(std::vector<CarrierDefinition> carriers, LabelingOptions options)
     : carriers_(std::move(carriers)), options_(options) {
   if (carriers_.size() > static_cast<std::size_t>(kMaxCarriers))
-    throw std::invalid_argument("StrayLabeler: " + std::to_string(carriers_.size()) +
-                                " carriers; at most " + std::to_string(kMaxCarriers) +
-                                " are supported");
+    throw Error(ErrorKind::Input, "the labeler",
+                std::to_string(carriers_.size()) + " carriers; at most " +
+                    std::to_string(kMaxCarriers) + " are supported");
   const double tol = std::max(options_.distance_tolerance_mm, 0.0);
   penalty_ = std::max(tol * tol, 1e-6);
   const double robust_height = std::max(1.0, 0.5 * tol);
   for (std::size_t c = 0; c < carriers_.size(); ++c) {
     const auto& m = carriers_[c].markers_mm;
-    if (m.size() < 3 || m.size() > static_cast<std::size_t>(kMaxCarrierMarkers))
-      throw std::invalid_argument("StrayLabeler: carrier \"" + carriers_[c].name + "\" has " +
-                                  std::to_string(m.size()) + " markers; 3 to " +
-                                  std::to_string(kMaxCarrierMarkers) + " are supported");
-    for (const auto& p : m)
-      if (!p.allFinite())
-        throw std::invalid_argument("StrayLabeler: carrier \"" + carriers_[c].name +
-                                    "\" has a non-finite marker coordinate");
+    requireTrackableCarrier(carriers_[c], "the labeler");
     const int n = static_cast<int>(m.size());
     count_[c] = n;
     for (int i = 0; i < n; ++i)

@@ -46,7 +46,8 @@ static_assert(sizeof(CarrierLabel) <= 64, "CarrierLabel is a hot-path record; ke
 
 class StrayLabeler {
  public:
-  // At most kMaxCarriers carriers of 3..kMaxCarrierMarkers markers each.
+  // At most kMaxCarriers carriers, each one that requireTrackableCarrier accepts (carrier.h);
+  // throws romscope::Error (ErrorKind::Input) naming the carrier otherwise.
   StrayLabeler(std::vector<CarrierDefinition> carriers, LabelingOptions options = {});
 
   // Label one frame of strays (≤ kMaxStrays, in any order). Uses and updates the previous frame.

@@ -5,6 +5,15 @@
 
 #include <doctest/doctest.h>
 
+#include "core/calibration/calibration_error.h"
+#include "core/grading/grade.h"
+#include "core/io/input_error.h"
+#include "core/io/output_file.h"
+#include "core/ndi/session.h"
+#include "core/records/store.h"
+#include "core/sign/signing_key.h"
+#include "core/stream/igtl_server.h"
+
 using romscope::Error;
 using romscope::ErrorKind;
 
@@ -13,7 +22,11 @@ constexpr ErrorKind kAllKinds[] = {ErrorKind::Input,   ErrorKind::Usage,       E
                                    ErrorKind::Store,   ErrorKind::Calibration, ErrorKind::Grade,
                                    ErrorKind::Stream,  ErrorKind::Signing,     ErrorKind::Display,
                                    ErrorKind::Internal};
+
+ErrorKind kindOf(const Error& error) {
+  return error.kind();
 }
+}  // namespace
 
 TEST_CASE("error: a usage error exits 2, every other kind 1 (the documented codes)") {
   for (ErrorKind kind : kAllKinds) {
@@ -56,4 +69,23 @@ TEST_CASE("error: a romscope::Error is still caught as std::runtime_error") {
     caught = std::string(e.what()) == "locked";
   }
   CHECK(caught);
+}
+
+TEST_CASE("vocabulary: each exception type has its kind") {
+  CHECK(kindOf(romscope::InputError("a.trc", "bad")) == ErrorKind::Input);
+  CHECK(kindOf(romscope::UsageError("bad")) == ErrorKind::Usage);
+  CHECK(kindOf(romscope::OutputRefused("bad")) == ErrorKind::Usage);
+  CHECK(kindOf(romscope::ndi::SessionError("bad")) == ErrorKind::Device);
+  CHECK(kindOf(romscope::StoreError("bad")) == ErrorKind::Store);
+  CHECK(kindOf(romscope::CalibrationError("bad")) == ErrorKind::Calibration);
+  CHECK(kindOf(romscope::GradeError("bad")) == ErrorKind::Grade);
+  CHECK(kindOf(romscope::IgtlError("bad")) == ErrorKind::Stream);
+  CHECK(kindOf(romscope::sign::SigningError("bad")) == ErrorKind::Signing);
+}
+
+TEST_CASE("vocabulary: an input error keeps its source and line") {
+  const romscope::InputError e("walk.trc", 12, "3 columns, 6 expected");
+  CHECK(std::string(e.what()) == "walk.trc:12: 3 columns, 6 expected");
+  CHECK(e.source() == "walk.trc");
+  CHECK(e.line() == 12);
 }

@@ -97,7 +97,7 @@ TEST_CASE("carrier check: collinear first three markers") {
   const CarrierDefinition c{"line", {{0, 0, 0}, {50, 0, 0}, {130, 0.2, 0}, {20, 90, 35}}};
   const auto w = checkCarrierDefinition(c);
   INFO(joined(w));
-  CHECK(anyContains(w, "carrier \"line\": markers 1, 2 and 3 are collinear"));
+  CHECK(anyContains(w, "carrier \"line\" has markers 1, 2 and 3 collinear"));
 }
 
 TEST_CASE("carrier check: markers closer than 10 mm") {

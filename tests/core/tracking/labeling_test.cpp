@@ -9,6 +9,8 @@
 #include <Eigen/Geometry>
 #include <doctest/doctest.h>
 
+#include "core/error/error.h"
+
 namespace {
 
 using Eigen::Vector3d;
@@ -554,14 +556,14 @@ TEST_CASE("labeling: observation copies the labeled positions") {
   CHECK(labeler.observation(r, -1, f.strays).count == 0);
 }
 
-TEST_CASE("labeling: carriers outside the supported sizes are refused") {
+TEST_CASE("labeling: carriers outside the supported sizes are refused (input errors)") {
   const CarrierDefinition two{"two", {{0, 0, 0}, {50, 0, 0}}};
-  CHECK_THROWS_AS(StrayLabeler({two}), std::invalid_argument);
+  CHECK_THROWS_AS(StrayLabeler({two}), romscope::Error);
   CarrierDefinition nine{"nine", {}};
   for (int k = 0; k < 9; ++k) nine.markers_mm.emplace_back(20.0 * k, 7.0 * k * k, 0);
-  CHECK_THROWS_AS(StrayLabeler({nine}), std::invalid_argument);
+  CHECK_THROWS_AS(StrayLabeler({nine}), romscope::Error);
   const auto a = carrierA();
-  CHECK_THROWS_AS(StrayLabeler({a, a, a, a, a}), std::invalid_argument);
+  CHECK_THROWS_AS(StrayLabeler({a, a, a, a, a}), romscope::Error);
   CHECK_NOTHROW(StrayLabeler({a, a, a, a}));
   StrayLabeler none({});
   const std::vector<Vector3d> strays{{0, 0, 0}, {1, 2, 3}, {100, 0, 0}};
