@@ -233,18 +233,8 @@ int calibrateCommand(const CalibrateOptions& o) {
 int runCalibrate(const CalibrateOptions& options) {
   try {
     return calibrateCommand(options);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "romscope calibrate: %s\n", e.what());
-    return kExitUsage;
-  } catch (const OutputRefused& e) {
-    std::fprintf(stderr, "romscope calibrate: %s\n", e.what());
-    return kExitUsage;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "romscope calibrate: %s\n", e.what());
-    return kExitData;
-  } catch (const CalibrationError& e) {
-    std::fprintf(stderr, "romscope calibrate: %s; nothing written\n", e.what());
-    return kExitData;
+  } catch (const CalibrationError& e) {  // the guard prints it: say that CAL.json was not written
+    throw CalibrationError(std::string(e.what()) + "; nothing written");
   }
 }
 

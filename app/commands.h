@@ -1,15 +1,17 @@
 #pragma once
 // The command-line subcommands. Each returns the process exit code:
-// 0 success, 1 bad data or runtime failure, 2 usage error.
+// 0 success, 1 bad data or runtime failure, 2 usage error (core/error/error.h's table).
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/error/error.h"
+
 namespace romscope::app {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitData = 1;
-inline constexpr int kExitUsage = 2;
+inline constexpr int kExitData = exitCode(ErrorKind::Input);
+inline constexpr int kExitUsage = exitCode(ErrorKind::Usage);
 
 struct AnalyzeOptions {
   std::string trc_path;

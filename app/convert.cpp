@@ -38,9 +38,8 @@ bool timesAreRegular(const TrcData& d) {
   return true;
 }
 
-int usage(const std::string& message) {
-  std::fprintf(stderr, "romscope convert: %s\n", message.c_str());
-  return kExitUsage;
+[[noreturn]] void usage(const std::string& message) {
+  throw UsageError(message);
 }
 
 }  // namespace
@@ -48,10 +47,10 @@ int usage(const std::string& message) {
 int runConvert(const ConvertOptions& o) {
   const std::string in_ext = lowerExtension(o.input), out_ext = lowerExtension(o.output);
   if (!isMarkerFile(o.output))
-    return usage("OUT " + o.output + " must end in .trc or .c3d (it ends in '" + out_ext + "')");
+    usage("OUT " + o.output + " must end in .trc or .c3d (it ends in '" + out_ext + "')");
   if (in_ext == ".rsrec") {
     if (o.carriers_path.empty())
-      return usage("a recording needs --markerset SET.json (or --carriers) to label its markers");
+      usage("a recording needs --markerset SET.json (or --carriers) to label its markers");
     ExportOptions ex;
     ex.recording = o.input;
     ex.trc = o.output;
@@ -60,34 +59,24 @@ int runConvert(const ConvertOptions& o) {
     return runExport(ex);
   }
   if (!isMarkerFile(o.input))
-    return usage("IN " + o.input + " must end in .c3d, .trc or .rsrec (it ends in '" + in_ext +
-                 "')");
+    usage("IN " + o.input + " must end in .c3d, .trc or .rsrec (it ends in '" + in_ext + "')");
   if (!o.carriers_path.empty())
-    return usage("--markerset is for a recording (.rsrec); " + o.input + " is labeled already");
-  try {
-    refuseOverwritingInput(o.output, {{o.input, "the input IN"}});
-  } catch (const OutputRefused& e) {
-    return usage(e.what());
+    usage("--markerset is for a recording (.rsrec); " + o.input + " is labeled already");
+  refuseOverwritingInput(o.output, {{o.input, "the input IN"}});  // OutputRefused: exit 2
+  const TrcData data = readMarkerFile(o.input, {o.allow_truncated});
+  if (const std::string w = truncationWarning(data, o.input); !w.empty())
+    std::fprintf(stderr, "romscope convert: warning: %s\n", w.c_str());
+  if (out_ext == ".c3d" && !timesAreRegular(data)) {
+    std::fprintf(stderr,
+                 "romscope convert: warning: %s has irregular times; C3D keeps frames 1/%g s "
+                 "apart, not the times\n",
+                 o.input.c_str(), data.data_rate_hz);
   }
-  try {
-    const TrcData data = readMarkerFile(o.input, {o.allow_truncated});
-    if (const std::string w = truncationWarning(data, o.input); !w.empty())
-      std::fprintf(stderr, "romscope convert: warning: %s\n", w.c_str());
-    if (out_ext == ".c3d" && !timesAreRegular(data)) {
-      std::fprintf(stderr,
-                   "romscope convert: warning: %s has irregular times; C3D keeps frames 1/%g s "
-                   "apart, not the times\n",
-                   o.input.c_str(), data.data_rate_hz);
-    }
-    writeMarkerFile(o.output, data);
-    std::fprintf(stderr, "romscope convert: %zu frames, %zu markers (%zu gaps), %s → %s\n",
-                 data.frameCount(), data.markerCount(), gapCount(data), o.input.c_str(),
-                 o.output.c_str());
-    return kExitOk;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "romscope convert: %s\n", e.what());
-    return kExitData;
-  }
+  writeMarkerFile(o.output, data);
+  std::fprintf(stderr, "romscope convert: %zu frames, %zu markers (%zu gaps), %s → %s\n",
+               data.frameCount(), data.markerCount(), gapCount(data), o.input.c_str(),
+               o.output.c_str());
+  return kExitOk;
 }
 
 }  // namespace romscope::app

@@ -87,11 +87,8 @@ void compareTruth(const SimFrame& frame, const AngleFrame& a, Truth* t) {
 int runDemo(const DemoOptions& o) {
   const auto joint = parseJoint(o.joint);
   const auto side = parseSide(o.side);
-  if (!joint || !side) {
-    std::fprintf(stderr, "romscope demo: unknown joint \"%s\" or side \"%s\"\n", o.joint.c_str(),
-                 o.side.c_str());
-    return kExitUsage;
-  }
+  if (!joint || !side)
+    throw UsageError("unknown joint \"" + o.joint + "\" or side \"" + o.side + "\"");
   ExamConfig exam;
   exam.joint = *joint;
   exam.side = *side;
@@ -141,10 +138,8 @@ int runDemo(const DemoOptions& o) {
     compareTruth(frame, a, &truth);
     if (frame.frame % print_every == 0) printRow(frame, a, exam);
   }
-  if (!run.trialRunning()) {
-    std::fprintf(stderr, "romscope demo: the subject never held still for the neutral pose\n");
-    return kExitData;
-  }
+  if (!run.trialRunning())
+    throw Error(ErrorKind::Input, "the subject never held still for the neutral pose");
   printSummary(run, run.stopTrial(), truth);
   return kExitOk;
 }

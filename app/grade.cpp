@@ -147,41 +147,37 @@ void print(const std::string& text) {
   std::fwrite(text.data(), 1, text.size(), stdout);
 }
 
+// Readings that cannot be graded are a usage error (exit 2), as they always were; an exam that
+// gives no request (requestFromExam: GradeError) is bad data (exit 1).
+template <class Result>
+Result gradedOrUsage(Result (*grade)(const GradeRequest&), const GradeRequest& request) {
+  try {
+    return grade(request);
+  } catch (const GradeError& e) {
+    throw UsageError(e.what());
+  }
+}
+
 }  // namespace
 
 int runGrade(const GradeOptions& o) {
+  const auto standard = parseStandard(o.standard);
+  if (!standard) throw UsageError("--standard is cn2016 or aaos (got \"" + o.standard + "\")");
+  GradeRequest request;
   try {
-    const auto standard = parseStandard(o.standard);
-    if (!standard) throw UsageError("--standard is cn2016 or aaos (got \"" + o.standard + "\")");
-    GradeRequest request;
-    if (o.exam_id) {
-      try {
-        request = requestFromExam(o, *standard);
-      } catch (const GradeError& e) {
-        std::fprintf(stderr, "romscope grade: %s\n", e.what());
-        return kExitData;
-      }
-    } else {
-      request = requestFromOptions(o, *standard);
-    }
-    if (*standard == Standard::Aaos) {
-      const AaosResult result = gradeAaos(request);
-      print(o.json ? aaosToJson(result) : aaosText(result));
-    } else {
-      const GradeResult result = gradeCn2016(request);
-      print(o.json ? gradeToJson(result) : gradeText(result));
-    }
-    return kExitOk;
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "romscope grade: %s\n", e.what());
-    return kExitUsage;
-  } catch (const GradeError& e) {  // readings from the command line that cannot be graded
-    std::fprintf(stderr, "romscope grade: %s\n", e.what());
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "romscope grade: %s\n", e.what());
-    return kExitData;
+    request = o.exam_id ? requestFromExam(o, *standard) : requestFromOptions(o, *standard);
+  } catch (const GradeError& e) {  // typed readings: usage; an exam's: bad data
+    if (!o.exam_id) throw UsageError(e.what());
+    throw;
   }
+  if (*standard == Standard::Aaos) {
+    const AaosResult result = gradedOrUsage(gradeAaos, request);
+    print(o.json ? aaosToJson(result) : aaosText(result));
+  } else {
+    const GradeResult result = gradedOrUsage(gradeCn2016, request);
+    print(o.json ? gradeToJson(result) : gradeText(result));
+  }
+  return kExitOk;
 }
 
 }  // namespace romscope::app

@@ -106,27 +106,4 @@ void addMeasureRecordOptions(CLI::App* m, MeasureOptions* o) {
                 "Store (default: $ROMSCOPE_DB, else $XDG_DATA_HOME/romscope/romscope.db)");
 }
 
-std::optional<int> runRecordsCommand(RecordsCli& r) {
-  const char* actions[] = {"add", "list", "delete"};
-  for (std::size_t k = 0; k < r.subject_cmds.size(); ++k)
-    if (*r.subject_cmds[k]) {
-      r.subject.action = actions[k];
-      return runSubject(r.subject);
-    }
-  const char* exam_actions[] = {"list", "show", "export"};
-  for (std::size_t k = 0; k < r.exam_cmds.size(); ++k)
-    if (*r.exam_cmds[k]) {
-      r.exam.action = exam_actions[k];
-      return runExam(r.exam);
-    }
-  if (r.history_cmd && *r.history_cmd) return runHistory(r.history);
-  const char* db_actions[] = {"verify", "info"};
-  for (std::size_t k = 0; k < r.db_cmds.size(); ++k)
-    if (*r.db_cmds[k]) {
-      r.db.action = db_actions[k];
-      return runDb(r.db);
-    }
-  return std::nullopt;
-}
-
 }  // namespace romscope::app

@@ -1,7 +1,7 @@
 #pragma once
 // The command line of the subject/exam store: subject, exam, history, db, and the options that
 // make `measure` keep its exam (--subject …).
-#include <optional>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +21,5 @@ struct RecordsCli {
 void addRecordsCommands(CLI::App& cli, RecordsCli* records);
 void addMeasureRecordOptions(CLI::App* measure, MeasureOptions* options);
 // The exit code when one of the records commands was given.
-std::optional<int> runRecordsCommand(RecordsCli& records);
 
 }  // namespace romscope::app

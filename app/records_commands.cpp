@@ -11,7 +11,6 @@
 #include "app/angle_choice.h"
 #include "app/commands.h"
 #include "app/exam_text.h"
-#include "app/guarded.h"
 #include "core/exam/exam_json.h"
 #include "core/io/input_error.h"
 #include "core/io/output_file.h"
@@ -177,29 +176,19 @@ int dbCommand(const DbOptions& o) {
   return r.ok ? kExitOk : kExitData;
 }
 
-// An output refused (output_file.h) is a usage error, as guarded() exits for UsageError.
-template <class Options, int (*body)(const Options&)>
-int refusalsAreUsage(const Options& o) {
-  try {
-    return body(o);
-  } catch (const OutputRefused& e) {
-    throw UsageError(e.what());
-  }
-}
-
 }  // namespace
 
 int runSubject(const SubjectOptions& o) {
-  return guarded("subject", subjectCommand, o);
+  return subjectCommand(o);  // main runs it through the guard
 }
 int runExam(const ExamOptions& o) {
-  return guarded("exam", refusalsAreUsage<ExamOptions, examCommand>, o);
+  return examCommand(o);  // main runs it through the guard
 }
 int runHistory(const HistoryOptions& o) {
-  return guarded("history", refusalsAreUsage<HistoryOptions, historyCommand>, o);
+  return historyCommand(o);  // main runs it through the guard
 }
 int runDb(const DbOptions& o) {
-  return guarded("db", dbCommand, o);
+  return dbCommand(o);  // main runs it through the guard
 }
 
 }  // namespace romscope::app

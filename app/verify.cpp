@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "app/guarded.h"
 #include "core/io/input_error.h"
 #include "core/io/sha256.h"
 #include "core/records/store.h"
@@ -164,7 +163,7 @@ int verifyCommand(const VerifyOptions& o) {
 }  // namespace
 
 int runVerify(const VerifyOptions& o) {
-  return guarded("verify", verifyCommand, o);
+  return verifyCommand(o);  // main runs it through the guard
 }
 
 }  // namespace romscope::app

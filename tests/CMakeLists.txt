@@ -75,7 +75,7 @@ romscope_test(exam SOURCES ${exam_tests} DEPS romscope::exam romscope::measure r
 romscope_test(records SOURCES ${records_tests} DEPS romscope::records romscope::exam romscope::io)
 romscope_test(sign SOURCES ${sign_tests} DEPS romscope::sign)
 romscope_test(grading SOURCES ${grading_tests} DEPS romscope::grading romscope::exam)
-romscope_test(app SOURCES ${app_tests} DEPS romscope::core)
+romscope_test(app SOURCES ${app_tests} ${PROJECT_SOURCE_DIR}/app/command_guard.cpp DEPS romscope::core)
 romscope_test(session SOURCES ${session_tests} DEPS romscope::session)
 romscope_test(humanoid SOURCES ${humanoid_tests} DEPS romscope::humanoid)
 romscope_test(plot SOURCES ${plot_tests} DEPS romscope::plot)

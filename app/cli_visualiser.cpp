@@ -1,0 +1,73 @@
+// The visualiser's own options (the root's, run without a subcommand) and bench render
+// (cli_command.h).
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "app/cli_command.h"
+#include "app/commands.h"
+#include "app/number_checks.h"
+
+namespace romscope::app {
+
+void addVisualiserOptions(CLI::App& cli, CommandTable& table) {
+  const auto gui_ptr = std::make_shared<GuiOptions>();
+  GuiOptions& gui = *gui_ptr;
+  const auto gui_size = std::make_shared<std::string>();
+  cli.add_option("--screenshot", gui.screenshot,
+                 "Run the visualiser hidden for --frames frames on the default source and write "
+                 "the last frame as PNG");
+  auto* gui_frames =
+      cli.add_option("--frames", gui.frames, "Frames for --screenshot (default 600 = 10 s)")
+          ->check(finiteIn(1, 100000));
+  cli.add_option("--size", *gui_size, "Window or screenshot size WxH (default 1280x720)");
+  cli.add_option("--joint", gui.joint, "Joint the visualiser opens on (default elbow)");
+  cli.add_option("--side", gui.side, "left or right (default right)");
+  cli.add_option("--calibration", gui.calibration_path,
+                 "CAL.json: the visualiser shows anatomical (ISB) angles from the start");
+  cli.add_flag("--examiner-calibrates", gui.examiner_calibrates,
+               "The built-in emulator's examiner calibrates first (pivot, landmarks, functional "
+               "movement; carriers strapped on 25° off), then examines: anatomical angles");
+  cli.add_option("--zero", gui.zero, "With --calibration: anatomical (default) or static")
+      ->check(CLI::IsMember({"anatomical", "static"}));
+  cli.add_option("--db", gui.db, "The subject/exam store (SQLite file or postgresql://…)");
+  cli.add_option("--subject", gui.subject, "Open the Subject panel on this subject");
+  cli.add_option("--carriers,--markerset", gui.carriers_path,
+                 "Carriers JSON or marker set: the carriers on the subject (a marker set's "
+                 "segment and side pick the joint's proximal and distal carriers)");
+  cli.add_option("--lang", gui.language, "Interface language: en (default) or zh (简体中文)")
+      ->check(CLI::IsMember({"en", "zh"}));
+  table.setDefault([gui_ptr, gui_size, gui_frames] {
+    if (!gui_size->empty() && !parseSize(*gui_size, &gui_ptr->width, &gui_ptr->height))
+      throw UsageError("--size wants WxH between 320x240 and 8192x8192 (got \"" + *gui_size +
+                       "\")");
+    if (gui_ptr->screenshot.empty() && gui_frames->count() > 0)
+      throw UsageError("--frames goes with --screenshot");
+    return runGui(*gui_ptr);
+  });
+}
+
+void addBenchCommand(CLI::App& cli, CommandTable& table) {
+  const auto br_ptr = std::make_shared<BenchRenderOptions>();
+  BenchRenderOptions& br = *br_ptr;
+  const auto bench_size = std::make_shared<std::string>();
+  auto* bench = cli.add_subcommand("bench", "Benchmarks of the visualiser");
+  bench->require_subcommand(1);
+  auto* bench_render = bench->add_subcommand(
+      "render", "Render the visualiser offscreen on the live emulator and time its frames");
+  bench_render->add_option("--frames", br.frames, "Frames to time (default 600)")
+      ->check(finiteIn(1, 1000000));
+  bench_render->add_option("--size", *bench_size, "Size WxH (default 1280x720)");
+  bench_render->add_flag("--json", br.json, "Print one JSON object");
+  bench_render->add_flag("--window", br.window,
+                         "Draw into a real window and end each frame at its buffer swap "
+                         "(default: the offscreen target, ending at glFinish)");
+  table.add(bench_render, "bench render", [br_ptr, bench_size] {
+    if (!bench_size->empty() && !parseSize(*bench_size, &br_ptr->width, &br_ptr->height))
+      throw UsageError("--size wants WxH, e.g. 1280x720 (got \"" + *bench_size + "\")");
+    return runBenchRender(*br_ptr);
+  });
+}
+
+}  // namespace romscope::app
