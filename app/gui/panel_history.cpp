@@ -84,7 +84,7 @@ void drawHistoryPanel(PanelContext& ctx) {
   for (const auto& c : coursesOf(preset, points)) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(tr(c.direction.c_str()));
+    ImGui::TextUnformatted(tr.direction(preset.joint, c.direction).c_str());
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(tr(std::string(examModeName(c.mode)).c_str()));
     ImGui::TableNextColumn();

@@ -101,7 +101,7 @@ void resultsTable(PanelContext& ctx, const ProtocolSpec& spec) {
     const auto b = bestTrial(measurements, second, item.direction.slug, item.mode);
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(tr(item.direction.name.c_str()));
+    ImGui::TextUnformatted(tr.direction(spec.joint, item.direction.name).c_str());
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(tr(std::string(examModeName(item.mode)).c_str()));
     for (const auto* best : {&a, both ? &b : nullptr}) {
@@ -146,8 +146,9 @@ void missingLine(PanelContext& ctx, const ProtocolSpec& spec) {
     std::string list;
     for (const auto& m : missing)
       list += std::string(tr(std::string(sideName(m.side)).c_str())) + " " +
-              tr(m.direction.name.c_str()) + " " + tr(std::string(examModeName(m.mode)).c_str()) +
-              " " + std::to_string(m.done) + "/" + std::to_string(m.required) + "\n";
+              tr.direction(spec.joint, m.direction.name) + " " +
+              tr(std::string(examModeName(m.mode)).c_str()) + " " + std::to_string(m.done) + "/" +
+              std::to_string(m.required) + "\n";
     ImGui::SetTooltip("%s", list.c_str());
   }
 }
@@ -165,7 +166,7 @@ void notGradedTooltip(PanelContext& ctx, const ProtocolSpec& spec, const LiveGra
   for (const MissingPassive& m : g.missing) {
     const auto direction = findDirection(jointPreset(spec.joint, m.side), m.direction);
     list += std::string(tr(std::string(sideName(m.side)).c_str())) + " " +
-            tr(direction ? direction->name.c_str() : m.direction.c_str()) + "\n";
+            tr.direction(spec.joint, direction ? direction->name : m.direction) + "\n";
   }
   ImGui::SetTooltip("%s", list.c_str());
 }
@@ -209,7 +210,7 @@ void gradingLine(PanelContext& ctx, const ProtocolSpec& spec) {
     if (!d.borderline) continue;
     const auto direction = findDirection(preset, d.direction);
     borderline += (borderline.empty() ? "" : ", ") +
-                  std::string(tr(direction ? direction->name.c_str() : d.direction.c_str()));
+                  tr.direction(spec.joint, direction ? direction->name : d.direction);
   }
   if (!borderline.empty()) {
     ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1), "%s %s", tr("borderline:"), borderline.c_str());
