@@ -21,6 +21,7 @@
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
 #include "core/io/marker_set.h"
+#include "core/joints/language.h"
 #include "render/gl/gl_context.h"
 
 namespace romscope::app {
@@ -121,7 +122,7 @@ int runGui(const GuiOptions& o) {
   AppOptions a;
   a.width = o.width;
   a.height = o.height;
-  a.language = o.language == "zh" ? Language::Chinese : Language::English;
+  a.language = parseLanguage(o.language).value_or(Language::English);  // CLI11 checked it
   a.joint = *joint;
   a.side = *side;
   a.examiner_calibrates = o.examiner_calibrates;
