@@ -18,6 +18,7 @@
 #include "app/angle_choice.h"
 #include "app/calibrated_setup.h"
 #include "app/commands.h"
+#include "app/guarded.h"
 #include "app/measure_exam.h"
 #include "app/measure_live.h"
 #include "app/measure_stream.h"
@@ -295,22 +296,9 @@ int measure(const MeasureOptions& o) {
 
 }  // namespace
 
+// Errors end the command through the one guard (a usage error 2, any other failure 1).
 int runMeasure(const MeasureOptions& options) {
-  try {
-    return measure(options);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "romscope measure: %s\n", e.what());
-    return kExitUsage;
-  } catch (const StoreError& e) {
-    std::fprintf(stderr, "romscope measure: %s\n", e.what());
-    return kExitData;
-  } catch (const CalibrationError& e) {
-    std::fprintf(stderr, "romscope measure: %s\n", e.what());
-    return kExitData;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "romscope measure: %s\n", e.what());
-    return kExitData;
-  }
+  return guarded("measure", measure, options);
 }
 
 }  // namespace romscope::app

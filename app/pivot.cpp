@@ -13,6 +13,7 @@
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
+#include "app/guarded.h"
 #include "app/session/live_session.h"
 #include "core/acquisition/acquisition.h"
 #include "core/calibration/calibration_error.h"
@@ -120,7 +121,13 @@ int pivot(const PivotOptions& o) {
                "romscope pivot: %ld frames, %zu with the pointer (%ld without 3 of its markers, "
                "%ld fitting its layout worse than %.1f mm)\n",
                c.frames, c.poses.size(), c.unseen, c.poor_fit, kMaxFitRmsMm);
-  const PivotResult r = solvePivot(c.poses);
+  const PivotResult r = [&] {
+    try {
+      return solvePivot(c.poses);
+    } catch (const CalibrationError& e) {  // the data cannot determine a tip: say it is refused
+      throw CalibrationError(std::string("refused: ") + e.what());
+    }
+  }();
   std::printf("pivot RMS %.3f mm, max %.3f mm, %d frames (%d rejected), rotation %.1f°\n", r.rms_mm,
               r.max_mm, r.frames, r.rejected, r.rotation_deg);
   std::printf(
@@ -141,19 +148,9 @@ int pivot(const PivotOptions& o) {
 
 }  // namespace
 
+// Errors end the command through the one guard (a usage error 2, any other failure 1).
 int runPivot(const PivotOptions& options) {
-  try {
-    return pivot(options);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "romscope pivot: %s\n", e.what());
-    return kExitUsage;
-  } catch (const CalibrationError& e) {
-    std::fprintf(stderr, "romscope pivot: refused: %s\n", e.what());
-    return kExitData;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "romscope pivot: %s\n", e.what());
-    return kExitData;
-  }
+  return guarded("pivot", pivot, options);
 }
 
 }  // namespace romscope::app

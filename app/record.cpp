@@ -7,6 +7,7 @@
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
+#include "app/guarded.h"
 #include "app/session/live_session.h"
 #include "core/acquisition/recording_source.h"
 #include "core/io/carrier_json.h"
@@ -62,19 +63,9 @@ int record(const RecordOptions& o) {
 
 }  // namespace
 
+// Errors end the command through the one guard (a usage error 2, any other failure 1).
 int runRecord(const RecordOptions& o) {
-  try {
-    return record(o);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "romscope record: %s\n", e.what());
-    return kExitUsage;
-  } catch (const OutputRefused& e) {
-    std::fprintf(stderr, "romscope record: %s\n", e.what());
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "romscope record: %s\n", e.what());
-    return kExitData;
-  }
+  return guarded("record", record, o);
 }
 
 int runExport(const ExportOptions& o) {
