@@ -74,26 +74,27 @@ App::App(AppOptions options) : options_(std::move(options)) {
     settings.carriers = options_.carriers;
     settings.proximal = options_.proximal;
     settings.distal = options_.distal;
-    std::snprintf(panels_.carriers_path.data(), panels_.carriers_path.size(), "%s",
+    std::snprintf(panels_.exam.carriers_path.data(), panels_.exam.carriers_path.size(), "%s",
                   options_.carriers_path.c_str());
   }
-  std::snprintf(panels_.calibration_path.data(), panels_.calibration_path.size(), "%s",
+  std::snprintf(panels_.calibration.calibration_path.data(),
+                panels_.calibration.calibration_path.size(), "%s",
                 options_.calibration_path.c_str());
   panels_.show_calibration = options_.calibration != nullptr;
-  panels_.desk = SubjectDesk(options_.db);
+  desk_ = SubjectDesk(options_.db);
   if (!options_.subject.empty()) {
-    std::snprintf(panels_.subject_id.data(), panels_.subject_id.size(), "%s",
+    std::snprintf(panels_.subject.subject_id.data(), panels_.subject.subject_id.size(), "%s",
                   options_.subject.c_str());
     panels_.show_subject = true;
-    panels_.desk.find(options_.subject);
+    desk_.find(options_.subject);
   }
   if (options_.examiner_calibrates) {  // the emulator's examiner calibrates, the panels follow
     ExamConfig session_plan;
     session_plan.joint = options_.joint;
     session_plan.side = options_.side;
     session_plan.calibration_session = true;
-    panels_.follow_schedule = ExamSimulator(session_plan).schedule();
-    panels_.follow_examiner = true;
+    panels_.calibration.follow_schedule = ExamSimulator(session_plan).schedule();
+    panels_.calibration.follow_examiner = true;
     panels_.show_calibration = true;
     settings.calibration.reset();
     settings.pointer = PointerDefinition{ExamConfig::defaultPointer(), std::nullopt, std::nullopt};
@@ -143,9 +144,9 @@ App::~App() {
 }
 
 void App::applyPendingEdits() {
-  if (!panels_.pending_source) return;
-  SourceRequest r = *panels_.pending_source;
-  panels_.pending_source.reset();
+  if (!panels_.device.pending_source) return;
+  SourceRequest r = *panels_.device.pending_source;
+  panels_.device.pending_source.reset();
   if (scripted_) return;  // the scripted subject is not a device
   r.carriers = session_.settings().carriers;
   r.proximal = session_.settings().proximal;
@@ -155,7 +156,7 @@ void App::applyPendingEdits() {
   source_.open(r);
   session_.apply(session_.settings());  // a new source: a new neutral and a new exam
   session_.resetClock();
-  panels_.auto_exam_started = false;
+  panels_.exam.auto_exam_started = false;
 }
 
 void App::handleCamera() {
@@ -175,7 +176,8 @@ void App::handleCamera() {
 }
 
 void App::buildUi() {
-  PanelContext ctx{session_, source_, *humanoid_, tr_, fonts_, panels_, session_.timeS()};
+  PanelContext ctx{session_, source_, *humanoid_,      tr_, fonts_, panels_,
+                   stream_,  desk_,   session_.timeS()};
   followExaminer(ctx);
   drawMenuBar(ctx, &tr_);
   drawDevicePanel(ctx);
@@ -194,12 +196,12 @@ void App::buildUi() {
 
 // "automatic": the neutral captured and the exam started as soon as frames arrive
 void App::startExamAutomatically() {
-  if (!panels_.auto_exam || !session_.hasFrame()) return;
+  if (!panels_.exam.auto_exam || !session_.hasFrame()) return;
   if (session_.neutralState() == NeutralState::None) session_.captureNeutral();
   if (session_.neutralState() == NeutralState::Ready && !session_.examRunning() &&
-      !panels_.auto_exam_started) {
+      !panels_.exam.auto_exam_started) {
     session_.startExam();
-    panels_.auto_exam_started = true;
+    panels_.exam.auto_exam_started = true;
   }
 }
 
@@ -245,7 +247,7 @@ FrameTiming App::frame() {
   previous_drain_ns_ = t_drain;
   startExamAutomatically();
   humanoid_->update(session_, panels_);
-  panels_.stream.publish(session_);  // OpenIGTLink: never waits for a client
+  stream_.publish(session_);  // OpenIGTLink: never waits for a client
   t.drain_solve_ms = msSince(t_drain);
 
   // the UI (CPU only)
@@ -315,7 +317,7 @@ int App::run(const std::function<bool()>& stop_requested) {
       // nothing to show: sleep, but keep draining so recording and the exam go on
       glfwWaitEventsTimeout(0.05);
       source_.drain(&session_, 0.05);
-      panels_.stream.publish(session_);
+      stream_.publish(session_);
       last_frame_ns_ = steadyNowNs();
       continue;
     }

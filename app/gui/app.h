@@ -111,6 +111,8 @@ class App {
   std::optional<ScriptedExam> scripted_;
   std::unique_ptr<HumanoidView> humanoid_;
   PanelState panels_;
+  StreamControl stream_;  // the OpenIGTLink server the Device panel starts
+  SubjectDesk desk_;      // the store the Subject and History panels use
   int width_ = 0, height_ = 0;
   int layout_w_ = 0, layout_h_ = 0;
   std::int64_t last_frame_ns_ = 0;

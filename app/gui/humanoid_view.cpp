@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/session/exam_session.h"
 #include "app/gui/panels.h"
+#include "app/session/exam_session.h"
 #include "core/geometry/euler.h"
 #include "render/gl/frames.h"
 #include "render/gl/humanoid_scene.h"
@@ -137,9 +137,9 @@ void HumanoidView::update(const ExamSession& session, const PanelState& ui) {
   if (configured_joint_ != static_cast<int>(preset.joint) ||
       configured_side_ != static_cast<int>(preset.side))
     configureFor(session);
-  show_ghost_ = ui.show_ghost;
-  show_gizmo_ = ui.show_gizmo;
-  show_arc_ = ui.show_arc;
+  show_ghost_ = ui.teaching.show_ghost;
+  show_gizmo_ = ui.teaching.show_gizmo;
+  show_arc_ = ui.teaching.show_arc;
   pose_ = render::bindPose(mesh_);
   if (const auto& r = session.jointRotation()) {
     const Eigen::Vector3d raw = decomposeEuler(presetRotation(preset, *r), preset.sequence).deg();

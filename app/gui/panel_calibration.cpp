@@ -39,23 +39,24 @@ void loadRow(PanelContext& ctx, ExamSettings* e) {
   const Translator& tr = ctx.tr;
   ImGui::SetNextItemWidth(-110);
   ImGui::InputTextWithHint("##calibration", tr("calibration file (CAL.json)"),
-                           s.calibration_path.data(), s.calibration_path.size());
+                           s.calibration.calibration_path.data(),
+                           s.calibration.calibration_path.size());
   ImGui::SameLine();
   if (ImGui::Button(tr("Load"))) {
     try {
-      e->calibration =
-          std::make_shared<const Calibration>(loadCalibration(s.calibration_path.data()));
-      e->calibration_path = s.calibration_path.data();
-      s.calibration_message.clear();
+      e->calibration = std::make_shared<const Calibration>(
+          loadCalibration(s.calibration.calibration_path.data()));
+      e->calibration_path = s.calibration.calibration_path.data();
+      s.calibration.calibration_message.clear();
     } catch (const std::exception& ex) {
-      s.calibration_message = ex.what();
+      s.calibration.calibration_message = ex.what();
     }
   }
   ImGui::SameLine();
   if (ImGui::Button(tr("Clear"))) {
     e->calibration.reset();
     e->calibration_path.clear();
-    s.calibration_message.clear();
+    s.calibration.calibration_message.clear();
   }
 }
 
@@ -95,7 +96,8 @@ void drawCalibrationPanel(PanelContext& ctx) {
   const bool had = e.calibration != nullptr;
   const bool zero_before = e.anatomical_zero;
   loadRow(ctx, &e);
-  if (!s.calibration_message.empty()) ImGui::TextWrapped("%s", s.calibration_message.c_str());
+  if (!s.calibration.calibration_message.empty())
+    ImGui::TextWrapped("%s", s.calibration.calibration_message.c_str());
   if (e.calibration) {
     const Calibration& cal = *e.calibration;
     // first, so that it shows without scrolling when the panel is short (1366×768)
@@ -129,14 +131,14 @@ void drawCalibrationPanel(PanelContext& ctx) {
       (e.calibration && e.calibration_path != session.settings().calibration_path)) {
     const std::vector<CarrierDefinition> before = session.settings().carriers;
     session.apply(e);
-    s.auto_exam_started = false;
+    s.exam.auto_exam_started = false;
     // the built-in emulator's subject wears the calibrated carriers (when they changed)
     const auto& after = session.settings().carriers;
     bool same = before.size() == after.size();
     for (std::size_t i = 0; same && i < after.size(); ++i)
       same = before[i].markers_mm == after[i].markers_mm;
-    if (!same && ctx.source.request().kind == SourceKind::Emulator && !s.pending_source)
-      s.pending_source = ctx.source.request();
+    if (!same && ctx.source.request().kind == SourceKind::Emulator && !s.device.pending_source)
+      s.device.pending_source = ctx.source.request();
   }
 }
 

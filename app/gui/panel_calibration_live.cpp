@@ -14,16 +14,16 @@ namespace {
 void pointerRow(PanelContext& ctx, ExamSettings* e, bool* changed) {
   PanelState& s = ctx.state;
   ImGui::SetNextItemWidth(-110);
-  ImGui::InputTextWithHint("##pointer", ctx.tr("pointer file (JSON)"), s.pointer_path.data(),
-                           s.pointer_path.size());
+  ImGui::InputTextWithHint("##pointer", ctx.tr("pointer file (JSON)"),
+                           s.calibration.pointer_path.data(), s.calibration.pointer_path.size());
   ImGui::SameLine();
   if (ImGui::Button(ctx.tr("Use"))) {
     try {
-      e->pointer = loadPointer(s.pointer_path.data());
-      s.live_message.clear();
+      e->pointer = loadPointer(s.calibration.pointer_path.data());
+      s.calibration.live_message.clear();
       *changed = true;
     } catch (const std::exception& ex) {
-      s.live_message = ex.what();
+      s.calibration.live_message = ex.what();
     }
   }
   ImGui::SameLine();
@@ -38,7 +38,7 @@ void pivotRow(PanelContext& ctx, CalibrationWorkflow& w) {
   if (!w.pivoting()) {
     if (ImGui::Button(ctx.tr(w.live() ? "Pivot again" : "Pivot the pointer"))) w.startPivot();
   } else {
-    if (ImGui::Button(ctx.tr("Finish pivot"))) s.live_message = w.finishPivot();
+    if (ImGui::Button(ctx.tr("Finish pivot"))) s.calibration.live_message = w.finishPivot();
     ImGui::SameLine();
     ImGui::Text("%d %s", w.pivotFrames(), ctx.tr("frames"));
   }
@@ -112,17 +112,18 @@ void followExaminerButton(PanelContext& ctx, ExamSettings* e, bool* changed) {
   exam.joint = e->joint;
   exam.side = e->side;
   exam.calibration_session = true;
-  s.follow_schedule = ExamSimulator(exam).schedule();
+  s.calibration.follow_schedule = ExamSimulator(exam).schedule();
   e->pointer = PointerDefinition{ExamConfig::defaultPointer(), std::nullopt, std::nullopt};
   e->calibration.reset();
   *changed = true;
   SourceRequest r = ctx.source.request();
   r.calibration_session = true;
   r.misalign_deg = kExaminerMisalignDeg;  // the carriers are strapped on off the anatomy
-  s.pending_source = r;
-  s.follow_examiner = true;
-  s.follow_from_frame = ctx.session.frames() + 2;  // after the emulator restarts
-  s.live_message = ctx.tr("following the examiner: pivot, landmarks, functional movement");
+  s.device.pending_source = r;
+  s.calibration.follow_examiner = true;
+  s.calibration.follow_from_frame = ctx.session.frames() + 2;  // after the emulator restarts
+  s.calibration.live_message =
+      ctx.tr("following the examiner: pivot, landmarks, functional movement");
 }
 
 }  // namespace
@@ -148,25 +149,28 @@ bool drawLiveCalibration(PanelContext& ctx, ExamSettings* e) {
           e->calibration = std::make_shared<const Calibration>(std::move(*cal));
           e->calibration_path = "(live)";
           changed = true;
-          s.live_message = ctx.tr("calibration computed and applied");
+          s.calibration.live_message = ctx.tr("calibration computed and applied");
         } else {
-          s.live_message = error;
+          s.calibration.live_message = error;
         }
       }
     }
   }
-  if (!s.live_message.empty()) ImGui::TextWrapped("%s", s.live_message.c_str());
+  if (!s.calibration.live_message.empty())
+    ImGui::TextWrapped("%s", s.calibration.live_message.c_str());
   if (e->calibration) {
     ImGui::SetNextItemWidth(-110);
     ImGui::InputTextWithHint("##save_cal", ctx.tr("save as (CAL.json)"),
-                             s.save_calibration_path.data(), s.save_calibration_path.size());
+                             s.calibration.save_calibration_path.data(),
+                             s.calibration.save_calibration_path.size());
     ImGui::SameLine();
     if (ImGui::Button(ctx.tr("Save"))) {
       try {
-        writeCalibration(s.save_calibration_path.data(), *e->calibration);
-        s.live_message = std::string(ctx.tr("saved")) + " " + s.save_calibration_path.data();
+        writeCalibration(s.calibration.save_calibration_path.data(), *e->calibration);
+        s.calibration.live_message =
+            std::string(ctx.tr("saved")) + " " + s.calibration.save_calibration_path.data();
       } catch (const std::exception& ex) {
-        s.live_message = ex.what();
+        s.calibration.live_message = ex.what();
       }
     }
   }
@@ -177,18 +181,20 @@ void followExaminer(PanelContext& ctx) {
   PanelState& s = ctx.state;
   ExamSession& session = ctx.session;
   CalibrationWorkflow& w = session.workflow();
-  if (!s.follow_examiner || !w.active() || session.frames() < s.follow_from_frame) return;
+  if (!s.calibration.follow_examiner || !w.active() ||
+      session.frames() < s.calibration.follow_from_frame)
+    return;
   std::string message;
-  const bool exam_begun = session.timeS() > s.follow_schedule.exam.start_s + 0.5;
-  if (auto cal = w.follow(s.follow_schedule, session.timeS(), &message)) {
+  const bool exam_begun = session.timeS() > s.calibration.follow_schedule.exam.start_s + 0.5;
+  if (auto cal = w.follow(s.calibration.follow_schedule, session.timeS(), &message)) {
     ExamSettings e = session.settings();
     e.calibration = std::make_shared<const Calibration>(std::move(*cal));
     e.calibration_path = "(live)";
     session.apply(e);  // the same carriers: the source goes on
-    s.auto_exam_started = false;
+    s.exam.auto_exam_started = false;
   }
-  if (!message.empty()) s.live_message = ctx.tr(message.c_str());
-  if (exam_begun) s.follow_examiner = false;
+  if (!message.empty()) s.calibration.live_message = ctx.tr(message.c_str());
+  if (exam_begun) s.calibration.follow_examiner = false;
 }
 
 }  // namespace romscope::app

@@ -25,7 +25,7 @@ ImVec4 stateColour(AcquisitionState s) {
 void drawStreaming(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
-  StreamControl& stream = s.stream;
+  StreamControl& stream = ctx.stream;
   // folded until wanted, so the panel's device part fits a 1366×768 screen; open while serving
   if (stream.running()) ImGui::SetNextItemOpen(true, ImGuiCond_Always);
   const bool open = ImGui::CollapsingHeader(tr("Streaming (OpenIGTLink)"));
@@ -34,13 +34,13 @@ void drawStreaming(PanelContext& ctx) {
   if (!open) return;
   if (!stream.running()) {
     ImGui::SetNextItemWidth(-80);
-    ImGui::InputTextWithHint("##igtl_address", "[HOST:]PORT", s.stream_address.data(),
-                             s.stream_address.size());
+    ImGui::InputTextWithHint("##igtl_address", "[HOST:]PORT", s.device.stream_address.data(),
+                             s.device.stream_address.size());
     ImGui::SameLine();
     if (ImGui::Button(tr("Start")))
-      stream.start(s.stream_address.data(), static_cast<double>(s.stream_rate_hz));
+      stream.start(s.device.stream_address.data(), static_cast<double>(s.device.stream_rate_hz));
     ImGui::SetNextItemWidth(80);
-    ImGui::InputFloat(tr("max rate, Hz (0: every frame)"), &s.stream_rate_hz, 0, 0, "%.0f");
+    ImGui::InputFloat(tr("max rate, Hz (0: every frame)"), &s.device.stream_rate_hz, 0, 0, "%.0f");
     if (!stream.message().empty())
       ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.25f, 1), "%s", stream.message().c_str());
     return;
@@ -137,60 +137,63 @@ void drawDevicePanel(PanelContext& ctx) {
   ImGui::Separator();
   const char* kinds[] = {tr("Built-in emulator"), tr("Serial port"), tr("TCP"), tr("Recording")};
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::Combo("##source_kind", &s.source_kind, kinds, 4) &&
-      s.source_kind == static_cast<int>(SourceKind::Serial))
-    s.ports = listSerialPorts();  // offer what is plugged in now
+  if (ImGui::Combo("##source_kind", &s.device.source_kind, kinds, 4) &&
+      s.device.source_kind == static_cast<int>(SourceKind::Serial))
+    s.device.ports = listSerialPorts();  // offer what is plugged in now
   SourceRequest request = ctx.source.request();
-  request.kind = static_cast<SourceKind>(s.source_kind);
+  request.kind = static_cast<SourceKind>(s.device.source_kind);
   bool connect = false;
   switch (request.kind) {
     case SourceKind::Emulator:
       connect = ImGui::Button(tr("Restart emulator"));
       break;
     case SourceKind::Serial: {
-      if (ImGui::Button(tr("Scan ports"))) s.ports = listSerialPorts();
+      if (ImGui::Button(tr("Scan ports"))) s.device.ports = listSerialPorts();
       ImGui::SameLine();
-      if (s.ports.empty()) {
+      if (s.device.ports.empty()) {
         ImGui::TextDisabled("%s", tr("no /dev/serial/by-id, ttyUSB or ttyACM"));
       } else {
-        s.port_choice = std::clamp(s.port_choice, 0, static_cast<int>(s.ports.size()) - 1);
+        s.device.port_choice =
+            std::clamp(s.device.port_choice, 0, static_cast<int>(s.device.ports.size()) - 1);
         ImGui::SetNextItemWidth(-1);
-        if (ImGui::BeginCombo("##port", s.ports[static_cast<std::size_t>(s.port_choice)].c_str())) {
-          for (int i = 0; i < static_cast<int>(s.ports.size()); ++i)
-            if (ImGui::Selectable(s.ports[static_cast<std::size_t>(i)].c_str(),
-                                  i == s.port_choice)) {
-              s.port_choice = i;
-              std::snprintf(s.serial_path.data(), s.serial_path.size(), "%s",
-                            s.ports[static_cast<std::size_t>(i)].c_str());
+        if (ImGui::BeginCombo(
+                "##port", s.device.ports[static_cast<std::size_t>(s.device.port_choice)].c_str())) {
+          for (int i = 0; i < static_cast<int>(s.device.ports.size()); ++i)
+            if (ImGui::Selectable(s.device.ports[static_cast<std::size_t>(i)].c_str(),
+                                  i == s.device.port_choice)) {
+              s.device.port_choice = i;
+              std::snprintf(s.device.serial_path.data(), s.device.serial_path.size(), "%s",
+                            s.device.ports[static_cast<std::size_t>(i)].c_str());
             }
           ImGui::EndCombo();
         }
       }
       ImGui::SetNextItemWidth(-80);
-      ImGui::InputTextWithHint("##serial", "/dev/ttyUSB0", s.serial_path.data(),
-                               s.serial_path.size());
+      ImGui::InputTextWithHint("##serial", "/dev/ttyUSB0", s.device.serial_path.data(),
+                               s.device.serial_path.size());
       ImGui::SameLine();
       connect = ImGui::Button(tr("Connect"));
-      request.address = s.serial_path.data();
+      request.address = s.device.serial_path.data();
       break;
     }
     case SourceKind::Tcp:
       ImGui::SetNextItemWidth(-80);
-      ImGui::InputTextWithHint("##tcp", "HOST:PORT", s.tcp_address.data(), s.tcp_address.size());
+      ImGui::InputTextWithHint("##tcp", "HOST:PORT", s.device.tcp_address.data(),
+                               s.device.tcp_address.size());
       ImGui::SameLine();
       connect = ImGui::Button(tr("Connect"));
-      request.address = s.tcp_address.data();
+      request.address = s.device.tcp_address.data();
       break;
     case SourceKind::Recording:
       ImGui::SetNextItemWidth(-80);
-      ImGui::InputTextWithHint("##replay", "FILE.rsrec", s.replay_path.data(),
-                               s.replay_path.size());
+      ImGui::InputTextWithHint("##replay", "FILE.rsrec", s.recording.replay_path.data(),
+                               s.recording.replay_path.size());
       ImGui::SameLine();
       connect = ImGui::Button(tr("Open"));
-      request.address = s.replay_path.data();
+      request.address = s.recording.replay_path.data();
       break;
   }
-  if (connect) s.pending_source = request;
+  if (connect) s.device.pending_source = request;
   drawStreaming(ctx);
 }
 

@@ -24,7 +24,7 @@ void rebuildWith(PanelContext& ctx, ExamSettings e, bool subject_changed) {
     r.carriers = s.carriers;
     r.proximal = s.proximal;
     r.distal = s.distal;
-    ctx.state.pending_source = r;
+    ctx.state.device.pending_source = r;
   }
 }
 
@@ -202,7 +202,7 @@ void carrierCombo(PanelContext& ctx, SettingsEdit& edit, const char* label, cons
 // The carriers file named in the panel, loaded; its message (or why not) shown under it.
 void loadCarriers(PanelContext& ctx, SettingsEdit& edit) {
   PanelState& s = ctx.state;
-  const std::string path = s.carriers_path.data();
+  const std::string path = s.exam.carriers_path.data();
   try {
     auto defs = loadCarriersJson(path);
     if (defs.empty()) throw InputError(path, "no carriers");
@@ -212,10 +212,11 @@ void loadCarriers(PanelContext& ctx, SettingsEdit& edit) {
     edit.e.carriers = std::move(defs);
     edit.e.proximal = 0;
     edit.e.distal = edit.e.carriers.size() > 1 ? 1 : 0;
-    s.carriers_message = std::to_string(edit.e.carriers.size()) + " " + ctx.tr("carriers loaded");
+    s.exam.carriers_message =
+        std::to_string(edit.e.carriers.size()) + " " + ctx.tr("carriers loaded");
     edit.changed = edit.subject = true;
   } catch (const std::exception& ex) {
-    s.carriers_message = ex.what();
+    s.exam.carriers_message = ex.what();
   }
 }
 
@@ -226,11 +227,11 @@ void carrierChoice(PanelContext& ctx, SettingsEdit& edit) {
   carrierCombo(ctx, edit, tr("distal"), "##distal", &edit.e.distal);
   if (edit.e.two_carrier) carrierCombo(ctx, edit, tr("proximal"), "##proximal", &edit.e.proximal);
   ImGui::SetNextItemWidth(-60);
-  ImGui::InputTextWithHint("##carriers", tr("carriers JSON file"), s.carriers_path.data(),
-                           s.carriers_path.size());
+  ImGui::InputTextWithHint("##carriers", tr("carriers JSON file"), s.exam.carriers_path.data(),
+                           s.exam.carriers_path.size());
   ImGui::SameLine();
   if (ImGui::Button(tr("Load"))) loadCarriers(ctx, edit);
-  if (!s.carriers_message.empty()) ImGui::TextWrapped("%s", s.carriers_message.c_str());
+  if (!s.exam.carriers_message.empty()) ImGui::TextWrapped("%s", s.exam.carriers_message.c_str());
 }
 
 void neutralProgress(PanelContext& ctx) {
@@ -266,7 +267,7 @@ void examControls(PanelContext& ctx) {
   }
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::Checkbox(tr("automatic"), &ctx.state.auto_exam);
+  ImGui::Checkbox(tr("automatic"), &ctx.state.exam.auto_exam);
   helpMarker(tr("Capture the neutral pose and start the exam as soon as frames arrive"));
   if (session.examRunning()) {  // (SameLine only here: the table below starts a line of its own)
     ImGui::SameLine();
@@ -287,7 +288,7 @@ void drawExamPanel(PanelContext& ctx) {
   carrierChoice(ctx, edit);
   if (edit.changed) {
     rebuildWith(ctx, edit.e, edit.subject);
-    s.auto_exam_started = false;
+    s.exam.auto_exam_started = false;
   }
   if (session.preset() && !session.preset()->note.empty()) {
     ImGui::PushTextWrapPos();

@@ -45,7 +45,7 @@ void drawHistoryPanel(PanelContext& ctx) {
   const Translator& tr = ctx.tr;
   const PanelWindow window(ctx, "History", "###history", kHistoryPanel, &s.show_history);
   if (!window) return;
-  SubjectDesk& desk = s.desk;
+  SubjectDesk& desk = ctx.desk;
   if (!desk.subject()) {
     ImGui::TextDisabled("%s", tr("choose a subject in the Subject panel"));
     return;

@@ -29,12 +29,17 @@ Rects rectsFor(int width, int height) {
 
 }  // namespace
 
-PanelState::PanelState() {
+DevicePanelState::DevicePanelState() {
   std::snprintf(tcp_address.data(), tcp_address.size(), "127.0.0.1:8765");
+}
+
+RecordingPanelState::RecordingPanelState() {
   std::snprintf(record_path.data(), record_path.size(), "romscope-recording.rsrec");
   std::snprintf(replay_path.data(), replay_path.size(), "romscope-recording.rsrec");
+}
+
+CalibrationPanelState::CalibrationPanelState() {
   std::snprintf(save_calibration_path.data(), save_calibration_path.size(), "calibration.json");
-  plot_view.span_s = 20;
 }
 
 void layoutPanels(PanelState* s, int width, int height, bool force) {

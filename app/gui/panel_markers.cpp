@@ -22,11 +22,11 @@ void buildMarkerInput(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const auto& markers = ctx.session.markers();
   const auto& carriers = ctx.session.carriers();
-  s.label_scratch.resize(markers.size());
-  s.marker_scratch.clear();
+  s.markers.label_scratch.resize(markers.size());
+  s.markers.marker_scratch.clear();
   for (std::size_t i = 0; i < markers.size(); ++i) {
     const MarkerDiagnostic& m = markers[i];
-    std::string& label = s.label_scratch[i];
+    std::string& label = s.markers.label_scratch[i];
     label.clear();
     if (m.carrier >= 0 && static_cast<std::size_t>(m.carrier) < carriers.size()) {
       const std::string& name = carriers[static_cast<std::size_t>(m.carrier)].name;
@@ -39,16 +39,17 @@ void buildMarkerInput(PanelContext& ctx) {
     v.carrier = m.carrier;
     v.residual_mm = static_cast<float>(m.residual_mm);
     v.out_of_volume = m.out_of_volume;
-    s.marker_scratch.push_back(v);
+    s.markers.marker_scratch.push_back(v);
   }
   // labels are views into label_scratch, which no longer reallocates
-  for (std::size_t i = 0; i < markers.size(); ++i) s.marker_scratch[i].label = s.label_scratch[i];
+  for (std::size_t i = 0; i < markers.size(); ++i)
+    s.markers.marker_scratch[i].label = s.markers.label_scratch[i];
   // order each carrier's markers by definition index so its polygon reads as the carrier's shape
-  std::stable_sort(s.marker_scratch.begin(), s.marker_scratch.end(),
+  std::stable_sort(s.markers.marker_scratch.begin(), s.markers.marker_scratch.end(),
                    [&](const auto& a, const auto& b) {
                      return a.carrier != b.carrier ? a.carrier < b.carrier : a.label < b.label;
                    });
-  s.carrier_scratch.clear();
+  s.markers.carrier_scratch.clear();
   for (std::size_t c = 0; c < carriers.size(); ++c) {
     const CarrierDiagnostic& d = carriers[c];
     plot::MarkerViewCarrier v;
@@ -58,7 +59,7 @@ void buildMarkerInput(PanelContext& ctx) {
     v.origin_mm = glm::vec3(d.origin_mm.x(), d.origin_mm.y(), d.origin_mm.z());
     for (int col = 0; col < 3; ++col)
       v.axes[col] = glm::vec3(d.frame(0, col), d.frame(1, col), d.frame(2, col));
-    s.carrier_scratch.push_back(v);
+    s.markers.carrier_scratch.push_back(v);
   }
 }
 
@@ -124,22 +125,24 @@ void drawMarkersPanel(PanelContext& ctx) {
   const PanelWindow window(ctx, "Markers", "###markers", kMarkersPanel, &s.show_markers);
   if (!window) return;
   buildMarkerInput(ctx);
-  if (!s.marker_view_fitted && s.marker_scratch.size() >= 3) {  // frame the subject once
-    plot::fitMarkerViewToMarkers(&s.marker_view, s.marker_scratch);
-    s.marker_view_fitted = true;
+  if (!s.markers.marker_view_fitted &&
+      s.markers.marker_scratch.size() >= 3) {  // frame the subject once
+    plot::fitMarkerViewToMarkers(&s.markers.marker_view, s.markers.marker_scratch);
+    s.markers.marker_view_fitted = true;
   }
   const float view_h = std::max(120.0f, ImGui::GetContentRegionAvail().y * 0.42f);
-  plot::MarkerViewInput in{s.marker_scratch, s.carrier_scratch};
-  s.marker_view.hint = tr("drag: rotate  right-drag: pan  wheel: zoom  double-click: reset");
-  plot::drawMarkerView("##marker_view", ImVec2(-1, view_h), in, &s.marker_view);
+  plot::MarkerViewInput in{s.markers.marker_scratch, s.markers.carrier_scratch};
+  s.markers.marker_view.hint =
+      tr("drag: rotate  right-drag: pan  wheel: zoom  double-click: reset");
+  plot::drawMarkerView("##marker_view", ImVec2(-1, view_h), in, &s.markers.marker_view);
   if (ImGui::SmallButton(tr("Fit view")))
-    plot::fitMarkerViewToMarkers(&s.marker_view, s.marker_scratch);
+    plot::fitMarkerViewToMarkers(&s.markers.marker_view, s.markers.marker_scratch);
   ImGui::SameLine();
-  if (ImGui::SmallButton(tr("Reset view"))) plot::resetMarkerView(&s.marker_view);
+  if (ImGui::SmallButton(tr("Reset view"))) plot::resetMarkerView(&s.markers.marker_view);
   ImGui::SameLine();
-  ImGui::Checkbox(tr("volume"), &s.marker_view.show_volume);
+  ImGui::Checkbox(tr("volume"), &s.markers.marker_view.show_volume);
   ImGui::SameLine();
-  ImGui::Checkbox(tr("labels"), &s.marker_view.show_labels);
+  ImGui::Checkbox(tr("labels"), &s.markers.marker_view.show_labels);
 
   // warnings first: they are what the technician acts on
   const auto& carriers = ctx.session.carriers();

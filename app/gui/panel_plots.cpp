@@ -12,7 +12,7 @@ void drawPlotsPanel(PanelContext& ctx) {
   const Translator& tr = ctx.tr;
   const PanelWindow window(ctx, "Plots", "###plots", kPlotsPanel, &s.show_plots);
   if (!window) return;
-  plot::StripChartView& view = s.plot_view;
+  plot::StripChartView& view = s.plots.plot_view;
   if (ImGui::Button(view.paused ? tr("Resume") : tr("Pause")))
     plot::toggleStripChartPause(&view, ctx.now_s);
   ImGui::SameLine();

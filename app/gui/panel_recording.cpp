@@ -15,14 +15,15 @@ void drawRecordingPanel(PanelContext& ctx) {
   SourceControl& src = ctx.source;
   if (!src.replaying()) {
     ImGui::SetNextItemWidth(-1);
-    ImGui::InputText("##record_path", s.record_path.data(), s.record_path.size());
+    ImGui::InputText("##record_path", s.recording.record_path.data(),
+                     s.recording.record_path.size());
     if (!src.recording()) {
       if (ImGui::Button(tr("Record"))) {
         try {
-          src.startRecording(s.record_path.data());
-          s.recording_message.clear();
+          src.startRecording(s.recording.record_path.data());
+          s.recording.recording_message.clear();
         } catch (const std::exception& e) {
-          s.recording_message = e.what();
+          s.recording.recording_message = e.what();
         }
       }
     } else {
@@ -36,19 +37,21 @@ void drawRecordingPanel(PanelContext& ctx) {
                            static_cast<unsigned long long>(src.recordingLost()), tr("lost"));
       }
     }
-    if (!s.recording_message.empty()) ImGui::TextWrapped("%s", s.recording_message.c_str());
+    if (!s.recording.recording_message.empty())
+      ImGui::TextWrapped("%s", s.recording.recording_message.c_str());
   }
   ImGui::Separator();
   if (!src.replaying()) {
     ImGui::SetNextItemWidth(-60);
-    ImGui::InputText("##replay_path2", s.replay_path.data(), s.replay_path.size());
+    ImGui::InputText("##replay_path2", s.recording.replay_path.data(),
+                     s.recording.replay_path.size());
     ImGui::SameLine();
     if (ImGui::Button(tr("Replay"))) {
       SourceRequest r = src.request();
       r.kind = SourceKind::Recording;
-      r.address = s.replay_path.data();
-      s.source_kind = static_cast<int>(SourceKind::Recording);
-      s.pending_source = r;
+      r.address = s.recording.replay_path.data();
+      s.device.source_kind = static_cast<int>(SourceKind::Recording);
+      s.device.pending_source = r;
     }
     ImGui::TextDisabled("%s", tr("Replay opens a recording with a timeline"));
   } else {
@@ -80,8 +83,8 @@ void drawRecordingPanel(PanelContext& ctx) {
     if (ImGui::Button(tr("Back to the emulator"))) {
       SourceRequest r = src.request();
       r.kind = SourceKind::Emulator;
-      s.source_kind = 0;
-      s.pending_source = r;
+      s.device.source_kind = 0;
+      s.device.pending_source = r;
     }
   }
 }

@@ -15,31 +15,31 @@ namespace {
 void subjectFinder(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
-  SubjectDesk& desk = s.desk;
+  SubjectDesk& desk = ctx.desk;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
   const bool enter =
-      ImGui::InputTextWithHint("##subject", tr("subject ID"), s.subject_id.data(),
-                               s.subject_id.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+      ImGui::InputTextWithHint("##subject", tr("subject ID"), s.subject.subject_id.data(),
+                               s.subject.subject_id.size(), ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  if (ImGui::Button(tr("Find")) || enter) desk.find(s.subject_id.data());
+  if (ImGui::Button(tr("Find")) || enter) desk.find(s.subject.subject_id.data());
   ImGui::SameLine();
   if (ImGui::Button(tr("Create"))) {
     SubjectRecord r;
-    r.id = s.subject_id.data();
-    if (s.subject_name[0]) r.name = std::string(s.subject_name.data());
-    if (s.subject_sex > 0) r.sex = s.subject_sex == 1 ? 'F' : 'M';
-    if (s.subject_birth_year > 0) r.birth_year = s.subject_birth_year;
+    r.id = s.subject.subject_id.data();
+    if (s.subject.subject_name[0]) r.name = std::string(s.subject.subject_name.data());
+    if (s.subject.subject_sex > 0) r.sex = s.subject.subject_sex == 1 ? 'F' : 'M';
+    if (s.subject.subject_birth_year > 0) r.birth_year = s.subject.subject_birth_year;
     desk.create(r);
   }
   if (ImGui::TreeNode(tr("optional personal data"))) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
-    ImGui::InputText(tr("name"), s.subject_name.data(), s.subject_name.size());
+    ImGui::InputText(tr("name"), s.subject.subject_name.data(), s.subject.subject_name.size());
     const char* sexes[] = {"\xE2\x80\x94", "F", "M"};
     ImGui::SetNextItemWidth(80);
-    ImGui::Combo(tr("sex"), &s.subject_sex, sexes, 3);
+    ImGui::Combo(tr("sex"), &s.subject.subject_sex, sexes, 3);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110);
-    ImGui::InputInt(tr("birth year"), &s.subject_birth_year, 0);
+    ImGui::InputInt(tr("birth year"), &s.subject.subject_birth_year, 0);
     ImGui::TreePop();
   }
   if (const auto& subject = desk.subject()) {
@@ -53,7 +53,7 @@ void subjectFinder(PanelContext& ctx) {
 
 void protocolChoice(PanelContext& ctx) {
   const Translator& tr = ctx.tr;
-  SubjectDesk& desk = ctx.state.desk;
+  SubjectDesk& desk = ctx.desk;
   ExamSession& session = ctx.session;
   int protocol = desk.protocol == Protocol::Bilateral ? 1 : 0;
   ImGui::BeginDisabled(desk.examId().has_value());  // fixed once the exam is saved
@@ -188,7 +188,7 @@ void uncertainLine(PanelContext& ctx, const GradeResult& r) {
 void gradingLine(PanelContext& ctx, const ProtocolSpec& spec) {
   const Translator& tr = ctx.tr;
   const ExamSession& session = ctx.session;
-  const LiveGrading& g = ctx.state.desk.grader.update(
+  const LiveGrading& g = ctx.desk.grader.update(
       spec.joint, spec.side, spec.protocol, session.measurements(), session.traces(),
       session.trialCalibration(spec.side), session.trialCalibration(otherSide(spec.side)));
   if (!g.result) {
@@ -243,7 +243,7 @@ void drawSubjectPanel(PanelContext& ctx) {
   const Translator& tr = ctx.tr;
   const PanelWindow window(ctx, "Subject", "###subject", kSubjectPanel, &s.show_subject);
   if (!window) return;
-  SubjectDesk& desk = s.desk;
+  SubjectDesk& desk = ctx.desk;
   if (!desk.open()) {
     ImGui::TextWrapped("%s %s", tr(desk.messageKey().c_str()), desk.messageDetail().c_str());
     return;

@@ -44,20 +44,20 @@ void drawTeachingPanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const PanelWindow window(ctx, "Teaching", "###teaching", kTeachingPanel, &s.show_teaching);
   if (!window) return;
-  ImGui::Checkbox(ctx.tr("ghost"), &s.show_ghost);
+  ImGui::Checkbox(ctx.tr("ghost"), &s.teaching.show_ghost);
   ImGui::SameLine();
-  ImGui::Checkbox(ctx.tr("axes"), &s.show_gizmo);
+  ImGui::Checkbox(ctx.tr("axes"), &s.teaching.show_gizmo);
   ImGui::SameLine();
-  ImGui::Checkbox(ctx.tr("ROM arc"), &s.show_arc);
+  ImGui::Checkbox(ctx.tr("ROM arc"), &s.teaching.show_arc);
   helpMarker(ctx.tr("Slow motion: replay a recording at 0.1× to 0.5× (Recording panel)"));
   if (ImGui::BeginTable("teach", 2,
                         ImGuiTableFlags_SizingStretchSame | ImGuiTableFlags_BordersInnerV)) {
     ImGui::TableNextColumn();
-    sequenceCombo("##first", &s.teach_first);
-    decomposition(ctx, s.teach_first);
+    sequenceCombo("##first", &s.teaching.teach_first);
+    decomposition(ctx, s.teaching.teach_first);
     ImGui::TableNextColumn();
-    sequenceCombo("##second", &s.teach_second);
-    decomposition(ctx, s.teach_second);
+    sequenceCombo("##second", &s.teaching.teach_second);
+    decomposition(ctx, s.teaching.teach_second);
     ImGui::EndTable();
   }
 }

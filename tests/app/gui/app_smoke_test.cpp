@@ -67,8 +67,8 @@ TEST_CASE("every panel draws for seconds of an exam with no GL error") {
   for (int i = 0; i < 30; ++i) app.frame();
   CHECK(app.glErrors().empty());
   app.translator().setLanguage(Language::English);
-  p.plot_view.paused = true;  // paused plots, scrolled back
-  p.plot_view.paused_right_s = 1.0;
+  p.plots.plot_view.paused = true;  // paused plots, scrolled back
+  p.plots.plot_view.paused_right_s = 1.0;
   for (int i = 0; i < 30; ++i) app.frame();
   CHECK(app.glErrors().empty());
 }
@@ -185,7 +185,7 @@ TEST_CASE("the default source is the live emulator through the NDI session and t
   SourceRequest replay;
   replay.kind = SourceKind::Recording;
   replay.address = path.string();
-  app.panels().pending_source = replay;
+  app.panels().device.pending_source = replay;
   app.frame();  // applied before drawing
   REQUIRE(app.source().replaying());
   CHECK(app.source().replayRecording()->frames.size() >= 60);
