@@ -13,7 +13,7 @@
 
 #include "app/gui/fonts.h"
 #include "app/gui/i18n.h"
-#include "app/gui/subject_desk.h"
+#include "app/session/subject_desk.h"
 #include "app/session/exam_session.h"
 #include "app/session/source_control.h"
 #include "app/session/stream_control.h"

@@ -1,7 +1,7 @@
 // The Subject panel's model: a subject created in the store, the session's trials saved as an
 // exam, the other side added to the same exam, the subject's history read back, and the exam's
 // PDF report written.
-#include "app/gui/subject_desk.h"
+#include "app/session/subject_desk.h"
 
 #include <algorithm>
 #include <cmath>

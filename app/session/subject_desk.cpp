@@ -1,4 +1,4 @@
-#include "app/gui/subject_desk.h"
+#include "app/session/subject_desk.h"
 
 #include <cstdlib>
 #include <exception>
