@@ -93,6 +93,40 @@ const char* stateText(const Translator& tr, AcquisitionState s) {
   return "";
 }
 
+// The acquisition's counters, four to a row.
+static void deviceCounters(PanelContext& ctx, const SourceStatus& st) {
+  const Translator& tr = ctx.tr;
+  if (!ImGui::BeginTable("device_counters", 4, ImGuiTableFlags_SizingStretchSame)) return;
+  const AcquisitionCounters& c = st.counters;
+  ImGui::TableNextColumn();
+  ImGui::Text("%s\n%.1f Hz", tr("rate"), st.rate_hz);
+  ImGui::TableNextColumn();
+  ImGui::Text("%s\n%u", tr("frame"), ctx.session.deviceFrame());
+  ImGui::TableNextColumn();
+  ImGui::Text("%s\n%llu", tr("dropped"), static_cast<unsigned long long>(c.dropped));
+  ImGui::TableNextColumn();
+  ImGui::Text("%s\n%llu", tr("reconnects"), static_cast<unsigned long long>(c.reconnects));
+  ImGui::TableNextColumn();
+  ImGui::Text("%s\n%llu", tr("CRC errors"), static_cast<unsigned long long>(c.crc_errors));
+  ImGui::TableNextColumn();
+  ImGui::Text("%s\n%llu", tr("timeouts"), static_cast<unsigned long long>(c.timeouts));
+  ImGui::TableNextColumn();
+  ImGui::Text("%s\n%llu", tr("resyncs"), static_cast<unsigned long long>(c.resyncs));
+  ImGui::TableNextColumn();
+  ImGui::Text("%s\n%llu", tr("frames"), static_cast<unsigned long long>(c.frames));
+  ImGui::TableNextColumn();
+  ImGui::Text("%s\n%llu", tr("missed"), static_cast<unsigned long long>(c.missed_frames));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", tr("Tracker frames never delivered: skipped by the device, or "
+                               "missed while the link was down"));
+  ImGui::TableNextColumn();
+  ImGui::Text("%s\n%llu", tr("TX polling"), static_cast<unsigned long long>(c.tx_fallbacks));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", tr("Links that fell back from binary (BX) to text (TX) replies "
+                               "after repeated BX failures"));
+  ImGui::EndTable();
+}
+
 void drawDevicePanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
@@ -102,36 +136,7 @@ void drawDevicePanel(PanelContext& ctx) {
   ImGui::TextColored(stateColour(st.state), "\xE2\x97\x8F %s", stateText(tr, st.state));
   ImGui::SameLine();
   ImGui::TextWrapped("%s", tr(st.description.c_str()));  // a path stays as it is
-  if (ImGui::BeginTable("device_counters", 4, ImGuiTableFlags_SizingStretchSame)) {
-    const AcquisitionCounters& c = st.counters;
-    ImGui::TableNextColumn();
-    ImGui::Text("%s\n%.1f Hz", tr("rate"), st.rate_hz);
-    ImGui::TableNextColumn();
-    ImGui::Text("%s\n%u", tr("frame"), ctx.session.deviceFrame());
-    ImGui::TableNextColumn();
-    ImGui::Text("%s\n%llu", tr("dropped"), static_cast<unsigned long long>(c.dropped));
-    ImGui::TableNextColumn();
-    ImGui::Text("%s\n%llu", tr("reconnects"), static_cast<unsigned long long>(c.reconnects));
-    ImGui::TableNextColumn();
-    ImGui::Text("%s\n%llu", tr("CRC errors"), static_cast<unsigned long long>(c.crc_errors));
-    ImGui::TableNextColumn();
-    ImGui::Text("%s\n%llu", tr("timeouts"), static_cast<unsigned long long>(c.timeouts));
-    ImGui::TableNextColumn();
-    ImGui::Text("%s\n%llu", tr("resyncs"), static_cast<unsigned long long>(c.resyncs));
-    ImGui::TableNextColumn();
-    ImGui::Text("%s\n%llu", tr("frames"), static_cast<unsigned long long>(c.frames));
-    ImGui::TableNextColumn();
-    ImGui::Text("%s\n%llu", tr("missed"), static_cast<unsigned long long>(c.missed_frames));
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("%s", tr("Tracker frames never delivered: skipped by the device, or "
-                                 "missed while the link was down"));
-    ImGui::TableNextColumn();
-    ImGui::Text("%s\n%llu", tr("TX polling"), static_cast<unsigned long long>(c.tx_fallbacks));
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("%s", tr("Links that fell back from binary (BX) to text (TX) replies "
-                                 "after repeated BX failures"));
-    ImGui::EndTable();
-  }
+  deviceCounters(ctx, st);
   if (!st.last_message.empty()) ImGui::TextDisabled("%s", st.last_message.c_str());
 
   ImGui::Separator();

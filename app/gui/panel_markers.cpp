@@ -119,30 +119,35 @@ void trackerMarkerUse(PanelContext& ctx) {
 
 }  // namespace
 
+// The 3D view of the markers and carriers, with its buttons.
+static void markerView(PanelContext& ctx) {
+  MarkersPanelState& m = ctx.state.markers;
+  const Translator& tr = ctx.tr;
+  buildMarkerInput(ctx);
+  if (!m.marker_view_fitted && m.marker_scratch.size() >= 3) {  // frame the subject once
+    plot::fitMarkerViewToMarkers(&m.marker_view, m.marker_scratch);
+    m.marker_view_fitted = true;
+  }
+  const float view_h = std::max(120.0f, ImGui::GetContentRegionAvail().y * 0.42f);
+  plot::MarkerViewInput in{m.marker_scratch, m.carrier_scratch};
+  m.marker_view.hint = tr("drag: rotate  right-drag: pan  wheel: zoom  double-click: reset");
+  plot::drawMarkerView("##marker_view", ImVec2(-1, view_h), in, &m.marker_view);
+  if (ImGui::SmallButton(tr("Fit view")))
+    plot::fitMarkerViewToMarkers(&m.marker_view, m.marker_scratch);
+  ImGui::SameLine();
+  if (ImGui::SmallButton(tr("Reset view"))) plot::resetMarkerView(&m.marker_view);
+  ImGui::SameLine();
+  ImGui::Checkbox(tr("volume"), &m.marker_view.show_volume);
+  ImGui::SameLine();
+  ImGui::Checkbox(tr("labels"), &m.marker_view.show_labels);
+}
+
 void drawMarkersPanel(PanelContext& ctx) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
   const PanelWindow window(ctx, "Markers", "###markers", kMarkersPanel, &s.show_markers);
   if (!window) return;
-  buildMarkerInput(ctx);
-  if (!s.markers.marker_view_fitted &&
-      s.markers.marker_scratch.size() >= 3) {  // frame the subject once
-    plot::fitMarkerViewToMarkers(&s.markers.marker_view, s.markers.marker_scratch);
-    s.markers.marker_view_fitted = true;
-  }
-  const float view_h = std::max(120.0f, ImGui::GetContentRegionAvail().y * 0.42f);
-  plot::MarkerViewInput in{s.markers.marker_scratch, s.markers.carrier_scratch};
-  s.markers.marker_view.hint =
-      tr("drag: rotate  right-drag: pan  wheel: zoom  double-click: reset");
-  plot::drawMarkerView("##marker_view", ImVec2(-1, view_h), in, &s.markers.marker_view);
-  if (ImGui::SmallButton(tr("Fit view")))
-    plot::fitMarkerViewToMarkers(&s.markers.marker_view, s.markers.marker_scratch);
-  ImGui::SameLine();
-  if (ImGui::SmallButton(tr("Reset view"))) plot::resetMarkerView(&s.markers.marker_view);
-  ImGui::SameLine();
-  ImGui::Checkbox(tr("volume"), &s.markers.marker_view.show_volume);
-  ImGui::SameLine();
-  ImGui::Checkbox(tr("labels"), &s.markers.marker_view.show_labels);
+  markerView(ctx);
 
   // warnings first: they are what the technician acts on
   const auto& carriers = ctx.session.carriers();
