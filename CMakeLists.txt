@@ -7,7 +7,7 @@ romscope_option(ROMSCOPE_BUILD_TESTS "Build the doctest suites" ON)
 romscope_option(ROMSCOPE_BUILD_BENCH "Build romscope_bench (Google Benchmark)" ON)
 romscope_option(ROMSCOPE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 romscope_option(ROMSCOPE_TSAN "Build everything with ThreadSanitizer" OFF)
-romscope_option(ROMSCOPE_WERROR "Treat warnings as errors" OFF)
+romscope_option(ROMSCOPE_WERROR "Treat warnings as errors, with -Wshadow (on in the test presets)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -2,11 +2,11 @@
 // model, a misaligned protractor and a strapped-off carrier (core/measure/accuracy_study.h).
 #include <cmath>
 #include <cstdio>
-#include <exception>
 
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "core/error/error.h"
 #include "core/measure/accuracy_study.h"
 
 namespace romscope::app {
@@ -167,17 +167,9 @@ AccuracyConfig configFrom(const AccuracyOptions& o) {
 }  // namespace
 
 int runAccuracy(const AccuracyOptions& o) {
-  if (const std::string bad = checkOptions(o); !bad.empty()) {
-    std::fprintf(stderr, "romscope accuracy: %s\n", bad.c_str());
-    return kExitUsage;
-  }
-  AccuracyReport report;
-  try {
-    report = runAccuracyStudy(configFrom(o));
-  } catch (const std::exception& e) {  // a functional trial that SARA refuses
-    std::fprintf(stderr, "romscope accuracy: %s\n", e.what());
-    return kExitData;
-  }
+  if (const std::string bad = checkOptions(o); !bad.empty()) throw UsageError(bad);
+  // a functional trial that SARA refuses ends through the one guard (app/command_guard.h)
+  const AccuracyReport report = runAccuracyStudy(configFrom(o));
   if (o.json)
     printJson(report);
   else

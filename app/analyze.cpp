@@ -163,24 +163,7 @@ int analyze(const AnalyzeOptions& o) {
 }  // namespace
 
 int runAnalyze(const AnalyzeOptions& options) {
-  try {
-    return analyze(options);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "romscope analyze: %s\n", e.what());
-    return kExitUsage;
-  } catch (const OutputRefused& e) {
-    std::fprintf(stderr, "romscope analyze: %s\n", e.what());
-    return kExitUsage;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "romscope analyze: %s\n", e.what());
-    return kExitData;
-  } catch (const CalibrationError& e) {
-    std::fprintf(stderr, "romscope analyze: %s\n", e.what());
-    return kExitData;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "romscope analyze: %s\n", e.what());
-    return kExitData;
-  }
+  return analyze(options);  // errors end through the one guard (app/command_guard.h)
 }
 
 }  // namespace romscope::app

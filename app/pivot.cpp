@@ -1,4 +1,4 @@
-// romscope pivot: pivot calibration of a pointer (stylus), anatomical-calibration.md §5.1. The
+// romscope pivot: pivot calibration of a pointer (stylus), docs/anatomical-frames.md §5.1. The
 // pointer's tip rests in a divot while it is rotated about two axes; each tracked frame gives the
 // pointer's pose (its markers labeled from the strays by its layout, as measure does, or a tool
 // the Polaris tracks from --tool FILE.rom); solvePivot finds the tip in the pointer's definition

@@ -5,7 +5,6 @@
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
-#include "app/guarded.h"
 #include "app/report_signing.h"
 #include "core/io/input_error.h"
 #include "core/io/output_file.h"
@@ -40,12 +39,7 @@ int reportCommand(const ReportOptions& o) {
   refuseOverwritingInput(o.output, inputs);
   auto store = Store::open(location, "", Store::Access::Existing);
   const sign::SigningKey key = reportSigningKey(o.sign_key, location);
-  report::ReportInput in;
-  try {
-    in = report::assembleReport(*store, request);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  const report::ReportInput in = report::assembleReport(*store, request);
   for (const report::ReportExam& x : in.exams)
     if (!x.cn2016 && !x.aaos)
       std::fprintf(stderr, "romscope report: exam %lld not graded: %s\n",
@@ -64,7 +58,7 @@ int reportCommand(const ReportOptions& o) {
 }  // namespace
 
 int runReport(const ReportOptions& o) {
-  return guarded("report", reportCommand, o);
+  return reportCommand(o);  // errors end through the one guard (app/command_guard.h)
 }
 
 }  // namespace romscope::app

@@ -199,7 +199,7 @@ int runSim(const SimOptions& o) {
   cfg.faults.broken_bx = o.broken_bx;
 
   std::unique_ptr<sim::EmulatorServer> server;
-  try {
+  {  // errors end through the one guard (app/command_guard.h)
     if (!o.carriers_path.empty()) {
       const auto carriers = loadCarriersJson(o.carriers_path);
       const CarrierDefinition* proximal = nullptr;
@@ -228,9 +228,6 @@ int runSim(const SimOptions& o) {
     }
     server =
         o.pty ? sim::EmulatorServer::startPty(cfg) : sim::EmulatorServer::startTcp(cfg, host, port);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "romscope sim: %s\n", e.what());
-    return kExitData;
   }
 
   StopSignals signals;

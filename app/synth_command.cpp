@@ -98,15 +98,7 @@ int synth(const SynthOptions& o) {
 }  // namespace
 
 int runSynth(const SynthOptions& options) {
-  try {
-    return synth(options);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "romscope synth: %s\n", e.what());
-    return kExitUsage;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "romscope synth: %s\n", e.what());
-    return kExitData;
-  }
+  return synth(options);  // errors end through the one guard (app/command_guard.h)
 }
 
 }  // namespace romscope::app

@@ -1,8 +1,10 @@
 # romscope_warnings(target): the warning set every romscope target is built with.
 add_library(romscope_build_flags INTERFACE)
 add_library(romscope::build_flags ALIAS romscope_build_flags)
+# ROMSCOPE_WERROR (on in the test presets: sanitize, tsan) adds -Wshadow and makes every
+# warning an error, so a warning cannot land unseen.
 target_compile_options(romscope_build_flags INTERFACE -Wall -Wextra -Wpedantic
-                       $<$<BOOL:${ROMSCOPE_WERROR}>:-Werror>)
+                       "$<$<BOOL:${ROMSCOPE_WERROR}>:-Werror;-Wshadow>")
 # GCC 12 reports impossible memcpy overlaps in inlined std::string concatenation
 # ("literal" + std::string) at -O2/-O3: a known false positive (GCC PR 105651), off for GCC 12.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -72,12 +72,12 @@ romscope_test(acquisition_alloc SOURCES core/acquisition/alloc/acquisition_alloc
 romscope_test(measure SOURCES ${measure_tests} DEPS romscope::measure romscope::io romscope::sim)
 romscope_test(sim SOURCES ${sim_tests} DEPS romscope::sim romscope::measure romscope::io)
 romscope_test(exam SOURCES ${exam_tests} DEPS romscope::exam romscope::measure romscope::sim romscope::io)
-romscope_test(records SOURCES ${records_tests} DEPS romscope::records romscope::exam romscope::io)
-romscope_test(sign SOURCES ${sign_tests} DEPS romscope::sign)
+romscope_test(records SOURCES ${records_tests} DEPS romscope::records romscope::exam romscope::io SOCI::core)
+romscope_test(sign SOURCES ${sign_tests} DEPS romscope::sign OpenSSL::Crypto)
 romscope_test(grading SOURCES ${grading_tests} DEPS romscope::grading romscope::exam)
 romscope_test(app SOURCES ${app_tests} ${PROJECT_SOURCE_DIR}/app/command_guard.cpp DEPS romscope::core)
 romscope_test(session SOURCES ${session_tests} DEPS romscope::session)
-romscope_test(humanoid SOURCES ${humanoid_tests} DEPS romscope::humanoid)
+romscope_test(humanoid SOURCES ${humanoid_tests} DEPS romscope::humanoid assimp::assimp)
 romscope_test(plot SOURCES ${plot_tests} DEPS romscope::plot)
 romscope_test(stream SOURCES ${stream_tests}
               DEPS romscope::stream romscope::acquisition romscope::sim OpenIGTLink::OpenIGTLink)
@@ -118,6 +118,12 @@ if(ROMSCOPE_PYTHON3)
                    $<TARGET_FILE:romscope_euler_dump>)
   set_tests_properties(euler_scipy_oracle PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+# every include of another room is declared in its CMake dependencies (docs/architecture.md)
+if(ROMSCOPE_PYTHON3)
+  add_test(NAME room_includes
+           COMMAND ${ROMSCOPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_room_includes.py
+                   ${PROJECT_SOURCE_DIR})
+endif()
 add_executable(romscope_euler_dump core/geometry/euler_dump.cpp)
 target_link_libraries(romscope_euler_dump PRIVATE romscope::geometry)
 romscope_warnings(romscope_euler_dump)
@@ -126,12 +132,12 @@ if(ROMSCOPE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# synthetic TRC files for timing `romscope analyze` (README "Measured figures")
+# synthetic TRC files for timing `romscope analyze` (docs/figures.md)
 add_executable(romscope_make_trc tools/make_trc.cpp)
 target_link_libraries(romscope_make_trc PRIVATE romscope::io)
 romscope_warnings(romscope_make_trc)
 
-# the acquisition targets (README "Measured figures"), end to end against the emulator
+# the acquisition targets (docs/figures.md), end to end against the emulator
 add_executable(romscope_acquisition_bench tools/acquisition_bench.cpp)
 target_link_libraries(romscope_acquisition_bench PRIVATE romscope::acquisition romscope::sim
                                                          romscope_test_support)
@@ -139,7 +145,8 @@ romscope_warnings(romscope_acquisition_bench)
 
 # the streaming targets (issue 11): frame → bytes read by four clients at 400 Hz, a stalled client
 add_executable(romscope_igtl_bench tools/igtl_bench.cpp)
-target_link_libraries(romscope_igtl_bench PRIVATE romscope::stream OpenIGTLink::OpenIGTLink)
+target_link_libraries(romscope_igtl_bench PRIVATE romscope::stream OpenIGTLink::OpenIGTLink
+                                          romscope_test_support)
 romscope_warnings(romscope_igtl_bench)
 
 # libFuzzer target for the NDI reply path (clang only)

@@ -1,4 +1,4 @@
-// ISB anatomical frames from landmarks (anatomical-calibration.md §2, §3.1).
+// ISB anatomical frames from landmarks (docs/anatomical-frames.md §2, §3.1).
 #include "core/calibration/anatomical_frame.h"
 
 #include <cmath>

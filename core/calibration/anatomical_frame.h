@@ -1,5 +1,5 @@
 #pragma once
-// ISB anatomical frames from landmarks (anatomical-calibration.md §2; Wu 2002, Wu 2005).
+// ISB anatomical frames from landmarks (docs/anatomical-frames.md §2; Wu 2002, Wu 2005).
 // Axes: X anterior, Y superior (proximal), Z to the right, on both sides: a left segment's frame
 // is built with s = −1 where the construction uses a lateral-minus-medial vector, so that Z still
 // points right and the joint presets mirror left rotations (catalogue.h) to read like right ones.

@@ -1,5 +1,5 @@
 #pragma once
-// Anatomical calibration (CAST, anatomical-calibration.md §1): from a static trial (and optional
+// Anatomical calibration (CAST, docs/anatomical-frames.md §1): from a static trial (and optional
 // functional trials), each segment's carrier layout, its landmarks in the carrier's frame, and its
 // ISB anatomical frame in that carrier frame, so that the anatomical frames can be rebuilt every
 // frame from the carriers alone: R_AF(t) = R_TF(t)·R_AF^TF.

@@ -1,5 +1,5 @@
 #pragma once
-// CAL.json (README "Calibration files"), versioned: the marker set, every segment's carrier
+// CAL.json (docs/cli.md §2.8.3), versioned: the marker set, every segment's carrier
 // layout, landmarks and anatomical frame in the carrier frame, the method and quality of every
 // joint centre and axis, the gate, and the source files with their SHA-256.
 #include <filesystem>

@@ -1,6 +1,6 @@
 #pragma once
 // Functional joint centres and axes from the poses of the two carriers either side of a joint
-// over a movement (anatomical-calibration.md §3.2–§4.1): SCoRE (Ehrig 2006) for a ball joint
+// over a movement (docs/anatomical-frames.md §3.2–§4.1): SCoRE (Ehrig 2006) for a ball joint
 // (hip, shoulder), SARA (Ehrig 2007) for a hinge (knee, elbow). Both solve the same 3N×6 system
 //   [R_p,i  −R_d,i] [c_p; c_d] = o_d,i − o_p,i
 // by SVD. Neither carrier has to be still. Poses are carrier frames in tracker coordinates

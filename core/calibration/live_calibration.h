@@ -1,5 +1,5 @@
 #pragma once
-// Calibration with a pointer, live (README "Calibration with a pointer"): each frame brings the
+// Calibration with a pointer, live (docs/cli.md §1): each frame brings the
 // poses of the marker set's carriers and of the pointer; a landmark is digitised when the tip is
 // held still for hold_s (or at once, on a key) and stored in the frame of every carrier seen at
 // that moment; functional movements are recorded as pose pairs with their range covered; then

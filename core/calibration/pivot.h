@@ -1,5 +1,5 @@
 #pragma once
-// Pivot calibration of a pointer (stylus) carrier (anatomical-calibration.md §5.1): the tip rests
+// Pivot calibration of a pointer (stylus) carrier (docs/anatomical-frames.md §5.1): the tip rests
 // in a divot while the pointer is rotated; each frame R_i·t + p_i = pivot, stacked
 // [R_i  −I][t; pivot] = −p_i and solved by least squares. Points further than 3 SD from the pivot
 // are rejected once and the system solved again (SD = the first solve's rms_mm: frames whose

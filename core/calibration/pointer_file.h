@@ -1,5 +1,5 @@
 #pragma once
-// Pointer (stylus) definitions as JSON: a carrier with a tip (anatomical-calibration.md §5).
+// Pointer (stylus) definitions as JSON: a carrier with a tip (docs/anatomical-frames.md §5).
 //   {"name": "pointer", "markers_mm": [[x, y, z], …], "tip_mm": [x, y, z],
 //    "pivot": {"rms_mm": 0.12, "max_mm": 0.4, "frames": 880, "rotation_deg": 41.0,
 //              "created_utc": "…", "software": "romscope 0.1.0"}}

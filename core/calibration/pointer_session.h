@@ -1,6 +1,6 @@
 #pragma once
-// A recorded pointer session replayed through the visualiser's LiveCalibration (README
-// "Anatomical calibration", from a recorded pointer session): each frame's labelled observations
+// A recorded pointer session replayed through the visualiser's LiveCalibration
+// (docs/cli.md §2.8, from a recorded pointer session): each frame's labelled observations
 // (the marker set's carriers, then the pointer) are fitted to poses, the joint's landmarks are
 // armed in the guided order (calibrationLandmarks) and each is taken on its 0.5 s hold, and the
 // frames after the last landmark was taken are the functional movement (hip/shoulder SCoRE,

@@ -1,5 +1,5 @@
 #pragma once
-// The exam record as JSON and CSV (romscope exam show/export, the README contract):
+// The exam record as JSON and CSV (romscope exam show/export, docs/cli.md §2.2):
 // {"id", "subject", "started_at", "ended_at", "examiner", "joint", "side", "protocol",
 //  "device": {"model", "serial", "firmware"}, "software_version",
 //  "calibration": {"sha256"[, "content"]} | null, ["carriers",] "notes", "measurements": [{"side",

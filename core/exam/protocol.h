@@ -16,7 +16,7 @@ struct ProtocolSpec {
   Protocol protocol = Protocol::Unilateral;
   bool active = true;
   bool passive = true;
-  int trials = 3;  // per side, direction and mode (clinical-rom.md §6: ≥ 3)
+  int trials = 3;  // per side, direction and mode (docs/clinical-rom.md §6: ≥ 3)
 };
 
 struct ProtocolItem {

@@ -1,5 +1,5 @@
 #pragma once
-// Euler/Cardan angles for the 12 intrinsic sequences (design.md "Angles").
+// Euler/Cardan angles for the 12 intrinsic sequences (docs/architecture.md §5.1).
 //
 // A sequence is three axis letters applied left to right about the moving axes:
 // "ZYX" means R = Rz(a1)·Ry(a2)·Rx(a3). Ranges: a1, a3 in (−180°, 180°]; a2 in [−90°, 90°]

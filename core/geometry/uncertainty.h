@@ -4,7 +4,7 @@
 // Marker i measured as R·cᵢ + t + eᵢ with eᵢ ~ N(0, σ²I) per axis. The least-squares rotation
 // error δθ (small rotation in the model frame, R̂ = R·exp([δθ]×)) has covariance
 // σ²·I_c⁻¹ with I_c = Σ(|cᵢ|²I − cᵢcᵢᵀ), the inertia tensor of the centred model points
-// (clinical-rom.md §4). The closed-form fit reaches this bound to first order.
+// (docs/clinical-rom.md §4). The closed-form fit reaches this bound to first order.
 #include <optional>
 #include <span>
 

@@ -10,7 +10,7 @@ namespace {
 
 using Row = std::array<int, 5>;
 
-// The C.7 loss matrix of the 9-band tables, best band first (clinical-rom.md §1.0). The 5-band
+// The C.7 loss matrix of the 9-band tables, best band first (docs/clinical-rom.md §1). The 5-band
 // tables use rows 1, 3, 5, 7, 9.
 constexpr Row kRows[9] = {
     {100, 75, 50, 25, 0},  {100, 77, 55, 32, 10}, {100, 80, 60, 40, 20},

@@ -1,8 +1,8 @@
 #pragma once
-// CN-2016 《人体损伤致残程度分级》 Appendix C.7 (clinical-rom.md §1.0): per joint and direction the
+// CN-2016 《人体损伤致残程度分级》 Appendix C.7 (docs/clinical-rom.md §1): per joint and direction the
 // ROM bands in integer degrees, best first, and each band's loss % per muscle grade (≤M1, M2, M3,
-// M4, M5). The values come from a transcription of the standard that the fact sheet could not
-// check against the official PDF; where it marks one uncertain, the band carries the choice made.
+// M4, M5). The values come from a transcription of the standard not checked against
+// the official PDF (docs/clinical-rom.md §1.4); an uncertain band carries the choice made.
 #include <array>
 #include <string>
 #include <string_view>
@@ -44,12 +44,12 @@ struct JointTable {
 // The choices made where the transcription is uncertain, as the results flag them.
 inline constexpr std::string_view kHipExtensionChoice =
     "hip extension 6-10° and 1-5°: the transcription's rows (M5 20 % and 50 %) are used; CALC "
-    "has 40 % and 60 %; not checked against the official PDF (clinical-rom.md §1.0)";
+    "has 40 % and 60 %; not checked against the official PDF (docs/clinical-rom.md §1.4)";
 inline constexpr std::string_view kElbowNote2 =
     "elbow: note (2) is applied about the table's 90° zero (motion that never crosses 90° counts "
     "the other direction 100 %); the standard's own example is the wrist";
 
-// nullptr for the joints C.7 does not grade (neck, waist: §6.3 "四肢大关节").
+// nullptr for the joints C.7 does not grade (neck, waist: CN-2016 clause 6.3 "四肢大关节").
 const JointTable* jointTable(Joint joint);
 const DirectionTable* directionTable(const JointTable& joint, std::string_view direction);
 

@@ -189,8 +189,9 @@ GradeResult gradeCn2016(const GradeRequest& request) {
   return r;
 }
 
-// §5 thresholds on one joint's loss (clinical-rom.md §1.0); "以上" includes the number (§6.12).
-// Clauses that need several joints, ankylosis or an arthroplasty are left to the assessor.
+// CN-2016 chapter 5 thresholds on one joint's loss (docs/clinical-rom.md §1); "以上" includes the
+// number (CN-2016 clause 6.12). Clauses that need several joints, ankylosis or an arthroplasty are
+// left to the assessor.
 std::vector<Clause> cn2016Clauses(Joint joint, double loss_pct) {
   static const std::vector<Clause> non_ankle = {
       {"5.8.6-8", 8, 75, "one large limb joint other than the ankle: function loss ≥ 75 %",
@@ -212,7 +213,7 @@ std::vector<Clause> cn2016Clauses(Joint joint, double loss_pct) {
 std::string_view noteInChinese(std::string_view note) {
   if (note == cn2016::kHipExtensionChoice)
     return "髋关节后伸 6–10° 与 1–5°：采用转录本的数值（M5 为 20 % 与 50 %）；CALC 为 40 % 与 "
-           "60 %；未与官方 PDF 核对（clinical-rom.md §1.0）";
+           "60 %；未与官方 PDF 核对（docs/clinical-rom.md §1.4）";
   if (note == cn2016::kElbowNote2)
     return "肘关节：注(2)以表中 90° 为零位应用（活动始终未越过 90° 时，另一方向计 100 %）；"
            "标准本身的示例为腕关节";

@@ -90,7 +90,7 @@ struct SideGrade {
   double joint_loss_pct = 0;  // mean of the directions; knee: the sum, at most 100
 };
 
-// A CN-2016 §5 clause that a single joint's loss reaches.
+// A CN-2016 chapter 5 clause that a single joint's loss reaches.
 struct Clause {
   std::string id;  // "5.10.6-11"
   int grade = 10;  // 十级 = 10 … 一级 = 1

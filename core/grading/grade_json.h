@@ -1,5 +1,5 @@
 #pragma once
-// Grading results as JSON (romscope grade --json, the README contract):
+// Grading results as JSON (romscope grade --json, docs/cli.md §2.5):
 // cn2016: {"standard": "cn2016", "joint", ["exam", "side",] "directions": [{"direction",
 //   "reading_deg", "rom_deg", "band", "band_range", "muscle", "loss_pct", "confined", "sd_deg",
 //   "borderline"[, "borderline_edge_deg", "borderline_loss_pct": [below, above],

@@ -1,5 +1,5 @@
 #pragma once
-// C3D marker files (https://www.c3d.org; ../shared/docs/interop.md §2), read into and written from
+// C3D marker files (https://www.c3d.org; docs/c3d.md), read into and written from
 // the same TrcData that TRC files give, so every consumer takes either file.
 //
 // Read: Intel, DEC and SGI/MIPS processor formats; int16 data (POINT:SCALE > 0, values × SCALE)

@@ -1,6 +1,6 @@
 #pragma once
 // The C3D reader's and writer's shared pieces (c3d.h is the interface): the processor formats and
-// the parameter section (../shared/docs/interop.md §2).
+// the parameter section (docs/c3d.md).
 //   file       = header block, parameter blocks, data blocks; blocks of 512 bytes, 1-based
 //   parameters = 4 bytes (byte 3: block count, byte 4: 83 + processor), then records:
 //     group    = i8 name length, i8 -id, name, i16 offset to next, u8 description length, text

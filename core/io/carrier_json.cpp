@@ -1,4 +1,4 @@
-// Carrier definitions as JSON (design.md "Files"), read and written with nlohmann::json.
+// Carrier definitions as JSON (docs/architecture.md §5.6), read and written with nlohmann::json.
 #include "core/io/carrier_json.h"
 
 #include <string>

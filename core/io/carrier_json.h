@@ -1,5 +1,5 @@
 #pragma once
-// Carrier definitions as JSON (design.md "Files"):
+// Carrier definitions as JSON (docs/architecture.md §5.6):
 //   {"carriers": [{"name": "distal", "markers_mm": [[x, y, z], ...]}, ...]}
 #include <filesystem>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Marker sets (README "Marker sets"): the carriers JSON grown by the file's own marker labels, the
+// Marker sets (docs/cli.md §2.8.1): the carriers JSON grown by the file's own marker labels, the
 // segment and side each carrier is strapped to, and the anatomical landmarks of a static trial.
 //   {"carriers": [{"name": "thigh_r", "segment": "femur", "side": "right",
 //                  "labels": ["R.Thigh.Upper", …], "markers_mm": [[x, y, z], …]}, …],

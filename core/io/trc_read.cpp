@@ -1,5 +1,5 @@
 // TRC reader: one read of the whole file, then a single pass over std::string_view lines with
-// std::from_chars; no allocation per row or cell (design.md "Files").
+// std::from_chars; no allocation per row or cell (docs/architecture.md §5.6).
 #include <algorithm>
 #include <cerrno>
 #include <charconv>

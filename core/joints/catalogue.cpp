@@ -11,7 +11,7 @@ namespace {
 
 constexpr const char* kAaos = "AAOS via Norkin & White Table A.1";
 constexpr const char* kAaosUnconfirmed =
-    "AAOS (value from memory, unconfirmed; clinical-rom.md §1)";
+    "AAOS (value from memory, unconfirmed; docs/clinical-rom.md §2)";
 constexpr const char* kCnPractice = "CN forensic practice (SF/T 0111-2021 A.6 via CALC)";
 
 // One motion about one ISB axis, before it is placed in a sequence.

@@ -1,10 +1,10 @@
 #pragma once
 // The joint catalogue: for each joint and side, the Euler sequence, the clinical name and sign of
 // each angle, left-side mirroring, the segments (carriers) it needs and the normal ranges with
-// their source (clinical-rom.md §1–§2).
+// their source (docs/clinical-rom.md §2–§3).
 //
 // Axes are ISB's: X anterior, Y superior (along the segment), Z to the right. Carriers are assumed
-// mounted with their frame (design.md "Carrier frame") aligned to the segment's ISB axes; the
+// mounted with their frame (docs/architecture.md §5.2) aligned to the segment's ISB axes; the
 // joint rotation is taken in that frame. The left side is mirrored in the sagittal plane
 // (R → M·R·M, M = diag(1, 1, −1), Wu 2005) so that the same clinical motion has the same sign on
 // both sides.

@@ -1,5 +1,5 @@
 #pragma once
-// Anatomical landmarks by their ISB abbreviations (anatomical-calibration.md §2), the segment each
+// Anatomical landmarks by their ISB abbreviations (docs/anatomical-frames.md §2), the segment each
 // belongs to, and the marker-set keys that name them: "LE_R", "ASIS_L", "IJ", "HJC_R", …
 #include <optional>
 #include <span>

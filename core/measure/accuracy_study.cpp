@@ -122,7 +122,7 @@ const char* calibrationName(AccuracyCalibration c) {
 }
 
 CarrierDefinition AccuracyConfig::ndiFourMarker() {
-  // NDI passive tool 8700339 marker layout (mm), from its .rom file (ndi-combined-api.md)
+  // NDI passive tool 8700339 marker layout (mm), from its .rom file (docs/combined-api.md)
   return {"ndi-8700339", {{0, 0, 0}, {0, 28.59, 41.02}, {0, 0, 88.0}, {0, -44.32, 40.45}}};
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Angle output as CSV (design.md "Files"): the first six columns are exactly
+// Angle output as CSV (docs/architecture.md §5.6): the first six columns are exactly
 // frame,time_s,angle1_deg,angle2_deg,angle3_deg,valid; with a joint preset the clinical angles
 // follow under their names, then diagnostics. Invalid frames leave the angle cells empty.
 #include <cstdio>

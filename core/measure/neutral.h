@@ -1,6 +1,6 @@
 #pragma once
-// Neutral-pose capture: the mean carrier orientation over a still window (design.md "Joint
-// rotation": C0, Cp0, Cd0 are the mean of a still window, not a single frame).
+// Neutral-pose capture: the mean carrier orientation over a still window
+// (docs/architecture.md §5.3: C0, Cp0, Cd0 are the mean of a still window, not a single frame).
 #include <vector>
 
 #include <Eigen/Core>

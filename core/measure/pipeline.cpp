@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include <Eigen/LU>
 
+#include "core/error/error.h"
 #include "core/geometry/rotation.h"
 #include "core/geometry/uncertainty.h"
 
@@ -27,12 +27,10 @@ MeasurementPipeline::MeasurementPipeline(PipelineConfig config) : config_(std::m
   for (int k = 0; k < 2; ++k) {
     if (!defs[k]) continue;
     const auto& d = *defs[k];
-    if (d.markers_mm.size() < 3 ||
-        d.markers_mm.size() > static_cast<std::size_t>(kMaxCarrierMarkers))
-      throw std::invalid_argument("carrier \"" + d.name + "\" needs 3 to 8 markers");
+    // the one carrier rule (core/tracking/carrier.h), as every reader of carriers applies it
+    if (const auto problem = carrierDefinitionProblem(d))
+      throw Error(ErrorKind::Input, "carrier \"" + d.name + "\" " + *problem);
     const auto frame = carrierFrame(d.markers_mm);
-    if (!frame)
-      throw std::invalid_argument("carrier \"" + d.name + "\": first three markers are collinear");
     CarrierModel& m = models_[static_cast<std::size_t>(k)];
     m.def = d;
     m.frame_in_model = *frame;

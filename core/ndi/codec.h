@@ -1,7 +1,7 @@
 #pragma once
-// The Combined API on the wire (../shared/docs/ndi-combined-api.md): commands in both forms,
+// The Combined API on the wire (docs/combined-api.md): commands in both forms,
 // reply framing (CR-terminated ASCII with CRC, C4 A5 binary frames) with resynchronisation, and
-// the parsers and formatters of the replies romscope uses. Where the fact sheet's §9 lists
+// the parsers and formatters of the replies romscope uses. Where docs/combined-api.md §8 lists
 // conflicting forms, the parsers accept every one of them. Status fields are unsigned.
 #include <cstdint>
 #include <optional>
@@ -81,7 +81,10 @@ class ReplyFramer {
   std::size_t buffered() const { return buffer_.size() - start_; }
 
  private:
-  void skip(std::size_t n);  // resync: drop n bytes at start_
+  void skip(std::size_t n);                    // resync: drop n bytes at start_
+  enum class Step { Frame, NeedMore, Again };  // a frame in out; wait for bytes; look again
+  Step nextBinary(ReplyFrame& out);            // at C4: a binary frame
+  Step nextAscii(ReplyFrame& out);             // at a letter or digit: an ASCII reply line
 
   std::vector<std::uint8_t> buffer_;
   std::size_t start_ = 0;
@@ -99,7 +102,7 @@ bool isReset(std::string_view text);                            // "RESET"
 std::optional<std::uint8_t> parseError(std::string_view text);  // "ERROR0C" → 0x0C
 // "WARNING" (code −1) or "WARNINGxx"
 std::optional<int> parseWarning(std::string_view text);
-std::string errorDescription(std::uint8_t code);  // fact sheet §3.6, one phrase
+std::string errorDescription(std::uint8_t code);  // docs/combined-api.md §3.6, one phrase
 
 struct VersionInfo {
   std::string firmware;    // first line, e.g. "Polaris Spectra Control Firmware"
@@ -119,7 +122,7 @@ struct HandleStatus {
 std::optional<std::vector<HandleStatus>> parsePhsr(std::string_view text);
 std::optional<std::uint8_t> parsePhrq(std::string_view text);  // "0A" → 0x0A
 
-// Reply options of TX/BX (fact sheet §3.3).
+// Reply options of TX/BX (docs/combined-api.md §3.3).
 inline constexpr std::uint16_t kReplyTransforms = 0x0001;
 inline constexpr std::uint16_t kReplyToolInfo = 0x0002;     // tool and marker information
 inline constexpr std::uint16_t kReplyToolMarkers = 0x0008;  // BX: each tool's marker positions
@@ -135,18 +138,20 @@ inline constexpr std::uint16_t kReplyStrays = 0x1000;
 // - options: the reply options that were requested. 0x0001, 0x0002 (tool and marker
 //   information: TrackedTool::tool_info and markerInfo()), 0x0004 (single active stray, skipped: TX
 //   `MISSING`/`DISABLED`/21 characters or IGSTK's 2 hex + 21; BX a status byte + 3 float32, which
-//   ndicapi leaves out after status 0x00 and IGSTK never does; both readings are tried, §9 item 5),
-//   0x0800 and 0x1000 are understood, in BX also 0x0008 (per-tool markers: see the overload below).
+//   ndicapi leaves out after status 0x00 and IGSTK never does; both readings are tried,
+//   docs/combined-api.md §8 item 5), 0x0800 and 0x1000 are understood, in BX also 0x0008 (per-tool
+//   markers: see the overload below).
 // - handle status: valid 0x01 (transform, port status, frame), missing 0x02 (port status and
 //   frame only), disabled 0x04 (nothing more in BX; in TX `DISABLED` with or without 8 + 8 hex
-//   characters of port status and frame, §9 item 2). Any other BX status is read like missing.
-//   TX `UNOCCUPIED` is read like `DISABLED`. Beyond kMaxTools handles the rest are read and
-//   skipped. Port and system status are unsigned.
+//   characters of port status and frame, docs/combined-api.md §8 item 2). Any other BX status is
+//   read like missing. TX `UNOCCUPIED` is read like `DISABLED`. Beyond kMaxTools handles the rest
+//   are read and skipped. Port and system status are unsigned.
 // - strays (0x1000): the TX stray count is hex (ndicapi, MITK) or decimal (IGSTK); positions
-//   may be given for every counted marker or only for those inside the volume (§9 items 3, 4).
-//   The reading whose length matches the reply is taken. strays[] holds the markers that came
-//   with a position, in reply order, with their out-of-volume flag; a marker whose position was
-//   left out is not listed. Beyond kMaxStrays the rest are counted in strays_dropped.
+//   may be given for every counted marker or only for those inside the volume
+//   (docs/combined-api.md §8 items 3, 4). The reading whose length matches the reply is taken.
+//   strays[] holds the markers that came with a position, in reply order, with their out-of-volume
+//   flag; a marker whose position was left out is not listed. Beyond kMaxStrays the rest are
+//   counted in strays_dropped.
 bool parseTx(std::string_view text, std::uint16_t options, TrackerFrame* frame, std::string* error);
 bool parseBx(std::span<const std::uint8_t> body, std::uint16_t options, TrackerFrame* frame,
              std::string* error);
@@ -182,7 +187,7 @@ std::string formatAsciiReply(std::string_view text);  // text + CRC + CR
 // zeros (read alike by ndicapi, which reads the floats for any non-zero status, and IGSTK, which
 // always reads them). TX fields are rounded and clamped to their widths.
 //
-// Out-of-volume bits: the fact sheet's sources do not document which bit is which marker, and
+// Out-of-volume bits: docs/combined-api.md's sources do not document which bit is which marker, and
 // ndicapi stores the bits without a getter to decode them. The one decoder found is IGSTK's
 // (igstkNDICommandInterpreter.cxx): GetTXPassiveStrayOutOfVolume takes bit (i & 3) of hex digit
 // i >> 2, GetBXPassiveStrayOutOfVolume bit (i & 7) of byte i >> 3, i.e. LSB first, digits and

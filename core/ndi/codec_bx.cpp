@@ -1,6 +1,6 @@
-// BX binary (fact sheet §5) tracking replies: the parser for the driver and the formatter for
-// the emulator. The parser never reads past its input; the stray-marker section is decoded by
-// length where the sources disagree (§9 item 3).
+// BX binary (docs/combined-api.md §5) tracking replies: the parser for the driver and the formatter
+// for the emulator. The parser never reads past its input; the stray-marker section is decoded by
+// length where the sources disagree (docs/combined-api.md §8 item 3).
 #include <algorithm>
 #include <bit>
 #include <cstdio>

@@ -1,5 +1,5 @@
-// Commands in both forms (fact sheet §2.1): "MNEMONIC:params" + CRC + CR, or "MNEMONIC params"
-// + CR without CRC.
+// Commands in both forms (docs/combined-api.md §2.1): "MNEMONIC:params" + CRC + CR, or "MNEMONIC
+// params" + CR without CRC.
 #include <cctype>
 
 #include "core/ndi/codec.h"
@@ -27,9 +27,9 @@ std::string formatCommand(std::string_view mnemonic, std::string_view params, Co
 // - the mnemonic is the leading run of letters and digits, upper-cased; none → nullopt;
 // - "MN" alone: no CRC, no params; "MN params": space form, params verbatim (may hold spaces
 //   and '='); anything else directly after the mnemonic (not ':'/' '): params verbatim, no CRC;
-// - "MN:..." always carries a CRC (§2.1): the last 4 characters after ':' are the CRC of
-//   everything before them (as received, so a lower-case "bx:0801" is checked as sent), hex in
-//   either case. Fewer than 4 characters after ':' or a non-hex tail → had_crc = true,
+// - "MN:..." always carries a CRC (docs/combined-api.md §2.1): the last 4 characters after ':' are
+//   the CRC of everything before them (as received, so a lower-case "bx:0801" is checked as sent),
+//   hex in either case. Fewer than 4 characters after ':' or a non-hex tail → had_crc = true,
 //   crc_ok = false and params = everything after ':' ("INIT:" alone is a CRC error, ERROR04);
 //   "INIT:E3A5" → params "", crc_ok = true.
 // A trailing CR or LF (the line terminator) is ignored.

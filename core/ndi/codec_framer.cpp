@@ -1,7 +1,9 @@
-// Reply framing (fact sheet §2.2, §2.4) with resynchronisation. The buffer is a vector with a
-// read offset; consumed bytes are compacted away only when they make up most of it, so steady
-// streaming costs one memmove now and then instead of one per frame.
+// Reply framing (docs/combined-api.md §2.2, §2.4) with resynchronisation. The buffer is a vector
+// with a read offset; consumed bytes are compacted away only when they make up most of it, so
+// steady streaming costs one memmove now and then instead of one per frame.
 #include <algorithm>
+#include <optional>
+#include <string_view>
 
 #include "core/ndi/codec.h"
 #include "core/ndi/crc.h"
@@ -27,6 +29,44 @@ inline bool insideAscii(std::uint8_t c) {
 
 inline std::uint16_t le16(const std::uint8_t* p) {
   return static_cast<std::uint16_t>(p[0] | (p[1] << 8));
+}
+
+// Where the ASCII line that starts at `start` ends: the index of its CR, or of the first byte
+// that cannot be in a reply (noise = true), or where the search stopped for want of bytes.
+std::size_t scanAsciiLine(const std::uint8_t* b, std::size_t start, std::size_t end,
+                          std::size_t resume, bool& noise) {
+  const std::size_t limit = std::min(end, start + ReplyFramer::kMaxAsciiLine + 1);
+  noise = false;
+  std::size_t i = std::max(resume, start + 1);
+  for (; i < limit; ++i) {
+    const std::uint8_t d = b[i];
+    if (d == '\r') break;
+    if (d == kStart0) {
+      if (i + 1 == end) break;  // cannot tell yet whether a binary frame starts here
+      if (b[i + 1] == kStart1) {
+        noise = true;
+        break;
+      }
+      continue;
+    }
+    if (!insideAscii(d)) {
+      noise = true;
+      break;
+    }
+  }
+  return i;
+}
+
+// Line noise made of printable bytes may sit in front of a short reply: the offset of a reply
+// word from which the line's CRC holds ("xyOKAYA896"), if any.
+std::optional<std::size_t> replyAfterNoise(std::string_view line, std::uint32_t crc) {
+  const std::size_t n = line.size();
+  for (const std::string_view word : {"OKAY", "ERROR", "RESET", "WARNING"}) {
+    for (std::size_t at = line.find(word, 1);
+         at != std::string_view::npos && at + word.size() <= n - 4; at = line.find(word, at + 1))
+      if (crc16(line.substr(at, n - 4 - at)) == crc) return at;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -65,129 +105,104 @@ std::optional<ReplyFrame> ReplyFramer::next() {
 
 bool ReplyFramer::next(ReplyFrame& out) {
   for (;;) {
-    const std::size_t end = buffer_.size();
-    if (start_ >= end) {
+    if (start_ >= buffer_.size()) {
       buffer_.clear();
       start_ = 0;
       scan_ = 0;
       return false;
     }
-    const std::uint8_t* b = buffer_.data();
-    const std::size_t avail = end - start_;
-    const std::uint8_t c = b[start_];
-
+    const std::uint8_t c = buffer_[start_];
+    Step step = Step::Again;
     if (c == kStart0) {
-      if (avail < 2) return false;  // C4 alone: wait for the next byte
-      if (b[start_ + 1] != kStart1) {
-        skip(1);
-        continue;
-      }
-      if (avail < 6) return false;
-      const std::uint8_t* h = b + start_;
-      if (crc16(std::span<const std::uint8_t>(h, 4)) != le16(h + 4)) {
-        ++counters_.crc_errors;
-        skip(2);  // the length cannot be trusted: look for the next frame right after C4 A5
-        continue;
-      }
-      const std::size_t len = le16(h + 2);
-      if (avail < len + 8) return false;
-      const std::span<const std::uint8_t> body(h + 6, len);
-      if (crc16(body) != le16(h + 6 + len)) {
-        ++counters_.crc_errors;  // header was sound, so the whole frame is dropped
-        start_ += len + 8;
-        scan_ = 0;
-        continue;
-      }
-      out.type = ReplyFrame::Type::Binary;
-      out.text.clear();
-      out.body.assign(body.begin(), body.end());
-      start_ += len + 8;
-      scan_ = 0;
-      ++counters_.frames;
-      return true;
-    }
-
-    if (!startsAscii(c)) {
+      step = nextBinary(out);
+    } else if (startsAscii(c)) {
+      step = nextAscii(out);
+    } else {
       std::size_t i = start_ + 1;
-      while (i < end && !startsAscii(b[i]) && b[i] != kStart0) ++i;
+      while (i < buffer_.size() && !startsAscii(buffer_[i]) && buffer_[i] != kStart0) ++i;
       skip(i - start_);
-      continue;
     }
+    if (step == Step::Frame) return true;
+    if (step == Step::NeedMore) return false;
+  }
+}
 
-    // ASCII: scan for CR, resuming where the last call stopped.
-    const std::size_t limit = std::min(end, start_ + kMaxAsciiLine + 1);
-    std::size_t i = std::max(scan_, start_ + 1);
-    bool noise = false;
-    for (; i < limit; ++i) {
-      const std::uint8_t d = b[i];
-      if (d == '\r') break;
-      if (d == kStart0) {
-        if (i + 1 == end) break;  // cannot tell yet whether a binary frame starts here
-        if (b[i + 1] == kStart1) {
-          noise = true;
-          break;
-        }
-        continue;
-      }
-      if (!insideAscii(d)) {
-        noise = true;
-        break;
-      }
-    }
-    if (noise) {  // a byte that cannot be in a reply: what came before it was line noise
+ReplyFramer::Step ReplyFramer::nextBinary(ReplyFrame& out) {
+  const std::size_t avail = buffer_.size() - start_;
+  const std::uint8_t* h = buffer_.data() + start_;
+  if (avail < 2) return Step::NeedMore;  // C4 alone: wait for the next byte
+  if (h[1] != kStart1) {
+    skip(1);
+    return Step::Again;
+  }
+  if (avail < 6) return Step::NeedMore;
+  if (crc16(std::span<const std::uint8_t>(h, 4)) != le16(h + 4)) {
+    ++counters_.crc_errors;
+    skip(2);  // the length cannot be trusted: look for the next frame right after C4 A5
+    return Step::Again;
+  }
+  const std::size_t len = le16(h + 2);
+  if (avail < len + 8) return Step::NeedMore;
+  const std::span<const std::uint8_t> body(h + 6, len);
+  const bool body_ok = crc16(body) == le16(h + 6 + len);
+  if (body_ok) {
+    out.type = ReplyFrame::Type::Binary;
+    out.text.clear();
+    out.body.assign(body.begin(), body.end());
+    ++counters_.frames;
+  } else {
+    ++counters_.crc_errors;  // header was sound, so the whole frame is dropped
+  }
+  start_ += len + 8;
+  scan_ = 0;
+  return body_ok ? Step::Frame : Step::Again;
+}
+
+ReplyFramer::Step ReplyFramer::nextAscii(ReplyFrame& out) {
+  const std::uint8_t* b = buffer_.data();
+  const std::size_t end = buffer_.size();
+  bool noise = false;
+  const std::size_t i = scanAsciiLine(b, start_, end, scan_, noise);
+  if (noise) {  // a byte that cannot be in a reply: what came before it was line noise
+    skip(i - start_);
+    return Step::Again;
+  }
+  if (i == std::min(end, start_ + kMaxAsciiLine + 1) || b[i] != '\r') {
+    if (i - start_ > kMaxAsciiLine) {  // no CR within the cap: drop it all
       skip(i - start_);
-      continue;
+      return Step::Again;
     }
-    if (i == limit || b[i] != '\r') {
-      if (i - start_ > kMaxAsciiLine) {  // no CR within the cap: drop it all
-        skip(i - start_);
-        continue;
-      }
-      scan_ = i;  // wait for more bytes
-      return false;
+    scan_ = i;  // wait for more bytes
+    return Step::NeedMore;
+  }
+  const std::size_t n = i - start_;  // line length without the CR
+  if (n < 4) {
+    skip(n + 1);
+    return Step::Again;
+  }
+  const std::string_view line(reinterpret_cast<const char*>(b + start_), n);
+  std::uint32_t crc = 0;
+  std::size_t text_at = 0;
+  const bool hex_ok = parseHex(line.substr(n - 4), &crc);
+  bool ok = hex_ok && crc16(line.substr(0, n - 4)) == crc;
+  if (!ok && hex_ok) {
+    if (const auto at = replyAfterNoise(line, crc)) {
+      ok = true;
+      text_at = *at;
+      skip(text_at);
     }
-
-    const std::size_t n = i - start_;  // line length without the CR
-    if (n < 4) {
-      skip(n + 1);
-      continue;
-    }
-    const std::string_view line(reinterpret_cast<const char*>(b + start_), n);
-    std::uint32_t crc = 0;
-    std::size_t text_at = 0;
-    const bool hex_ok = parseHex(line.substr(n - 4), &crc);
-    bool ok = hex_ok && crc16(line.substr(0, n - 4)) == crc;
-    if (!ok && hex_ok) {
-      // Line noise made of printable bytes may sit in front of a short reply: look for the
-      // start of one whose CRC holds ("xyOKAYA896").
-      for (const std::string_view word : {"OKAY", "ERROR", "RESET", "WARNING"}) {
-        std::size_t at = line.find(word, 1);
-        while (!ok && at != std::string_view::npos && at + word.size() <= n - 4) {
-          if (crc16(line.substr(at, n - 4 - at)) == crc) {
-            ok = true;
-            text_at = at;
-          } else {
-            at = line.find(word, at + 1);
-          }
-        }
-        if (ok) break;
-      }
-      if (ok) skip(text_at);
-    }
-    if (!ok) {
-      ++counters_.crc_errors;
-      start_ = i + 1;
-      scan_ = 0;
-      continue;
-    }
+  }
+  if (ok) {
     out.type = ReplyFrame::Type::Ascii;
     out.text.assign(line.substr(text_at, n - 4 - text_at));
     out.body.clear();
-    start_ = i + 1;
-    scan_ = 0;
     ++counters_.frames;
-    return true;
+  } else {
+    ++counters_.crc_errors;
   }
+  start_ = i + 1;
+  scan_ = 0;
+  return ok ? Step::Frame : Step::Again;
 }
 
 }  // namespace romscope::ndi

@@ -1,5 +1,5 @@
-// Short ASCII replies (fact sheet §3.2, §3.6): OKAY, RESET, ERRORxx, WARNING[xx], VER, GET,
-// PHSR, PHRQ; and the ASCII reply formatter.
+// Short ASCII replies (docs/combined-api.md §3.2, §3.6): OKAY, RESET, ERRORxx, WARNING[xx], VER,
+// GET, PHSR, PHRQ; and the ASCII reply formatter.
 #include <cstdio>
 
 #include "core/ndi/codec.h"
@@ -39,7 +39,7 @@ struct ErrorText {
   const char* text;
 };
 
-// fact sheet §3.6 (ndicapi.h), paraphrased
+// docs/combined-api.md §3.6 (ndicapi.h), paraphrased
 constexpr ErrorText kErrors[] = {
     {0x01, "invalid command"},
     {0x02, "command too long"},

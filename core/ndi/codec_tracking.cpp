@@ -1,6 +1,6 @@
-// TX text (fact sheet §4) tracking replies: the parser for the driver and the formatter for the
-// emulator (BX is in codec_bx.cpp). The parser never reads past its input; the stray-marker
-// section is decoded by length where the sources disagree (§9 items 3 and 4).
+// TX text (docs/combined-api.md §4) tracking replies: the parser for the driver and the formatter
+// for the emulator (BX is in codec_bx.cpp). The parser never reads past its input; the stray-marker
+// section is decoded by length where the sources disagree (docs/combined-api.md §8 items 3 and 4).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -78,8 +78,9 @@ void addStray(TrackerFrame* frame, long x, long y, long z, bool oov) {
   }
 }
 
-// Option 0x0002: 2 hex tool information, then one hex digit per marker, A first (fact sheet
-// §4; IGSTK's GetTXMarkerInfo reads digit 2 + i for marker i). false leaves the tool as it was.
+// Option 0x0002: 2 hex tool information, then one hex digit per marker, A first
+// (docs/combined-api.md §4; IGSTK's GetTXMarkerInfo reads digit 2 + i for marker i). false leaves
+// the tool as it was.
 bool parseToolInfo(std::string_view rec, TrackedTool* t) {
   std::uint32_t info = 0;
   if (!hexField(rec, 0, 2, &info)) return false;
@@ -237,7 +238,8 @@ bool parseTx(std::string_view text, std::uint16_t options, TrackerFrame* frame,
         tool.status = kHandleMissing;
         rec.remove_prefix(7);
       } else if (startsWith(rec, "DISABLED") || startsWith(rec, "UNOCCUPIED")) {
-        // §9 item 2: DISABLED may or may not be followed by port status and frame number
+        // docs/combined-api.md §8 item 2: DISABLED may or may not be followed by port status and
+        // frame number
         tool.status = kHandleDisabled;
         rec.remove_prefix(rec[0] == 'D' ? 8 : 10);
         status_follows = hexField(rec, 0, 8, nullptr) && hexField(rec, 8, 8, nullptr);
@@ -313,7 +315,7 @@ std::string formatTx(const TrackerFrame& frame, std::uint16_t options) {
     const bool disabled = t.status == kHandleDisabled;
     if (options & kReplyTransforms) {
       if (disabled) {
-        out.append("DISABLED");  // the fact sheet's advice: nothing after it
+        out.append("DISABLED");  // docs/combined-api.md's advice: nothing after it
       } else {
         if (t.valid()) {
           for (int k = 0; k < 4; ++k) appendSigned(out, t.q[k], 10000.0, 5);

@@ -1,4 +1,4 @@
-// CRC-16/ARC (fact sheet §2.3): reflected polynomial 0xA001, init 0, no final XOR.
+// CRC-16/ARC (docs/combined-api.md §2.3): reflected polynomial 0xA001, init 0, no final XOR.
 #include "core/ndi/crc.h"
 
 #include <array>

@@ -1,5 +1,5 @@
-// .rom tool definition files (ndi-combined-api.md §3.4; field meanings from the reverse-engineered
-// layouts the fact sheet cites). All multi-byte fields are little-endian.
+// .rom tool definition files (docs/combined-api.md §3.4; field meanings from the reverse-engineered
+// layouts docs/combined-api.md cites). All multi-byte fields are little-endian.
 //
 // What makeRom writes, byte by byte (everything else is zero):
 //   0–2 "NDI", 3 0; 4–5 checksum (16-bit sum of bytes 6…751); 8 1 (constant in NDI's files);
@@ -7,7 +7,7 @@
 //   reference frame strapped to a segment); 20 sequence number 1; 24 max marker angle 90°;
 //   28 marker count; 32 minimum markers 3; 36–39 max marker error 0.75 mm (as 8700339.rom);
 //   72–311 marker positions (definition order, the carrier's own coordinates, mm);
-//   312–551 marker normals (all along the carrier frame's Z, design.md "Carrier frame");
+//   312–551 marker normals (all along the carrier frame's Z, docs/architecture.md §5.2);
 //   552–571 firing sequence 0…n−1; 572–575 LEDs 31 (none); 576 tool-in-port diode 9;
 //   580–591 manufacturer "romscope"; 592–611 part number; 612 9; 613–632 marker faces (1);
 //   633–652 marker groups (1); 653 0x80 ("unique geometry"); 655 marker type 41 (passive

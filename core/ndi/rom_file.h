@@ -1,7 +1,7 @@
 #pragma once
 // NDI tool definition (.rom, "virtual SROM") files: read the marker geometry out of one, and
 // write a valid one from a carrier definition so the Polaris itself can track a carrier
-// (layout in ndi-combined-api.md §3.4: 752 bytes, "NDI" magic, 16-bit checksum of bytes 6…end,
+// (layout in docs/combined-api.md §3.4: 752 bytes, "NDI" magic, 16-bit checksum of bytes 6…end,
 // marker count at 28, marker positions from byte 72).
 #include <cstdint>
 #include <filesystem>

@@ -44,7 +44,7 @@ std::string describeReply(const std::string& text) {
   return out;
 }
 
-// Rates to try, fastest first (fact sheet §1.3/§1.4).
+// Rates to try, fastest first (docs/combined-api.md §1.3/§1.4).
 constexpr int kBaudRates[] = {1228739, 921600, 230400, 115200, 57600, 38400, 19200, 9600};
 
 }  // namespace

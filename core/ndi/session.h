@@ -1,5 +1,5 @@
 #pragma once
-// One connection to a tracker, start to finish (ndi-combined-api.md §3.1):
+// One connection to a tracker, start to finish (docs/combined-api.md §3.1):
 // open → reset (break; where it cannot arrive, the RESET command or straight on with INIT) → INIT
 // → COMM to the fastest rate both ends accept, falling back → VER → illuminator rate → tools
 // (PHRQ, PVWR, PINIT, PENA) → TSTART → BX loop paced by the tracker's frame counter → TSTOP →

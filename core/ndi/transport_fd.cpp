@@ -208,7 +208,8 @@ void FdTransport::discardInput() {
 
 }  // namespace detail
 
-// ---- COMM baud codes (fact sheet §1.3) ------------------------------------------------------
+// ---- COMM baud codes (docs/combined-api.md §1.3)
+// ------------------------------------------------------
 
 namespace {
 struct BaudCode {

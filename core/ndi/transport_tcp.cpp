@@ -1,6 +1,6 @@
 // TCP transport (Polaris Vega, port 8765). Non-blocking connect bounded by poll; reads and
 // writes through the shared poll helpers (fd_io.h). No SO_RCVTIMEO: Linux wants a struct timeval
-// there, and ndicapi's int got EINVAL and left its reads blocking (fact sheet §1.5).
+// there, and ndicapi's int got EINVAL and left its reads blocking (docs/combined-api.md §1.5).
 #include <cerrno>
 #include <netdb.h>
 #include <netinet/in.h>

@@ -2,7 +2,8 @@
 romscope_library(records
   SOURCES store_location.cpp store.cpp schema.cpp audit.cpp
           sql.cpp subject_rows.cpp exam_rows.cpp exam_load.cpp trace_rows.cpp exam_queries.cpp report_rows.cpp verify.cpp
-  DEPS romscope::error romscope::exam romscope::io SOCI::core SOCI::sqlite3 SOCI::postgresql)
+  DEPS romscope::error romscope::exam romscope::io
+  PRIVATE_DEPS SOCI::core SOCI::sqlite3 SOCI::postgresql)
 # Debian's libsoci hides the type info of classes its headers use polymorphically
 # (ref_counted_statement, …), which UBSan's vptr check must reference: that check is off for
 # code that includes SOCI's headers.

@@ -2,4 +2,5 @@
 # ranges.
 romscope_library(sign
   SOURCES signing_key.cpp pdf_structure.cpp pdf_signature.cpp store_key.cpp
-  DEPS romscope::error romscope::io romscope::records OpenSSL::Crypto)
+  DEPS romscope::error romscope::io romscope::records
+  PRIVATE_DEPS OpenSSL::Crypto)

@@ -1,5 +1,5 @@
 #pragma once
-// A PDF digital signature (ISO 32000-1 §12.8) added as an incremental update: an invisible
+// A PDF digital signature (ISO 32000-1 clause 12.8) added as an incremental update: an invisible
 // signature field on the first page, a /Sig dictionary whose /ByteRange covers the whole file
 // but its /Contents, SubFilter adbe.pkcs7.detached, a detached CMS SignedData over SHA-256. And
 // the check of every signature a PDF holds, whoever made it. See docs/signed-reports.md.

@@ -1,6 +1,6 @@
 #pragma once
-// The little of a PDF's structure (ISO 32000-1 §7.5) that an incremental update needs: the last
-// trailer, objects found through the cross-reference tables, the first page, and dictionary
+// The little of a PDF's structure (ISO 32000-1 clause 7.5) that an incremental update needs: the
+// last trailer, objects found through the cross-reference tables, the first page, and dictionary
 // text to extend. Classic xref tables only (what cairo writes); a file with cross-reference
 // streams is refused with a message rather than misread.
 #include <string>

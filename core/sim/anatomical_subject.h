@@ -1,6 +1,6 @@
 #pragma once
 // A synthetic subject for anatomical calibration: a skeleton of ISB segments whose landmarks
-// define each segment's anatomical frame exactly (anatomical-calibration.md §2), carriers strapped
+// define each segment's anatomical frame exactly (docs/anatomical-frames.md §2), carriers strapped
 // on with a random misalignment (rotation and offset), and trials written as labeled markers:
 // a static trial (all joints at the anatomical zero, the body swaying) and a motion trial of one
 // joint with the true joint angles. The ground truth for calibration and the accuracy checks.

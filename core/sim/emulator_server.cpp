@@ -36,6 +36,7 @@
 #include <system_error>
 #include <unistd.h>
 
+#include "core/error/error.h"
 #include "core/ndi/transport.h"
 #include "core/sim/polaris_emulator.h"
 
@@ -276,7 +277,7 @@ std::unique_ptr<EmulatorServer> EmulatorServer::startPty(EmulatorConfig config) 
 std::unique_ptr<EmulatorServer> EmulatorServer::startTcp(EmulatorConfig config,
                                                          const std::string& host, int port) {
   const std::string where = host + ":" + std::to_string(port);
-  if (port < 0 || port > 65535) throw std::runtime_error("bad TCP port in " + where);
+  if (port < 0 || port > 65535) throw UsageError("bad TCP port in " + where);
   addrinfo hints{};
   hints.ai_family = AF_UNSPEC;
   hints.ai_socktype = SOCK_STREAM;
@@ -284,7 +285,7 @@ std::unique_ptr<EmulatorServer> EmulatorServer::startTcp(EmulatorConfig config,
   addrinfo* list = nullptr;
   const std::string service = std::to_string(port);
   if (const int e = ::getaddrinfo(host.c_str(), service.c_str(), &hints, &list); e != 0)
-    throw std::runtime_error("cannot resolve " + where + ": " + ::gai_strerror(e));
+    throw Error(ErrorKind::Device, "cannot resolve " + where + ": " + ::gai_strerror(e));
   int fd = -1;
   std::string why = "no address";
   int bound_port = port;
@@ -312,7 +313,7 @@ std::unique_ptr<EmulatorServer> EmulatorServer::startTcp(EmulatorConfig config,
     fd = -1;
   }
   ::freeaddrinfo(list);
-  if (fd < 0) throw std::runtime_error("cannot listen on " + where + ": " + why);
+  if (fd < 0) throw Error(ErrorKind::Device, "cannot listen on " + where + ": " + why);
 
   std::unique_ptr<EmulatorServer> server(new EmulatorServer());
   Impl& impl = *server->impl_;

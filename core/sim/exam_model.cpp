@@ -94,7 +94,7 @@ int CalibrationSchedule::holdAt(double t) const {
 
 CarrierDefinition ExamConfig::defaultPointer() {
   // a wide array close to the tip: with 0.25 mm marker noise the tip's error (Fitzpatrick 1998,
-  // anatomical-calibration.md §5.2) is ≈ 0.22 mm RMS; a slim 4-marker wand 90–175 mm up gives 0.45
+  // docs/anatomical-frames.md §5.2) is ≈ 0.22 mm RMS; a slim 4-marker wand 90–175 mm up gives 0.45
   return {"pointer", {{-45, 0, 50}, {0, 65, 80}, {0, -55, 95}, {50, 0, 115}, {0, 10, 140}}};
 }
 

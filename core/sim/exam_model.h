@@ -52,7 +52,7 @@ struct ExamConfig {
   double misalign_deg = 0;
   std::uint32_t misalign_seed = 1;
   // How far the subject moves in each direction, as a fraction of the normal range
-  // (clinical-rom.md): 0.9 a healthy joint, less an injured one (a stiff elbow: 0.5).
+  // (docs/clinical-rom.md): 0.9 a healthy joint, less an injured one (a stiff elbow: 0.5).
   double reach_fraction = 0.9;
   // A pointer in view (a third carrier, kPointerCarrier): its tip (pointer_tip_mm, in the
   // definition's coordinates) rests in a divot at pointer_divot_mm (tracker coordinates) while
@@ -138,7 +138,8 @@ struct SimFrame {
       Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   std::array<Eigen::Vector3d, kSimCarriers> carrier_translation{
       Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  // joint rotation between the anatomical frames (design.md), whatever the carriers' mounting
+  // joint rotation between the anatomical frames (docs/architecture.md §5.4), whatever the
+  // carriers' mounting
   Eigen::Matrix3d truth_rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d truth_clinical_deg = Eigen::Vector3d::Zero();  // of the joint's ISB preset
   // The pointer (carrier kPointerCarrier, its labeled markers above): its true tip in tracker

@@ -1,5 +1,6 @@
-// The emulated Polaris Spectra: the Combined API (ndi-combined-api.md §2–§5) on top of the exam
-// model. Behaviour a driver can rely on (and what is a choice where the fact sheet is silent):
+// The emulated Polaris Spectra: the Combined API (docs/combined-api.md §2–§5) on top of the exam
+// model. Behaviour a driver can rely on (and what is a choice where docs/combined-api.md is
+// silent):
 //
 // Commands. Both forms ("CMD:args"+CRC, "CMD args", and "CMD" alone); mnemonics in any case.
 // A ':' command with a bad CRC → ERROR04; an unknown mnemonic or a line that is not a command →
@@ -13,9 +14,9 @@
 //   new one (unknown codes → ERROR06).
 //   VER:n (0–5), APIREV, BEEP:n, GET/SET/GETINFO (a small parameter table, '*' at the end of a
 //   name matches a prefix), IRATE:n, VSEL:n, SFLIST:00–04 (03: the Spectra pyramid record).
-//   PHRQ: handles are handed out from 02 upward (01 is never used, as on the system in the fact
-//   sheet's §3.1 where 01 was taken, so a client that assumes 01 fails here too); at most
-//   kMaxTools (8) at once, then ERROR2D. PVWR writes into a 1024-byte virtual SROM per handle;
+//   PHRQ: handles are handed out from 02 upward (01 is never used, as on the system in
+//   docs/combined-api.md §3.1 where 01 was taken, so a client that assumes 01 fails here too); at
+//   most kMaxTools (8) at once, then ERROR2D. PVWR writes into a 1024-byte virtual SROM per handle;
 //   PINIT parses it with parseRom (ERROR13 when nothing was uploaded, ERROR40 when it is not a
 //   valid .rom) and matches its geometry to the exam's carriers; PENA (D/S/B), PDIS, PHF, PHSR,
 //   PHINF (modes 0001–0040).
@@ -25,14 +26,14 @@
 //   BX 0x0008 the markers it saw: docs/polaris-emulator.md). GX, PSTAT, SSTAT, IRINIT, IRCHK,
 //   DSTART, DSTOP: the legacy layouts ndicapi parses and the mode rules of ndicapi.h
 //   (polaris_emulator_legacy.cpp); GX outside tracking → ERROR0C.
-// Frame counter. Counts 60 Hz ticks of emulated time whatever the illuminator rate (fact sheet
-// §4/§6, the API guide as quoted by sks: "incremented by 1 at a constant rate of 60 Hz"); a
-// frame is taken every 60/rate ticks (20/30/60 Hz; 20 Hz after reset), so at 20 Hz consecutive
-// frames differ by 3. It runs in every mode from a reset on, tracking or not (a free-running
-// camera clock: no source ties it to tracking mode, and TSTART:80 would be pointless if TSTART
-// zeroed it anyway); only TSTART:80 and a reset zero it. TX/BX/GX report the latest frame, so
-// polling twice within one frame repeats the frame number and the data. A rate change keeps the
-// count and continues at the new rate.
+// Frame counter. Counts 60 Hz ticks of emulated time whatever the illuminator rate
+// (docs/combined-api.md §4/§6, the API guide as quoted by sks: "incremented by 1 at a constant rate
+// of 60 Hz"); a frame is taken every 60/rate ticks (20/30/60 Hz; 20 Hz after reset), so at 20 Hz
+// consecutive frames differ by 3. It runs in every mode from a reset on, tracking or not (a
+// free-running camera clock: no source ties it to tracking mode, and TSTART:80 would be pointless
+// if TSTART zeroed it anyway); only TSTART:80 and a reset zero it. TX/BX/GX report the latest
+// frame, so polling twice within one frame repeats the frame number and the data. A rate change
+// keeps the count and continues at the new rate.
 // Subject. The exam clock runs only while tracking (it does not restart with TSTART:80); each
 // frame samples the exam frame nearest to its start time; at the end the exam starts over (seed +
 // 1,
@@ -47,11 +48,11 @@
 // Strays. Markers of carriers not reported as a valid tool, plus phantoms, shuffled per frame.
 // Without 0x0800 strays outside the volume are left out altogether (count included), with it
 // they come with their out-of-volume flag. With no enabled tool the illuminators do not fire:
-// no strays at all (fact sheet §6).
-// Volume. A simple stand-in for the Spectra pyramid (the fact sheet's §6 gives its SFLIST numbers
-// but not their meaning): −2400 ≤ z ≤ −950 mm and |x| ≤ 0.32·|z|, |y| ≤ 0.28·|z|, a pyramid with
-// its apex at the sensor, about 1.54 × 1.34 m at the far face and 0.61 × 0.53 m at the near face
-// (the real near face is likely wider: this errs on the small side there). The default subject
+// no strays at all (docs/combined-api.md §6).
+// Volume. A simple stand-in for the Spectra pyramid (docs/combined-api.md §6 gives its SFLIST
+// numbers but not their meaning): −2400 ≤ z ≤ −950 mm and |x| ≤ 0.32·|z|, |y| ≤ 0.28·|z|, a pyramid
+// with its apex at the sensor, about 1.54 × 1.34 m at the far face and 0.61 × 0.53 m at the near
+// face (the real near face is likely wider: this errs on the small side there). The default subject
 // stands inside it for every joint but the ankle, whose lowest markers reach |y| ≈ 0.30·|z|.
 // Distortion. systematic_distortion_mm = A adds the smooth field A·v((p − c)/700 mm),
 // c = (0, 0, −1500), v a fixed second-order polynomial with |v| ≲ 1 inside the volume: the same
@@ -82,6 +83,7 @@
 #include <string>
 #include <utility>
 
+#include "core/error/error.h"
 #include "core/sim/polaris_emulator_state.h"
 
 namespace romscope::sim {
@@ -118,7 +120,8 @@ PolarisEmulator::State::State(EmulatorConfig c)
   exam_config.pointer_tip_mm = exam->config().pointer_tip_mm;
   if (!config.truth_csv.empty()) {
     truth.open(config.truth_csv, std::ios::out | std::ios::trunc);
-    if (!truth) throw std::runtime_error("cannot write the ground truth file " + config.truth_csv);
+    if (!truth)
+      throw Error(ErrorKind::Input, config.truth_csv, "cannot be written (the ground truth file)");
     truth << "frame,time_s";
     for (const auto& a : preset.angles) truth << ',' << a.column;
     truth << ",r11,r12,r13,r21,r22,r23,r31,r32,r33\n";

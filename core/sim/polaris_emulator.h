@@ -1,5 +1,5 @@
 #pragma once
-// An NDI Polaris Spectra emulator speaking the Combined API (../shared/docs/ndi-combined-api.md),
+// An NDI Polaris Spectra emulator speaking the Combined API (docs/combined-api.md),
 // driven by a simulated subject performing a ROM exam (exam_model.h). The protocol core is pure
 // (bytes in, bytes out, explicit time) so it runs in-process in tests; EmulatorServer serves it
 // over a pseudo-terminal or TCP from its own thread for `romscope sim` and for driver tests.

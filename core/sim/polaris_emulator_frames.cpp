@@ -64,8 +64,8 @@ void PolarisEmulator::State::tick(double now) {
   last_now = std::max(last_now, now);
 }
 
-// The frame counter counts 60 Hz ticks in every mode (fact sheet §4, §6: "incremented by 1 at a
-// constant rate of 60 Hz"); a frame is taken every 60 / rate ticks, so at 20 Hz the reported
+// The frame counter counts 60 Hz ticks in every mode (docs/combined-api.md §4, §6: "incremented by
+// 1 at a constant rate of 60 Hz"); a frame is taken every 60 / rate ticks, so at 20 Hz the reported
 // numbers step by 3. It runs outside tracking too, like a free-running camera clock: only
 // TSTART:80 and a reset zero it.
 std::uint64_t PolarisEmulator::State::illumination() const {

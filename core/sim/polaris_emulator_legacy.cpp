@@ -1,7 +1,7 @@
 // The emulated Polaris: the legacy commands GX, PSTAT, SSTAT and IRCHK (with DSTART/DSTOP), in
 // the layouts PlusToolkit/ndicapi's helpers parse (ndicapi.cxx ndiGXHelper, ndiPSTATHelper,
 // ndiSSTATHelper, ndiIRCHKHelper and their getters; IGSTK's HelperForSSTAT/HelperForIRCHK read
-// SSTAT and IRCHK the same way). The fact sheet has no layout of its own for them.
+// SSTAT and IRCHK the same way). docs/combined-api.md has no layout of its own for them.
 //
 // Ports. The legacy commands address ports, not handles: active ports 1–3 (none here: always
 // DISABLED / UNOCCUPIED) and passive ports A–C, or A–I with reply mode 0x2000. The emulator's
@@ -68,7 +68,7 @@ std::string signedField(double value, double scale, int width) {
   return b;
 }
 
-// the TX transform layout (fact sheet §4): 51 characters
+// the TX transform layout (docs/combined-api.md §4): 51 characters
 std::string transformText(const TrackedTool& t) {
   std::string s;
   for (const double q : t.q) s += signedField(q, 10000, 6);

@@ -3,5 +3,5 @@
 romscope_library(stream
   SOURCES igtl_names.cpp igtl_frame.cpp igtl_messages.cpp igtl_wire.cpp igtl_server.cpp
           igtl_client.cpp
-  DEPS romscope::error romscope::measure romscope::joints Threads::Threads)
+  DEPS romscope::error romscope::measure romscope::joints romscope::tracking Threads::Threads)
 target_link_libraries(romscope_stream PRIVATE OpenIGTLink::OpenIGTLink)

@@ -1,5 +1,5 @@
 #pragma once
-// The OpenIGTLink server (interop.md §1): our own listening socket (1.11's ServerSocket binds
+// The OpenIGTLink server (docs/openigtlink.md): our own listening socket (1.11's ServerSocket binds
 // every interface), loopback by default, any number of clients. The frame loop publishes each
 // frame: packed once, queued to every client's bounded queue, one wake-up of the server's I/O
 // thread, which writes every client on non-blocking sockets. A client that reads slowly or not at

@@ -1,8 +1,8 @@
 #pragma once
-// The OpenIGTLink header as raw bytes (interop.md §1.2): 58 bytes, big-endian, V · TYPE[12] ·
-// DEVICE_NAME[20] · TIME_STAMP (32.32 fixed point) · BODY_SIZE · CRC-64 of the body. Read by
-// hand because 1.11's MessageHeader::Unpack() refuses V = 2 headers (3D Slicer's first message)
-// and then reports a body size of 0, which would put the stream out of step.
+// The OpenIGTLink header as raw bytes (docs/openigtlink.md §1.2): 58 bytes, big-endian, V ·
+// TYPE[12] · DEVICE_NAME[20] · TIME_STAMP (32.32 fixed point) · BODY_SIZE · CRC-64 of the body.
+// Read by hand because 1.11's MessageHeader::Unpack() refuses V = 2 headers (3D Slicer's first
+// message) and then reports a body size of 0, which would put the stream out of step.
 #include <cstddef>
 #include <cstdint>
 #include <span>

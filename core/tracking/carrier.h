@@ -1,5 +1,5 @@
 #pragma once
-// A carrier: a rigid set of marker balls strapped to one limb segment (design.md "Carrier frame").
+// A carrier: a rigid set of marker balls strapped to one limb segment (docs/architecture.md §5.2).
 #include <array>
 #include <optional>
 #include <span>

@@ -1,6 +1,6 @@
 #pragma once
-// One tracker frame as it travels from the acquisition thread to the frame loop (design.md data
-// flow): a fixed-size plain record, so the queue never allocates.
+// One tracker frame as it travels from the acquisition thread to the frame loop
+// (docs/architecture.md §1.1): a fixed-size plain record, so the queue never allocates.
 #include <array>
 #include <chrono>
 #include <cstdint>

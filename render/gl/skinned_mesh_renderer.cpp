@@ -117,7 +117,7 @@ SkinnedMeshRenderer::SkinnedMeshRenderer(const SkinnedMesh& mesh)
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
                         offsetPointer(offsetof(SkinnedVertex, normal)));
-  // Integer attributes need the I variant, or GL converts them to float (md5-render.md §3.1).
+  // Integer attributes need the I variant, or GL converts them to float (docs/humanoid.md §3.1).
   glEnableVertexAttribArray(2);
   glVertexAttribIPointer(2, 4, GL_INT, kStride, offsetPointer(offsetof(SkinnedVertex, joints)));
   glEnableVertexAttribArray(3);

@@ -1,6 +1,6 @@
 #pragma once
 // Linear blend skinning on the CPU: the reference the GPU path is checked against
-// (md5-render.md §3.4). p' = Σ w·M·p accumulated in double; n' = normalise(Σ w·mat3(M)·n).
+// (docs/humanoid.md §3.4). p' = Σ w·M·p accumulated in double; n' = normalise(Σ w·mat3(M)·n).
 #include <glm/glm.hpp>
 #include <span>
 #include <vector>

@@ -1,4 +1,5 @@
-// The body plan: which shells make up each segment and how they are weighted (§5.4, §5.5).
+// The body plan: which shells make up each segment and how they are weighted
+// (docs/humanoid.md §5.4, §5.5).
 #include <algorithm>
 #include <stdexcept>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The procedural humanoid md5mesh (md5-render.md §5): skeleton, one closed shell per body
+// The procedural humanoid md5mesh (docs/humanoid.md §5): skeleton, one closed shell per body
 // segment (one md5 mesh block each, shader = segment name), skin weights, and the text writer.
 // Output is deterministic ("%.6f", no time stamps): assets/humanoid.md5mesh is its bytes.
 #include <array>

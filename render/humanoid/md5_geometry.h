@@ -1,5 +1,5 @@
 #pragma once
-// Closed primitive shells for the humanoid (md5-render.md §5.4): a lofted tube with rounded end
+// Closed primitive shells for the humanoid (docs/humanoid.md §5.4): a lofted tube with rounded end
 // caps covers capsules, tapered limbs, superelliptic torso sections, ellipsoids, the flattened
 // hand and the rounded-box foot. Triangles are clockwise seen from outside (the MD5 convention;
 // assimp reverses them to counter-clockwise).

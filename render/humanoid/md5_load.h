@@ -1,5 +1,5 @@
 #pragma once
-// md5mesh → SkinnedMesh through assimp 5.2.5 (md5-render.md §2): all mesh blocks concatenated
+// md5mesh → SkinnedMesh through assimp 5.2.5 (docs/humanoid.md §2): all mesh blocks concatenated
 // (part = block index), bones mapped by name onto the joint nodes under <MD5_Hierarchy>, the
 // four largest weights kept and renormalised. Model space = MD5 space (root rotation dropped).
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Skin weights by segment membership and axial coordinate (md5-render.md §5.5): along a
+// Skin weights by segment membership and axial coordinate (docs/humanoid.md §5.5): along a
 // segment's axis the influence passes from one joint to the next through smoothstep blend zones
 // centred on the joints, never by distance to the nearest bone.
 #include <glm/glm.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// The humanoid's joint table (md5-render.md §5.2): names, parents and bind positions in the MD5
+// The humanoid's joint table (docs/humanoid.md §5.2): names, parents and bind positions in the MD5
 // frame (metres; Z up, facing −Y, the character's left on +X, origin on the floor between the
 // feet). Bind pose = anatomical position, so every joint orientation is the identity.
 #include <glm/glm.hpp>

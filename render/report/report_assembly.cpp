@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/error/error.h"
 #include "core/grading/exam_grading.h"
 #include "core/io/input_error.h"
 #include "core/io/utc_time.h"
@@ -114,20 +115,19 @@ ReportSettings loadReportSettings(const std::string& path_option) {
 }
 
 ReportInput assembleReport(Store& store, const ReportRequest& request) {
-  if (request.exam_ids.empty()) throw std::invalid_argument("no exam to report");
+  if (request.exam_ids.empty()) throw UsageError("no exam to report");
   std::vector<ExamRecord> exams;
   for (const std::int64_t id : request.exam_ids) {
     for (const ExamRecord& e : exams)
-      if (e.id == id) throw std::invalid_argument("exam " + std::to_string(id) + " is given twice");
+      if (e.id == id) throw UsageError("exam " + std::to_string(id) + " is given twice");
     const auto exam = store.exam(id);
     if (!exam)
       throw StoreError("no exam " + std::to_string(id) + " in " + store.description() +
                        " (romscope exam list shows them)");
     if (!exams.empty() && exam->subject != exams.front().subject)
-      throw std::invalid_argument("exam " + std::to_string(id) + " is of subject \"" +
-                                  exam->subject + "\", exam " + std::to_string(exams.front().id) +
-                                  " of \"" + exams.front().subject +
-                                  "\": a report is of one subject");
+      throw UsageError("exam " + std::to_string(id) + " is of subject \"" + exam->subject +
+                       "\", exam " + std::to_string(exams.front().id) + " of \"" +
+                       exams.front().subject + "\": a report is of one subject");
     exams.push_back(*exam);
   }
   ReportInput in;

@@ -300,8 +300,8 @@ TEST_CASE("grade --rom: a reading past half a turn, or not finite, is refused wi
 namespace {
 
 // The calibration session of `romscope sim --joint knee --side right --seed 5
-// --calibration-session` (README's pointer-session workflow), recorded straight from the
-// simulator as a Polaris records it (the strays only), then calibrated with the emulator's
+// --calibration-session` (the pointer-session workflow, docs/cli.md §2.8.2), recorded straight from
+// the simulator as a Polaris records it (the strays only), then calibrated with the emulator's
 // pointer (its tip known): the CAL.json's path.
 std::string calibrateSeed5Knee(const fs::path& dir) {
   romscope::ExamConfig cfg;

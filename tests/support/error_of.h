@@ -14,8 +14,14 @@ std::string errorOf(const std::function<void()>& f) {
     f();
   } catch (const Expected& e) {
     return e.what();
-  } catch (const std::exception& e) {
-    return std::string("<wrong exception type> ") + e.what();
+  } catch (...) {  // not `catch (std::exception&)`: Expected may be std::exception itself
+    try {
+      throw;
+    } catch (const std::exception& e) {
+      return std::string("<wrong exception type> ") + e.what();
+    } catch (...) {
+      return "<wrong exception type>";
+    }
   }
   return "<no exception>";
 }

@@ -1,5 +1,5 @@
-// romscope_acquisition_bench: the acquisition targets of README, measured end to end against the
-// built-in emulator on a pseudo-terminal.
+// romscope_acquisition_bench: the acquisition targets of docs/figures.md, measured end to end
+// against the built-in emulator on a pseudo-terminal.
 //
 // Latency (default mode), 60 Hz: the clock starts right after the driver's read() that returned a
 // reply's last byte (TrackerFrame::host_time_ns, taken in ndi::Session::readFrame) and stops

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The store's benchmarks on PostgreSQL (README, "The store"): a throwaway server (with_postgres.sh,
+# The store's benchmarks on PostgreSQL (docs/cli.md §2.2): a throwaway server (with_postgres.sh,
 # durable: fsync on, as a clinic's server runs), the schema made by romscope itself, 10,000
 # subjects and 100,000 exams of 12 measurements filled server-side (the same shape as the SQLite
 # bench's store), then romscope_bench's *_Postgresql benchmarks.

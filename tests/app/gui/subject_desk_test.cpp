@@ -122,8 +122,8 @@ TEST_CASE("the Subject panel saves both sides of a bilateral exam and reads the 
     REQUIRE(signatures.size() == 1);
     CHECK(signatures.front().digest_valid);
     CHECK(signatures.front().whole_file);
-    auto store = Store::open(resolveStoreLocation(db), "", Store::Access::ReadOnly);
-    const auto issued = store->issuedReport(sha256Hex(pdf));
+    auto reader = Store::open(resolveStoreLocation(db), "", Store::Access::ReadOnly);
+    const auto issued = reader->issuedReport(sha256Hex(pdf));
     REQUIRE(issued);
     CHECK(issued->exam_ids == std::vector<std::int64_t>{id});
     CHECK(issued->signer_sha256 == signatures.front().signer_fingerprint);

@@ -1,4 +1,4 @@
-// The exam record as JSON and CSV: the README contract's fields, muscle grades as "M4" or null,
+// The exam record as JSON and CSV: the fields of docs/cli.md §2.2, muscle grades as "M4" or null,
 // the calibration and carriers embedded only in the full export, CSV quoting.
 #include "core/exam/exam_json.h"
 

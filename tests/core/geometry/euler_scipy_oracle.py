@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""scipy as the oracle for romscope's Euler decomposition (design.md "Angles").
+"""scipy as the oracle for romscope's Euler decomposition (docs/architecture.md §5.1).
 
 Random rotations, rotations built near and at gimbal lock, and axis-aligned ones are decomposed
 by romscope (via euler_dump) and by scipy's Rotation.as_euler(upper-case sequence); every angle

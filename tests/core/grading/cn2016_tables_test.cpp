@@ -1,6 +1,6 @@
-// Tests core/grading/cn2016_tables.cpp against the fact sheet's C.7 tables (clinical-rom.md §1.0),
-// written out again here: every band edge of every direction, the loss matrix, the hip's
-// uncertain rows, the band labels.
+// Tests core/grading/cn2016_tables.cpp against docs/clinical-rom.md's C.7 tables
+// (docs/clinical-rom.md §1), written out again here: every band edge of every direction, the loss
+// matrix, the hip's uncertain rows, the band labels.
 #include "core/grading/cn2016_tables.h"
 
 #include <string>

@@ -1,4 +1,4 @@
-// C3D files built byte by byte from the specification (c3d.org, ../shared/docs/interop.md §2),
+// C3D files built byte by byte from the specification (c3d.org, docs/c3d.md),
 // independent of romscope's writer: each processor format, int16 and float data, residual −1,
 // LABELS2, a zero-size CHAR dimension, more than 65535 frames, files that claim more than they
 // hold (refused, or read with allow_truncated), and bad files that must give an InputError naming

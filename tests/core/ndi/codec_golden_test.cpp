@@ -1,9 +1,10 @@
 // Golden bytes for the live mode (BX/TX 0x1801 and 0x1805, strays with out-of-volume bits),
-// written by hand from the fact sheet's layouts (§4, §5), not produced by romscope's codec: each
-// field is spelled out below. The float32 encodings are exact (1.0 = 3f800000, 100 = 42c80000,
-// −1800 = c4e10000, …; 12.34, −56.78, −1500, 0.15 as in the §5 worked example), and every CRC is
-// CRC-16/ARC over the bytes it covers, computed outside romscope (a bitwise 0xA001 loop; the
-// TX 0x1801 reply's 4B7A is the fact sheet's, verified there against ndicapi).
+// written by hand from the layouts of docs/combined-api.md (§4, §5), not produced by romscope's
+// codec: each field is spelled out below. The float32 encodings are exact (1.0 = 3f800000, 100 =
+// 42c80000, −1800 = c4e10000, …; 12.34, −56.78, −1500, 0.15 as in the docs/combined-api.md §5
+// worked example), and every CRC is CRC-16/ARC over the bytes it covers, computed outside romscope
+// (a bitwise 0xA001 loop; the TX 0x1801 reply's 4B7A is docs/combined-api.md's, verified there
+// against ndicapi).
 //
 // Out-of-volume bit order (which bit is marker 1): LSB first, as IGSTK's decoders read it
 // (igstkNDICommandInterpreter.cxx: GetBXPassiveStrayOutOfVolume takes bit i & 7 of byte i >> 3,
@@ -37,7 +38,7 @@ constexpr const char* kBxToolA =
     "0a 01 | 00 00 80 3f  00 00 00 00  00 00 00 00  00 00 00 00 | "  // Q0 Qx Qy Qz
     "a4 70 45 41  b8 1e 63 c2  00 80 bb c4 | 9a 99 19 3e | ";        // Tx Ty Tz, error
 constexpr const char* kBxNoActiveStray = "02 | 00 00 00 00  00 00 00 00  00 00 00 00 | ";
-// three strays, the first out of volume (the fact sheet's §4 example, in binary)
+// three strays, the first out of volume (docs/combined-api.md §4 example, in binary)
 constexpr const char* kBxThreeStrays =
     "03 | 01 | 00 00 c8 42  00 00 48 43  00 00 e1 c4 | "  // (100, 200, −1800), out of volume
     "00 00 c8 c2  00 00 00 00  00 00 fa c4 | "            // (−100, 0, −2000)

@@ -1,5 +1,6 @@
-// Commands, short replies and the TX/BX parsers and formatters against the fact sheet's worked
-// examples, byte for byte in both directions, plus the §9 variants and malformed input.
+// Commands, short replies and the TX/BX parsers and formatters against docs/combined-api.md's
+// worked examples, byte for byte in both directions, plus the docs/combined-api.md §8 variants and
+// malformed input.
 #include "core/ndi/codec.h"
 
 #include <array>
@@ -29,7 +30,7 @@ std::string_view textOf(std::string_view reply) {
   return reply.substr(0, reply.size() - 5);
 }
 
-// fact sheet §4/§5 worked examples
+// docs/combined-api.md §4/§5 worked examples
 const std::string kHandleA =
     "0A+10000+00000+00000+00000+001234-005678-150000+015000000003100000065\n";
 const std::string kTx0801 = "01" + kHandleA + "0000" + "9917\r";
@@ -326,7 +327,7 @@ TEST_CASE("OKAY, RESET, ERROR and WARNING") {
   CHECK_FALSE(parseError("ERRORZZ"));
   CHECK_FALSE(parseError("OKAY"));
 
-  // §9 item 1: both warning forms
+  // docs/combined-api.md §8 item 1: both warning forms
   CHECK(parseWarning("WARNING") == std::optional<int>(-1));
   CHECK(parseWarning("WARNING06") == std::optional<int>(6));
   CHECK_FALSE(parseWarning("WARN"));
@@ -448,7 +449,8 @@ TEST_CASE("TX:1801 with three strays, one out of volume: parse and format") {
   CHECK(formatTx(f, 0x1801) == kTx1801);
 }
 
-TEST_CASE("TX strays without 0x0800: only the in-volume markers carry positions (§9 item 3)") {
+// docs/combined-api.md §8 item 3
+TEST_CASE("TX strays without 0x0800: only the in-volume markers carry positions") {
   // IGSTK/MITK reading: count 3, OOV 1, two positions (the two inside)
   const std::string text =
       "01" + kHandleA + "031" + "-010000+000000-200000" + "+090000+000000-090000" + "0000";
@@ -469,7 +471,8 @@ TEST_CASE("TX strays without 0x0800: only the in-volume markers carry positions 
   CHECK(f.strays[0].out_of_volume);
 }
 
-TEST_CASE("TX stray count: hex and decimal readings, chosen by length (§9 item 4)") {
+// docs/combined-api.md §8 item 4
+TEST_CASE("TX stray count: hex and decimal readings, chosen by length") {
   std::string positions12;
   for (int i = 0; i < 12; ++i) positions12 += "+000100-000200-150000";
   // decimal "12" (IGSTK): 12 strays, 3 OOV digits
@@ -514,7 +517,7 @@ TEST_CASE("TX more than 50 strays: the first 50 kept, the rest counted") {
   CHECK(f.strays[49].x_mm == doctest::Approx(49));
 }
 
-TEST_CASE("TX DISABLED with and without port status and frame (§9 item 2)") {
+TEST_CASE("TX DISABLED with and without port status and frame (docs/combined-api.md §8 item 2)") {
   for (const std::string tail : {"", "0000000100000077"}) {
     CAPTURE(tail);
     const std::string text = "020CDISABLED" + tail + "\n" + kHandleA + "0000";

@@ -1,4 +1,4 @@
-// CRC-16/ARC against every value in the fact sheet (§1.2, §1.3, §2.3, §5).
+// CRC-16/ARC against every value in docs/combined-api.md (§1.2, §1.3, §2.3, §5).
 #include "core/ndi/crc.h"
 
 #include <cstdint>
@@ -20,7 +20,8 @@ TEST_CASE("CRC-16/ARC check value and rendering") {
   CHECK(crcHex(0xFFFF) == "FFFF");
 }
 
-TEST_CASE("CRC of every text in the fact sheet's table (§2.3) and COMM examples (§1.3)") {
+// the CRC table: docs/combined-api.md §2.3; the COMM examples: docs/combined-api.md §1.3
+TEST_CASE("CRC of every text in the CRC table and the COMM examples") {
   struct Row {
     const char* text;
     std::uint16_t crc;
@@ -78,7 +79,7 @@ TEST_CASE("span and string overloads agree; a running CRC continues") {
   CHECK(crc16(std::string_view(text).substr(10), head) == 0x0492);
 }
 
-TEST_CASE("BX header and body CRCs of the worked examples (§5)") {
+TEST_CASE("BX header and body CRCs of the worked examples (docs/combined-api.md §5)") {
   const std::vector<std::uint8_t> header = {0xC4, 0xA5, 0x2D, 0x00};
   CHECK(crc16(header) == 0x4330);
   const std::vector<std::uint8_t> missing_header = {0xC4, 0xA5, 0x0D, 0x00};
@@ -88,7 +89,7 @@ TEST_CASE("BX header and body CRCs of the worked examples (§5)") {
   CHECK(crc16(missing_body) == 0x8448);
 }
 
-TEST_CASE("a block followed by its own CRC (little endian) has CRC 0 (§2.3)") {
+TEST_CASE("a block followed by its own CRC (little endian) has CRC 0 (docs/combined-api.md §2.3)") {
   std::vector<std::uint8_t> block = {0x01, 0x0A, 0x02, 0x11, 0x00, 0x00, 0x00,
                                      0x65, 0x00, 0x00, 0x00, 0x00, 0x00};
   const std::uint16_t c = crc16(block);

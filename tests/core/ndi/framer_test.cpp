@@ -350,7 +350,7 @@ TEST_CASE("port status >= 0x80 and system status high bit read unsigned (framer 
     CHECK(back.device_frame == 0x80000001u);
     CHECK(back.system_status == 0x8080u);
   }
-  // the raw bytes of the §5 pitfall: a status byte of 0xB1 in a BX body
+  // the raw bytes of the docs/combined-api.md §5 pitfall: a status byte of 0xB1 in a BX body
   const Bytes body = {0x01, 0x0A, 0x02, 0xB1, 0x00, 0x00, 0x00, 0xFF, 0xFF, 0xFF, 0xFF, 0x80, 0xFF};
   TrackerFrame back;
   std::string error;

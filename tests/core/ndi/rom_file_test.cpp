@@ -1,4 +1,4 @@
-// Tests core/ndi/rom_file.cpp: .rom tool definitions (ndi-combined-api.md §3.4) written from a
+// Tests core/ndi/rom_file.cpp: .rom tool definitions (docs/combined-api.md §3.4) written from a
 // carrier, read back, checked, and split into PVWR chunks.
 #include "core/ndi/rom_file.h"
 
@@ -16,7 +16,7 @@ using namespace romscope::ndi;
 
 namespace {
 
-// NDI 8700339 (the fact sheet's worked example), mm
+// NDI 8700339 (docs/combined-api.md's worked example), mm
 CarrierDefinition ndi8700339() {
   return {"8700339", {{0, 0, 0}, {0, 28.59, 41.02}, {0, 0, 88.0}, {0, -44.32, 40.45}}};
 }

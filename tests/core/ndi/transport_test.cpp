@@ -117,7 +117,7 @@ struct Listener {
 }  // namespace
 
 TEST_SUITE("transport") {
-  TEST_CASE("transport: COMM baud codes round trip (fact sheet 1.3)") {
+  TEST_CASE("transport: COMM baud codes round trip (docs/combined-api.md §1.3)") {
     const std::vector<std::pair<char, int>> table{{'0', 9600},   {'1', 14400},   {'2', 19200},
                                                   {'3', 38400},  {'4', 57600},   {'5', 115200},
                                                   {'6', 921600}, {'7', 1228739}, {'A', 230400}};

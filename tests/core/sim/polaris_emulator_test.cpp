@@ -1,5 +1,5 @@
 // Tests core/sim/polaris_emulator.cpp in-process (pure core: bytes in, bytes out, explicit time):
-// the Combined API as the fact sheet describes it, tools from uploaded .rom files, the frame
+// the Combined API as docs/combined-api.md describes it, tools from uploaded .rom files, the frame
 // counter, ground truth and the fault injection.
 #include "core/sim/polaris_emulator.h"
 

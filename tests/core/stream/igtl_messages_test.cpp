@@ -77,7 +77,7 @@ TEST_CASE("device names follow PLUS and fit the 20-character field") {
     }
 }
 
-TEST_CASE("a TRANSFORM's bytes match 1.11's golden bytes (interop.md §1.2)") {
+TEST_CASE("a TRANSFORM's bytes match 1.11's golden bytes (docs/openigtlink.md §1.2)") {
   IgtlFrame f;
   f.timestamp_ns = 1'000'000'000ull;  // 1 s
   f.carriers = {{"StylusToTracker", Eigen::Matrix3d::Identity(), {1, 0, 0}, true}};

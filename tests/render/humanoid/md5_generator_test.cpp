@@ -1,5 +1,5 @@
-// The generated md5mesh: committed bytes, and the §5.7 writer checklist checked by a small
-// parser that shares no code with the generator.
+// The generated md5mesh: committed bytes, and the docs/humanoid.md §5.7 writer checklist checked by
+// a small parser that shares no code with the generator.
 #include "render/humanoid/md5_generator.h"
 
 #include <cmath>
