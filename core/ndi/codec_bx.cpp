@@ -283,11 +283,18 @@ void putToolInfo(std::vector<std::uint8_t>& out, const TrackedTool& t) {
   out.insert(out.end(), codes, codes + kBxMarkerInfoBytes);
 }
 
-void putToolMarkers(std::vector<std::uint8_t>& out, std::uint8_t handle,
-                    std::span<const ToolMarkers> tool_markers) {
-  const ToolMarkers* found = nullptr;
+// The 0x0008 markers of the k-th enabled tool: tool_markers as parseBx returns them (one entry per
+// enabled tool, in reply order), else the first entry with its handle. By position first, so a
+// reply that names one handle twice keeps each tool's own markers.
+const ToolMarkers* markersOf(std::span<const ToolMarkers> tool_markers, std::size_t k,
+                             std::uint8_t handle) {
+  if (k < tool_markers.size() && tool_markers[k].handle == handle) return &tool_markers[k];
   for (const ToolMarkers& t : tool_markers)
-    if (t.handle == handle) found = &t;
+    if (t.handle == handle) return &t;
+  return nullptr;
+}
+
+void putToolMarkers(std::vector<std::uint8_t>& out, const ToolMarkers* found) {
   const std::size_t n = found ? std::min<std::size_t>(found->markers.size(), 255) : 0;
   out.push_back(static_cast<std::uint8_t>(n));
   for (std::size_t byte = 0; byte < (n + 7) / 8; ++byte) {
@@ -315,11 +322,13 @@ std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t opti
               12 * static_cast<std::size_t>(strays) + 4);
   out.insert(out.end(), {0xC4, 0xA5, 0, 0, 0, 0});  // length and header CRC filled in below
   out.push_back(static_cast<std::uint8_t>(tools));
+  std::size_t enabled = 0;  // enabled tools so far: the index into tool_markers
   for (int i = 0; i < tools; ++i) {
     const TrackedTool& t = frame.tools[static_cast<std::size_t>(i)];
     out.push_back(t.handle);
     out.push_back(t.status);
     if (t.status == kHandleDisabled) continue;
+    const std::size_t k = enabled++;
     if (options & kReplyTransforms) {
       if (t.valid()) {
         for (const double q : t.q) putF32(out, q);
@@ -334,7 +343,7 @@ std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t opti
       out.push_back(kSingleStrayMissing);  // a passive tool has no active stray
       for (int k = 0; k < 3; ++k) putF32(out, 0.0f);
     }
-    if (options & kReplyToolMarkers) putToolMarkers(out, t.handle, tool_markers);
+    if (options & kReplyToolMarkers) putToolMarkers(out, markersOf(tool_markers, k, t.handle));
   }
   if (options & kReplyStrays) {
     out.push_back(static_cast<std::uint8_t>(strays));

@@ -64,7 +64,8 @@ add_library(romscope_fuzz_parsers OBJECT
   ${io_dir}/carrier_json.cpp ${io_dir}/recording.cpp ${io_dir}/utc_time.cpp ${io_dir}/output_file.cpp
   ${cal_dir}/calibration_file.cpp ${cal_dir}/pointer_file.cpp ${ndi_dir}/rom_file.cpp
   ${core_dir}/tracking/carrier.cpp ${core_dir}/joints/segment.cpp ${core_dir}/joints/landmark.cpp
-  ${core_dir}/joints/catalogue.cpp ${core_dir}/geometry/euler.cpp)
+  ${core_dir}/joints/catalogue.cpp ${core_dir}/joints/vocabulary.cpp ${core_dir}/joints/language.cpp
+  ${core_dir}/geometry/euler.cpp ${core_dir}/error/error.cpp)
 target_include_directories(romscope_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(romscope_fuzz_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(romscope_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link,address,undefined
