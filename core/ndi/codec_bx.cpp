@@ -328,7 +328,7 @@ std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t opti
     out.push_back(t.handle);
     out.push_back(t.status);
     if (t.status == kHandleDisabled) continue;
-    const std::size_t k = enabled++;
+    const std::size_t marker_index = enabled++;
     if (options & kReplyTransforms) {
       if (t.valid()) {
         for (const double q : t.q) putF32(out, q);
@@ -343,7 +343,8 @@ std::vector<std::uint8_t> formatBx(const TrackerFrame& frame, std::uint16_t opti
       out.push_back(kSingleStrayMissing);  // a passive tool has no active stray
       for (int k = 0; k < 3; ++k) putF32(out, 0.0f);
     }
-    if (options & kReplyToolMarkers) putToolMarkers(out, markersOf(tool_markers, k, t.handle));
+    if (options & kReplyToolMarkers)
+      putToolMarkers(out, markersOf(tool_markers, marker_index, t.handle));
   }
   if (options & kReplyStrays) {
     out.push_back(static_cast<std::uint8_t>(strays));
