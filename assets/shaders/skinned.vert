@@ -14,10 +14,9 @@ out vec3 v_view_normal;
 flat out uint v_part;
 
 void main() {
-  mat4 skin = skinMatrix(a_joints, a_weights);
-  skinned_position = (skin * vec4(a_position, 1.0)).xyz;
-  // Rigid bones: the rotation part carries normals (no scale, so no inverse transpose).
-  skinned_normal = normalize(mat3(skin) * a_normal);
+  SkinTransform skin = blendBones(a_joints, a_weights);
+  skinned_position = transformBy(skin, a_position);
+  skinned_normal = normalize(rotateBy(skin, a_normal));
   mat4 model_view = u_view * u_model;
   vec4 view_position = model_view * vec4(skinned_position, 1.0);
   v_view_position = view_position.xyz;

@@ -9,12 +9,15 @@
 #include <string>
 
 #include "render/gl/gl_error.h"
+#include "render/humanoid/cpu_skinning.h"
 
 namespace romscope::render {
 namespace {
 
 // Transform feedback writes skinned_position then skinned_normal, interleaved.
 constexpr GLsizeiptr kFeedbackStride = 6 * sizeof(float);
+// The palette block: a real and a dual quaternion (vec4) per joint slot.
+constexpr GLsizeiptr kPaletteBytes = 2 * kMaxSkinJoints * sizeof(glm::vec4);
 
 const void* offsetPointer(std::size_t offset) {
   return reinterpret_cast<const void*>(offset);
@@ -134,10 +137,10 @@ SkinnedMeshRenderer::SkinnedMeshRenderer(const SkinnedMesh& mesh)
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 
   glBindBuffer(GL_UNIFORM_BUFFER, palette_.id());
-  glBufferData(GL_UNIFORM_BUFFER, kMaxSkinJoints * sizeof(glm::mat4), nullptr, GL_DYNAMIC_DRAW);
-  const std::vector<glm::mat4> identity(kMaxSkinJoints, glm::mat4(1.0f));
-  glBufferSubData(GL_UNIFORM_BUFFER, 0, kMaxSkinJoints * sizeof(glm::mat4), identity.data());
+  glBufferData(GL_UNIFORM_BUFFER, kPaletteBytes, nullptr, GL_DYNAMIC_DRAW);
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
+  const std::vector<glm::mat4> identity(kMaxSkinJoints, glm::mat4(1.0f));
+  uploadPalette(std::span<const glm::mat4>(identity).first(std::max<std::size_t>(joint_count_, 1)));
 
   glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback_.id());
   glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER,
@@ -152,9 +155,16 @@ void SkinnedMeshRenderer::uploadPalette(std::span<const glm::mat4> palette) {
                                 std::to_string(palette.size()) + " matrices for " +
                                 std::to_string(joint_count_) + " joints");
   }
+  // std140 block: u_bone_real[64] then u_bone_dual[64], one vec4 each
+  std::vector<glm::vec4> block(2 * kMaxSkinJoints, glm::vec4(0, 0, 0, 1));
+  for (int j = kMaxSkinJoints; j < 2 * kMaxSkinJoints; ++j) block[j] = glm::vec4(0.0f);
+  for (std::size_t j = 0; j < palette.size(); ++j) {
+    const DualQuaternion q = toDualQuaternion(palette[j]);
+    block[j] = glm::vec4(glm::dvec4(q.real[0], q.real[1], q.real[2], q.real[3]));
+    block[kMaxSkinJoints + j] = glm::vec4(glm::dvec4(q.dual[0], q.dual[1], q.dual[2], q.dual[3]));
+  }
   glBindBuffer(GL_UNIFORM_BUFFER, palette_.id());
-  glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(palette.size() * sizeof(glm::mat4)),
-                  palette.data());
+  glBufferSubData(GL_UNIFORM_BUFFER, 0, kPaletteBytes, block.data());
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
   glBindBufferBase(GL_UNIFORM_BUFFER, kSkinPaletteBinding, palette_.id());
 }

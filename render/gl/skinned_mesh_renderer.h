@@ -1,8 +1,8 @@
 #pragma once
-// GPU linear-blend skinning of a SkinnedMesh: uploaded once (interleaved VBO + EBO), bone palette
-// in a std140 uniform block, drawn with simple lighting and per-part colours. The same vertex
-// shader also runs as a transform-feedback program, so tests compare what is drawn with the CPU
-// reference and benches time it.
+// GPU dual-quaternion skinning of a SkinnedMesh: uploaded once (interleaved VBO + EBO), the bone
+// palette converted to dual quaternions in a std140 uniform block, drawn with simple lighting and
+// per-part colours. The same vertex shader also runs as a transform-feedback program, so tests
+// compare what is drawn with the CPU reference and benches time it.
 #include <array>
 #include <glm/glm.hpp>
 #include <span>
@@ -40,9 +40,9 @@ class SkinnedMeshRenderer {
   // a joint index out of range, or no triangles.
   explicit SkinnedMeshRenderer(const SkinnedMesh& mesh);
 
-  // palette: global × inverse_bind per joint (MD5 space), at least jointCount() and at most
-  // kMaxSkinJoints matrices. Draws into the bound framebuffer with the current GL state (depth,
-  // culling and blending are the caller's).
+  // palette: global × inverse_bind per joint (MD5 space), rigid (rotation and translation), at
+  // least jointCount() and at most kMaxSkinJoints matrices. Draws into the bound framebuffer with
+  // the current GL state (depth, culling and blending are the caller's).
   void draw(const glm::mat4& view, const glm::mat4& projection, const glm::mat4& model,
             std::span<const glm::mat4> palette, const SkinStyle& style);
 

@@ -6,7 +6,7 @@ namespace romscope::render {
 namespace {
 
 // The right side's landmarks (x < 0) and the midline ones, on the 1.75 m humanoid of
-// md5_body.cpp: the surface of its limbs at the bony points (epicondyles at the knee and elbow
+// body_plan.cpp: the surface of its limbs at the bony points (epicondyles at the knee and elbow
 // spheres' sides, malleoli beside the ankle, the styloids at the wrist, …). The left side is the
 // mirror image. Limb joints get the landmark's side ("hip" → "hip_R"); the pelvis and the head
 // carry both sides' landmarks.
@@ -34,12 +34,12 @@ constexpr Row kRows[] = {
     {"C7", "thorax", {0.000f, 0.070f, 1.430f}},
     {"T8", "thorax", {0.000f, 0.115f, 1.250f}},
     {"GH", "shoulder", {-0.20125f, 0.000f, 1.4175f}},
-    {"EL", "shoulder", {-0.254f, 0.000f, 1.1025f}},
-    {"EM", "shoulder", {-0.184f, 0.000f, 1.1025f}},
-    {"RS", "forearm_twist", {-0.243f, 0.000f, 0.855f}},
-    {"US", "forearm_twist", {-0.194f, 0.000f, 0.855f}},
-    {"MCP2", "wrist", {-0.255f, 0.000f, 0.780f}},
-    {"MCP5", "wrist", {-0.180f, 0.000f, 0.780f}},
+    {"EL", "shoulder", {-0.279f, 0.000f, 1.1025f}},
+    {"EM", "shoulder", {-0.211f, 0.000f, 1.1025f}},
+    {"RS", "forearm_twist", {-0.273f, 0.000f, 0.855f}},
+    {"US", "forearm_twist", {-0.217f, 0.000f, 0.855f}},
+    {"MCP2", "wrist", {-0.271f, 0.000f, 0.760f}},
+    {"MCP5", "wrist", {-0.218f, 0.000f, 0.760f}},
     {"TRAG", "head", {-0.080f, 0.000f, 1.640f}},
     {"IO", "head", {-0.035f, -0.095f, 1.660f}},
 };

@@ -1,253 +1,133 @@
-// The body plan: which shells make up each segment and how they are weighted
-// (docs/humanoid.md §5.4, §5.5).
-#include <algorithm>
+// The one continuous skin (docs/humanoid.md §5.4, §5.5): the implicit body polygonised, kept as
+// its one largest component, checked closed and manifold, weighted by distance to the flesh each
+// joint carries, and cut into the segment mesh blocks the scene colours (shared vertices are
+// repeated in each block that uses them; the loader welds them again for normals).
+#include <array>
+#include <map>
 #include <stdexcept>
 
+#include "render/humanoid/implicit_body.h"
 #include "render/humanoid/md5_generator.h"
-#include "render/humanoid/md5_geometry.h"
 
 namespace romscope::render {
 namespace {
 
-constexpr double kBlend = 0.7;  // blend half-width as a fraction of the local radius
+// The mesh blocks, in file order, and the segment each joint's flesh belongs to.
+constexpr const char* kPartOrder[] = {"pelvis", "abdomen", "thorax", "neck", "head"};
+constexpr const char* kLimbParts[] = {"upperarm", "forearm", "hand", "thigh", "shank", "foot"};
 
-class BodyBuilder {
- public:
-  explicit BodyBuilder(const HumanoidSpec& spec)
-      : spec_(spec), h_(spec.stature_m), spacing_(spec.ring_spacing * spec.stature_m) {
-    model_.joints = humanoidSkeleton(spec);
-  }
-
-  HumanoidModel build() {
-    torso();
-    neckAndHead();
-    for (const char* side : {"_L", "_R"}) {
-      arm(side);
-      leg(side);
-    }
-    return std::move(model_);
-  }
-
- private:
-  int id(const std::string& name) const {
-    const int j = findHumanoidJoint(model_.joints, name);
-    if (j < 0) throw std::logic_error("humanoid body plan: no joint " + name);
-    return j;
-  }
-  glm::dvec3 pos(const std::string& name) const {
-    return model_.joints[static_cast<std::size_t>(id(name))].position;
-  }
-
-  HumanoidPart& part(const std::string& name) {
-    model_.parts.push_back({name, {}, {}});
-    return model_.parts.back();
-  }
-
-  void add(HumanoidPart& part, const Shell& shell, const AxialWeights& weights) {
-    const int base = static_cast<int>(part.vertices.size());
-    for (const ShellVertex& v : shell.vertices)
-      part.vertices.push_back(
-          {v.position, v.uv, finaliseInfluences(evaluateWeights(weights, v.position), 4)});
-    for (const auto& t : shell.triangles)
-      part.triangles.push_back({base + t[0], base + t[1], base + t[2]});
-  }
-
-  // A limb capsule from joint `from` (which drives it) to joint `to`, handed over from `parent`
-  // at `from` and to `to` beyond it. Radii are fractions of H. A part is finished before the
-  // next is added (part() may reallocate).
-  void limb(HumanoidPart& part, const std::string& parent, const std::string& from,
-            const std::string& to, double r0, double r1, double mid_bulge = 0) {
-    LoftSpec spec =
-        capsuleSpec(pos(from), pos(to), r0 * h_, r1 * h_, spec_.limb_segments, spacing_);
-    spec.cap_rings = 4;
-    if (mid_bulge > 0) {  // calf / forearm muscle belly
-      const double r = (0.7 * r0 + 0.3 * r1 + mid_bulge) * h_;
-      spec.stations.insert(spec.stations.begin() + 1, {0.3 * spec.length, r, r, 0});
-    }
-    AxialWeights w;
-    w.origin = pos(from);
-    w.axis = spec.axis;
-    w.joints = {id(parent), id(from), id(to)};
-    w.breaks = {0, spec.length};
-    w.half_widths = {kBlend * r0 * h_, kBlend * r1 * h_};
-    add(part, loftShell(spec), w);
-  }
-
-  // Small sphere at a joint centre, rigid with that joint: hides gaps at large flexion.
-  void jointSphere(HumanoidPart& part, const std::string& joint, double radius) {
-    add(part, sphereShell(pos(joint), radius * h_, 12, 4), rigidWeights(id(joint)));
-  }
-
-  // Torso sections: (z, half width, half depth) as fractions of H; superelliptic.
-  LoftSpec torsoSection(double z0, double z1, double cap0, double cap1) const {
-    static constexpr double kProfile[][3] = {
-        {0.49, 0.090, 0.060}, {0.53, 0.097, 0.062}, {0.57, 0.090, 0.058}, {0.61, 0.080, 0.054},
-        {0.66, 0.083, 0.057}, {0.71, 0.088, 0.064}, {0.76, 0.092, 0.066}, {0.80, 0.105, 0.058},
-    };
-    LoftSpec spec;
-    spec.start = glm::dvec3(0, 0, z0 * h_);
-    spec.axis = glm::dvec3(0, 0, 1);
-    spec.u = glm::dvec3(1, 0, 0);
-    spec.length = (z1 - z0) * h_;
-    for (const auto& row : kProfile)
-      spec.stations.push_back({(row[0] - z0) * h_, row[1] * h_, row[2] * h_, 0});
-    spec.cap_start = cap0 * h_;
-    spec.cap_end = cap1 * h_;
-    spec.section_exponent = 2.6;
-    spec.radial = 24;
-    spec.ring_spacing = spacing_;
-    spec.cap_rings = 4;
-    return spec;
-  }
-
-  AxialWeights vertical(const std::string& origin, std::vector<int> joints,
-                        std::vector<double> breaks_h, double half_width_h) const {
-    AxialWeights w;
-    w.origin = pos(origin);
-    w.axis = glm::dvec3(0, 0, 1);
-    w.joints = std::move(joints);
-    for (double b : breaks_h) {
-      w.breaks.push_back(b * h_);
-      w.half_widths.push_back(half_width_h * h_);
-    }
-    return w;
-  }
-
-  void torso() {
-    const double lumbar_above_pelvis = (pos("lumbar").z - pos("pelvis").z) / h_;
-    const double thorax_above_lumbar = (pos("thorax").z - pos("lumbar").z) / h_;
-    add(part("pelvis"), loftShell(torsoSection(0.49, 0.605, 0.03, 0.02)),
-        vertical("pelvis", {id("pelvis"), id("lumbar")}, {lumbar_above_pelvis}, 0.02));
-    add(part("abdomen"), loftShell(torsoSection(0.60, 0.70, 0.02, 0.02)),
-        vertical("lumbar", {id("pelvis"), id("lumbar"), id("thorax")}, {0, thorax_above_lumbar},
-                 0.02));
-    add(part("thorax"), loftShell(torsoSection(0.695, 0.80, 0.02, 0.035)),
-        vertical("thorax", {id("lumbar"), id("thorax")}, {0}, 0.02));
-  }
-
-  void neckAndHead() {
-    const glm::dvec3 bottom(0, 0.008 * h_, 0.785 * h_);
-    const glm::dvec3 top(0, 0, 0.885 * h_);
-    LoftSpec neck = capsuleSpec(bottom, top, 0.032 * h_, 0.029 * h_, 16, spacing_);
-    neck.cap_rings = 4;
-    AxialWeights w;
-    w.origin = pos("neck");
-    w.axis = neck.axis;
-    w.joints = {id("thorax"), id("neck"), id("head")};
-    w.breaks = {0, glm::dot(pos("head") - pos("neck"), neck.axis)};
-    w.half_widths = {0.015 * h_, 0.015 * h_};
-    add(part("neck"), loftShell(neck), w);
-
-    LoftSpec head;  // ellipsoid: 0.13H tall, 0.092H wide, 0.112H deep
-    head.start = glm::dvec3(0, -0.008 * h_, 0.935 * h_);
-    head.stations = {{0, 0.046 * h_, 0.056 * h_, 0}};
-    head.cap_start = head.cap_end = 0.066 * h_;
-    head.radial = 24;
-    head.cap_rings = 9;
-    add(part("head"), loftShell(head), rigidWeights(id("head")));
-  }
-
-  void arm(const std::string& s) {
-    HumanoidPart& upper = part("upperarm" + s);
-    limb(upper, "clavicle" + s, "shoulder" + s, "elbow" + s, 0.028, 0.020, 0.002);
-    jointSphere(upper, "shoulder" + s, 0.026);
-
-    HumanoidPart& fore = part("forearm" + s);
-    {
-      LoftSpec spec = capsuleSpec(pos("elbow" + s), pos("wrist" + s), 0.0195 * h_, 0.014 * h_,
-                                  spec_.limb_segments, spacing_);
-      spec.cap_rings = 4;
-      const double belly = 0.0215 * h_;
-      spec.stations.insert(spec.stations.begin() + 1, {0.25 * spec.length, belly, belly, 0});
-      const double h0 = kBlend * 0.0195 * h_;
-      const double h1 = kBlend * 0.014 * h_;
-      AxialWeights w;
-      w.origin = pos("elbow" + s);
-      w.axis = spec.axis;
-      // the twist joint takes over gradually along the whole forearm (spreads axial rotation)
-      w.joints = {id("shoulder" + s), id("elbow" + s), id("forearm_twist" + s), id("wrist" + s)};
-      w.breaks = {0, spec.length / 2, spec.length};
-      w.half_widths = {h0, spec.length / 2 - std::max(h0, h1), h1};
-      add(fore, loftShell(spec), w);
-    }
-    jointSphere(fore, "elbow" + s, 0.0185);
-
-    HumanoidPart& hand = part("hand" + s);
-    {
-      LoftSpec spec;  // flattened: wide across X, thin front to back (palms forward)
-      spec.start = pos("wrist" + s);
-      spec.axis = glm::dvec3(0, 0, -1);
-      spec.u = glm::dvec3(1, 0, 0);
-      spec.length = 0.085 * h_;
-      spec.stations = {{0, 0.017 * h_, 0.010 * h_, 0},
-                       {0.04 * h_, 0.025 * h_, 0.011 * h_, 0},
-                       {0.075 * h_, 0.023 * h_, 0.009 * h_, 0}};
-      spec.cap_start = 0.012 * h_;
-      spec.cap_end = 0.02 * h_;
-      spec.section_exponent = 2.4;
-      spec.radial = 14;
-      spec.ring_spacing = spacing_;
-      spec.cap_rings = 4;
-      AxialWeights w;
-      w.origin = pos("wrist" + s);
-      w.axis = spec.axis;
-      w.joints = {id("forearm_twist" + s), id("wrist" + s)};
-      w.breaks = {0};
-      w.half_widths = {0.01 * h_};
-      add(hand, loftShell(spec), w);
-    }
-    jointSphere(hand, "wrist" + s, 0.0135);
-  }
-
-  void leg(const std::string& s) {
-    HumanoidPart& thigh = part("thigh" + s);
-    limb(thigh, "pelvis", "hip" + s, "knee" + s, 0.050, 0.031);
-    jointSphere(thigh, "hip" + s, 0.045);
-
-    HumanoidPart& shank = part("shank" + s);
-    limb(shank, "hip" + s, "knee" + s, "ankle" + s, 0.030, 0.018, 0.006);
-    jointSphere(shank, "knee" + s, 0.029);
-
-    HumanoidPart& foot = part("foot" + s);
-    {
-      LoftSpec spec;  // rounded box from heel to toe tip, sole on the floor
-      const glm::dvec3 ankle = pos("ankle" + s);
-      spec.start = glm::dvec3(ankle.x, 0.025 * h_, 0.026 * h_);
-      spec.axis = glm::dvec3(0, -1, 0);
-      spec.u = glm::dvec3(1, 0, 0);  // v = axis × u = +Z
-      spec.length = 0.13 * h_;
-      spec.stations = {{0, 0.020 * h_, 0.026 * h_, 0},
-                       {0.04 * h_, 0.024 * h_, 0.030 * h_, 0.004 * h_},
-                       {0.09 * h_, 0.028 * h_, 0.018 * h_, -0.008 * h_},
-                       {0.13 * h_, 0.024 * h_, 0.011 * h_, -0.015 * h_}};
-      spec.cap_start = 0.012 * h_;
-      spec.cap_end = 0.012 * h_;
-      spec.section_exponent = 3.5;
-      spec.cap_exponent = 3;
-      spec.radial = spec_.limb_segments;
-      spec.ring_spacing = spacing_;
-      spec.cap_rings = 4;
-      AxialWeights w;
-      w.origin = pos("toes" + s);
-      w.axis = spec.axis;
-      w.joints = {id("ankle" + s), id("toes" + s)};
-      w.breaks = {0};
-      w.half_widths = {0.012 * h_};
-      add(foot, loftShell(spec), w);
-    }
-    jointSphere(foot, "ankle" + s, 0.017);
-  }
-
-  const HumanoidSpec& spec_;
-  double h_;
-  double spacing_;
-  HumanoidModel model_;
+struct JointRole {
+  const char* joint;  // base name, sided joints without _L/_R
+  const char* part;
+  double weight_width;  // m at 1.75 m: how far past the nearest flesh another joint still pulls
 };
+constexpr JointRole kRoles[] = {
+    {"pelvis", "pelvis", 0.05},
+    {"lumbar", "abdomen", 0.05},
+    {"thorax", "thorax", 0.05},
+    {"neck", "neck", 0.035},
+    {"head", "head", 0.03},
+    {"clavicle", "thorax", 0.035},
+    {"shoulder", "upperarm", 0.035},
+    {"elbow", "forearm", 0.025},
+    {"forearm_twist", "forearm", 0.025},
+    {"wrist", "hand", 0.02},
+    {"hip", "thigh", 0.04},
+    {"knee", "shank", 0.03},
+    {"ankle", "foot", 0.025},
+    {"toes", "foot", 0.02},
+};
+
+const JointRole* roleOf(const std::string& joint) {
+  std::string base = joint;
+  if (base.ends_with("_L") || base.ends_with("_R")) base.resize(base.size() - 2);
+  for (const JointRole& r : kRoles)
+    if (base == r.joint) return &r;
+  return nullptr;
+}
+
+std::string sideOf(const std::string& joint) {
+  return joint.ends_with("_L") ? "_L" : joint.ends_with("_R") ? "_R" : "";
+}
+
+// Every joint within its pair's width of the nearest flesh pulls, smoothstep-weighted by how much
+// farther its own flesh is; the width is the narrower joint's, so the hanging arm never pulls the
+// flank beside it. Continuous everywhere: at the hand-over both distances are equal.
+std::vector<Influence> skinWeights(const ImplicitBody& body, const std::vector<double>& width,
+                                   const glm::dvec3& p, std::vector<double>* scratch) {
+  body.jointDistances(p, scratch);
+  const std::vector<double>& d = *scratch;
+  std::size_t owner = 0;
+  for (std::size_t j = 1; j < d.size(); ++j)
+    if (d[j] < d[owner]) owner = j;
+  std::vector<Influence> out;
+  for (std::size_t j = 0; j < d.size(); ++j) {
+    const double k = std::min(width[owner], width[j]);
+    if (!(k > 0) || !(d[j] - d[owner] < k)) continue;
+    const double x = (d[j] - d[owner]) / k;
+    out.push_back({static_cast<int>(j), 1.0 - x * x * (3.0 - 2.0 * x)});
+  }
+  return finaliseInfluences(std::move(out), 4);
+}
 
 }  // namespace
 
 HumanoidModel buildHumanoid(const HumanoidSpec& spec) {
-  return BodyBuilder(spec).build();
+  const ImplicitBody body = humanoidBody(spec);
+  const TriangleMesh skin =
+      largestComponent(polygonise(sampleBody(body, spec.grid_spacing_m * spec.stature_m / 1.75)));
+  const MeshTopology topology = meshTopology(skin);
+  if (!topology.closedManifold() || topology.euler() != 2)
+    throw std::logic_error(
+        "humanoid skin is not one closed genus-0 surface: Euler characteristic " +
+        std::to_string(topology.euler()) + ", " + std::to_string(topology.edges_not_shared_by_two) +
+        " edges not shared by two triangles");
+
+  HumanoidModel model;
+  model.joints = body.joints;
+  std::vector<double> width(model.joints.size(), 0.0);
+  std::vector<int> joint_part(model.joints.size(), -1);
+  std::vector<std::string> names(std::begin(kPartOrder), std::end(kPartOrder));
+  for (const char* side : {"_L", "_R"})
+    for (const char* limb : kLimbParts) names.push_back(std::string(limb) + side);
+  for (std::size_t j = 0; j < model.joints.size(); ++j)
+    if (const JointRole* r = roleOf(model.joints[j].name)) {
+      width[j] = r->weight_width * spec.stature_m / 1.75;
+      const std::string part =
+          r->part + (std::string(r->part) == "thorax" ? "" : sideOf(model.joints[j].name));
+      for (std::size_t k = 0; k < names.size(); ++k)
+        if (names[k] == part) joint_part[j] = static_cast<int>(k);
+    }
+
+  std::vector<HumanoidVertex> vertices(skin.vertices.size());
+  std::vector<int> vertex_part(skin.vertices.size());
+  std::vector<double> scratch;
+  for (std::size_t i = 0; i < skin.vertices.size(); ++i) {
+    const glm::dvec3& p = skin.vertices[i];
+    vertices[i].position = p;
+    vertices[i].uv = glm::dvec2(0.5 + p.x / spec.stature_m, p.z / spec.stature_m);
+    vertices[i].influences = skinWeights(body, width, p, &scratch);
+    vertex_part[i] = joint_part[static_cast<std::size_t>(vertices[i].influences.front().joint)];
+    if (vertex_part[i] < 0)
+      throw std::logic_error("humanoid skin: a vertex is carried by a joint without a segment");
+  }
+
+  for (const std::string& name : names) model.parts.push_back({name, {}, {}});
+  std::vector<std::map<int, int>> local(names.size());  // skin vertex → block vertex
+  for (const auto& t : skin.triangles) {
+    const int a = vertex_part[t[0]], b = vertex_part[t[1]], c = vertex_part[t[2]];
+    const int part = (b == c && a != b) ? b : a;  // the majority, else the first corner's
+    HumanoidPart& block = model.parts[static_cast<std::size_t>(part)];
+    std::array<int, 3> ids{};
+    for (int k = 0; k < 3; ++k) {
+      auto [it, added] = local[part].emplace(t[k], static_cast<int>(block.vertices.size()));
+      if (added) block.vertices.push_back(vertices[static_cast<std::size_t>(t[k])]);
+      ids[k] = it->second;
+    }
+    block.triangles.push_back({ids[0], ids[2], ids[1]});  // MD5: clockwise seen from outside
+  }
+  std::erase_if(model.parts, [](const HumanoidPart& p) { return p.triangles.empty(); });
+  return model;
 }
 
 }  // namespace romscope::render

@@ -7,6 +7,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -49,6 +50,26 @@ float maxAbsDifference(const glm::mat4& a, const glm::mat4& b) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) d = std::max(d, std::abs(a[c][r] - b[c][r]));
   return d;
+}
+
+// Area-weighted smooth normals over the whole skin, vertices at one position sharing theirs: the
+// mesh blocks repeat the vertices on their borders, and assimp smooths each block alone, which
+// would leave a lighting seam where two segments meet.
+void smoothNormalsAcrossBlocks(SkinnedMesh* mesh) {
+  std::map<std::array<float, 3>, glm::vec3> by_position;
+  auto key = [](const glm::vec3& p) { return std::array<float, 3>{p.x, p.y, p.z}; };
+  for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
+    const glm::vec3& a = mesh->vertices[mesh->indices[t]].position;
+    const glm::vec3& b = mesh->vertices[mesh->indices[t + 1]].position;
+    const glm::vec3& c = mesh->vertices[mesh->indices[t + 2]].position;
+    const glm::vec3 area_normal = glm::cross(b - a, c - a);  // counter-clockwise: outward
+    for (const glm::vec3* p : {&a, &b, &c}) by_position[key(*p)] += area_normal;
+  }
+  for (SkinnedVertex& v : mesh->vertices) {
+    const auto it = by_position.find(key(v.position));
+    if (it != by_position.end() && glm::length(it->second) > 0)
+      v.normal = glm::normalize(it->second);
+  }
 }
 
 SkinnedMesh convert(const aiScene* scene, const std::string& name) {
@@ -114,6 +135,7 @@ SkinnedMesh convert(const aiScene* scene, const std::string& name) {
     }
   }
   if (mesh.indices.empty()) fail(name, "no triangles");
+  smoothNormalsAcrossBlocks(&mesh);
   return mesh;
 }
 

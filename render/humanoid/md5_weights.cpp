@@ -6,37 +6,10 @@
 namespace romscope::render {
 namespace {
 
-double smoothstep(double edge0, double edge1, double x) {
-  const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
-  return t * t * (3 - 2 * t);
-}
-
 constexpr double kMinWeight = 1e-4;
 constexpr long kBiasUnits = 1000000;  // biases are written with 6 decimals
 
 }  // namespace
-
-AxialWeights rigidWeights(int joint) {
-  AxialWeights w;
-  w.joints = {joint};
-  return w;
-}
-
-std::vector<Influence> evaluateWeights(const AxialWeights& w, const glm::dvec3& position) {
-  const double s = glm::dot(position - w.origin, w.axis);
-  std::vector<Influence> out;
-  // t_k rises from 0 to 1 across break k; joint k gets t_{k−1} − t_k (telescopes to 1)
-  double previous = 1.0;
-  for (std::size_t k = 0; k < w.joints.size(); ++k) {
-    const double t = k < w.breaks.size() ? smoothstep(w.breaks[k] - w.half_widths[k],
-                                                      w.breaks[k] + w.half_widths[k], s)
-                                         : 0.0;
-    const double weight = std::max(0.0, previous - t);
-    if (weight > 0) out.push_back({w.joints[k], weight});
-    previous = t;
-  }
-  return out;
-}
 
 std::vector<Influence> finaliseInfluences(std::vector<Influence> in, int max_count) {
   std::vector<Influence> merged;

@@ -10,7 +10,8 @@ struct Row {
   bool sided;
 };
 
-// Drillis & Contini heights (via Winter); lateral offsets are design estimates. The forearm is
+// Drillis & Contini heights (via Winter); lateral offsets are design estimates (the arm hangs 6°
+// from the body, so that the continuous skin keeps a gap between hand and thigh). The forearm is
 // vertical so that elbow, forearm_twist and wrist are collinear on a model-Z axis: half of the
 // axial rotation can then move to forearm_twist without changing the wrist (pose.cpp).
 constexpr Row kMidline[] = {
@@ -22,10 +23,10 @@ constexpr Row kMidline[] = {
 constexpr Row kArm[] = {
     {"clavicle", "thorax", 0.02, 0, 0.80, true},
     {"shoulder", "clavicle", 0.115, 0, 0.81, true},
-    {"elbow", "shoulder", 0.125, 0, 0.63, true},
-    {"forearm_twist", "elbow", 0.125, 0, 0.5575, true},
-    {"wrist", "forearm_twist", 0.125, 0, 0.485, true},
-    {"hand_end", "wrist", 0.125, 0, 0.38, true},
+    {"elbow", "shoulder", 0.14, 0, 0.63, true},
+    {"forearm_twist", "elbow", 0.14, 0, 0.5575, true},
+    {"wrist", "forearm_twist", 0.14, 0, 0.485, true},
+    {"hand_end", "wrist", 0.14, 0, 0.38, true},
 };
 constexpr Row kLeg[] = {
     {"hip", "pelvis", 0.05, 0, 0.53, true},         {"knee", "hip", 0.05, 0, 0.285, true},

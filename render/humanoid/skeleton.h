@@ -11,8 +11,7 @@ namespace romscope::render {
 
 struct HumanoidSpec {
   double stature_m = 1.75;
-  double ring_spacing = 0.0125;  // fraction of stature between rings along a segment
-  int limb_segments = 18;        // radial segments of limbs (torso and head use more)
+  double grid_spacing_m = 0.0085;  // marching-cubes cell of the skin (sets the triangle count)
 };
 
 struct HumanoidJoint {

@@ -8,13 +8,13 @@
 #include "gl_test_support.h"
 #include "render/gl/gl_error.h"
 #include "render/gl/skinned_mesh_renderer.h"
+#include "render/humanoid/cpu_skinning.h"
 
 namespace romscope::render {
 namespace {
 
 using test::glContext;
 using test::randomRigid;
-using test::referenceSkin;
 using test::syntheticMesh;
 
 // palette = posed global × inverse_bind for random posed globals.
@@ -38,21 +38,15 @@ TEST_CASE("GPU skinning equals the CPU reference: 64 joints, 4 random weights, 2
     const std::vector<glm::mat4> palette = randomPalette(mesh, rng);
     const SkinnedCapture gpu = renderer.captureSkinned(palette);
     REQUIRE(gpu.positions.size() == mesh.vertices.size());
+    // the reference: dual-quaternion blending in double (render/humanoid/cpu_skinning)
+    std::vector<glm::vec3> positions, normals;
+    skinCpu(mesh, palette, &positions, &normals);
     double pose_worst = 0.0;
     double normal_worst = 0.0;
     for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-      const glm::dvec3 expected = referenceSkin(mesh.vertices[i], palette);
-      const glm::dvec3 error = glm::abs(glm::dvec3(gpu.positions[i]) - expected);
+      const glm::dvec3 error = glm::abs(glm::dvec3(gpu.positions[i]) - glm::dvec3(positions[i]));
       pose_worst = std::max({pose_worst, error.x, error.y, error.z});
-      // A blend of rotations is not a rotation: the reference normal is the normalised blend.
-      glm::dmat3 blend(0.0);
-      const SkinnedVertex& v = mesh.vertices[i];
-      for (int k = 0; k < 4; ++k) {
-        blend += static_cast<double>(v.weights[k]) *
-                 glm::dmat3(glm::mat3(palette[static_cast<std::size_t>(v.joints[k])]));
-      }
-      const glm::dvec3 normal = glm::normalize(blend * glm::dvec3(v.normal));
-      normal_worst = std::max(normal_worst, glm::length(glm::dvec3(gpu.normals[i]) - normal));
+      normal_worst = std::max(normal_worst, glm::length(glm::dvec3(gpu.normals[i] - normals[i])));
     }
     CHECK(pose_worst < 1e-4);
     CHECK(normal_worst < 1e-3);

@@ -70,8 +70,8 @@ TEST_CASE("loaded vertices: weights, counts, bounding box, outward winding") {
   const SkinnedMesh& mesh = humanoid();
   const std::size_t triangles = mesh.indices.size() / 3;
   CHECK(mesh.indices.size() % 3 == 0);
-  CHECK(triangles >= 10000);
-  CHECK(triangles <= 15000);
+  CHECK(triangles >= 20000);
+  CHECK(triangles <= 150000);
   glm::vec3 lo(1e9f), hi(-1e9f);
   for (const SkinnedVertex& v : mesh.vertices) {
     const float sum = v.weights[0] + v.weights[1] + v.weights[2] + v.weights[3];
@@ -90,23 +90,23 @@ TEST_CASE("loaded vertices: weights, counts, bounding box, outward winding") {
   CHECK(hi.z == doctest::Approx(1.75).epsilon(0.01));  // stature
   CHECK(lo.z > -0.005f);                               // feet on the floor
   CHECK(lo.z < 0.01f);
-  CHECK(hi.x < 0.15f * 1.75f + 0.01f);  // ≈ ±0.13 H, arms at the sides
-  CHECK(lo.x > -(0.15f * 1.75f + 0.01f));
+  CHECK(hi.x < 0.19f * 1.75f);  // arms at the sides, thumbs out: within ±0.19 H
+  CHECK(lo.x > -0.19f * 1.75f);
   CHECK(hi.x == doctest::Approx(-lo.x).epsilon(1e-4));
   CHECK(lo.y < -0.18f);  // toes point to −Y (forward)
 
-  // Counter-clockwise outward after import: every part (closed shells) has positive volume.
-  std::vector<double> volume(mesh.parts.size(), 0.0);
+  // Counter-clockwise outward after import: the closed skin has the positive volume of an adult
+  // (about 0.07 m³ for 70–75 kg at a density near 1.05).
+  double volume = 0;
   for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
-    const SkinnedVertex& a = mesh.vertices[mesh.indices[t]];
-    const glm::dvec3 p0(a.position), p1(mesh.vertices[mesh.indices[t + 1]].position),
+    const glm::dvec3 p0(mesh.vertices[mesh.indices[t]].position),
+        p1(mesh.vertices[mesh.indices[t + 1]].position),
         p2(mesh.vertices[mesh.indices[t + 2]].position);
-    volume[a.part] += glm::dot(p0, glm::cross(p1, p2)) / 6.0;
+    volume += glm::dot(p0, glm::cross(p1, p2)) / 6.0;
   }
-  for (std::size_t p = 0; p < volume.size(); ++p) {
-    CAPTURE(mesh.parts[p]);
-    CHECK(volume[p] > 1e-5);
-  }
+  MESSAGE("enclosed volume " << volume << " m³");
+  CHECK(volume > 0.055);
+  CHECK(volume < 0.095);
   // and the normals point outwards too: most agree with the face normal
   std::size_t agree = 0;
   for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {

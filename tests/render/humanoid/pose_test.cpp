@@ -3,8 +3,10 @@
 #include "render/humanoid/pose.h"
 
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
 #include <random>
+#include <set>
 
 #include <doctest/doctest.h>
 
@@ -140,12 +142,18 @@ TEST_CASE("left elbow with the same clinical angles mirrors the right") {
   std::vector<glm::vec3> pr, pl;
   skinCpu(mesh, skinningPalette(mesh, right_pose), &pr, nullptr);
   skinCpu(mesh, skinningPalette(mesh, left_pose), &pl, nullptr);
-  for (const char* part : {"forearm", "hand"}) {
+  // by the joint that carries each vertex most (the blocks' borders follow triangles, which the
+  // marching cubes do not mirror), each distinct position once
+  for (const char* joint : {"elbow", "forearm_twist", "wrist"}) {
     std::vector<glm::vec3> right, left;
+    const int jr = mesh.jointIndex(std::string(joint) + "_R");
+    const int jl = mesh.jointIndex(std::string(joint) + "_L");
+    std::set<std::array<float, 3>> seen;
     for (std::size_t i = 0; i < pr.size(); ++i) {
-      const std::string& name = mesh.parts[mesh.vertices[i].part];
-      if (name == std::string(part) + "_R") right.push_back(mirror * pr[i]);
-      if (name == std::string(part) + "_L") left.push_back(pl[i]);
+      const glm::vec3& b = mesh.vertices[i].position;
+      if (!seen.insert({b.x, b.y, b.z}).second) continue;
+      if (mesh.vertices[i].joints[0] == jr) right.push_back(mirror * pr[i]);
+      if (mesh.vertices[i].joints[0] == jl) left.push_back(pl[i]);
     }
     REQUIRE(left.size() == right.size());
     float worst = 0;
@@ -154,7 +162,7 @@ TEST_CASE("left elbow with the same clinical angles mirrors the right") {
       for (const glm::vec3& q : right) best = std::min(best, glm::length(p - q));
       worst = std::max(worst, best);
     }
-    CAPTURE(part);
+    CAPTURE(joint);
     CHECK(worst < 1e-4f);
   }
 }
@@ -223,7 +231,7 @@ TEST_CASE("rawFromClinical inverts the catalogue's map, ISB and paper mode") {
   CHECK_FALSE(rawFromClinical(singular, Eigen::Vector3d(1, 2, 3)).has_value());
 }
 
-TEST_CASE("skinCpu blends rigid transforms linearly") {
+TEST_CASE("skinCpu's linear blend is the weighted sum of the bone matrices") {
   const SkinnedMesh& mesh = humanoid();
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-1, 1);
@@ -234,7 +242,7 @@ TEST_CASE("skinCpu blends rigid transforms linearly") {
       for (int r = 0; r < 3; ++r) m[c][r] += 0.2f * u(rng);
   }
   std::vector<glm::vec3> positions;
-  skinCpu(mesh, palette, &positions, nullptr);
+  skinCpu(mesh, palette, &positions, nullptr, SkinningMethod::LinearBlend);
   REQUIRE(positions.size() == mesh.vertices.size());
   for (std::size_t i = 0; i < positions.size(); i += 97) {
     const SkinnedVertex& v = mesh.vertices[i];
@@ -244,4 +252,41 @@ TEST_CASE("skinCpu blends rigid transforms linearly") {
                                            glm::vec4(v.position, 1.0f));
     CHECK(glm::length(positions[i] - expected) < 1e-5f);
   }
+}
+
+TEST_CASE("skinCpu's dual quaternions: one rigid bone is that bone; blends stay rigid") {
+  const SkinnedMesh& mesh = humanoid();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1, 1);
+  auto rigid = [&] {
+    const glm::vec3 axis =
+        glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
+    glm::mat4 m = glm::rotate(glm::mat4(1.0f), 3.0f * u(rng), axis);
+    m[3] = glm::vec4(u(rng), u(rng), u(rng), 1.0f);
+    return m;
+  };
+  const glm::mat4 one = rigid();
+  const std::vector<glm::mat4> same(mesh.joints.size(), one);
+  std::vector<glm::vec3> positions, normals;
+  skinCpu(mesh, same, &positions, &normals);
+  for (std::size_t i = 0; i < positions.size(); i += 53) {
+    const SkinnedVertex& v = mesh.vertices[i];
+    CHECK(glm::length(positions[i] - glm::vec3(one * glm::vec4(v.position, 1.0f))) < 1e-5f);
+    CHECK(glm::length(normals[i] - glm::mat3(one) * v.normal) < 1e-5f);
+  }
+  // a 50/50 blend of two rotations about one axis through the origin is the half rotation: the
+  // distance from the axis is kept (a linear blend would shrink it by cos(θ/2))
+  SkinnedMesh pair;
+  pair.joints.resize(2);
+  SkinnedVertex v;
+  v.position = glm::vec3(1, 0, 0.5f);
+  v.joints = glm::ivec4(0, 1, 0, 0);
+  v.weights = glm::vec4(0.5f, 0.5f, 0, 0);
+  pair.vertices = {v};
+  const std::vector<glm::mat4> bones = {
+      glm::mat4(1.0f), glm::rotate(glm::mat4(1.0f), glm::radians(120.0f), glm::vec3(0, 0, 1))};
+  skinCpu(pair, bones, &positions, nullptr);
+  CHECK(glm::length(positions[0] - glm::vec3(0.5f, std::sqrt(3.0f) / 2, 0.5f)) < 1e-5f);
+  skinCpu(pair, bones, &positions, nullptr, SkinningMethod::LinearBlend);
+  CHECK(glm::length(glm::vec2(positions[0])) == doctest::Approx(0.5f).epsilon(1e-4));
 }
