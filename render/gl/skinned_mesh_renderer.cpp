@@ -56,11 +56,10 @@ glm::vec3 rgb(unsigned hex) {
 }  // namespace
 
 PartColours defaultPartColours() {
-  // Alternating warm greys so neighbouring segments read apart under flat-ish lighting.
-  static constexpr unsigned kTones[] = {0xc9b29b, 0xb39a84, 0x9fb0c0, 0x8c9db0,
-                                        0xd2bca6, 0xa58f7a, 0xb7c3cf, 0x95a3b3};
+  // One skin tone for the whole body: it is one continuous skin, and the examined segment stands
+  // out by the highlight colour alone.
   PartColours colours{};
-  for (int i = 0; i < kMaxPartColours; ++i) colours[i] = rgb(kTones[i % 8]);
+  colours.fill(rgb(0xd9b49a));
   return colours;
 }
 

@@ -17,7 +17,7 @@ inline constexpr int kMaxPartColours = 32;        // skinned.frag's colour table
 inline constexpr GLuint kSkinPaletteBinding = 0;  // uniform-block binding point of the palette
 
 using PartColours = std::array<glm::vec3, kMaxPartColours>;
-PartColours defaultPartColours();  // muted skin/clothing tones
+PartColours defaultPartColours();  // one skin tone for every part
 PartColours partIdColours();       // saturated, far apart colours: one per part for masks
 
 struct SkinStyle {

@@ -27,8 +27,8 @@ constexpr JointRole kRoles[] = {
     {"thorax", "thorax", 0.05},
     {"neck", "neck", 0.035},
     {"head", "head", 0.03},
-    {"clavicle", "thorax", 0.035},
-    {"shoulder", "upperarm", 0.035},
+    {"clavicle", "thorax", 0.03},
+    {"shoulder", "upperarm", 0.03},
     {"elbow", "forearm", 0.025},
     {"forearm_twist", "forearm", 0.025},
     {"wrist", "hand", 0.02},
@@ -50,10 +50,26 @@ std::string sideOf(const std::string& joint) {
   return joint.ends_with("_L") ? "_L" : joint.ends_with("_R") ? "_R" : "";
 }
 
-// Every joint within its pair's width of the nearest flesh pulls, smoothstep-weighted by how much
-// farther its own flesh is; the width is the narrower joint's, so the hanging arm never pulls the
-// flank beside it. Continuous everywhere: at the hand-over both distances are equal.
+// Joints whose flesh may share a vertex: the same, parent and child, grandparent and grandchild,
+// and the thorax's children (neck and clavicles, whose flesh meets over the shoulders) — the
+// body's blend rule — so that the hanging hand is never pulled by the hip beside it.
+std::vector<std::vector<bool>> relatedJoints(const std::vector<HumanoidJoint>& joints) {
+  auto parent = [&](int j) { return j < 0 ? -1 : joints[static_cast<std::size_t>(j)].parent; };
+  const int n = static_cast<int>(joints.size());
+  const int thorax = findHumanoidJoint(joints, "thorax");
+  std::vector<std::vector<bool>> related(n, std::vector<bool>(n, false));
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      related[a][b] = a == b || parent(a) == b || parent(b) == a || parent(parent(a)) == b ||
+                      parent(parent(b)) == a || (parent(a) == thorax && parent(b) == thorax);
+  return related;
+}
+
+// Every related joint within its pair's width of the nearest flesh pulls, smoothstep-weighted by
+// how much farther its own flesh is; the width is the narrower joint's, so a thin segment never
+// pulls a wide neighbour's surface far away. Continuous: at a hand-over both distances are equal.
 std::vector<Influence> skinWeights(const ImplicitBody& body, const std::vector<double>& width,
+                                   const std::vector<std::vector<bool>>& related,
                                    const glm::dvec3& p, std::vector<double>* scratch) {
   body.jointDistances(p, scratch);
   const std::vector<double>& d = *scratch;
@@ -63,7 +79,7 @@ std::vector<Influence> skinWeights(const ImplicitBody& body, const std::vector<d
   std::vector<Influence> out;
   for (std::size_t j = 0; j < d.size(); ++j) {
     const double k = std::min(width[owner], width[j]);
-    if (!(k > 0) || !(d[j] - d[owner] < k)) continue;
+    if (!related[owner][j] || !(k > 0) || !(d[j] - d[owner] < k)) continue;
     const double x = (d[j] - d[owner]) / k;
     out.push_back({static_cast<int>(j), 1.0 - x * x * (3.0 - 2.0 * x)});
   }
@@ -102,11 +118,12 @@ HumanoidModel buildHumanoid(const HumanoidSpec& spec) {
   std::vector<HumanoidVertex> vertices(skin.vertices.size());
   std::vector<int> vertex_part(skin.vertices.size());
   std::vector<double> scratch;
+  const std::vector<std::vector<bool>> related = relatedJoints(model.joints);
   for (std::size_t i = 0; i < skin.vertices.size(); ++i) {
     const glm::dvec3& p = skin.vertices[i];
     vertices[i].position = p;
     vertices[i].uv = glm::dvec2(0.5 + p.x / spec.stature_m, p.z / spec.stature_m);
-    vertices[i].influences = skinWeights(body, width, p, &scratch);
+    vertices[i].influences = skinWeights(body, width, related, p, &scratch);
     vertex_part[i] = joint_part[static_cast<std::size_t>(vertices[i].influences.front().joint)];
     if (vertex_part[i] < 0)
       throw std::logic_error("humanoid skin: a vertex is carried by a joint without a segment");

@@ -261,3 +261,25 @@ TEST_CASE("150° shoulder elevation keeps the flesh around the shoulder") {
   CHECK(dq_least > 0.9);
   CHECK(lin_least < 0.6);  // what the dual quaternions avoid
 }
+
+TEST_CASE("a vertex is pulled only by joints next to each other in the skeleton") {
+  const SkinnedMesh& mesh = humanoid();
+  auto parent = [&](int j) { return j < 0 ? -1 : mesh.joints[static_cast<std::size_t>(j)].parent; };
+  const int thorax = mesh.jointIndex("thorax");
+  auto near = [&](int a, int b) {  // neck and clavicles meet over the shoulders
+    return a == b || parent(a) == b || parent(b) == a || parent(parent(a)) == b ||
+           parent(parent(b)) == a || (parent(a) == thorax && parent(b) == thorax);
+  };
+  const int hip = mesh.jointIndex("hip_R"), pelvis = mesh.jointIndex("pelvis");
+  const int wrist = mesh.jointIndex("wrist_R"), twist = mesh.jointIndex("forearm_twist_R");
+  long far_pulls = 0, hand_on_hip = 0;
+  for (const SkinnedVertex& v : mesh.vertices) {
+    for (int k = 1; k < kMaxInfluences; ++k)
+      if (v.weights[k] > 0 && !near(v.joints[0], v.joints[k])) ++far_pulls;
+    const bool arm = weightOf(v, wrist) > 0 || weightOf(v, twist) > 0;
+    const bool trunk = weightOf(v, hip) > 0 || weightOf(v, pelvis) > 0;
+    hand_on_hip += arm && trunk ? 1 : 0;
+  }
+  CHECK(far_pulls == 0);
+  CHECK(hand_on_hip == 0);  // the hanging hand would drag a membrane off the hip when it moves
+}
