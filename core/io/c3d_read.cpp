@@ -12,7 +12,7 @@
 #include "core/io/c3d.h"
 #include "core/io/c3d_format.h"
 #include "core/io/input_error.h"
-#include "core/io/json_text.h"
+#include "core/io/mapped_file.h"
 
 namespace romscope {
 
@@ -279,7 +279,8 @@ TrcData parseC3d(std::string_view bytes, const std::string& source,
 }
 
 TrcData readC3d(const std::filesystem::path& path, const MarkerReadOptions& options) {
-  return parseC3d(json_text::readFile(path, "a C3D file"), path.string(), options);
+  const MappedFile file(path, "a C3D file");
+  return parseC3d(file.bytes(), path.string(), options);
 }
 
 }  // namespace romscope

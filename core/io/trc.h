@@ -38,6 +38,7 @@ struct TrcData {
 // to its last whole frame with TrcData::header_frames set (the caller warns).
 struct MarkerReadOptions {
   bool allow_truncated = false;
+  unsigned threads = 0;  // TRC rows are parsed on this many threads; 0: one per core
 };
 
 // Parse TRC text; source names the file in error messages. Throws InputError naming the source

@@ -1,5 +1,6 @@
-// TRC reader: one read of the whole file, then a single pass over std::string_view lines with
-// std::from_chars; no allocation per row or cell (docs/architecture.md §5.6).
+// TRC reader: the file mapped, not copied (mapped_file.h); the header here, then the rows in
+// parallel chunks with std::from_chars, no allocation per row or cell (trc_rows.h;
+// docs/architecture.md §5.6).
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -13,49 +14,18 @@
 #include <unordered_set>
 
 #include "core/io/input_error.h"
-#include "core/io/json_text.h"
+#include "core/io/mapped_file.h"
 #include "core/io/trc.h"
+#include "core/io/trc_rows.h"
+#include "core/io/trc_text.h"
 
 namespace romscope {
 
 namespace {
 
-constexpr double kMaxAbsCoordMm = 1e6;
+using namespace trc_text;
+
 constexpr long kMaxMarkers = 100000;
-
-// Lines of the text with their 1-based numbers; a trailing '\r' is removed.
-class LineReader {
- public:
-  explicit LineReader(std::string_view text) : text_(text) {}
-  bool next(std::string_view& line) {
-    if (pos_ >= text_.size()) return false;
-    const char* begin = text_.data() + pos_;
-    const std::size_t left = text_.size() - pos_;
-    const void* nl = std::memchr(begin, '\n', left);
-    std::size_t len = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - begin) : left;
-    pos_ += nl ? len + 1 : len;
-    if (len > 0 && begin[len - 1] == '\r') --len;
-    line = std::string_view(begin, len);
-    ++line_no_;
-    return true;
-  }
-  std::size_t lineNumber() const { return line_no_; }
-
- private:
-  std::string_view text_;
-  std::size_t pos_ = 0;
-  std::size_t line_no_ = 0;
-};
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
-
-bool isBlank(std::string_view s) {
-  return trim(s).empty();
-}
 
 // Splits a header line on tabs (header lines are few; allocation here is fine).
 std::vector<std::string_view> splitTabs(std::string_view line) {
@@ -80,53 +50,6 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-// Whole-cell double parse; accepts an optional leading '+' and surrounding spaces.
-bool parseDouble(std::string_view cell, double& out) {
-  cell = trim(cell);
-  if (!cell.empty() && cell.front() == '+') cell.remove_prefix(1);
-  if (cell.empty()) return false;
-  const char* end = cell.data() + cell.size();
-  const auto [ptr, ec] = std::from_chars(cell.data(), end, out);
-  return ec == std::errc() && ptr == end;
-}
-
-// Whole-cell integer parse; also accepts an integral value written as a decimal ("12.0").
-bool parseLong(std::string_view cell, long& out) {
-  cell = trim(cell);
-  if (!cell.empty() && cell.front() == '+') cell.remove_prefix(1);
-  if (cell.empty()) return false;
-  const char* end = cell.data() + cell.size();
-  const auto [ptr, ec] = std::from_chars(cell.data(), end, out);
-  if (ec == std::errc() && ptr == end) return true;
-  double d = 0;
-  if (!parseDouble(cell, d) || !std::isfinite(d) || d != std::floor(d) || std::fabs(d) > 1e15) {
-    return false;
-  }
-  out = static_cast<long>(d);
-  return true;
-}
-
-bool isNanText(std::string_view cell) {
-  cell = trim(cell);
-  return cell.size() == 3 && (cell[0] == 'n' || cell[0] == 'N') &&
-         (cell[1] == 'a' || cell[1] == 'A') && (cell[2] == 'n' || cell[2] == 'N');
-}
-
-std::string inQuotes(std::string_view s) {
-  constexpr std::size_t kMax = 40;
-  std::string out = "'";
-  out.append(s.substr(0, kMax));
-  if (s.size() > kMax) out += "...";
-  out += "'";
-  return out;
-}
-
-std::string formatNumber(double v) {
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : std::string("?");
-}
-
 // Millimetres per unit, or 0 for an unknown unit.
 double unitScaleToMm(std::string_view units) {
   const std::string u = lower(trim(units));
@@ -140,16 +63,6 @@ double unitScaleToMm(std::string_view units) {
   }
   if (u == "m" || u == "meter" || u == "meters" || u == "metre" || u == "metres") return 1000.0;
   return 0.0;
-}
-
-const char* axisName(std::size_t axis) {
-  static const char* const kNames[] = {"X", "Y", "Z"};
-  return kNames[axis];
-}
-
-std::string fieldDescription(std::size_t markers) {
-  return "Frame#, Time and X/Y/Z for " + std::to_string(markers) +
-         (markers == 1 ? " marker" : " markers");
 }
 
 // OpenSim writes and reads header fields separated by one or more tabs: when the lines pair up
@@ -282,116 +195,19 @@ class TrcParser {
     headerLine("X/Y/Z column name");
   }
 
+  // The rows, in chunks parsed in parallel into their place in the arrays (rows_parallel.h).
   void readRows() {
     const std::size_t markers = data_.labels.size();
-    const std::size_t expected = 2 + 3 * markers;
-    // never reserve more than the text could hold (each field needs at least its tab)
-    const std::size_t max_rows = text_size_ / expected + 1;
-    const std::size_t reserve = std::min(static_cast<std::size_t>(num_frames_), max_rows);
-    data_.frame_numbers.reserve(reserve);
-    data_.times_s.reserve(reserve);
-    data_.coords_mm.reserve(reserve * markers * 3);
-
-    std::string_view line;
-    while (lines_.next(line)) {
-      if (line.empty() || isBlank(line)) continue;
-      parseRow(line, markers, expected);
-    }
+    const RowLayout layout{markers, 2 + 3 * markers, scale_, &data_.labels};
+    const std::vector<RowChunk> chunks = parseRowChunks(lines_.rest(), lines_.lineNumber(), layout,
+                                                        source_, options_.threads, data_);
+    for (const RowChunk& c : chunks) data_.zero_gaps += c.zero_gaps;
     const std::size_t found = data_.times_s.size();
     const auto declared = static_cast<std::size_t>(num_frames_);
     if (found < declared) {
       if (!options_.allow_truncated) throw InputError(source_, truncationMessage(declared, found));
       data_.header_frames = declared;
     }
-  }
-
-  void parseRow(std::string_view line, std::size_t markers, std::size_t expected) {
-    std::size_t fields = static_cast<std::size_t>(std::count(line.begin(), line.end(), '\t')) + 1;
-    if (fields == expected + 1 && trim(line.substr(line.rfind('\t') + 1)).empty()) {
-      line = line.substr(0, line.rfind('\t'));  // one extra trailing empty field
-      fields = expected;
-    }
-    if (fields != expected) {
-      fail("row has " + std::to_string(fields) + " fields, expected " + std::to_string(expected) +
-           " (" + fieldDescription(markers) + ")");
-    }
-
-    const char* p = line.data();
-    const char* const end = line.data() + line.size();
-    auto nextCell = [&]() {
-      const char* tab =
-          static_cast<const char*>(std::memchr(p, '\t', static_cast<std::size_t>(end - p)));
-      const char* cell_end = tab ? tab : end;
-      const std::string_view cell(p, static_cast<std::size_t>(cell_end - p));
-      p = tab ? tab + 1 : end;
-      return cell;
-    };
-
-    const std::string_view frame_cell = nextCell();
-    long frame = 0;
-    if (!parseLong(frame_cell, frame)) {
-      fail("column 1 (Frame#): " + inQuotes(frame_cell) + " is not a frame number");
-    }
-    const std::string_view time_cell = nextCell();
-    double time = 0;
-    if (!parseDouble(time_cell, time) || !std::isfinite(time)) {
-      fail("column 2 (Time): " + inQuotes(time_cell) + " is not a finite time");
-    }
-    if (!data_.times_s.empty() && !(time > data_.times_s.back())) {
-      fail("time " + formatNumber(time) + " s is not after the previous row's " +
-           formatNumber(data_.times_s.back()) + " s");
-    }
-
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t m = 0; m < markers; ++m) {
-      double xyz[3];
-      bool missing[3];
-      for (std::size_t a = 0; a < 3; ++a) {
-        const std::string_view cell = nextCell();
-        missing[a] = false;
-        if (cell.empty() || isBlank(cell)) {
-          missing[a] = true;
-          xyz[a] = kNaN;
-          continue;
-        }
-        double v = 0;
-        if (!parseDouble(cell, v)) {
-          fail("column " + std::to_string(3 + 3 * m + a) + " (" + axisName(a) + " of marker " +
-               inQuotes(data_.labels[m]) + "): " + inQuotes(cell) + " is not a number");
-        }
-        if (std::isnan(v) && isNanText(cell)) {
-          missing[a] = true;
-          xyz[a] = kNaN;
-          continue;
-        }
-        v *= scale_;
-        if (!std::isfinite(v) || std::fabs(v) > kMaxAbsCoordMm) {
-          fail("column " + std::to_string(3 + 3 * m + a) + " (" + axisName(a) + " of marker " +
-               inQuotes(data_.labels[m]) + "): " + inQuotes(cell) +
-               " is out of range (|value| must be at most 1e6 mm)");
-        }
-        xyz[a] = v;
-      }
-      const int n_missing = int(missing[0]) + int(missing[1]) + int(missing[2]);
-      if (n_missing != 0 && n_missing != 3) {
-        std::string which;
-        for (std::size_t a = 0; a < 3; ++a) {
-          if (!missing[a]) continue;
-          if (!which.empty()) which += " and ";
-          which += axisName(a);
-        }
-        fail("marker " + inQuotes(data_.labels[m]) + " has only some of X/Y/Z (" + which +
-             (n_missing == 1 ? " is" : " are") + " empty); a missing sample needs all three empty");
-      }
-      // exactly (0, 0, 0) is how converters that drop the C3D residual write a gap
-      if (n_missing == 0 && xyz[0] == 0 && xyz[1] == 0 && xyz[2] == 0) {
-        xyz[0] = xyz[1] = xyz[2] = kNaN;
-        ++data_.zero_gaps;
-      }
-      data_.coords_mm.insert(data_.coords_mm.end(), xyz, xyz + 3);
-    }
-    data_.frame_numbers.push_back(frame);
-    data_.times_s.push_back(time);
   }
 
   LineReader lines_;
@@ -418,7 +234,8 @@ TrcData parseTrc(std::string_view text, const std::string& source,
 }
 
 TrcData readTrc(const std::filesystem::path& path, const MarkerReadOptions& options) {
-  return parseTrc(json_text::readFile(path, "a TRC file"), path.string(), options);
+  const MappedFile file(path, "a TRC file");
+  return parseTrc(file.bytes(), path.string(), options);
 }
 
 std::string truncationWarning(const TrcData& data, const std::string& source) {

@@ -1,4 +1,6 @@
-// TRC writer: the format trc_read.cpp reads, in mm, six decimals per coordinate.
+// TRC writer: the format trc_read.cpp reads, in mm, six decimals per coordinate; the rows are
+// formatted in chunks on every core and joined in order.
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -6,9 +8,11 @@
 #include <fstream>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "core/io/input_error.h"
 #include "core/io/output_file.h"
+#include "core/io/parallel.h"
 #include "core/io/trc.h"
 
 namespace romscope {
@@ -33,13 +37,35 @@ void appendInt(std::string& out, long v) {
   if (ec == std::errc()) out.append(buf, ptr);
 }
 
-}  // namespace
+// Frames [begin, end) as TRC rows: Frame#, Time, then X/Y/Z in mm (empty cells for a gap).
+void appendRows(std::string& out, const TrcData& data, std::size_t begin, std::size_t end) {
+  const std::size_t markers = data.markerCount();
+  for (std::size_t f = begin; f < end; ++f) {
+    appendInt(out,
+              f < data.frame_numbers.size() ? data.frame_numbers[f] : static_cast<long>(f + 1));
+    out += '\t';
+    appendShortest(out, data.times_s[f]);
+    for (std::size_t m = 0; m < markers; ++m) {
+      const double* p = data.marker(f, m);
+      if (std::isnan(p[0]) || std::isnan(p[1]) || std::isnan(p[2])) {
+        out += "\t\t\t";
+        continue;
+      }
+      for (int a = 0; a < 3; ++a) {
+        out += '\t';
+        appendFixed6(out, p[a]);
+      }
+    }
+    out += '\n';
+  }
+}
 
-std::string formatTrc(const TrcData& data, const std::string& file_name) {
+// The header, then the rows in chunks formatted on every core, in file order.
+std::vector<std::string> formatTrcPieces(const TrcData& data, const std::string& file_name) {
   const std::size_t frames = data.frameCount();
   const std::size_t markers = data.markerCount();
   std::string out;
-  out.reserve(256 + markers * 16 + frames * (24 + markers * 3 * 12));
+  out.reserve(256 + markers * 16);
 
   out += "PathFileType\t4\t(X/Y/Z)\t";
   out += file_name;
@@ -76,29 +102,35 @@ std::string formatTrc(const TrcData& data, const std::string& file_name) {
   }
   out += "\n\n";
 
-  for (std::size_t f = 0; f < frames; ++f) {
-    appendInt(out,
-              f < data.frame_numbers.size() ? data.frame_numbers[f] : static_cast<long>(f + 1));
-    out += '\t';
-    appendShortest(out, data.times_s[f]);
-    for (std::size_t m = 0; m < markers; ++m) {
-      const double* p = data.marker(f, m);
-      if (std::isnan(p[0]) || std::isnan(p[1]) || std::isnan(p[2])) {
-        out += "\t\t\t";
-        continue;
-      }
-      for (int a = 0; a < 3; ++a) {
-        out += '\t';
-        appendFixed6(out, p[a]);
-      }
-    }
-    out += '\n';
-  }
+  // the rows in chunks on every core
+  const std::size_t chunks = std::min<std::size_t>(workerThreads(), frames / 1024 + 1);
+  std::vector<std::string> pieces(chunks + 1);
+  pieces[0] = std::move(out);
+  runInParallel(chunks, [&](std::size_t k) {
+    const std::size_t begin = frames * k / chunks, end = frames * (k + 1) / chunks;
+    pieces[k + 1].reserve((end - begin) * (24 + markers * 3 * 12));
+    appendRows(pieces[k + 1], data, begin, end);
+  });
+  return pieces;
+}
+
+}  // namespace
+
+std::string formatTrc(const TrcData& data, const std::string& file_name) {
+  std::vector<std::string> pieces = formatTrcPieces(data, file_name);
+  std::size_t size = 0;
+  for (const std::string& p : pieces) size += p.size();
+  std::string out = std::move(pieces[0]);
+  out.reserve(size);
+  for (std::size_t k = 1; k < pieces.size(); ++k) out += pieces[k];
   return out;
 }
 
 void writeTrc(const std::filesystem::path& path, const TrcData& data) {
-  writeFileAtomically(path, formatTrc(data, path.filename().string()));
+  const std::vector<std::string> pieces = formatTrcPieces(data, path.filename().string());
+  AtomicOutputFile file(path);
+  for (const std::string& p : pieces) file.write(p);
+  file.commit();
 }
 
 }  // namespace romscope
