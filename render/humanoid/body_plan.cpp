@@ -110,10 +110,12 @@ class PlanBuilder {
     struct Finger {
       double x, base_z, tip_x, tip_z, r0, r1;
     };
-    static constexpr Finger kFingers[] = {{0.026, -0.104, 0.029, -0.177, 0.0095, 0.008},
-                                          {0.0085, -0.107, 0.0085, -0.187, 0.0095, 0.008},
-                                          {-0.009, -0.104, -0.010, -0.179, 0.009, 0.0078},
-                                          {-0.0265, -0.097, -0.030, -0.159, 0.0085, 0.007}};
+    // side by side and overlapping down to the tips (a gap that opens and closes again
+    // between two fingers would be a hole through the hand)
+    static constexpr Finger kFingers[] = {{0.0235, -0.104, 0.0245, -0.177, 0.0095, 0.0082},
+                                          {0.0085, -0.107, 0.0085, -0.187, 0.0095, 0.0082},
+                                          {-0.0065, -0.104, -0.0070, -0.179, 0.009, 0.008},
+                                          {-0.0210, -0.097, -0.0225, -0.159, 0.0085, 0.0075}};
     for (const Finger& f : kFingers)
       capsule(w, c + glm::dvec3(f.x, -0.002, f.base_z), c + glm::dvec3(f.tip_x, -0.012, f.tip_z),
               f.r0, f.r1, 0.006, side);
