@@ -1,4 +1,5 @@
-// romscope analyze: joint angles from a labeled TRC file through the measurement pipeline.
+// romscope analyze: joint angles from a labeled TRC file through the measurement pipeline, every
+// frame on every core and the rows in order (core/measure/angle_batch.h).
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -18,6 +19,7 @@
 #include "core/io/marker_file.h"
 #include "core/io/output_file.h"
 #include "core/io/trc.h"
+#include "core/measure/angle_batch.h"
 #include "core/measure/angle_csv.h"
 #include "core/measure/pipeline.h"
 #include "core/measure/trial_setup.h"
@@ -138,25 +140,15 @@ int analyze(const AnalyzeOptions& o) {
   const auto& preset = config.preset;
   AngleCsvWriter csv(out, preset ? &*preset : nullptr, pipeline.twoCarrier());
   csv.writeHeader();
-  long valid = 0;
-  std::array<long, 7> reasons{};
-  for (std::size_t f = 0; f < trc.frameCount(); ++f) {
-    const auto d = observeCarrier(trc, f, setup.trial.distal_cols);
-    AngleFrame a;
-    if (pipeline.twoCarrier()) {
-      const auto p = observeCarrier(trc, f, setup.trial.proximal_cols);
-      a = pipeline.process(d, &p, trc.frame_numbers[f], trc.times_s[f]);
-    } else {
-      a = pipeline.process(d, nullptr, trc.frame_numbers[f], trc.times_s[f]);
-    }
-    valid += a.valid ? 1 : 0;
-    ++reasons[static_cast<std::size_t>(a.reason)];
-    csv.writeRow(trc.frame_numbers[f], trc.times_s[f], a);
-  }
+  // every frame, in blocks on every core, written in order (core/measure/angle_batch.h)
+  const AngleBatchColumns columns{&setup.trial.distal_cols,
+                                  pipeline.twoCarrier() ? &setup.trial.proximal_cols : nullptr};
+  const AngleBatchTotals totals = processTrialAngles(
+      pipeline, trc, columns, [&](std::string_view rows) { csv.writeRows(rows); });
   if (!csv.flush())
     throw InputError(o.output, std::string("write failed: ") + std::strerror(errno));
   if (file) file->commit();
-  printSummary(pipeline, setup, trc, src, valid, reasons);
+  printSummary(pipeline, setup, trc, src, totals.valid, totals.reasons);
   return kExitOk;
 }
 

@@ -43,48 +43,62 @@ void AngleCsvWriter::writeHeader() {
   buffer_ += '\n';
 }
 
-void AngleCsvWriter::number(double v, int decimals) {
+namespace {
+
+void appendNumber(std::string& out, double v, int decimals) {
   if (!std::isfinite(v)) {
-    if (std::isinf(v)) buffer_ += v > 0 ? "inf" : "-inf";
+    if (std::isinf(v)) out += v > 0 ? "inf" : "-inf";
     return;  // NaN: empty cell
   }
   char tmp[64];
   const auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::fixed, decimals);
-  buffer_.append(tmp, r.ptr);
+  out.append(tmp, r.ptr);
+}
+
+}  // namespace
+
+void appendAngleCsvRow(std::string& out, const JointPreset* preset, bool two_carrier, long frame,
+                       double time_s, const AngleFrame& a) {
+  char tmp[64];
+  out.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, frame).ptr);
+  out += ',';
+  out.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, time_s).ptr);  // shortest exact form
+  const auto cell = [&](double v, int decimals) {
+    out += ',';
+    appendNumber(out, v, decimals);
+  };
+  const auto blank = [&] { out += ','; };
+  for (int k = 0; k < 3; ++k) a.valid ? cell(a.raw_deg[k], 4) : blank();
+  out += a.valid ? ",1" : ",0";
+  if (preset)
+    for (int k = 0; k < 3; ++k) a.valid ? cell(a.clinical_deg[k], 4) : blank();
+  out += a.valid ? (a.gimbal_lock ? ",1" : ",0") : ",";
+  a.valid ? cell(a.gimbal_margin_deg, 3) : blank();
+  for (int k = 0; k < 3; ++k) a.valid ? cell(a.raw_sd_deg[k], 4) : blank();
+  if (preset)
+    for (int k = 0; k < 3; ++k) a.valid ? cell(a.sd_deg[k], 4) : blank();
+  a.visible_distal >= 3 ? cell(a.residual_distal_mm, 4) : blank();
+  out += ',';
+  out.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, a.visible_distal).ptr);
+  if (two_carrier) {
+    a.visible_proximal >= 3 ? cell(a.residual_proximal_mm, 4) : blank();
+    out += ',';
+    out.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, a.visible_proximal).ptr);
+  }
+  out += ',';
+  out += invalidReasonName(a.reason);
+  out += '\n';
 }
 
 void AngleCsvWriter::writeRow(long frame, double time_s, const AngleFrame& a) {
-  char tmp[32];
-  buffer_.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, frame).ptr);
-  buffer_ += ',';
-  char t[64];
-  buffer_.append(t, std::to_chars(t, t + sizeof t, time_s).ptr);  // shortest exact form
-  const auto cell = [&](double v, int decimals) {
-    buffer_ += ',';
-    number(v, decimals);
-  };
-  const auto blank = [&] { buffer_ += ','; };
-  for (int k = 0; k < 3; ++k) a.valid ? cell(a.raw_deg[k], 4) : blank();
-  buffer_ += a.valid ? ",1" : ",0";
-  if (preset_)
-    for (int k = 0; k < 3; ++k) a.valid ? cell(a.clinical_deg[k], 4) : blank();
-  buffer_ += a.valid ? (a.gimbal_lock ? ",1" : ",0") : ",";
-  a.valid ? cell(a.gimbal_margin_deg, 3) : blank();
-  for (int k = 0; k < 3; ++k) a.valid ? cell(a.raw_sd_deg[k], 4) : blank();
-  if (preset_)
-    for (int k = 0; k < 3; ++k) a.valid ? cell(a.sd_deg[k], 4) : blank();
-  a.visible_distal >= 3 ? cell(a.residual_distal_mm, 4) : blank();
-  buffer_ += ',';
-  buffer_.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, a.visible_distal).ptr);
-  if (two_carrier_) {
-    a.visible_proximal >= 3 ? cell(a.residual_proximal_mm, 4) : blank();
-    buffer_ += ',';
-    buffer_.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, a.visible_proximal).ptr);
-  }
-  buffer_ += ',';
-  buffer_ += invalidReasonName(a.reason);
-  buffer_ += '\n';
+  appendAngleCsvRow(buffer_, preset_, two_carrier_, frame, time_s, a);
   if (buffer_.size() > (1 << 20) - 4096) flush();
+}
+
+void AngleCsvWriter::writeRows(std::string_view rows) {
+  flush();
+  if (out_ && !rows.empty() && std::fwrite(rows.data(), 1, rows.size(), out_) != rows.size())
+    failed_ = true;
 }
 
 bool AngleCsvWriter::flush() {

@@ -4,11 +4,16 @@
 // follow under their names, then diagnostics. Invalid frames leave the angle cells empty.
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/measure/pipeline.h"
 
 namespace romscope {
+
+// One row as writeRow writes it, appended to out (so that rows can be formatted on any thread).
+void appendAngleCsvRow(std::string& out, const JointPreset* preset, bool two_carrier, long frame,
+                       double time_s, const AngleFrame& angles);
 
 class AngleCsvWriter {
  public:
@@ -21,10 +26,11 @@ class AngleCsvWriter {
   std::vector<std::string> columns() const;
   void writeHeader();
   void writeRow(long frame, double time_s, const AngleFrame& angles);
+  // Rows formatted by appendAngleCsvRow (the batch path), written after those buffered.
+  void writeRows(std::string_view rows);
   bool flush();  // false on a write error (disk full, closed pipe)
 
  private:
-  void number(double v, int decimals);
   std::FILE* out_;
   const JointPreset* preset_;
   bool two_carrier_;

@@ -116,6 +116,8 @@ class MeasurementPipeline {
 
   const RomCapture& rom() const { return rom_; }  // of clinical_deg
   void resetRom() { rom_.reset(); }
+  // The ROM of frames processed after this pipeline's by a copy of it (angle_batch.h).
+  void mergeRom(const RomCapture& later) { rom_.merge(later); }
 
  private:
   struct CarrierModel {

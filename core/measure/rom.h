@@ -20,6 +20,9 @@ class RomCapture {
  public:
   void reset() { *this = RomCapture{}; }
   void add(const Eigen::Vector3d& angles_deg, long frame, double time_s);
+  // The capture of frames that came after this one's, as if they had been added here: an
+  // extreme reached again later keeps its first frame, as add() keeps it.
+  void merge(const RomCapture& later);
   const std::array<RomExtent, 3>& extents() const { return extents_; }
   long samples() const { return samples_; }
 
