@@ -88,3 +88,53 @@ TEST_CASE("the skinned humanoid's draw cost at 1920x1080 (reported)") {
 
 }  // namespace
 }  // namespace romscope::render
+
+namespace romscope::render {
+namespace {
+
+// Close-ups for eyeballing (ROMSCOPE_RENDER_GL_ARTIFACTS=<dir>): the face from the front and
+// three-quarters, the right hand pronated 90°, the right arm raised 150°.
+TEST_CASE("close-ups of the face, the pronated hand and the raised arm draw without GL errors") {
+  glContext();
+  constexpr int kSize = 512;
+  OffscreenTarget target(kSize, kSize);
+  target.bind();
+  const SkinnedMesh& mesh = humanoidMesh();
+  SkinnedMeshRenderer renderer(mesh);
+  const glm::mat4 model = glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0));
+  auto shot = [&](const std::string& name, const SkeletonPose& pose, glm::vec3 eye,
+                  glm::vec3 target_point, float fov_deg) {
+    glClearColor(0.12f, 0.13f, 0.16f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    const glm::mat4 view = glm::lookAt(eye, target_point, glm::vec3(0, 1, 0));
+    const glm::mat4 projection = glm::perspective(glm::radians(fov_deg), 1.0f, 0.05f, 20.0f);
+    renderer.draw(view, projection, model, skinningPalette(mesh, pose), SkinStyle{});
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
+    const std::vector<std::uint8_t> rgba = readPixelsRgba(kSize, kSize);
+    int lit = 0;
+    for (std::size_t i = 0; i < rgba.size(); i += 4) lit += rgba[i] > 90 ? 1 : 0;
+    CHECK(lit > kSize * kSize / 20);  // the body is in the picture
+    const char* dir = std::getenv("ROMSCOPE_RENDER_GL_ARTIFACTS");
+    if (dir != nullptr && *dir != '\0') writePng(std::string(dir) + "/" + name, kSize, kSize, rgba);
+  };
+  // GL world after the model matrix: Y up, the figure faces +Z, its right on −X.
+  const SkeletonPose rest = bindPose(mesh);
+  shot("closeup_face_front.png", rest, {0, 1.62f, 0.9f}, {0, 1.62f, 0}, 22);
+  shot("closeup_face_three_quarter.png", rest, {-0.6f, 1.66f, 0.65f}, {0, 1.62f, 0}, 22);
+  SkeletonPose pronated = bindPose(mesh);
+  const JointPreset elbow = jointPreset(Joint::Elbow, Side::Right);
+  applyJointAngles(mesh, elbow, *rawFromClinical(elbow, Eigen::Vector3d(90, 0, 90)), &pronated);
+  shot("closeup_hand_pronated.png", pronated, {-0.9f, 1.15f, 0.9f}, {-0.25f, 1.05f, 0.25f}, 30);
+  SkeletonPose raised = bindPose(mesh);
+  raised.local_rotation[static_cast<std::size_t>(mesh.jointIndex("shoulder_R"))] =
+      glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(150.0f), glm::vec3(0, 1, 0)));
+  shot("closeup_arm_raised.png", raised, {-0.5f, 1.5f, 1.6f}, {-0.2f, 1.5f, 0}, 40);
+  CHECK(glErrors() == "");
+  OffscreenTarget::bindDefault();
+}
+
+}  // namespace
+}  // namespace romscope::render
