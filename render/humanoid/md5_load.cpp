@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "core/error/error.h"
+
 namespace romscope::render {
 namespace {
 
@@ -24,8 +26,9 @@ glm::mat4 toGlm(const aiMatrix4x4& m) {
                    m.b4, m.c4, m.d4);
 }
 
+// An unreadable or malformed file: an input error naming it (docs/errors.md).
 [[noreturn]] void fail(const std::string& name, const std::string& what) {
-  throw std::runtime_error("cannot load humanoid mesh " + name + ": " + what);
+  throw Error(ErrorKind::Input, "cannot load humanoid mesh " + name + ": " + what);
 }
 
 // Depth first, children in node order: the MD5 joint order for files whose subtrees are

@@ -11,6 +11,7 @@
 
 #include <doctest/doctest.h>
 
+#include "core/error/error.h"
 #include "render/humanoid/cpu_skinning.h"
 #include "render/humanoid/md5_generator.h"
 #include "render/humanoid/pose.h"
@@ -168,6 +169,13 @@ TEST_CASE("loader errors name the file") {
   const std::string missing = tempPath("missing.md5mesh");
   CHECK_THROWS_WITH_AS(loadSkinnedMesh(missing), doctest::Contains(missing.c_str()),
                        std::runtime_error);
+  bool input_error = false;  // exits 1 through the command guard
+  try {
+    loadSkinnedMesh(missing);
+  } catch (const romscope::Error& e) {
+    input_error = e.kind() == romscope::ErrorKind::Input;
+  }
+  CHECK(input_error);
 
   const std::string empty = tempPath("empty.md5mesh");
   writeFile(empty, "");
