@@ -38,6 +38,9 @@ void addVisualiserOptions(CLI::App& cli, CommandTable& table) {
                  "segment and side pick the joint's proximal and distal carriers)");
   cli.add_option("--lang", gui.language, "Interface language: en (default) or zh (简体中文)")
       ->check(CLI::IsMember({"en", "zh"}));
+  cli.add_flag("--present", gui.present,
+               "Presentation mode: the body, the three angles in large type and one plot "
+               "full-screen, the technician's panels hidden (F11 toggles it)");
   table.setDefault([gui_ptr, gui_size, gui_frames] {
     if (!gui_size->empty() && !parseSize(*gui_size, &gui_ptr->width, &gui_ptr->height))
       throw UsageError("--size wants WxH between 320x240 and 8192x8192 (got \"" + *gui_size +
@@ -63,6 +66,11 @@ void addBenchCommand(CLI::App& cli, CommandTable& table) {
   bench_render->add_flag("--window", br.window,
                          "Draw into a real window and end each frame at its buffer swap "
                          "(default: the offscreen target, ending at glFinish)");
+  bench_render->add_flag("--present", br.present,
+                         "Time presentation mode (the body and the angles full-screen)");
+  bench_render->add_option("--msaa", br.samples,
+                           "MSAA samples of the offscreen target (default 4; 1: no antialiasing)")
+      ->check(CLI::IsMember({1, 2, 4, 8}));
   table.add(bench_render, "bench render", [br_ptr, bench_size] {
     if (!bench_size->empty() && !parseSize(*bench_size, &br_ptr->width, &br_ptr->height))
       throw UsageError("--size wants WxH, e.g. 1280x720 (got \"" + *bench_size + "\")");

@@ -180,6 +180,7 @@ struct GuiOptions {
   std::string db;             // the store (SubjectDesk); empty: $ROMSCOPE_DB or the default file
   std::string subject;        // opens the Subject panel on this subject
   std::string carriers_path;  // carriers JSON or marker set: the carriers the subject wears
+  bool present = false;       // presentation mode: the body and the angles full-screen (F11)
 };
 int runGui(const GuiOptions& options);
 
@@ -191,6 +192,8 @@ struct BenchRenderOptions {
   // a real (visible) window, each frame ending at its buffer swap, instead of the offscreen
   // target ending at glFinish; no GL breakdown then (its sync point needs the target)
   bool window = false;
+  bool present = false;  // presentation mode instead of the technician's layout
+  int samples = 4;       // MSAA samples of the offscreen target (1: no antialiasing)
 };
 int runBenchRender(const BenchRenderOptions& options);
 // "1280x720" → width, height; false when malformed.

@@ -128,6 +128,7 @@ int runGui(const GuiOptions& o) {
   a.examiner_calibrates = o.examiner_calibrates;
   a.db = o.db;
   a.subject = o.subject;
+  a.present = o.present;
   if (o.examiner_calibrates && !o.calibration_path.empty()) {
     std::fprintf(stderr,
                  "romscope: --examiner-calibrates makes its own calibration; leave out "
@@ -238,6 +239,8 @@ void printBenchJson(App& app, const BenchRenderOptions& o, const BenchSamples& b
   j["ui_build_ms_p99"] = ms(percentile(b.ui, 0.99));
   j["platform_ms_p50"] = ms(percentile(b.platform, 0.5));
   j["platform_ms_p99"] = ms(percentile(b.platform, 0.99));
+  j["present"] = o.present;
+  j["msaa_samples"] = o.window ? 0 : o.samples;  // the window's own samples are the driver's
   j["window"] = o.window;  // true: frames end at the buffer swap of a real window
   j["gl_ms_p50"] = ms(percentile(b.gl, 0.5));
   j["scene_gl_ms_p50"] = ms(percentile(b.scene, 0.5));  // from the split pass
@@ -294,6 +297,8 @@ int runBenchRender(const BenchRenderOptions& o) {
   a.height = o.height;
   a.offscreen = !o.window;
   a.vsync = false;
+  a.present = o.present;
+  a.samples = o.samples;
   App app(a);
   // warm up on the live emulator (through the pty, the NDI session and the queue) until the
   // exam runs, so every panel has data to draw

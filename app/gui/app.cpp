@@ -25,17 +25,6 @@ double msSince(std::int64_t t0) {
   return static_cast<double>(steadyNowNs() - t0) * 1e-6;
 }
 
-void applyTheme() {
-  ImGui::StyleColorsDark();
-  ImGuiStyle& style = ImGui::GetStyle();
-  style.WindowRounding = 4.0f;
-  style.FrameRounding = 3.0f;
-  style.WindowBorderSize = 1.0f;
-  style.WindowPadding = ImVec2(8, 6);
-  style.ItemSpacing = ImVec2(6, 4);
-  style.Colors[ImGuiCol_WindowBg].w = 0.94f;
-}
-
 }  // namespace
 
 App::App(AppOptions options) : options_(std::move(options)) {
@@ -44,14 +33,19 @@ App::App(AppOptions options) : options_(std::move(options)) {
   tr_.setLanguage(options_.language);
   window_ = std::make_unique<Window>(width_, height_, "romscope", !options_.offscreen);
   window_->setVsync(options_.vsync && !options_.offscreen);
-  if (options_.offscreen) target_ = std::make_unique<render::OffscreenTarget>(width_, height_);
+  if (options_.offscreen)
+    target_ = std::make_unique<render::OffscreenTarget>(width_, height_, options_.samples);
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is computed; nothing to persist between runs
-  applyTheme();
-  loadUiFonts(&fonts_);
+  content_scale_ = options_.content_scale > 0 ? options_.content_scale
+                  : options_.offscreen        ? 1.0f
+                                              : window_->contentScale();
+  presenting_ = options_.present;
+  applyUiTheme(presenting_ ? UiTheme::Presentation : UiTheme::Technician, content_scale_);
+  loadUiFonts(&fonts_, content_scale_);
   ImGui_ImplGlfw_InitForOpenGL(window_->handle(), true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   imgui_ready_ = true;
@@ -63,6 +57,8 @@ App::App(AppOptions options) : options_(std::move(options)) {
     std::fprintf(stderr, "romscope: %s; using the built-in humanoid generator instead\n", e.what());
     humanoid_ = std::make_unique<HumanoidView>("");
   }
+  humanoid_->present = presenting_;
+  if (presenting_ && !options_.offscreen) window_->setFullScreen(true);
 
   ExamSettings settings = session_.settings();
   settings.joint = options_.joint;
@@ -143,6 +139,28 @@ App::~App() {
   }
 }
 
+void App::setPresenting(bool on) {
+  if (on == presenting_) return;
+  presenting_ = on;
+  humanoid_->present = on;
+  applyUiTheme(on ? UiTheme::Presentation : UiTheme::Technician, content_scale_);
+  panels_.relayout = true;  // the panels come back where the layout puts them
+  if (!options_.offscreen) window_->setFullScreen(on);
+}
+
+void App::setContentScale(float scale) {
+  if (!(scale > 0) || scale == content_scale_) return;
+  content_scale_ = scale;
+  ImGui::GetIO().Fonts->Clear();
+  fonts_ = UiFonts{};
+  loadUiFonts(&fonts_, scale);
+  ImGui_ImplOpenGL3_DestroyFontsTexture();
+  ImGui_ImplOpenGL3_CreateFontsTexture();
+  font_texture_tuned_ = false;
+  applyUiTheme(presenting_ ? UiTheme::Presentation : UiTheme::Technician, scale);
+  panels_.relayout = true;
+}
+
 void App::applyPendingEdits() {
   if (!panels_.device.pending_source) return;
   SourceRequest r = *panels_.device.pending_source;
@@ -171,14 +189,27 @@ void App::handleCamera() {
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
     humanoid_->camera().orbit(io.MouseDelta.x, io.MouseDelta.y);
   if (io.MouseWheel != 0) humanoid_->camera().zoom(io.MouseWheel);
-  if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left))
-    humanoid_->camera() = render::OrbitCamera{};
+  if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) humanoid_->frameJoint();
 }
 
 void App::buildUi() {
   PanelContext ctx{session_, source_, *humanoid_,      tr_, fonts_, panels_,
                    stream_,  desk_,   session_.timeS()};
-  followExaminer(ctx);
+  followExaminer(ctx);  // the examiner's calibration goes on whichever layout is shown
+  bool present = presenting_;
+  if (presenting_) {  // the body, the angles and one plot; none of the technician's panels
+    const PresentationLayout l = presentationLayout(width_, height_, content_scale_);
+    panels_.scene_x = l.scene_x;
+    panels_.scene_y = l.scene_y;
+    panels_.scene_w = l.scene_w;
+    panels_.scene_h = l.scene_h;
+    presentation_metrics_ = drawPresentation(ctx, l);
+    drawViewBar(ctx, ImVec2(static_cast<float>(l.scene_x), static_cast<float>(l.scene_y)),
+                &present);
+    handleCamera();
+    if (present != presenting_) setPresenting(present);
+    return;
+  }
   drawMenuBar(ctx, &tr_);
   drawDevicePanel(ctx);
   drawExamPanel(ctx);
@@ -190,8 +221,11 @@ void App::buildUi() {
   drawTeachingPanel(ctx);
   drawSubjectPanel(ctx);
   drawHistoryPanel(ctx);
+  drawViewBar(ctx, ImVec2(static_cast<float>(panels_.scene_x), static_cast<float>(panels_.scene_y)),
+              &present);
   panels_.relayout = false;
   handleCamera();
+  if (present != presenting_) setPresenting(present);
 }
 
 // "automatic": the neutral captured and the exam started as soon as frames arrive
@@ -246,6 +280,7 @@ FrameTiming App::frame() {
     t.late_frames = 1;  // it was already queued when the previous frame drained: it waited a frame
   previous_drain_ns_ = t_drain;
   startExamAutomatically();
+  humanoid_->advance(scripted_ ? 1.0 / options_.scripted_rate_hz : dt);
   humanoid_->update(session_, panels_);
   stream_.publish(session_);  // OpenIGTLink: never waits for a client
   t.drain_solve_ms = msSince(t_drain);
@@ -262,6 +297,7 @@ FrameTiming App::frame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();  // asks the X server for the window and cursor: platform time
   tuneFontTexture();
+  if (!target_ && options_.content_scale <= 0) setContentScale(window_->contentScale());
   if (target_) {  // a hidden window: the offscreen target is the display
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
@@ -272,6 +308,7 @@ FrameTiming App::frame() {
   t.platform_ms += msSince(t_backend);
   const std::int64_t t_ui = steadyNowNs();
   ImGui::NewFrame();
+  if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) setPresenting(!presenting_);
   layoutPanels(&panels_, width_, height_, resized);
   buildUi();
   ImGui::Render();
@@ -295,10 +332,12 @@ FrameTiming App::frame() {
   }
   glViewport(0, 0, width_, height_);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  if (target_)
+  if (target_) {
+    target_->resolve();  // the MSAA samples into the picture, as a window's swap does
     glFinish();
-  else
+  } else {
     window_->swap();
+  }
   const std::int64_t end = steadyNowNs();
   t.gl_ms = static_cast<double>(end - t_gl) * 1e-6;
   t.total_ms = static_cast<double>(end - start) * 1e-6;
@@ -328,7 +367,7 @@ int App::run(const std::function<bool()>& stop_requested) {
 }
 
 std::vector<std::uint8_t> App::readPixels() const {
-  if (target_) target_->bind();
+  if (target_) target_->resolve();
   return render::readPixelsRgba(width_, height_);
 }
 

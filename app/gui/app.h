@@ -13,6 +13,7 @@
 
 #include "app/gui/fonts.h"
 #include "app/gui/i18n.h"
+#include "app/gui/presentation.h"
 #include "app/gui/panels.h"
 #include "app/session/exam_session.h"
 #include "app/session/scripted_exam.h"
@@ -48,6 +49,9 @@ struct AppOptions {
   std::vector<CarrierDefinition> carriers;
   int proximal = 0, distal = 1;
   std::string carriers_path;
+  bool present = false;  // opens in presentation mode (F11 toggles)
+  int samples = 4;       // offscreen: MSAA samples of the target (1: none)
+  float content_scale = 0;  // 0: the window's (GLFW, followed when it changes); > 0: this one
 };
 inline constexpr double kExaminerMisalignDeg = 25.0;  // as `romscope sim`
 
@@ -93,6 +97,14 @@ class App {
   // Offscreen: finish the scene before the panels so FrameTiming::scene_ms is filled (adds a
   // sync point, so frame times measured with it on are not the app's).
   void setSplitGlTiming(bool on) { split_gl_timing_ = on; }
+  // Presentation mode (F11): the body and the angles full-screen, the panels hidden.
+  bool presenting() const { return presenting_; }
+  void setPresenting(bool on);
+  const PresentationMetrics& presentationMetrics() const { return presentation_metrics_; }
+  // The UI's scale (fonts and widget sizes): the window's content scale, or the option's.
+  float contentScale() const { return content_scale_; }
+  void setContentScale(float scale);  // reloads the fonts and rescales the style
+  const UiFonts& fonts() const { return fonts_; }
 
  private:
   void buildUi();
@@ -122,6 +134,9 @@ class App {
   bool imgui_ready_ = false;
   bool split_gl_timing_ = false;
   bool font_texture_tuned_ = false;
+  bool presenting_ = false;
+  float content_scale_ = 1.0f;
+  PresentationMetrics presentation_metrics_;
 };
 
 }  // namespace romscope::app

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/gui/i18n.h"
+#include "app/gui/panels.h"
 #include "core/joints/catalogue.h"
 
 namespace romscope::app {
@@ -43,9 +44,48 @@ std::string findFontFile(std::initializer_list<const char*> families,
   return "";
 }
 
+namespace {
+
+// The presentation's names and directions: ASCII, and the CJK glyphs of every angle name and
+// direction the catalogue has (a few hundred, not the 3500 of the body text: it is a big size).
+void loadPresentationFonts(UiFonts* fonts, const char* latin, const char* cjk, float scale) {
+  ImGuiIO& io = ImGui::GetIO();
+  static const ImWchar value_ranges[] = {0x0020, 0x0039, 0x00B0, 0x00B0, 0x2014,
+                                         0x2014, 0x2212, 0x2212, 0};
+  fonts->present_value =
+      io.Fonts->AddFontFromFileTTF(latin, kPresentValuePx * scale, nullptr, value_ranges);
+  static const ImWchar label_latin[] = {0x0020, 0x00FF, 0x2012, 0x2014, 0x2212, 0x2212, 0};
+  fonts->present_label =
+      io.Fonts->AddFontFromFileTTF(latin, kPresentLabelPx * scale, nullptr, label_latin);
+  if (!cjk || !fonts->present_label) return;
+  Translator zh;
+  zh.setLanguage(Language::Chinese);
+  ImFontGlyphRangesBuilder builder;
+  for (Joint j : allJoints())
+    for (Side s : {Side::Right, Side::Left}) {
+      const JointPreset preset = jointPreset(j, s);
+      builder.AddText(presetTitle(preset, zh).c_str());
+      for (const auto& a : preset.angles) {
+        builder.AddText(a.name_zh.c_str());
+        builder.AddText(zh.direction(j, a.positive).c_str());
+        builder.AddText(zh.direction(j, a.negative).c_str());
+      }
+    }
+  for (const char* word : {"ROM", "normal", "F11: the technician's layout"})
+    builder.AddText(zh(word));
+  fonts->label_ranges.clear();
+  builder.BuildRanges(&fonts->label_ranges);
+  ImFontConfig merge;
+  merge.MergeMode = true;
+  io.Fonts->AddFontFromFileTTF(cjk, kPresentLabelPx * scale, &merge, fonts->label_ranges.Data);
+}
+
+}  // namespace
+
 void loadUiFonts(UiFonts* out, float scale) {
   ImGuiIO& io = ImGui::GetIO();
   UiFonts& fonts = *out;
+  fonts.scale = scale;
   const std::string latin_file =
       findFontFile({"DejaVu Sans"}, {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"});
   const std::string cjk_file =
@@ -93,6 +133,9 @@ void loadUiFonts(UiFonts* out, float scale) {
         "DejaVu Sans not found (apt-get install fonts-dejavu-core): built-in font used";
   }
   if (!fonts.large) fonts.large = fonts.text;
+  if (latin) loadPresentationFonts(&fonts, latin, cjk, scale);
+  if (!fonts.present_value) fonts.present_value = fonts.large;
+  if (!fonts.present_label) fonts.present_label = fonts.large;
 }
 
 }  // namespace romscope::app

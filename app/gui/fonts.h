@@ -10,20 +10,31 @@
 namespace romscope::app {
 
 struct UiFonts {
-  ImFont* text = nullptr;        // body text (with CJK glyphs when a CJK font was found)
-  ImFont* large = nullptr;       // the live angle numbers
+  ImFont* text = nullptr;   // body text (with CJK glyphs when a CJK font was found)
+  ImFont* large = nullptr;  // the live angle numbers
+  // presentation mode, at 1080p and content scale 1: the angle values with digits ≥ 64 px tall
+  // (kPresentValuePx), the angle names and directions (kPresentLabelPx, with their CJK glyphs)
+  ImFont* present_value = nullptr;
+  ImFont* present_label = nullptr;
   bool cjk = false;              // Chinese glyphs are available
   std::string message;           // empty, or what was missing and which package provides it
   ImVector<ImWchar> cjk_ranges;  // the atlas reads these when it builds: keep them alive
+  ImVector<ImWchar> label_ranges;
+  float scale = 1.0f;  // the content scale they were loaded at
 };
+
+// DejaVu Sans' digits are 0.63 of the pixel height ImGui loads a font at: 104 px gives 65 px.
+inline constexpr float kPresentValuePx = 104.0f;
+inline constexpr float kPresentLabelPx = 40.0f;
 
 // The file of the first of `families` that fontconfig has (a substitute of another family is not
 // taken), else the first of `paths` that exists; "" when none.
 std::string findFontFile(std::initializer_list<const char*> families,
                          std::initializer_list<const char*> paths);
 
-// Loads into the current ImGui context's atlas (before the renderer builds its texture). fonts
-// must outlive the atlas build (the App owns it).
+// Loads into the current ImGui context's atlas (before the renderer builds its texture), every
+// size multiplied by scale (the window's content scale). fonts must outlive the atlas build (the
+// App owns it). A new scale: clear the atlas, load again, rebuild the renderer's texture.
 void loadUiFonts(UiFonts* fonts, float scale = 1.0f);
 
 }  // namespace romscope::app

@@ -1,6 +1,7 @@
 #include "app/gui/humanoid_view.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -45,6 +46,32 @@ std::string partFor(Joint joint, Side side) {
   return "";
 }
 
+// The joints of the examined segments: the proximal segment's root (the driven joint's parent),
+// the driven joint and two segments below it (twist helpers pass through).
+std::vector<int> segmentJoints(const render::SkinnedMesh& mesh, int driven) {
+  std::vector<int> chain;
+  if (driven < 0) return chain;
+  const int parent = mesh.joints[static_cast<std::size_t>(driven)].parent;
+  if (parent >= 0) chain.push_back(parent);
+  chain.push_back(driven);
+  int at = driven;
+  for (int steps = 0; steps < 2;) {
+    int next = -1;
+    for (std::size_t j = 0; j < mesh.joints.size() && next < 0; ++j)
+      if (mesh.joints[j].parent == at) next = static_cast<int>(j);
+    if (next < 0) break;
+    chain.push_back(next);
+    if (mesh.joints[static_cast<std::size_t>(next)].name.find("twist") == std::string::npos)
+      ++steps;
+    at = next;
+  }
+  return chain;
+}
+
+glm::vec3 toWorld(const glm::mat4& md5_global) {
+  return glm::vec3(render::md5ToWorld() * md5_global[3]);
+}
+
 // The rotation axis (unit) and angle of a rotation matrix.
 glm::vec3 rotationAxis(const glm::mat3& r) {
   const glm::vec3 v(r[1][2] - r[2][1], r[2][0] - r[0][2], r[0][1] - r[1][0]);
@@ -82,6 +109,7 @@ HumanoidView::HumanoidView(const std::string& md5_path)
   neutral_palette_ = render::skinningPalette(mesh_, pose_);
   palette_ = neutral_palette_;
   globals_ = render::jointGlobals(mesh_, pose_);
+  neutral_globals_ = globals_;
 }
 
 HumanoidView::~HumanoidView() = default;
@@ -110,15 +138,15 @@ void HumanoidView::configureFor(const ExamSession& session) {
   if (child_ < 0)
     for (std::size_t j = 0; j < mesh_.joints.size(); ++j)
       if (mesh_.joints[j].parent == driven_) child_ = static_cast<int>(j);
-  // look at the examined joint from its side, where its primary (sagittal) motion shows
+  // look at the examined joint from its side, where its primary (sagittal) motion shows, close
+  // enough that its segments fill the view
+  collectFramingPoints(preset);
   if (driven_ >= 0) {
     render::OrbitCamera& cam = scene_->camera();
     cam = render::OrbitCamera{};
-    const glm::vec3 p = mesh_.joints[static_cast<std::size_t>(driven_)].bind_position;
     const bool axial = preset.joint == Joint::Neck || preset.joint == Joint::Waist;
     cam.yaw_deg = axial ? -50.0f : (preset.side == Side::Left ? 62.0f : -62.0f);
-    cam.target = glm::vec3(p.x * 0.5f, 0.9f, 0.0f);  // the whole figure, the joint in view
-    cam.distance = 3.5f;
+    frameJoint();
   }
   // the primary (first clinical) angle's axis: pose +10° of it alone and read the rotation back
   arc_valid_ = false;
@@ -132,6 +160,46 @@ void HumanoidView::configureFor(const ExamSession& session) {
   }
 }
 
+void HumanoidView::collectFramingPoints(const JointPreset& preset) {
+  segment_joints_ = segmentJoints(mesh_, driven_);
+  framing_points_.clear();
+  const ClinicalAngle& primary = preset.angles[0];
+  normal_positive_deg_ = primary.normal.positive_deg;
+  normal_negative_deg_ = primary.normal.negative_deg;
+  for (double clinical : {0.0, primary.normal.positive_deg, -primary.normal.negative_deg}) {
+    render::SkeletonPose p = render::bindPose(mesh_);
+    if (const auto raw = render::rawFromClinical(preset, Eigen::Vector3d(clinical, 0, 0)))
+      render::applyJointAngles(mesh_, preset, *raw, &p);
+    const std::vector<glm::mat4> g = render::jointGlobals(mesh_, p);
+    for (int j : segment_joints_)
+      framing_points_.push_back(toWorld(g[static_cast<std::size_t>(j)]));
+  }
+}
+
+std::vector<glm::vec3> HumanoidView::segmentPoints() const {
+  std::vector<glm::vec3> points;
+  for (int j : segment_joints_) points.push_back(toWorld(globals_[static_cast<std::size_t>(j)]));
+  return points;
+}
+
+void HumanoidView::lookFrom(render::ClinicalView view) {
+  scene_->camera().lookFrom(view, configured_side_ == static_cast<int>(Side::Left));
+  frameJoint();
+}
+
+void HumanoidView::wholeBody() {
+  scene_->camera() = render::OrbitCamera{};
+  fit_pending_ = false;
+  // the whole figure standing: feet to the crown, arms' span
+  const std::vector<glm::vec3> body = {
+      {0, 0, 0}, {0, 1.8f, 0}, {-0.45f, 1.4f, 0}, {0.45f, 1.4f, 0}};
+  scene_->camera().fit(body, last_aspect_ > 0 ? last_aspect_ : 1.5f, 0.9f);
+}
+
+void HumanoidView::advance(double seconds) {
+  if (turntable) scene_->camera().turn(static_cast<float>(seconds));
+}
+
 void HumanoidView::update(const ExamSession& session, const PanelState& ui) {
   const JointPreset& preset = session.isbPreset();
   if (configured_joint_ != static_cast<int>(preset.joint) ||
@@ -139,11 +207,18 @@ void HumanoidView::update(const ExamSession& session, const PanelState& ui) {
     configureFor(session);
   show_ghost_ = ui.teaching.show_ghost;
   show_gizmo_ = ui.teaching.show_gizmo;
-  show_arc_ = ui.teaching.show_arc;
+  show_arc_ = ui.teaching.show_arc || present;
   pose_ = render::bindPose(mesh_);
+  gimbal_.reset();
   if (const auto& r = session.jointRotation()) {
-    const Eigen::Vector3d raw = decomposeEuler(presetRotation(preset, *r), preset.sequence).deg();
+    const Eigen::Matrix3d rotation = presetRotation(preset, *r);
+    const Eigen::Vector3d raw = decomposeEuler(rotation, preset.sequence).deg();
     render::applyJointAngles(mesh_, preset, raw, &pose_);
+    if (show_gimbal && !present) {
+      const auto& seq = allEulerSequences()[static_cast<std::size_t>(ui.teaching.teach_first)];
+      const Eigen::Vector3d a = decomposeEuler(rotation, seq).deg();
+      gimbal_ = gimbalRings(seq.axes, glm::dvec3(a[0], a[1], a[2]));
+    }
   }
   palette_ = render::skinningPalette(mesh_, pose_);
   // the joints' transforms from the palette (what jointGlobals() does), not a second walk
@@ -164,7 +239,16 @@ void HumanoidView::update(const ExamSession& session, const PanelState& ui) {
 }
 
 void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h) {
+  const float aspect = h > 0 ? static_cast<float>(w) / static_cast<float>(h) : 1.0f;
+  // a new view size (a resize, presentation mode) frames the joint again
+  if (std::abs(aspect - last_aspect_) > 0.01f * aspect) fit_pending_ = true;
+  if (fit_pending_ && !framing_points_.empty()) {
+    scene_->camera().fit(framing_points_, aspect, kJointFill);
+    fit_pending_ = false;
+  }
+  last_aspect_ = aspect;
   render::SceneInput in;
+  if (present) in.background = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // the high-contrast theme
   in.palette = palette_;
   if (show_ghost_) in.neutral_palette = neutral_palette_;
   in.highlighted_part = highlight_part_;
@@ -191,8 +275,64 @@ void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h) {
       arc.max_deg = static_cast<float>(arc_max_);
       in.arc = arc;
     }
+    if (show_arc_ && arc_valid_) {  // the normal range shows even before any ROM is reached
+      render::RomArc reached = in.arc.value_or(render::RomArc{});
+      if (!in.arc) {
+        const int parent = mesh_.joints[static_cast<std::size_t>(driven_)].parent;
+        const glm::mat3 parent_rot =
+            parent >= 0 ? glm::mat3(globals_[static_cast<std::size_t>(parent)]) : glm::mat3(1.0f);
+        const glm::vec3 bind_at = mesh_.joints[static_cast<std::size_t>(driven_)].bind_position;
+        const glm::vec3 child_bind = mesh_.joints[static_cast<std::size_t>(child_)].bind_position;
+        reached.centre = glm::vec3(g[3]);
+        reached.axis = parent_rot * arc_axis_local_;
+        reached.start_direction = parent_rot * (child_bind - bind_at);
+        reached.radius = 0.8f * glm::length(child_bind - bind_at);
+      }
+      in.normal_range = normalRangeArc(reached);
+      in.show.arc = true;
+    }
+    gimbal_batch_.clear();
+    if (gimbal_) addGimbal(glm::vec3(g[3]));
+    in.overlay = &gimbal_batch_;
   }
   scene_->draw(in, x, framebuffer_h - (y + h), w, h);
+}
+
+std::optional<render::RomArc> HumanoidView::normalRangeArc(const render::RomArc& reached) const {
+  if (!(normal_positive_deg_ + normal_negative_deg_ > 0)) return std::nullopt;
+  render::RomArc range = reached;
+  range.min_deg = static_cast<float>(-normal_negative_deg_);
+  range.max_deg = static_cast<float>(normal_positive_deg_);
+  range.radius = reached.radius * 1.1f;  // just outside the arc reached
+  range.outline_colour = {0.3f, 1.0f, 0.45f, 0.95f};
+  return range;
+}
+
+// Three rings about the joint in the proximal segment's ISB frame (the moving segment's at
+// neutral): X red, Y green, Z blue; the middle one amber near gimbal lock, red at it.
+void HumanoidView::addGimbal(const glm::vec3& centre) {
+  const glm::mat3 base =
+      glm::mat3(render::isbGizmoFrame(neutral_globals_[static_cast<std::size_t>(driven_)]));
+  const glm::vec3 child_bind =
+      mesh_.joints[static_cast<std::size_t>(child_ >= 0 ? child_ : driven_)].bind_position;
+  const float length =
+      glm::length(child_bind - mesh_.joints[static_cast<std::size_t>(driven_)].bind_position);
+  const float outer = std::max(0.08f, 0.45f * length);
+  static const glm::vec4 kAxisColour[3] = {
+      {1.0f, 0.3f, 0.3f, 1.0f}, {0.35f, 1.0f, 0.4f, 1.0f}, {0.4f, 0.65f, 1.0f, 1.0f}};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const GimbalRing& ring = gimbal_->rings[k];
+    glm::vec4 colour = kAxisColour[ring.axis_letter];
+    if (k == 1 && gimbal_->near_lock) colour = {1.0f, 0.7f, 0.1f, 1.0f};
+    if (k == 1 && gimbal_->locked) colour = {1.0f, 0.15f, 0.1f, 1.0f};
+    const float radius = outer * (1.0f - 0.18f * static_cast<float>(k));
+    const float tube = 0.045f * outer;
+    render::addRing(gimbal_batch_, centre, base * ring.axis, radius, tube, colour);
+    const glm::vec3 spoke = base * ring.spoke;  // a knob on the ring that turns with it
+    const std::array<glm::vec3, 2> knob = {centre + 0.88f * radius * spoke,
+                                           centre + 1.12f * radius * spoke};
+    render::addTube(gimbal_batch_, knob, false, 2.5f * tube, colour);
+  }
 }
 
 double HumanoidView::gpuSkinningMs(int repeats) {

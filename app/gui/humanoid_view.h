@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "app/gui/gimbal.h"
+#include "render/gl/line_renderer.h"
+#include "render/gl/orbit_camera.h"
 #include "render/humanoid/pose.h"
 #include "render/humanoid/skinned_mesh.h"
 
 namespace romscope::render {
 class HumanoidScene;
-struct OrbitCamera;
 }  // namespace romscope::render
 
 namespace romscope::app {
@@ -34,6 +36,23 @@ class HumanoidView {
   // Viewport in window pixels with a top-left origin; framebuffer_h converts to GL's.
   void draw(int x, int y, int w, int h, int framebuffer_h);
   render::OrbitCamera& camera();
+  // The camera frames the examined joint's two segments over their normal range (fill of the
+  // view's height) on the next draw, from the current yaw and pitch.
+  void frameJoint() { fit_pending_ = true; }
+  void lookFrom(render::ClinicalView view);  // then frames the joint
+  void wholeBody();                          // the standing figure, three-quarter front
+  bool turntable = false;                    // the camera turns kTurntableDegPerS about the body
+  void advance(double seconds);              // the turntable's time
+  // GL world points the camera frames: the two segments' joints at neutral and at both ends of
+  // the primary angle's normal range
+  const std::vector<glm::vec3>& framingPoints() const { return framing_points_; }
+  // the same joints in the current pose (GL world)
+  std::vector<glm::vec3> segmentPoints() const;
+  float lastAspect() const { return last_aspect_; }
+  // the teaching sequence's gimbal rings of the current rotation; nullopt when not shown
+  const std::optional<GimbalRings>& gimbal() const { return gimbal_; }
+  bool present = false;      // presentation mode: the arc and the normal range always drawn
+  bool show_gimbal = false;  // the Teaching panel's first sequence as gimbal rings on the joint
 
   const render::SkinnedMesh& mesh() const { return mesh_; }
   // The landmark the Calibration panel has armed, on the posed figure (MD5 space); nullopt when
@@ -46,6 +65,9 @@ class HumanoidView {
 
  private:
   void configureFor(const ExamSession& session);
+  void collectFramingPoints(const JointPreset& preset);
+  void addGimbal(const glm::vec3& centre);
+  std::optional<render::RomArc> normalRangeArc(const render::RomArc& reached) const;
 
   render::SkinnedMesh mesh_;
   std::unique_ptr<render::HumanoidScene> scene_;
@@ -60,6 +82,18 @@ class HumanoidView {
   double arc_min_ = 0, arc_max_ = 0;
   bool arc_valid_ = false;
   std::optional<glm::vec3> landmark_;
+  std::vector<int> segment_joints_;  // the proximal segment's root, the joint, the distal chain
+  std::vector<glm::vec3> framing_points_;
+  std::optional<GimbalRings> gimbal_;
+  render::LineBatch gimbal_batch_;
+  std::vector<glm::mat4> neutral_globals_;
+  double normal_positive_deg_ = 0, normal_negative_deg_ = 0;
+  bool fit_pending_ = true;
+  float last_aspect_ = 0.0f;
 };
+
+// Of the view's height, what the framed segments span: most of the view, with room for the
+// skin's thickness around the joints.
+inline constexpr float kJointFill = 0.78f;
 
 }  // namespace romscope::app

@@ -1,7 +1,9 @@
 // Teaching: the same rotation decomposed in two of the 12 sequences side by side, and what the
-// 3D scene shows (neutral ghost, the axes gizmo on the moving segment, the ROM arc).
+// 3D scene shows (neutral ghost, the axes gizmo on the moving segment, the ROM arc, the first
+// sequence as three gimbal rings on the joint).
 #include <cstdio>
 
+#include "app/gui/humanoid_view.h"
 #include "app/gui/panels.h"
 #include "core/geometry/euler.h"
 
@@ -49,7 +51,13 @@ void drawTeachingPanel(PanelContext& ctx) {
   ImGui::Checkbox(ctx.tr("axes"), &s.teaching.show_gizmo);
   ImGui::SameLine();
   ImGui::Checkbox(ctx.tr("ROM arc"), &s.teaching.show_arc);
+  ImGui::SameLine();
+  ImGui::Checkbox(ctx.tr("gimbal rings"), &ctx.humanoid.show_gimbal);
   helpMarker(ctx.tr("Slow motion: replay a recording at 0.1× to 0.5× (Recording panel)"));
+  if (const auto& g = ctx.humanoid.gimbal(); g && g->near_lock)
+    ImGui::TextColored(g->locked ? ImVec4(1, 0.3f, 0.25f, 1) : ImVec4(1, 0.75f, 0.3f, 1),
+                       "%s %.0f\xC2\xB0", ctx.tr("the middle ring aligns: gimbal lock within"),
+                       g->margin_deg);
   if (ImGui::BeginTable("teach", 2,
                         ImGuiTableFlags_SizingStretchSame | ImGuiTableFlags_BordersInnerV)) {
     ImGui::TableNextColumn();

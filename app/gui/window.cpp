@@ -1,5 +1,6 @@
 #include "app/gui/window.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <stdexcept>
@@ -43,8 +44,14 @@ Window::Window(int width, int height, const std::string& title, bool visible) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
-  glfwWindowHint(GLFW_SAMPLES, 0);
+  // MSAA 4× on the default framebuffer of a visible window (a hidden one draws offscreen, into
+  // its own multisampled target); a display without multisampled visuals gets a plain one
+  glfwWindowHint(GLFW_SAMPLES, visible ? 4 : 0);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window_ && visible) {
+    glfwWindowHint(GLFW_SAMPLES, 0);
+    window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  }
   if (!window_) {
     const std::string why = t_glfw_error;
     glfwTerminate();
@@ -52,6 +59,31 @@ Window::Window(int width, int height, const std::string& title, bool visible) {
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
+  float x_scale = 1.0f, y_scale = 1.0f;
+  glfwGetWindowContentScale(window_, &x_scale, &y_scale);
+  content_scale_ = std::max(1.0f, std::max(x_scale, y_scale));
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetWindowContentScaleCallback(window_, &Window::onContentScale);
+}
+
+void Window::onContentScale(GLFWwindow* window, float x_scale, float y_scale) {
+  if (auto* self = static_cast<Window*>(glfwGetWindowUserPointer(window)))
+    self->content_scale_ = std::max(1.0f, std::max(x_scale, y_scale));
+}
+
+void Window::setFullScreen(bool on) {
+  const bool full = glfwGetWindowMonitor(window_) != nullptr;
+  if (on == full) return;
+  if (!on) {
+    glfwSetWindowMonitor(window_, nullptr, windowed_x_, windowed_y_, windowed_w_, windowed_h_, 0);
+    return;
+  }
+  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+  if (!mode) return;  // no monitor to fill: stay a window
+  glfwGetWindowPos(window_, &windowed_x_, &windowed_y_);
+  glfwGetWindowSize(window_, &windowed_w_, &windowed_h_);
+  glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
 }
 
 Window::~Window() {

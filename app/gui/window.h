@@ -33,9 +33,17 @@ class Window {
   void framebufferSize(int* width, int* height) const;
   void swap();
   void setVsync(bool on);
+  // The monitor's content scale (HiDPI: 2 on a 200 % display), kept current by GLFW's
+  // content-scale callback when the window moves to another monitor or the setting changes.
+  float contentScale() const { return content_scale_; }
+  // Full screen on the window's monitor (presentation mode); false restores the window.
+  void setFullScreen(bool on);
 
  private:
+  static void onContentScale(GLFWwindow* window, float x_scale, float y_scale);
   GLFWwindow* window_ = nullptr;
+  float content_scale_ = 1.0f;
+  int windowed_x_ = 0, windowed_y_ = 0, windowed_w_ = 0, windowed_h_ = 0;
 };
 
 }  // namespace romscope::app

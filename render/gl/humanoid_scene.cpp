@@ -105,6 +105,9 @@ void HumanoidScene::draw(const SceneInput& in, int viewport_x, int viewport_y, i
 
   translucent_.clear();
   if (in.show.arc && in.arc) addRomArc(translucent_, *in.arc);
+  if (in.show.arc && in.normal_range)
+    addRangeOutline(translucent_, *in.normal_range, in.range_tube_radius,
+                    in.normal_range->outline_colour);
   line_renderer_.draw(translucent_, model_view_projection);
 
   overlay_.clear();
@@ -112,7 +115,8 @@ void HumanoidScene::draw(const SceneInput& in, int viewport_x, int viewport_y, i
     const std::vector<glm::vec3> joints = jointPositions(in.palette);
     addBones(overlay_, joints, parents_, kBoneColour);
   }
-  if (in.show.gizmo && in.gizmo) addAxes(overlay_, *in.gizmo, in.gizmo_length);
+  if (in.show.gizmo && in.gizmo)
+    addAxes(overlay_, *in.gizmo, in.gizmo_length, in.gizmo_tube_radius);
   if (in.landmark) addLandmarkMarker(overlay_, *in.landmark, 0.03f, {1.0f, 0.9f, 0.1f, 1.0f});
   if (!overlay_.empty()) {
     glDisable(GL_DEPTH_TEST);
@@ -126,7 +130,14 @@ void HumanoidScene::draw(const SceneInput& in, int viewport_x, int viewport_y, i
     SkinStyle ghost = style_;
     ghost.highlighted_part = -1;
     ghost.alpha = in.ghost_alpha;
+    ghost.part_colours.fill(in.ghost_colour);
     mesh_renderer_.draw(view, projection, model, in.neutral_palette, ghost);
+  }
+  // the caller's figures last, over the body and the ghost, depth-tested among themselves
+  if (in.overlay && !in.overlay->empty()) {
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    line_renderer_.draw(*in.overlay, model_view_projection);
   }
   checkGl("HumanoidScene::draw");
 }

@@ -30,11 +30,17 @@ struct SceneInput {
   int highlighted_part = -1;                   // SkinnedMesh::parts index
   std::optional<glm::mat4> gizmo;              // columns ISB X, Y, Z + origin (isbGizmoFrame)
   float gizmo_length = 0.15f;
+  float gizmo_tube_radius = 0.006f;  // solid arrows, seen from the back of a room
   std::optional<RomArc> arc;
-  std::optional<glm::vec3> landmark;  // the landmark to digitise next, drawn over everything
+  // the clinical normal range of the same angle, as an outline beside the arc reached
+  std::optional<RomArc> normal_range;
+  float range_tube_radius = 0.004f;
+  const LineBatch* overlay = nullptr;  // the caller's figures over everything (gimbal rings)
+  std::optional<glm::vec3> landmark;   // the landmark to digitise next, drawn over everything
   SceneShow show;
   glm::vec4 background{0.12f, 0.13f, 0.15f, 1.0f};
-  float ghost_alpha = 0.25f;
+  float ghost_alpha = 0.35f;
+  glm::vec3 ghost_colour{0.55f, 0.8f, 1.0f};  // a pale blue apart from the skin tones
 };
 
 class HumanoidScene {

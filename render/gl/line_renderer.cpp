@@ -1,6 +1,7 @@
 #include "render/gl/line_renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <glm/gtc/type_ptr.hpp>
@@ -37,15 +38,43 @@ void addFloorGrid(LineBatch& batch, float half_extent, float spacing, const glm:
   }
 }
 
-void addAxes(LineBatch& batch, const glm::mat4& frame, float length) {
+namespace {
+
+// Two unit vectors perpendicular to d (and to each other).
+void perpendiculars(const glm::vec3& d, glm::vec3* u, glm::vec3* v) {
+  const glm::vec3 helper = std::abs(d.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  *u = glm::normalize(glm::cross(d, helper));
+  *v = glm::cross(d, *u);
+}
+
+}  // namespace
+
+void addAxes(LineBatch& batch, const glm::mat4& frame, float length, float tube_radius) {
   const glm::vec3 origin(frame[3]);
   static const glm::vec4 kColours[3] = {
-      {0.95f, 0.2f, 0.2f, 1.0f}, {0.2f, 0.85f, 0.25f, 1.0f}, {0.25f, 0.45f, 1.0f, 1.0f}};
+      {1.0f, 0.25f, 0.25f, 1.0f}, {0.3f, 1.0f, 0.35f, 1.0f}, {0.35f, 0.6f, 1.0f, 1.0f}};
   for (int k = 0; k < 3; ++k) {
     const glm::vec3 direction(frame[k]);
     const float norm = glm::length(direction);
     if (norm <= 0.0f) continue;
-    batch.line(origin, origin + direction * (length / norm), kColours[k]);
+    const glm::vec3 d = direction / norm;
+    const glm::vec3 tip = origin + d * length;
+    batch.line(origin, tip, kColours[k]);
+    if (!(tube_radius > 0.0f)) continue;
+    const glm::vec3 head = origin + d * (length * 0.8f);
+    const std::array<glm::vec3, 2> shaft = {origin, head};
+    addTube(batch, shaft, false, tube_radius, kColours[k]);
+    glm::vec3 u, v;  // the cone head: three times the shaft's radius
+    perpendiculars(d, &u, &v);
+    constexpr int kSides = 8;
+    for (int i = 0; i < kSides; ++i) {
+      const float t0 = 6.2831853f * static_cast<float>(i) / kSides;
+      const float t1 = 6.2831853f * static_cast<float>(i + 1) / kSides;
+      const glm::vec3 r0 = 3.0f * tube_radius * (std::cos(t0) * u + std::sin(t0) * v);
+      const glm::vec3 r1 = 3.0f * tube_radius * (std::cos(t1) * u + std::sin(t1) * v);
+      batch.triangle(head + r0, head + r1, tip, kColours[k]);
+      batch.triangle(head + r0, head + r1, head, kColours[k]);
+    }
   }
 }
 
@@ -92,6 +121,54 @@ void addRomArc(LineBatch& batch, const RomArc& arc, int segments) {
   }
   batch.line(arc.centre, rim.front(), arc.outline_colour);
   batch.line(arc.centre, rim.back(), arc.outline_colour);
+}
+
+void addTube(LineBatch& batch, std::span<const glm::vec3> path, bool closed, float radius,
+             const glm::vec4& colour, int sides) {
+  const std::size_t n = path.size();
+  if (n < 2 || sides < 3 || !(radius > 0.0f)) return;
+  const std::size_t pieces = closed ? n : n - 1;
+  for (std::size_t i = 0; i < pieces; ++i) {
+    const glm::vec3 a = path[i], b = path[(i + 1) % n];
+    const glm::vec3 along = b - a;
+    if (!(glm::length(along) > 1e-7f)) continue;
+    glm::vec3 u, v;
+    perpendiculars(glm::normalize(along), &u, &v);
+    for (int k = 0; k < sides; ++k) {
+      const float t0 = 6.2831853f * static_cast<float>(k) / static_cast<float>(sides);
+      const float t1 = 6.2831853f * static_cast<float>(k + 1) / static_cast<float>(sides);
+      const glm::vec3 o0 = radius * (std::cos(t0) * u + std::sin(t0) * v);
+      const glm::vec3 o1 = radius * (std::cos(t1) * u + std::sin(t1) * v);
+      batch.triangle(a + o0, b + o0, b + o1, colour);
+      batch.triangle(a + o0, b + o1, a + o1, colour);
+    }
+  }
+}
+
+void addRing(LineBatch& batch, const glm::vec3& centre, const glm::vec3& normal, float radius,
+             float tube_radius, const glm::vec4& colour, int segments) {
+  if (!(glm::length(normal) > 1e-7f) || segments < 3) return;
+  glm::vec3 u, v;
+  perpendiculars(glm::normalize(normal), &u, &v);
+  std::vector<glm::vec3> rim;
+  rim.reserve(static_cast<std::size_t>(segments));
+  for (int i = 0; i < segments; ++i) {
+    const float t = 6.2831853f * static_cast<float>(i) / static_cast<float>(segments);
+    rim.push_back(centre + radius * (std::cos(t) * u + std::sin(t) * v));
+  }
+  addTube(batch, rim, true, tube_radius, colour);
+}
+
+void addRangeOutline(LineBatch& batch, const RomArc& arc, float tube_radius,
+                     const glm::vec4& colour, int segments) {
+  const std::vector<glm::vec3> rim = arcRim(arc, segments);
+  if (rim.size() < 2) return;
+  addTube(batch, rim, false, tube_radius, colour);
+  for (const glm::vec3& end : {rim.front(), rim.back()}) {  // ticks from 85 % to 115 % radius
+    const glm::vec3 out = end - arc.centre;
+    const std::array<glm::vec3, 2> tick = {arc.centre + 0.85f * out, arc.centre + 1.15f * out};
+    addTube(batch, tick, false, tube_radius, colour);
+  }
 }
 
 void addBones(LineBatch& batch, std::span<const glm::vec3> joint_positions,

@@ -27,8 +27,17 @@ struct LineBatch {
 
 // Square grid in the plane z = 0 (the MD5 floor), centred on the origin.
 void addFloorGrid(LineBatch& batch, float half_extent, float spacing, const glm::vec4& colour);
-// Three lines from frame's origin along its columns 0, 1, 2 in red, green, blue.
-void addAxes(LineBatch& batch, const glm::mat4& frame, float length);
+// Three lines from frame's origin along its columns 0, 1, 2 in red, green, blue; with
+// tube_radius > 0, solid arrows (tubes with a cone head) that stay visible from across a room
+// (core GL draws lines one pixel wide).
+void addAxes(LineBatch& batch, const glm::mat4& frame, float length, float tube_radius = 0.0f);
+
+// A tube of `sides` faces along path (closed: back to the first point), flat-coloured.
+void addTube(LineBatch& batch, std::span<const glm::vec3> path, bool closed, float radius,
+             const glm::vec4& colour, int sides = 6);
+// A circle of radius around centre, perpendicular to normal, drawn as a tube.
+void addRing(LineBatch& batch, const glm::vec3& centre, const glm::vec3& normal, float radius,
+             float tube_radius, const glm::vec4& colour, int segments = 64);
 
 // A point to look at (the landmark to digitise): three rings and a cross around centre.
 void addLandmarkMarker(LineBatch& batch, const glm::vec3& centre, float radius,
@@ -49,6 +58,10 @@ struct RomArc {
 // Points of the arc's rim from min to max (segments + 1 points); empty when degenerate.
 std::vector<glm::vec3> arcRim(const RomArc& arc, int segments);
 void addRomArc(LineBatch& batch, const RomArc& arc, int segments = 48);
+// The rim of an arc only (no fill), as a tube with tick marks at both ends: the normal range
+// drawn beside the ROM reached.
+void addRangeOutline(LineBatch& batch, const RomArc& arc, float tube_radius,
+                     const glm::vec4& colour, int segments = 48);
 
 // A line from each joint to its parent (parents[i] < 0: root, no line).
 void addBones(LineBatch& batch, std::span<const glm::vec3> joint_positions,

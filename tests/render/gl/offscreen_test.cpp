@@ -10,9 +10,11 @@
 
 #include <doctest/doctest.h>
 
+#include "core/error/error.h"
 #include "gl_test_support.h"
 #include "render/gl/gl_error.h"
 #include "render/gl/gl_objects.h"
+#include "render/gl/line_renderer.h"
 #include "render/gl/shader_sources.h"
 
 namespace romscope::render {
@@ -69,7 +71,8 @@ TEST_CASE("offscreen target resizes and rejects empty sizes") {
   CHECK(viewport[2] == 1280);
   CHECK(viewport[3] == 720);
   OffscreenTarget::bindDefault();
-  CHECK_THROWS_AS(OffscreenTarget(0, 5), std::runtime_error);
+  CHECK_THROWS_AS(OffscreenTarget(0, 5), romscope::Error);
+  CHECK(exceptionText([] { OffscreenTarget(0, 5); }).find("0x5") != std::string::npos);
   CHECK(glErrors() == "");
 }
 
@@ -95,7 +98,37 @@ TEST_CASE("writePng round-trips through stbi_load and names the path when it fai
 
   const std::string missing = "/nonexistent-romscope-dir/out.png";
   CHECK(exceptionText([&] { writePng(missing, kW, kH, rgba); }).find(missing) != std::string::npos);
-  CHECK_THROWS_AS(writePng(path.string(), kW + 1, kH, rgba), std::runtime_error);
+  CHECK_THROWS_AS(writePng(path.string(), kW + 1, kH, rgba), romscope::Error);
+}
+
+// Pixels of a white triangle on black whose hypotenuse crosses the target diagonally; the
+// pixels the edge cuts are grey only when the target is multisampled and resolved.
+int greyEdgePixels(int samples) {
+  constexpr int kSize = 32;
+  OffscreenTarget target(kSize, kSize, samples);
+  target.bind();
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  LineBatch batch;
+  batch.triangle({-1.0f, -1.0f, 0.0f}, {1.0f, -1.0f, 0.0f}, {-1.0f, 0.8f, 0.0f}, glm::vec4(1.0f));
+  LineRenderer renderer;
+  renderer.draw(batch, glm::mat4(1.0f));
+  target.resolve();
+  const std::vector<std::uint8_t> rgba = readPixelsRgba(kSize, kSize);
+  OffscreenTarget::bindDefault();
+  int grey = 0;
+  for (std::size_t i = 0; i < rgba.size(); i += 4) grey += rgba[i] > 20 && rgba[i] < 235 ? 1 : 0;
+  return grey;
+}
+
+TEST_CASE("a multisampled target resolves: a diagonal edge has intermediate values") {
+  glContext();
+  CHECK(OffscreenTarget(16, 16, kDefaultSamples).samples() == kDefaultSamples);
+  CHECK(greyEdgePixels(1) == 0);  // aliased: every pixel is the triangle's or the background's
+  CHECK(greyEdgePixels(kDefaultSamples) >= 20);  // about one grey pixel per row the edge crosses
+  CHECK(glErrors() == "");
 }
 
 TEST_CASE("a shader compile error throws with the stage name and the driver's info log") {

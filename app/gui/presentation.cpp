@@ -1,0 +1,190 @@
+#include "app/gui/presentation.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "app/gui/humanoid_view.h"
+#include "app/gui/panels.h"
+#include "render/plot/palette.h"
+
+namespace romscope::app {
+namespace {
+
+constexpr ImGuiWindowFlags kBareWindow = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                         ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+// The ROM arc's and the normal range's colours on the body (humanoid_view.cpp), for the legend.
+const ImVec4 kArcColour(1.0f, 0.6f, 0.1f, 1.0f);
+const ImVec4 kNormalColour(0.3f, 1.0f, 0.45f, 1.0f);
+
+// Rows with no clinical normal (plane of elevation) get no normal range
+bool hasNormal(const ClinicalAngle* c) {
+  return c && c->normal.positive_deg + c->normal.negative_deg > 0;
+}
+
+float digitHeight(const ImFont* font) {
+  const ImFontGlyph* g = font ? font->FindGlyphNoFallback('0') : nullptr;
+  return g ? g->Y1 - g->Y0 : 0.0f;
+}
+
+void drawAngle(PanelContext& ctx, int k, float column_w, PresentationMetrics* m) {
+  const ExamSession& session = ctx.session;
+  const AngleFrame& a = session.last();
+  ImGui::PushFont(ctx.fonts.present_label);
+  ImGui::PushStyleColor(ImGuiCol_Text, plot::carrierColour(k));
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + column_w);
+  ImGui::TextUnformatted(session.angleName(k, ctx.tr.chinese()).c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::PopStyleColor();
+  m->label_glyph_height = ImGui::GetItemRectSize().y;
+  ImGui::PopFont();
+  ImGui::PushFont(ctx.fonts.present_value);
+  ImGui::TextUnformatted(a.valid ? formatDeg(a.clinical_deg[k], 0).c_str() : "\xE2\x80\x94");
+  m->value_item_height = ImGui::GetItemRectSize().y;
+  m->value_digit_height = digitHeight(ctx.fonts.present_value);
+  ImGui::PopFont();
+  if (const ClinicalAngle* c = session.clinical(k)) {
+    const Joint joint = session.preset()->joint;
+    ImGui::PushFont(ctx.fonts.present_label);
+    ImGui::TextDisabled("+ %s", ctx.tr.direction(joint, c->positive).c_str());
+    ImGui::PopFont();
+  }
+  ++m->angles_drawn;
+}
+
+void drawAnglesBand(PanelContext& ctx, const PresentationLayout& l, PresentationMetrics* m) {
+  ImGui::SetNextWindowPos(l.angles_pos);
+  ImGui::SetNextWindowSize(l.angles_size);
+  if (ImGui::Begin("###present_angles", nullptr, kBareWindow) &&
+      ImGui::BeginTable("present_angles", 3, ImGuiTableFlags_SizingStretchSame)) {
+    const float column_w = l.angles_size.x / 3.0f - 2.0f * ImGui::GetStyle().CellPadding.x;
+    for (int k = 0; k < 3; ++k) {
+      ImGui::TableNextColumn();
+      drawAngle(ctx, k, column_w, m);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+// "— ROM  +0° – +119°": the dash in the colour the body shows that range in
+void rangeLine(const char* what, ImVec4 colour, double lo, double hi) {
+  ImGui::TextColored(colour, "\xE2\x80\x94");
+  ImGui::SameLine();
+  ImGui::Text("%s  %s \xE2\x80\x93 %s", what, formatDeg(lo, 0).c_str(), formatDeg(hi, 0).c_str());
+}
+
+void drawSide(PanelContext& ctx, const PresentationLayout& l, PresentationMetrics* m) {
+  ImGui::SetNextWindowPos(l.side_pos);
+  ImGui::SetNextWindowSize(l.side_size);
+  const ExamSession& session = ctx.session;
+  const Translator& tr = ctx.tr;
+  if (ImGui::Begin("###present_side", nullptr, kBareWindow)) {
+    ImGui::PushFont(ctx.fonts.present_label);
+    ImGui::TextUnformatted(presetTitle(session.isbPreset(), tr).c_str());
+    ImGui::PopFont();
+    const RomExtent& e = session.rom().extents()[0];
+    const ClinicalAngle* c = session.clinical(0);
+    ImGui::PushFont(ctx.fonts.present_label);
+    if (!e.empty()) rangeLine(tr("ROM"), kArcColour, e.min_deg, e.max_deg);
+    if (hasNormal(c))
+      rangeLine(tr("normal"), kNormalColour, -c->normal.negative_deg, c->normal.positive_deg);
+    ImGui::PopFont();
+    plot::StripChartInput in;
+    const std::string label = session.angleName(0, tr.chinese());
+    in.series.samples = &session.series(0);
+    in.series.colour = plot::carrierColour(0);
+    in.series.label = label.c_str();
+    if (!e.empty()) in.rom = plot::ValueRange{e.min_deg, e.max_deg};
+    if (hasNormal(c)) in.normal = plot::ValueRange{-c->normal.negative_deg, c->normal.positive_deg};
+    const float hint_h = ImGui::GetTextLineHeightWithSpacing();
+    const float plot_h = std::max(80.0f, ImGui::GetContentRegionAvail().y - hint_h);
+    plot::drawStripChart("##present_plot", ImVec2(-1, plot_h), in, &ctx.state.plots.plot_view,
+                         ctx.now_s);
+    m->plot_drawn = true;
+    ImGui::TextDisabled("%s", tr("F11: the technician's layout"));
+  }
+  ImGui::End();
+}
+
+}  // namespace
+
+void applyUiTheme(UiTheme theme, float content_scale) {
+  ImGuiStyle& style = ImGui::GetStyle();
+  style = ImGuiStyle();
+  ImGui::StyleColorsDark(&style);
+  style.WindowRounding = 4.0f;
+  style.FrameRounding = 3.0f;
+  style.WindowBorderSize = 1.0f;
+  style.WindowPadding = ImVec2(8, 6);
+  style.ItemSpacing = ImVec2(6, 4);
+  style.Colors[ImGuiCol_WindowBg].w = 0.94f;
+  if (theme == UiTheme::Presentation) {  // white on black, no translucency, a bright accent
+    style.WindowRounding = 0.0f;
+    style.WindowBorderSize = 0.0f;
+    style.WindowPadding = ImVec2(24, 16);
+    style.Colors[ImGuiCol_WindowBg] = ImVec4(0, 0, 0, 1);
+    style.Colors[ImGuiCol_ChildBg] = ImVec4(0, 0, 0, 1);
+    style.Colors[ImGuiCol_Text] = ImVec4(1, 1, 1, 1);
+    style.Colors[ImGuiCol_TextDisabled] = ImVec4(0.8f, 0.8f, 0.8f, 1);
+    style.Colors[ImGuiCol_FrameBg] = ImVec4(0.1f, 0.1f, 0.1f, 1);
+    style.Colors[ImGuiCol_Button] = ImVec4(0.2f, 0.2f, 0.2f, 1);
+    style.Colors[ImGuiCol_ButtonHovered] = ImVec4(1.0f, 0.75f, 0.0f, 1);
+    style.Colors[ImGuiCol_Border] = ImVec4(1, 1, 1, 0.6f);
+  }
+  style.ScaleAllSizes(content_scale);
+}
+
+PresentationLayout presentationLayout(int width, int height, float content_scale) {
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  PresentationLayout l;
+  // the band: a label line, the value line (the large font) and a direction line, whole at any
+  // size (the fonts do not shrink with the screen: 250 px of 720 on a small projector)
+  const float band_h = std::round(std::max(0.26f * h, 250.0f * content_scale));
+  const float side_w = std::round(std::clamp(0.3f * w, 300.0f, 640.0f * content_scale));
+  l.angles_pos = ImVec2(0, 0);
+  l.angles_size = ImVec2(w, band_h);
+  l.side_pos = ImVec2(w - side_w, band_h);
+  l.side_size = ImVec2(side_w, std::max(1.0f, h - band_h));
+  l.scene_x = 0;
+  l.scene_y = static_cast<int>(band_h);
+  l.scene_w = static_cast<int>(std::max(1.0f, w - side_w));
+  l.scene_h = static_cast<int>(std::max(1.0f, h - band_h));
+  return l;
+}
+
+PresentationMetrics drawPresentation(PanelContext& ctx, const PresentationLayout& layout) {
+  PresentationMetrics m;
+  drawAnglesBand(ctx, layout, &m);
+  drawSide(ctx, layout, &m);
+  return m;
+}
+
+void drawViewBar(PanelContext& ctx, ImVec2 scene_pos, bool* present) {
+  HumanoidView& view = ctx.humanoid;
+  const Translator& tr = ctx.tr;
+  const float pad = 6.0f * ImGui::GetStyle().WindowPadding.x / 8.0f;
+  ImGui::SetNextWindowPos(ImVec2(scene_pos.x + pad, scene_pos.y + pad));
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  if (ImGui::Begin("###view_bar", nullptr, kBareWindow | ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (ImGui::SmallButton(tr("Whole body"))) view.wholeBody();
+    ImGui::SameLine();
+    if (ImGui::SmallButton(tr("Fit view"))) view.frameJoint();
+    ImGui::SameLine();
+    if (ImGui::SmallButton(tr("Sagittal"))) view.lookFrom(render::ClinicalView::Sagittal);
+    ImGui::SameLine();
+    if (ImGui::SmallButton(tr("Frontal"))) view.lookFrom(render::ClinicalView::Frontal);
+    ImGui::SameLine();
+    if (ImGui::SmallButton(tr("Transverse"))) view.lookFrom(render::ClinicalView::Transverse);
+    ImGui::SameLine();
+    ImGui::Checkbox(tr("Turntable"), &view.turntable);
+    ImGui::SameLine();
+    if (ImGui::SmallButton(*present ? tr("Technician (F11)") : tr("Present (F11)")))
+      *present = !*present;
+  }
+  ImGui::End();
+}
+
+}  // namespace romscope::app
