@@ -24,6 +24,7 @@
 #include "core/measure/pipeline.h"
 #include "core/measure/trial_setup.h"
 #include "core/tracking/labeling.h"
+#include "core/tracking/marker_noise.h"
 
 namespace romscope::app {
 namespace {
@@ -125,7 +126,7 @@ int analyze(const AnalyzeOptions& o) {
   AnalyzeSetup setup = setupAnalyze(o, trc, angles);
   PipelineConfig& config = setup.trial.config;
   config.solver = solver;
-  config.marker_sigma_mm = o.noise_mm / std::sqrt(3.0);
+  config.marker_sigma_mm = MarkerNoiseSpec{o.noise_mm}.perAxisSdMm();  // --noise-mm: 3D RMS
   for (const auto* def : {&config.distal, config.proximal ? &*config.proximal : nullptr})
     if (def)
       for (const auto& w : checkCarrierDefinition(*def))

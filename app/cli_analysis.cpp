@@ -54,10 +54,8 @@ void addAnalyze(CLI::App& cli, CommandTable& table) {
   analyze->add_option("--solver", an.solver, "closed-form (default) or gauss-newton");
   analyze->add_flag("--allow-truncated", an.allow_truncated,
                     "Read a TRC or C3D that holds fewer frames than its header says (warned)");
-  analyze
-      ->add_option("--noise-mm", an.noise_mm,
-                   "Marker noise, 3D RMS mm, for the predicted SD (default 0.25)")
-      ->check(finiteIn(0, 10, "mm"));
+  addNoiseOption(analyze, &an.noise_mm,
+                 "Marker noise, 3D RMS mm, for the predicted SD (default 0.25)");
   seq->excludes(joint);
   joint->excludes(seq);
   side->needs(joint);
@@ -84,10 +82,8 @@ void addAccuracy(CLI::App& cli, CommandTable& table) {
       ->add_option("--noise-model", ac.noise_model,
                    "polaris (volumetric distortion + AR(1) jitter; default) or white")
       ->check(CLI::IsMember({"polaris", "white"}));
-  accuracy
-      ->add_option("--noise-mm", ac.noise_mm,
-                   "white model: 3D RMS mm per marker and frame (default 0.25)")
-      ->check(finiteIn(0, 10, "mm"));
+  addNoiseOption(accuracy, &ac.noise_mm,
+                 "white model: 3D RMS mm per marker and frame (default 0.25)");
   accuracy
       ->add_option("--distortion-mm", ac.distortion_mm,
                    "polaris: distortion field, 3D RMS mm over the volume (default 0.25)")
@@ -116,7 +112,7 @@ void addAccuracy(CLI::App& cli, CommandTable& table) {
       ->check(finiteIn(0.05, 60, "s"));
   accuracy->add_option("--trials", ac.trials, "Trials per group (default 10)")
       ->check(finiteIn(1, 1000));
-  accuracy->add_option("--seed", ac.seed, "Random seed")->check(finiteIn(0, 4294967295));
+  addSeedOption(accuracy, &ac.seed, "Random seed");
   table.add(accuracy, "accuracy", [ac_ptr] { return runAccuracy(*ac_ptr); });
 }
 
@@ -133,8 +129,7 @@ void addAnalysisCommands(CLI::App& cli, CommandTable& table) {
   demo->add_option("--side", de.side, "left or right (default right)");
   demo->add_option("--speed", de.speed, "1 = real time (default), 0 = as fast as possible")
       ->check(finiteIn(0, 100));
-  demo->add_option("--seed", de.seed, "Random seed of the simulated subject")
-      ->check(finiteIn(0, 4294967295));
+  addSeedOption(demo, &de.seed, "Random seed of the simulated subject");
   table.add(demo, "demo", [de_ptr] { return runDemo(*de_ptr); });
 }
 

@@ -49,14 +49,12 @@ void addCalibrationCommands(CLI::App& cli, CommandTable& table) {
       ->add_option("--misalign-deg", sy.misalign_deg,
                    "Carrier misalignment: 0.5-1.5x this, random axis (default 25)")
       ->check(finiteIn(0, 90, "°"));
-  synth_cmd->add_option("--noise-mm", sy.noise_mm, "Marker noise, 3D RMS mm (default 0.25)")
-      ->check(finiteIn(0, 10, "mm"));
+  addNoiseOption(synth_cmd, &sy.noise_mm, "Marker noise, 3D RMS mm (default 0.25)");
   synth_cmd->add_option("--seconds", sy.seconds, "Motion trial length (default 16)")
       ->check(finiteIn(1, 3600, "s"));
   synth_cmd->add_flag("--functional", sy.functional,
                       "Write a functional trial instead of the joint centre as a landmark");
-  synth_cmd->add_option("--seed", sy.seed, "Random seed (default 1)")
-      ->check(finiteIn(0, 4294967295));
+  addSeedOption(synth_cmd, &sy.seed, "Random seed (default 1)");
   synth_cmd->add_option("--output-dir", sy.output_dir, "Folder to write into")->required();
   table.add(synth_cmd, "synth", [sy_ptr] { return runSynth(*sy_ptr); });
 }

@@ -34,10 +34,7 @@ void addMeasureCommand(CLI::App& cli, CommandTable& table) {
   MeasureOptions& me = *me_ptr;
   auto* measure = cli.add_subcommand(
       "measure", "Live joint angles from a tracker, the emulator or a recording");
-  measure
-      ->add_option("--device", me.device,
-                   "Serial path, tcp://HOST:PORT, sim (built-in emulator) or a recording")
-      ->required();
+  addDeviceOption(measure, &me.device);
   measure->add_option("--carriers,--markerset", me.carriers_path,
                       "Carrier definitions or marker set (JSON); not with --calibration");
   measure->add_option("--distal", me.distal,
@@ -79,12 +76,9 @@ void addMeasureCommand(CLI::App& cli, CommandTable& table) {
                       "carrier, the second the proximal");
   measure->add_option("--output", me.output, "Angle CSV, '-' for standard output")->required();
   measure->add_option("--record", me.record, "Also record every raw frame to this file");
-  measure
-      ->add_option("--replay-speed", me.replay_speed,
-                   "Recordings: 1 = real time (default), 0 = as fast as possible")
-      ->check(finiteIn(0, 1000));
-  measure->add_option("--seed", me.seed, "Emulator seed (--device sim)")
-      ->check(finiteIn(0, 4294967295));
+  addReplaySpeedOption(measure, &me.replay_speed,
+                       "Recordings: 1 = real time (default), 0 = as fast as possible");
+  addSeedOption(measure, &me.seed);
   measure->add_option("--igtl", me.igtl,
                       "Stream over OpenIGTLink (3D Slicer) on [HOST:]PORT, e.g. 18944; binds "
                       "127.0.0.1 (loopback only) unless HOST is given (0.0.0.0: every interface)");

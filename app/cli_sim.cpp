@@ -30,13 +30,12 @@ void addSimCommand(CLI::App& cli, CommandTable& table) {
   simulator->add_option("--side", si.side, "left or right (default right)");
   simulator->add_option("--carriers", si.carriers_path,
                         "Carrier definitions with \"proximal\" and \"distal\"");
-  simulator->add_option("--seed", si.seed, "Random seed")->check(finiteIn(0, 4294967295));
+  addSeedOption(simulator, &si.seed, "Random seed");
   simulator->add_option("--seconds", si.seconds, "Stop after this long (default: Ctrl-C)")
       ->check(finiteIn(0, 86400, "s"));
   simulator->add_option("--truth", si.truth_csv,
                         "Write the ground truth per reported frame to this CSV");
-  simulator->add_option("--noise-mm", si.noise_mm, "White marker noise, 3D RMS mm (default 0.25)")
-      ->check(finiteIn(0, 10, "mm"));
+  addNoiseOption(simulator, &si.noise_mm, "White marker noise, 3D RMS mm (default 0.25)");
   simulator
       ->add_option("--distortion-mm", si.distortion_mm,
                    "Smooth systematic distortion amplitude, mm")

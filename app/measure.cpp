@@ -10,15 +10,16 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <unistd.h>
 
 #include "app/angle_choice.h"
 #include "app/calibrated_setup.h"
 #include "app/commands.h"
-#include "app/guarded.h"
 #include "app/measure_exam.h"
 #include "app/measure_live.h"
 #include "app/measure_stream.h"
@@ -29,6 +30,7 @@
 #include "core/exam/plausibility.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
+#include "core/io/output_file.h"
 #include "core/io/recording.h"
 #include "core/io/sha256.h"
 #include "core/io/utc_time.h"
@@ -36,6 +38,7 @@
 #include "core/measure/frame_observer.h"
 #include "core/measure/pipeline.h"
 #include "core/ndi/rom_file.h"
+#include "core/tracking/marker_noise.h"
 
 namespace romscope::app {
 namespace {
@@ -85,7 +88,7 @@ PipelineConfig measureConfig(const MeasureOptions& o, const AngleChoice& angles,
       config.proximal = findCarrier(defs, defaults ? defs[0].name : *o.proximal, o.carriers_path);
     if (o.max_residual_mm) config.gate = FrameGate{*o.max_residual_mm, 2.0 * *o.max_residual_mm};
   }
-  config.marker_sigma_mm = o.noise_mm / std::sqrt(3.0);
+  config.marker_sigma_mm = MarkerNoiseSpec{o.noise_mm}.perAxisSdMm();  // --noise: 3D RMS
   for (const auto& d : {&config.distal, config.proximal ? &*config.proximal : nullptr})
     if (d)
       for (const auto& w : checkCarrierDefinition(*d))
@@ -164,16 +167,53 @@ void checkMeasureOptions(const MeasureOptions& o, const AngleChoice& angles) {
   if (!o.directions.empty() && !angles.preset) throw UsageError("--directions needs --joint");
 }
 
-using OutputFile = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
+// The angle CSV. A file is written beside its target and renamed into place when measure ends
+// (AtomicOutputFile, as analyze's): a killed measure leaves an older CSV as it was, and its rows
+// so far in the temporary ".NAME.tmpXXXXXX" (flushed twice a second). "-" is standard output,
+// "" nothing kept (the live view only); a FIFO or a device is written in place, as it streams.
+class CsvOutput {
+ public:
+  explicit CsvOutput(const std::string& output) {
+    std::error_code ec;
+    const auto type = std::filesystem::status(output, ec).type();
+    if (output == "-") {
+      stream_ = stdout;
+    } else if (!output.empty() && (type == std::filesystem::file_type::not_found ||
+                                   type == std::filesystem::file_type::regular)) {
+      file_.emplace(output);
+      stream_ = file_->stream();
+    } else {
+      direct_ = std::fopen(output.empty() ? "/dev/null" : output.c_str(), "wb");
+      if (!direct_)
+        throw InputError(output, std::string("cannot open for writing: ") + std::strerror(errno));
+      stream_ = direct_;
+    }
+  }
+  ~CsvOutput() {
+    if (direct_) std::fclose(direct_);
+  }
+  CsvOutput(const CsvOutput&) = delete;
+  CsvOutput& operator=(const CsvOutput&) = delete;
 
-// The CSV's file: stdout for "-", nothing kept for "" (internal: the live view only).
-OutputFile openCsv(const std::string& output) {
-  if (output == "-") return OutputFile(nullptr, &std::fclose);
-  OutputFile file(std::fopen(output.empty() ? "/dev/null" : output.c_str(), "wb"), &std::fclose);
-  if (!file)
-    throw InputError(output, std::string("cannot open for writing: ") + std::strerror(errno));
-  return file;
-}
+  std::FILE* stream() const { return stream_; }
+  // The whole CSV renamed onto its target; false (and said why) when that failed: the exam is
+  // still saved, the exit is 1.
+  bool commit() {
+    if (!file_) return true;
+    try {
+      file_->commit();
+      return true;
+    } catch (const Error& e) {
+      std::fprintf(stderr, "romscope measure: %s\n", e.what());
+      return false;
+    }
+  }
+
+ private:
+  std::optional<AtomicOutputFile> file_;  // a regular file, renamed into place by commit()
+  std::FILE* direct_ = nullptr;           // a FIFO, a device or /dev/null
+  std::FILE* stream_ = nullptr;
+};
 
 // Everything measure holds before the device is touched: checked options, the pipeline, the
 // stream, the tools, the store.
@@ -187,7 +227,7 @@ struct MeasureSetup {
   std::optional<ExamKeeper> keeper;
   TrialSpec trial;
   std::string record_path;
-  OutputFile csv{nullptr, &std::fclose};
+  std::unique_ptr<CsvOutput> csv;
 };
 
 void setUp(const MeasureOptions& o, MeasureSetup* s) {
@@ -200,7 +240,7 @@ void setUp(const MeasureOptions& o, MeasureSetup* s) {
   if (!o.subject.empty()) s->keeper.emplace(o, *s->angles.preset);
   if (s->angles.preset) s->trial = measureTrialSpec(o, *s->angles.preset);
   s->record_path = s->keeper ? s->keeper->recordingPath() : o.record;
-  s->csv = openCsv(o.output);
+  s->csv = std::make_unique<CsvOutput>(o.output);
 }
 
 // observations in the order distal, proximal; --tools binds tools to them in that order
@@ -250,7 +290,8 @@ int keepExam(const MeasureOptions& o, MeasureSetup& s, const LiveSession& sessio
 // After the session: the summary, the exam saved; the exit code.
 int finishMeasure(const MeasureOptions& o, MeasureSetup& s, LiveSession& session, MeasureLoop& loop,
                   StopReason reason) {
-  const bool csv_ok = loop.finish();
+  // the CSV is whole before the exam is saved: a store that fails cannot take the rows with it
+  const bool csv_ok = loop.finish() && s.csv->commit();
   const int code = reason == StopReason::NoDevice ? kExitData : kExitOk;
   if (code == kExitOk && !session.tracked()) {
     std::fprintf(stderr, "romscope measure: no frame was received from %s\n",
@@ -283,11 +324,15 @@ int measure(const MeasureOptions& o) {
                                &s.calibrated->static_neutral->second);
   MeasureLoopSetup loop_setup;
   loop_setup.options = &o;
-  loop_setup.out = s.csv ? s.csv.get() : stdout;
+  loop_setup.out = s.csv->stream();
   loop_setup.stream = s.stream.get();
   loop_setup.trial = s.trial;
   loop_setup.zero_text =
       static_zero ? "zero = the calibration's static pose" : "zero = the anatomical zero";
+  if (s.calibrated && s.config.gate && s.config.proximal)
+    loop_setup.calibration_fit.emplace(
+        s.config.gate->max_residual_mm,
+        static_cast<int>(s.config.proximal->markers_mm.size() + s.config.distal.markers_mm.size()));
   MeasureLoop loop(session, std::move(loop_setup));
   announce(o, s, session, loop.status());
   const StopReason reason = session.run(loop.hooks());
@@ -296,9 +341,10 @@ int measure(const MeasureOptions& o) {
 
 }  // namespace
 
-// Errors end the command through the one guard (a usage error 2, any other failure 1).
+// Errors end the command in the one guard main() runs every command through (runGuarded:
+// a usage error 2, any other failure 1); the command itself does not catch them.
 int runMeasure(const MeasureOptions& options) {
-  return guarded("measure", measure, options);
+  return measure(options);
 }
 
 }  // namespace romscope::app

@@ -13,7 +13,6 @@
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
-#include "app/guarded.h"
 #include "app/session/live_session.h"
 #include "core/acquisition/acquisition.h"
 #include "core/calibration/calibration_error.h"
@@ -148,9 +147,10 @@ int pivot(const PivotOptions& o) {
 
 }  // namespace
 
-// Errors end the command through the one guard (a usage error 2, any other failure 1).
+// Errors end the command in the one guard main() runs every command through (runGuarded:
+// a usage error 2, any other failure 1); the command itself does not catch them.
 int runPivot(const PivotOptions& options) {
-  return guarded("pivot", pivot, options);
+  return pivot(options);
 }
 
 }  // namespace romscope::app

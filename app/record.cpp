@@ -7,7 +7,6 @@
 
 #include "app/angle_choice.h"
 #include "app/commands.h"
-#include "app/guarded.h"
 #include "app/session/live_session.h"
 #include "core/acquisition/recording_source.h"
 #include "core/io/carrier_json.h"
@@ -63,9 +62,10 @@ int record(const RecordOptions& o) {
 
 }  // namespace
 
-// Errors end the command through the one guard (a usage error 2, any other failure 1).
+// Errors end the command in the one guard main() runs every command through (runGuarded:
+// a usage error 2, any other failure 1); the command itself does not catch them.
 int runRecord(const RecordOptions& o) {
-  return guarded("record", record, o);
+  return record(o);
 }
 
 int runExport(const ExportOptions& o) {

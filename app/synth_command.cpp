@@ -70,7 +70,7 @@ int synth(const SynthOptions& o) {
   c.side = *side;
   c.misalign_min_deg = 0.5 * o.misalign_deg;
   c.misalign_max_deg = 1.5 * o.misalign_deg;
-  c.noise_mm = MarkerNoiseSpec{o.noise_mm}.perAxisSdMm();  // --noise-mm is 3D RMS
+  c.noise = MarkerNoiseSpec{o.noise_mm};  // --noise-mm is 3D RMS, as the subject takes it
   c.seed = o.seed;
   c.landmark_joint_centres = !o.functional;
   const AnatomicalSubject subject(c);

@@ -1,7 +1,7 @@
 # romscope_warnings(target): the warning set every romscope target is built with.
 add_library(romscope_build_flags INTERFACE)
 add_library(romscope::build_flags ALIAS romscope_build_flags)
-# ROMSCOPE_WERROR (on in the test presets: sanitize, tsan) adds -Wshadow and makes every
+# ROMSCOPE_WERROR (on in the test presets: tsan, fuzz) adds -Wshadow and makes every
 # warning an error, so a warning cannot land unseen.
 target_compile_options(romscope_build_flags INTERFACE -Wall -Wextra -Wpedantic
                        "$<$<BOOL:${ROMSCOPE_WERROR}>:-Werror;-Wshadow>")
@@ -13,6 +13,13 @@ endif()
 if(ROMSCOPE_SANITIZE)
   target_compile_options(romscope_build_flags INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # ASan's instrumentation misleads GCC's flow-based warnings inside libstdc++ at -O1: std::regex
+  # "may be used uninitialized" (GCC PR 105616), vector::resize's memset "exceeds maximum object
+  # size". The release build (no sanitizer) still reports both classes.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(romscope_build_flags INTERFACE -Wno-maybe-uninitialized
+                           -Wno-stringop-overflow)
+  endif()
   target_link_options(romscope_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(ROMSCOPE_TSAN)

@@ -12,6 +12,7 @@
 #include "core/geometry/rigid_fit.h"
 #include "core/measure/calibrated.h"
 #include "core/sim/exam_model.h"
+#include "core/tracking/marker_noise.h"
 
 namespace romscope::app {
 namespace {
@@ -62,7 +63,7 @@ void ExamSession::rebuild() {
   calibrated_ = applyCalibration(&config);
   calibration_used_ = calibrated_ ? calibrationUsed(formatCalibrationJson(*settings_.calibration))
                                   : CalibrationUsed{};
-  config.marker_sigma_mm = settings_.noise_mm / std::sqrt(3.0);
+  config.marker_sigma_mm = MarkerNoiseSpec{settings_.noise_mm}.perAxisSdMm();
   run_ = std::make_unique<ExamRun>(
       config, StillnessRule{settings_.neutral_seconds, settings_.stillness_limit_deg});
   const int carriers = static_cast<int>(settings_.carriers.size());

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
+#include "core/io/input_error.h"
 #include "core/io/utc_time.h"
 
 namespace romscope {
@@ -139,7 +139,10 @@ bool ExamRun::startTrial(TrialSpec spec) {
   if (phase_ != ExamPhase::Ready) return false;
   for (const Direction& d : spec.directions)
     if (d.angle < 0 || d.angle > 2 || d.plane_angle < -1 || d.plane_angle > 2)
-      throw std::invalid_argument("direction \"" + d.slug + "\"");
+      throw InputError("trial direction \"" + d.slug + "\"",
+                       "reads angle " + std::to_string(d.angle) + " in plane angle " +
+                           std::to_string(d.plane_angle) +
+                           "; a joint has angles 0, 1 and 2 (plane angle -1: any plane)");
   if (spec.directions.empty()) spec.directions = directions_;
   if (spec.started_at.empty()) spec.started_at = utcNowIso8601();
   trial_ = std::move(spec);

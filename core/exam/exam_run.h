@@ -68,7 +68,8 @@ class ExamRun {
 
   // Trials (need Ready). stopTrial() returns one measurement per direction of the trial, trial
   // numbers not yet assigned (appendTrial numbers them); directions never reached still give a
-  // measurement (ROM 0, valid_fraction shows why).
+  // measurement (ROM 0, valid_fraction shows why). startTrial returns false outside Ready and
+  // throws InputError for a direction whose angle or plane angle is not one of the joint's.
   bool startTrial(TrialSpec spec);
   std::vector<Measurement> stopTrial();
   bool trialRunning() const { return phase_ == ExamPhase::Trial; }

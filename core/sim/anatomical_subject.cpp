@@ -204,7 +204,7 @@ TrcData AnatomicalSubject::emptyTrial(std::size_t frames) const {
 void AnatomicalSubject::addMarkers(TrcData& trc, std::size_t frame, const RigidFrame& prox_g,
                                    const Eigen::Matrix3d& R_J, bool, std::uint64_t key) const {
   std::mt19937 rng(static_cast<std::uint32_t>(config_.seed * 7919u + key * 104729u + frame));
-  std::normal_distribution<double> noise(0, config_.noise_mm);
+  std::normal_distribution<double> noise(0, config_.noise.perAxisSdMm());
   const Eigen::Vector3d c = spec(distal_.segment).joint_centre_in_parent;
   const Eigen::Vector3d centre =
       mirrored(c, config_.side,
@@ -217,7 +217,7 @@ void AnatomicalSubject::addMarkers(TrcData& trc, std::size_t frame, const RigidF
   for (const auto& [m, g] : {std::pair{&proximal_, prox_g}, std::pair{&distal_, dist_g}})
     for (const auto& p : m->carrier_markers) {
       Eigen::Vector3d x = compose(g, m->carrier).toParent(p);
-      if (config_.noise_mm > 0) x += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+      if (config_.noise.rms3d_mm > 0) x += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
       trc.coords_mm.insert(trc.coords_mm.end(), {x.x(), x.y(), x.z()});
     }
 }
@@ -251,14 +251,14 @@ TrcData AnatomicalSubject::staticTrial(double seconds) const {
   TrcData trc = emptyTrial(frames);
   for (const auto& [key, p] : landmarks_body_) trc.labels.push_back(marker_set_.landmarks.at(key));
   std::mt19937 rng(config_.seed * 31u + 7u);
-  std::normal_distribution<double> noise(0, config_.noise_mm);
+  std::normal_distribution<double> noise(0, config_.noise.perAxisSdMm());
   for (std::size_t f = 0; f < frames; ++f) {
     const double t = static_cast<double>(f) / config_.rate_hz;
     const RigidFrame body = bodyPose(t, 1.0);
     addMarkers(trc, f, compose(body, proximal_.zero), Eigen::Matrix3d::Identity(), true, 1);
     for (const auto& [key, p] : landmarks_body_) {
       Eigen::Vector3d x = body.toParent(p);
-      if (config_.noise_mm > 0) x += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+      if (config_.noise.rms3d_mm > 0) x += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
       trc.coords_mm.insert(trc.coords_mm.end(), {x.x(), x.y(), x.z()});
     }
   }

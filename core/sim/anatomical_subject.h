@@ -15,6 +15,7 @@
 #include "core/io/marker_set.h"
 #include "core/io/trc.h"
 #include "core/joints/catalogue.h"
+#include "core/tracking/marker_noise.h"
 
 namespace romscope {
 
@@ -23,9 +24,9 @@ struct AnatomicalSubjectConfig {
   Side side = Side::Right;
   double misalign_min_deg = 20.0;  // each carrier is turned off its segment's axes by an angle
   double misalign_max_deg = 60.0;  // drawn uniformly in this range, about a random axis
-  // isotropic Gaussian per marker coordinate: a per-axis SD, not a 3D RMS (from a 3D RMS figure:
-  // MarkerNoiseSpec{rms}.perAxisSdMm(), core/tracking/marker_noise.h)
-  double noise_mm = 0.0;
+  // the markers' noise as a 3D RMS (the one model, core/tracking/marker_noise.h), drawn as
+  // isotropic Gaussian noise of SD noise.perAxisSdMm() per coordinate; none by default
+  MarkerNoiseSpec noise{0.0};
   double rate_hz = 60.0;
   std::uint32_t seed = 1;
   bool landmark_joint_centres = true;  // write HJC/GH as static-trial landmarks

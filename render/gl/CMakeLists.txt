@@ -68,4 +68,4 @@ romscope_library(render
     shader_include.cpp
     skinned_mesh_renderer.cpp
     ${shader_cpp}
-  DEPS romscope::humanoid OpenGL::GL glm::glm glfw PkgConfig::IMGUI)
+  DEPS romscope::humanoid romscope::error OpenGL::GL glm::glm glfw PkgConfig::IMGUI)

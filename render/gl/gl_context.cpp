@@ -1,8 +1,8 @@
 #include "render/gl/gl_context.h"
 
-#include <stdexcept>
 #include <utility>
 
+#include "core/error/error.h"
 #include "render/gl/gl.h"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -25,7 +25,9 @@ std::string glString(GLenum name) {
 
 HiddenGlContext::HiddenGlContext(int width, int height) {
   // glfwInit/glfwTerminate are reference-free in GLFW: one live context per process at a time.
-  if (glfwInit() != GLFW_TRUE) throw std::runtime_error("glfwInit failed: " + lastGlfwError());
+  if (glfwInit() != GLFW_TRUE)
+    throw Error(ErrorKind::Display, "hidden OpenGL context",
+                "GLFW cannot start (no display?): " + lastGlfwError());
   glfwDefaultWindowHints();
   glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -36,7 +38,8 @@ HiddenGlContext::HiddenGlContext(int width, int height) {
   if (window_ == nullptr) {
     const std::string message = lastGlfwError();
     glfwTerminate();
-    throw std::runtime_error("cannot create a hidden OpenGL 3.3 core window: " + message);
+    throw Error(ErrorKind::Display, "hidden OpenGL context",
+                "cannot create a hidden OpenGL 3.3 core window: " + message);
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(0);

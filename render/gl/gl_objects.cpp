@@ -1,7 +1,6 @@
 #include "render/gl/gl_objects.h"
 
-#include <stdexcept>
-
+#include "core/error/error.h"
 #include "render/gl/shader_sources.h"
 
 namespace romscope::render {
@@ -70,7 +69,9 @@ class CompiledShaders {
   }
   void compile(const ShaderStage& stage) {
     const GLuint shader = glCreateShader(stage.type);
-    if (shader == 0) throw std::runtime_error("glCreateShader failed for " + stage.name);
+    if (shader == 0)
+      throw Error(ErrorKind::Display, "shader " + stage.name,
+                  "the OpenGL driver cannot create a shader (glCreateShader returned 0)");
     shaders_.push_back(shader);
     const char* text = stage.source.c_str();
     glShaderSource(shader, 1, &text, nullptr);
@@ -78,7 +79,8 @@ class CompiledShaders {
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (ok != GL_TRUE) {
-      throw std::runtime_error("shader compile error in " + stage.name + ":\n" + shaderLog(shader));
+      throw Error(ErrorKind::Display, "shader " + stage.name,
+                  "the OpenGL driver cannot compile it:\n" + shaderLog(shader));
     }
   }
   const std::vector<GLuint>& shaders() const { return shaders_; }
@@ -94,7 +96,9 @@ ShaderProgram::ShaderProgram(const std::vector<ShaderStage>& stages,
   CompiledShaders compiled;
   for (const ShaderStage& stage : stages) compiled.compile(stage);
   id_ = glCreateProgram();
-  if (id_ == 0) throw std::runtime_error("glCreateProgram failed");
+  if (id_ == 0)
+    throw Error(ErrorKind::Display, "shader program",
+                "the OpenGL driver cannot create a program (glCreateProgram returned 0)");
   for (GLuint shader : compiled.shaders()) glAttachShader(id_, shader);
   if (!feedback_varyings.empty()) {
     std::vector<const char*> names;
@@ -112,7 +116,8 @@ ShaderProgram::ShaderProgram(const std::vector<ShaderStage>& stages,
     const std::string log = programLog(id_);
     glDeleteProgram(id_);
     id_ = 0;
-    throw std::runtime_error("shader link error (" + names + "):\n" + log);
+    throw Error(ErrorKind::Display, "shader program " + names,
+                "the OpenGL driver cannot link it:\n" + log);
   }
 }
 

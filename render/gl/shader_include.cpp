@@ -1,6 +1,6 @@
-#include <stdexcept>
 #include <string>
 
+#include "core/error/error.h"
 #include "render/gl/shader_sources.h"
 
 namespace romscope::render {
@@ -10,7 +10,10 @@ constexpr int kMaxIncludeDepth = 8;
 
 std::string expand(std::string_view name, int depth) {
   if (depth > kMaxIncludeDepth) {
-    throw std::runtime_error("shader includes nested too deep at " + std::string(name));
+    // the shaders are embedded in the binary: a cycle or a deep chain is a bug in assets/shaders
+    throw Error(ErrorKind::Internal, "shader " + std::string(name),
+                "#include nested deeper than " + std::to_string(kMaxIncludeDepth) +
+                    " levels (an include cycle in assets/shaders?)");
   }
   const std::string_view text = shaderSource(name);
   std::string out;

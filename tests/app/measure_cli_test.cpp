@@ -115,12 +115,11 @@ TEST_CASE("romscope sim --pty in one process, romscope measure on its device pat
   const std::string cmd = std::string(ROMSCOPE_EXE) + " sim --pty --seconds 8 >" +
                           sim_out.string() + " 2>" + sim_err.string() + " &";
   REQUIRE(std::system(cmd.c_str()) == 0);
-  std::string path;
-  for (int i = 0; i < 200 && path.empty(); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    const std::string first = slurp(sim_out);
-    if (first.find('\n') != std::string::npos) path = first.substr(0, first.find('\n'));
-  }
+  // the emulator's first line is its device path
+  REQUIRE(
+      romscope::test::waitUntil([&] { return slurp(sim_out).find('\n') != std::string::npos; }));
+  const std::string first = slurp(sim_out);
+  const std::string path = first.substr(0, first.find('\n'));
   REQUIRE(path.rfind("/dev/pts/", 0) == 0);
   const fs::path csv = dir() / "pty.csv";
   const Result r = run("measure --device " + path + kElbow +
@@ -257,20 +256,39 @@ TEST_CASE("measure: a subject never still enough for the neutral still gets ever
   }
 }
 
-TEST_CASE("measure killed with SIGKILL: the angle rows and the recording reach their files") {
+// The CSV is written beside its target and renamed into place at the end (AtomicOutputFile): a
+// killed measure leaves the older CSV whole, its own rows in the temporary beside it.
+namespace {
+fs::path csvTemporary(const fs::path& csv) {
+  for (const auto& entry : fs::directory_iterator(csv.parent_path()))
+    if (entry.path().filename().string().rfind("." + csv.filename().string() + ".tmp", 0) == 0)
+      return entry.path();
+  return {};
+}
+}  // namespace
+
+TEST_CASE("measure killed with SIGKILL: an older CSV stays whole, the rows and recording kept") {
   const fs::path csv = dir() / "sigkill.csv", rec = dir() / "sigkill.rsrec";
+  fs::remove(rec);
+  if (const fs::path old_temp = csvTemporary(csv); !old_temp.empty()) fs::remove(old_temp);
+  const std::string older = "frame,time_s\n1,0.0\n";  // an earlier run's CSV
+  std::ofstream(csv, std::ios::binary) << older;
   romscope::test::RomscopeChild child("measure --device sim" + kElbow +
                                           " --neutral-seconds 1 --output " + csv.string() +
                                           " --record " + rec.string(),
                                       dir(), "sigkill");
   REQUIRE(child.started());
-  // killed once both files hold more than a second of frames
-  REQUIRE(romscope::test::waitUntil(
-      [&] { return rows(slurp(csv)).size() > 60 && recordedFrames(rec) > 60; }));
+  // killed once the temporary and the recording hold more than a second of frames
+  fs::path temp;
+  REQUIRE(romscope::test::waitUntil([&] {
+    temp = csvTemporary(csv);
+    return !temp.empty() && rows(slurp(temp)).size() > 60 && recordedFrames(rec) > 60;
+  }));
   child.signal(SIGKILL);
   CHECK(child.waitForExit() == 128 + SIGKILL);
-  // what was flushed before the kill is there
-  const auto t = rows(slurp(csv));
+  CHECK(slurp(csv) == older);  // not half a CSV over the old one
+  // what was flushed before the kill is in the temporary
+  const auto t = rows(slurp(temp));
   CHECK(t.size() > 60);
   const romscope::Recording recording =
       romscope::readRecording(rec);  // opens whole up to its last flushed frame
@@ -279,6 +297,14 @@ TEST_CASE("measure killed with SIGKILL: the angle rows and the recording reach t
   CHECK(recording.header.device.find("S/N P6-") != std::string::npos);
   CHECK(recording.header.firmware.find("Polaris") != std::string::npos);
   CHECK(recording.header.rate_hz == 60);
+  fs::remove(temp);
+
+  // a run that ends replaces the older CSV whole and leaves no temporary
+  const Result r = run("measure --device sim" + kElbow +
+                       " --neutral-seconds 1 --seconds 2 --output " + csv.string());
+  REQUIRE(r.code == 0);
+  CHECK(rows(slurp(csv)).size() > 100);
+  CHECK(csvTemporary(csv).empty());
 }
 
 TEST_CASE("measure: the angle file failing mid-run still saves the exam, and exits 1") {

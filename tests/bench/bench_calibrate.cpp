@@ -11,7 +11,7 @@ namespace {
 void BM_Calibrate_static10s_functional2x30s(benchmark::State& state) {
   romscope::AnatomicalSubjectConfig sc;
   sc.joint = romscope::Joint::Hip;
-  sc.noise_mm = 0.25 / 1.7320508075688772;
+  sc.noise = romscope::MarkerNoiseSpec{0.25};  // the Polaris figure, 3D RMS
   sc.landmark_joint_centres = false;
   const romscope::AnatomicalSubject subject(sc);
   romscope::CalibrationInput in;

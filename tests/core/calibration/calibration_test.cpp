@@ -44,11 +44,12 @@ bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
 }
 
-AnatomicalSubjectConfig config(Joint joint, Side side, double noise_mm = 0, unsigned seed = 3) {
+AnatomicalSubjectConfig config(Joint joint, Side side, MarkerNoiseSpec noise = {0.0},
+                               unsigned seed = 3) {
   AnatomicalSubjectConfig c;
   c.joint = joint;
   c.side = side;
-  c.noise_mm = noise_mm;
+  c.noise = noise;
   c.seed = seed;
   return c;
 }
@@ -217,7 +218,7 @@ TEST_CASE("calibrate: misalignment, landmarks in the anatomical frames, layout, 
 }
 
 TEST_CASE("the gate grows with the static trial's residuals") {
-  const AnatomicalSubject subject(config(Joint::Elbow, Side::Right, 0.6));
+  const AnatomicalSubject subject(config(Joint::Elbow, Side::Right, MarkerNoiseSpec::fromPerAxisSd(0.6)));
   const Calibration cal = calibrate(staticInput(subject));
   CHECK(cal.static_residual_mm > 0.3);
   CHECK(cal.gate_residual_mm > 1.5);  // 4 × the 99th percentile residual, not the floor
@@ -275,7 +276,7 @@ TEST_CASE("no HJC landmark: Harrington 2007 from the pelvic landmarks, full or s
 TEST_CASE("SCoRE from a functional hip trial puts the HJC within 1 mm of the truth") {
   for (Side side : {Side::Right, Side::Left}) {
     CAPTURE(sideName(side));
-    AnatomicalSubjectConfig sc = config(Joint::Hip, side, 0.25, 17);
+    AnatomicalSubjectConfig sc = config(Joint::Hip, side, MarkerNoiseSpec::fromPerAxisSd(0.25), 17);
     sc.landmark_joint_centres = false;
     const AnatomicalSubject subject(sc);
     CalibrationInput in = staticInput(subject);
@@ -322,7 +323,7 @@ TEST_CASE("SARA from a functional knee trial corrects badly palpated epicondyles
 }
 
 TEST_CASE("SARA with marker noise keeps the knee angles within 0.5 deg RMS") {
-  const AnatomicalSubject subject(config(Joint::Knee, Side::Left, 0.25 / std::sqrt(3.0), 5));
+  const AnatomicalSubject subject(config(Joint::Knee, Side::Left, MarkerNoiseSpec{0.25}, 5));
   CalibrationInput in = staticInput(subject);
   in.functional.push_back(
       {Joint::Knee, Side::Left, subject.functionalTrial(4.0, 90.0).data, "knee.trc"});

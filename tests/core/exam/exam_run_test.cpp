@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include "core/io/input_error.h"
 #include "exam_frames.h"
 
 using namespace romscope;
@@ -230,6 +231,27 @@ TEST_CASE("a trial without a valid frame still reports every direction") {
     CHECK(m.frames == 5);
     CHECK(m.valid_fraction == 0);
   }
+}
+
+TEST_CASE("a direction that reads no angle of the joint is an input error naming it") {
+  Clock clock;
+  ExamRun run = readyRun(Joint::Knee, &clock);
+  TrialSpec spec;
+  spec.directions = run.directions();
+  spec.directions[0].slug = "bogus";
+  spec.directions[0].angle = 3;
+  try {
+    run.startTrial(spec);
+    FAIL("startTrial accepted angle 3");
+  } catch (const InputError& e) {
+    CHECK(e.kind() == ErrorKind::Input);
+    CHECK(std::string(e.what()).find("\"bogus\"") != std::string::npos);
+    CHECK(std::string(e.what()).find("angle 3") != std::string::npos);
+  }
+  CHECK(run.phase() == ExamPhase::Ready);  // nothing started
+  spec.directions[0].angle = 0;
+  spec.directions[0].plane_angle = -2;
+  CHECK_THROWS_AS(run.startTrial(spec), InputError);
 }
 
 TEST_CASE("capturing a new neutral drops the running trial") {

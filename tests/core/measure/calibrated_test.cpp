@@ -56,17 +56,17 @@ Calibration calibrationOf(const AnatomicalSubject& subject) {
   return calibrate(in);
 }
 
-Errors runSubject(Joint joint, Side side, double noise_mm, std::uint32_t seed,
+Errors runSubject(Joint joint, Side side, double noise_rms3d_mm, std::uint32_t seed,
                   bool anatomical_zero = true) {
   AnatomicalSubjectConfig sc;
   sc.joint = joint;
   sc.side = side;
-  sc.noise_mm = noise_mm;
+  sc.noise = MarkerNoiseSpec{noise_rms3d_mm};
   sc.seed = seed;
   const AnatomicalSubject subject(sc);
   const Calibration cal = calibrationOf(subject);
   REQUIRE(cal.segments.size() == 2);
-  if (noise_mm == 0) {
+  if (noise_rms3d_mm == 0) {
     CHECK(cal.segments[0].misalignment_deg ==
           doctest::Approx(subject.misalignmentDeg(0)).epsilon(1e-6));
     CHECK(cal.segments[1].misalignment_deg ==
@@ -114,7 +114,7 @@ TEST_CASE("with 0.3 mm marker noise the calibrated angles stay within 1 deg RMS"
       CAPTURE(jointName(joint));
       CAPTURE(sideName(side));
       const Errors e =
-          runSubject(joint, side, 0.3 / std::sqrt(3.0), 40 + static_cast<unsigned>(joint));
+          runSubject(joint, side, 0.3, 40 + static_cast<unsigned>(joint));
       CHECK(e.valid == e.frames);
       CHECK(e.rms_deg < 1.0);
     }

@@ -27,11 +27,15 @@
 
 #include <doctest/doctest.h>
 
+#include "core/error/error.h"
+#include "support/error_of.h"
 #include "support/wait_until.h"
 
 namespace ndi = romscope::ndi;
 using Status = ndi::IoResult::Status;
 using Clock = std::chrono::steady_clock;
+using romscope::Error;
+using romscope::test::errorOf;  // a transport that cannot open throws a device Error
 
 namespace {
 
@@ -67,15 +71,6 @@ long msSince(Clock::time_point t0) {
 // The device side of a pty as a transport; the PseudoTerminal keeps the path (and the hold fd).
 std::unique_ptr<ndi::Transport> masterOf(ndi::PseudoTerminal& pty) {
   return ndi::fdTransport(std::exchange(pty.master_fd, -1), "pty master " + pty.slave_path);
-}
-
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(no exception)";
 }
 
 // A listening TCP socket on the loopback, port chosen by the kernel.
@@ -470,11 +465,11 @@ TEST_SUITE("transport") {
 
   TEST_CASE("transport: openSerial errors name the path") {
     const std::string missing = "/dev/romscope-no-such-port-42";
-    const auto msg = messageOf([&] { ndi::openSerial(missing); });
+    const auto msg = errorOf<Error>([&] { ndi::openSerial(missing); });
     CHECK(msg.find(missing) != std::string::npos);
     CHECK(msg.find("No such file or directory") != std::string::npos);
 
-    const auto not_tty = messageOf([] { ndi::openSerial("/dev/null"); });
+    const auto not_tty = errorOf<Error>([] { ndi::openSerial("/dev/null"); });
     CHECK(not_tty.find("/dev/null") != std::string::npos);
     CHECK(not_tty.find("not a serial port") != std::string::npos);
 
@@ -486,11 +481,12 @@ TEST_SUITE("transport") {
     // open of the same slave, even from this process, is refused.
     ndi::PseudoTerminal pty = ndi::openPseudoTerminal();
     auto first = ndi::openSerial(pty.slave_path);
-    const auto msg = messageOf([&] { ndi::openSerial(pty.slave_path); });
+    const auto msg = errorOf<Error>([&] { ndi::openSerial(pty.slave_path); });
     CHECK(msg.find(pty.slave_path) != std::string::npos);
     CHECK(msg.find("is in use by another program") != std::string::npos);
     // The failed attempt must not have disturbed the first one's lock or data path.
-    CHECK(messageOf([&] { ndi::openSerial(pty.slave_path); }).find("in use") != std::string::npos);
+    CHECK(errorOf<Error>([&] { ndi::openSerial(pty.slave_path); }).find("in use") !=
+          std::string::npos);
     auto device = masterOf(pty);
     REQUIRE(first->write(bytesOf("APIREV:\r"), 1000).ok());
     CHECK(readExactly(*device, 8) == bytesOf("APIREV:\r"));
@@ -521,7 +517,7 @@ TEST_SUITE("transport") {
     char ok = 0;
     REQUIRE(::read(ready[0], &ok, 1) == 1);
     CHECK(ok == 'y');
-    const auto msg = messageOf([&] { ndi::openSerial(pty.slave_path); });
+    const auto msg = errorOf<Error>([&] { ndi::openSerial(pty.slave_path); });
     CHECK(msg.find("is in use by another program") != std::string::npos);
     (void)!::write(done[1], "x", 1);
     int status = 0;
@@ -622,15 +618,15 @@ TEST_SUITE("transport") {
       port = probe.port;
     }
     const auto t0 = Clock::now();
-    const auto msg = messageOf([&] { ndi::openTcp("127.0.0.1", port, 3000); });
+    const auto msg = errorOf<Error>([&] { ndi::openTcp("127.0.0.1", port, 3000); });
     CHECK(msSince(t0) < 1000);
     CHECK(msg.find("cannot connect to tcp://127.0.0.1:" + std::to_string(port)) !=
           std::string::npos);
     CHECK(msg.find("refused") != std::string::npos);
 
-    CHECK(messageOf([] { ndi::openTcp("127.0.0.1", 0); }).find("tcp://127.0.0.1:0") !=
+    CHECK(errorOf<Error>([] { ndi::openTcp("127.0.0.1", 0); }).find("tcp://127.0.0.1:0") !=
           std::string::npos);
-    CHECK(messageOf([] { ndi::openTcp("127.0.0.1", 70000); }).find("out of range") !=
+    CHECK(errorOf<Error>([] { ndi::openTcp("127.0.0.1", 70000); }).find("out of range") !=
           std::string::npos);
     CHECK_THROWS_AS(ndi::openTcp("", 8765), std::runtime_error);
   }
@@ -658,7 +654,7 @@ TEST_SUITE("transport") {
     REQUIRE(stalled);
     const int timeout_ms = 300;
     const auto t0 = Clock::now();
-    const auto msg = messageOf([&] { ndi::openTcp("127.0.0.1", server.port, timeout_ms); });
+    const auto msg = errorOf<Error>([&] { ndi::openTcp("127.0.0.1", server.port, timeout_ms); });
     const long ms = msSince(t0);
     CHECK(msg == "cannot connect to tcp://127.0.0.1:" + std::to_string(server.port) +
                      ": timed out after 300 ms");
