@@ -205,7 +205,7 @@ void App::buildUi() {
     panels_.scene_h = l.scene_h;
     presentation_metrics_ = drawPresentation(ctx, l);
     drawViewBar(ctx, ImVec2(static_cast<float>(l.scene_x), static_cast<float>(l.scene_y)),
-                &present);
+                static_cast<float>(l.scene_w), &present);
     handleCamera();
     if (present != presenting_) setPresenting(present);
     return;
@@ -222,7 +222,7 @@ void App::buildUi() {
   drawSubjectPanel(ctx);
   drawHistoryPanel(ctx);
   drawViewBar(ctx, ImVec2(static_cast<float>(panels_.scene_x), static_cast<float>(panels_.scene_y)),
-              &present);
+              static_cast<float>(panels_.scene_w), &present);
   panels_.relayout = false;
   handleCamera();
   if (present != presenting_) setPresenting(present);

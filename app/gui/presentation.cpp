@@ -162,27 +162,40 @@ PresentationMetrics drawPresentation(PanelContext& ctx, const PresentationLayout
   return m;
 }
 
-void drawViewBar(PanelContext& ctx, ImVec2 scene_pos, bool* present) {
+void drawViewBar(PanelContext& ctx, ImVec2 scene_pos, float scene_w, bool* present) {
   HumanoidView& view = ctx.humanoid;
   const Translator& tr = ctx.tr;
   const float pad = 6.0f * ImGui::GetStyle().WindowPadding.x / 8.0f;
   ImGui::SetNextWindowPos(ImVec2(scene_pos.x + pad, scene_pos.y + pad));
   ImGui::SetNextWindowBgAlpha(0.55f);
   if (ImGui::Begin("###view_bar", nullptr, kBareWindow | ImGuiWindowFlags_AlwaysAutoResize)) {
+    // a button goes on the next row where it would pass the 3D view's right edge (1366×768)
+    const float right = scene_pos.x + scene_w - 2.0f * pad;
+    bool first = true;
+    const auto place = [&](const char* label) {
+      const float w = ImGui::CalcTextSize(label).x + 2.0f * ImGui::GetStyle().FramePadding.x +
+                      ImGui::GetFrameHeight();  // room for a checkbox's box too
+      if (!first) {
+        ImGui::SameLine();
+        if (ImGui::GetCursorScreenPos().x + w > right) ImGui::NewLine();
+      }
+      first = false;
+    };
+    place(tr("Whole body"));
     if (ImGui::SmallButton(tr("Whole body"))) view.wholeBody();
-    ImGui::SameLine();
+    place(tr("Fit view"));
     if (ImGui::SmallButton(tr("Fit view"))) view.frameJoint();
-    ImGui::SameLine();
+    place(tr("Sagittal"));
     if (ImGui::SmallButton(tr("Sagittal"))) view.lookFrom(render::ClinicalView::Sagittal);
-    ImGui::SameLine();
+    place(tr("Frontal"));
     if (ImGui::SmallButton(tr("Frontal"))) view.lookFrom(render::ClinicalView::Frontal);
-    ImGui::SameLine();
+    place(tr("Transverse"));
     if (ImGui::SmallButton(tr("Transverse"))) view.lookFrom(render::ClinicalView::Transverse);
-    ImGui::SameLine();
+    place(tr("Turntable"));
     ImGui::Checkbox(tr("Turntable"), &view.turntable);
-    ImGui::SameLine();
-    if (ImGui::SmallButton(*present ? tr("Technician (F11)") : tr("Present (F11)")))
-      *present = !*present;
+    const char* toggle = *present ? tr("Technician (F11)") : tr("Present (F11)");
+    place(toggle);
+    if (ImGui::SmallButton(toggle)) *present = !*present;
   }
   ImGui::End();
 }

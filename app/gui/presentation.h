@@ -37,6 +37,7 @@ PresentationMetrics drawPresentation(PanelContext& ctx, const PresentationLayout
 
 // The camera's bar at the top-left of the 3D view: whole body, fit the joint, the sagittal,
 // frontal and transverse views, the turntable and the presentation toggle.
-void drawViewBar(PanelContext& ctx, ImVec2 scene_pos, bool* present);
+// Buttons wrap to a second row where the view is narrow.
+void drawViewBar(PanelContext& ctx, ImVec2 scene_pos, float scene_w, bool* present);
 
 }  // namespace romscope::app
