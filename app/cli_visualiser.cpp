@@ -36,6 +36,14 @@ void addVisualiserOptions(CLI::App& cli, CommandTable& table) {
   cli.add_option("--carriers,--markerset", gui.carriers_path,
                  "Carriers JSON or marker set: the carriers on the subject (a marker set's "
                  "segment and side pick the joint's proximal and distal carriers)");
+  cli.add_option("--replay", gui.replay_path,
+                 "FILE.rsrec: open this recording in the visualiser (played through the live "
+                 "session, with the timeline to scrub) instead of the built-in emulator");
+  cli.set_version_flag("--version", std::string("romscope ") + ROMSCOPE_VERSION_STRING,
+                       "Print the version and exit");
+  cli.add_option("--seed", gui.seed,
+                 "The built-in emulator's subject, as `romscope sim --seed` (default 1): its "
+                 "carriers' mounting, so `sim --write-static` calibrations of the seed fit");
   cli.add_option("--lang", gui.language, "Interface language: en (default) or zh (简体中文)")
       ->check(CLI::IsMember({"en", "zh"}));
   cli.add_flag("--present", gui.present,

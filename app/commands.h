@@ -180,6 +180,8 @@ struct GuiOptions {
   std::string db;             // the store (SubjectDesk); empty: $ROMSCOPE_DB or the default file
   std::string subject;        // opens the Subject panel on this subject
   std::string carriers_path;  // carriers JSON or marker set: the carriers the subject wears
+  unsigned seed = 1;          // the built-in emulator's subject, as `romscope sim --seed`
+  std::string replay_path;    // FILE.rsrec: the source is this recording, not the emulator
   bool present = false;       // presentation mode: the body and the angles full-screen (F11)
 };
 int runGui(const GuiOptions& options);

@@ -21,6 +21,7 @@
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
 #include "core/io/marker_set.h"
+#include "core/io/recording.h"
 #include "core/joints/language.h"
 #include "render/gl/gl_context.h"
 
@@ -35,11 +36,19 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(i, v.size() - 1)];
 }
 
+// --replay FILE: a romscope recording with frames, else InputError naming the file (exit 1,
+// docs/errors.md); the visualiser would otherwise open on an empty timeline.
+void checkReplay(const std::string& path) {
+  const Recording recording = readRecording(path);
+  if (recording.frames.empty()) throw InputError(path, "the recording holds no frames");
+}
+
 int terminalFallback(const std::string& why, const GuiOptions& o) {
+  const std::string source = o.replay_path.empty() ? "the built-in emulator" : o.replay_path;
   std::fprintf(stderr,
                "romscope: no display (%s), so no window: showing the terminal live view of "
-               "`romscope measure` on the built-in emulator instead\n",
-               why.c_str());
+               "`romscope measure` on %s instead\n",
+               why.c_str(), source.c_str());
   MeasureOptions m;
   m.device = "sim";
   m.distal = "distal";
@@ -47,14 +56,10 @@ int terminalFallback(const std::string& why, const GuiOptions& o) {
   m.joint = o.joint;
   m.side = o.side;
   m.output = "";  // the live status line only
-  // the carriers sit along the anatomy here: the examiner's calibration with the pointer
-  // (--examiner-calibrates) needs the visualiser; without it misaligned carriers would only show
-  // their cross-talk
-  m.misalign_deg = 0;
+  m.seed = o.seed;  // the same emulated subject as the window's (core/sim/emulated_subject.h)
+  if (!o.replay_path.empty()) m.device = o.replay_path;  // --replay: the live view replays it
   if (o.examiner_calibrates)
-    std::fprintf(stderr,
-                 "romscope: the examiner's calibration session runs in the visualiser; here the "
-                 "emulator's carriers are strapped on along the anatomy\n");
+    std::fprintf(stderr, "romscope: the examiner's calibration session runs in the visualiser\n");
   return runMeasure(m);
 }
 
@@ -110,6 +115,7 @@ int runGui(const GuiOptions& o) {
                  o.joint.c_str(), o.side.c_str());
     return kExitUsage;
   }
+  if (!o.replay_path.empty()) checkReplay(o.replay_path);  // before a window opens
   if (!displayNamed()) {
     if (!o.screenshot.empty()) {
       std::fprintf(stderr,
@@ -128,6 +134,8 @@ int runGui(const GuiOptions& o) {
   a.examiner_calibrates = o.examiner_calibrates;
   a.db = o.db;
   a.subject = o.subject;
+  a.seed = o.seed;
+  a.replay_path = o.replay_path;
   a.present = o.present;
   if (o.examiner_calibrates && !o.calibration_path.empty()) {
     std::fprintf(stderr,

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "app/measure_exam.h"
+#include "core/calibration/calibration_error.h"
 
 namespace romscope::app {
 
@@ -82,10 +83,21 @@ void MeasureLoop::process(const TrackerFrame& f) {
   observer_.observe(f, &obs_);
   const double t = session_.timeOf(f);
   const AngleFrame& a = run_.process(obs_[0], two_carrier_ ? &obs_[1] : nullptr, f.device_frame, t);
+  checkCalibrationFit(a, f);
   if (setup_.stream) setup_.stream->frame(f, run_.pipeline(), obs_, a);
   csv_.writeRow(f.device_frame, t, a);
   ++rows_;
   valid_ += a.valid ? 1 : 0;
+}
+
+// A calibration made for other carriers is refused before its angles are written as calibrated.
+void MeasureLoop::checkCalibrationFit(const AngleFrame& a, const TrackerFrame& f) {
+  if (!setup_.calibration_fit) return;
+  setup_.calibration_fit->add(a, f.stray_count);
+  if (const auto misfit = setup_.calibration_fit->misfit())
+    throw CalibrationError(setup_.options->calibration_path.value_or("--calibration") + ": " +
+                           calibrationMisfitText(*misfit));
+  if (setup_.calibration_fit->decided()) setup_.calibration_fit.reset();
 }
 
 // the neutral is ready: the trial starts and the frames held back are written

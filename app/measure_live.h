@@ -12,6 +12,7 @@
 #include "app/measure_stream.h"
 #include "app/session/live_session.h"
 #include "core/measure/angle_csv.h"
+#include "core/measure/calibration_fit.h"
 
 namespace romscope::app {
 
@@ -34,6 +35,9 @@ struct MeasureLoopSetup {
   MeasureStream* stream = nullptr;  // --igtl, or null
   TrialSpec trial;                  // the trial to start once the neutral is there
   std::string zero_text;            // "zero = ...": read at once, without a neutral capture
+  // with --calibration: its residual gate on the first frames in view; a calibration that does
+  // not fit the carriers seen ends the run (CalibrationError) before any angle is trusted
+  std::optional<CalibrationFitCheck> calibration_fit;
 };
 
 class MeasureLoop {
@@ -53,6 +57,7 @@ class MeasureLoop {
   void onFrame(const TrackerFrame& frame);
   void onTick();
   void process(const TrackerFrame& frame);
+  void checkCalibrationFit(const AngleFrame& angles, const TrackerFrame& frame);
   void beginTrial();
   void updateRate();
   std::string statusLine() const;

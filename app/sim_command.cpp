@@ -51,6 +51,7 @@
 #include "core/io/marker_set.h"
 #include "core/io/trc.h"
 #include "core/joints/catalogue.h"
+#include "core/sim/emulated_subject.h"
 #include "core/sim/polaris_emulator.h"
 
 namespace romscope::app {
@@ -181,13 +182,9 @@ int runSim(const SimOptions& o) {
   }
 
   sim::EmulatorConfig cfg;
-  cfg.exam.joint = *joint;
-  cfg.exam.side = *side;
-  cfg.exam.seed = o.seed;
-  cfg.exam.noise_rms3d_mm = o.noise_mm;
-  cfg.exam.misalign_deg = o.misalign_deg;
-  cfg.exam.reach_fraction = o.reach_percent / 100.0;
-  cfg.exam.misalign_seed = o.seed;
+  // the one emulated subject of this seed, as the visualiser, measure and record serve it
+  cfg.exam = emulatedExam({*joint, *side, o.seed, o.misalign_deg, o.reach_percent / 100.0,
+                           o.noise_mm, std::nullopt, std::nullopt});
   cfg.seed = o.seed;
   cfg.truth_csv = o.truth_csv;
   cfg.systematic_distortion_mm = o.distortion_mm;
@@ -220,7 +217,6 @@ int runSim(const SimOptions& o) {
       cfg.exam.pointer_tip_mm = p.tip_mm.value_or(Eigen::Vector3d::Zero());
     }
     cfg.exam.calibration_session = o.calibration_session;
-    cfg.exam.landmark_seed = o.seed;
     if (o.calibration_session) printSchedule(ExamSimulator(cfg.exam).schedule());
     if (!o.write_static.empty()) {
       writeStaticTrial(cfg.exam, o.write_static);

@@ -97,13 +97,10 @@ App::App(AppOptions options) : options_(std::move(options)) {
   }
   session_.apply(settings);
   if (options_.scripted) {
-    ExamConfig exam;  // the emulator's subject, same defaults as `romscope sim`
-    exam.joint = session_.settings().joint;
-    exam.side = session_.settings().side;
-    if (options_.examiner_calibrates) {
-      exam.calibration_session = true;
-      exam.misalign_deg = kExaminerMisalignDeg;
-    }
+    // the emulated subject of the seed, as `romscope sim`, measure and record serve it
+    ExamConfig exam =
+        emulatedExam(session_.settings().joint, session_.settings().side, options_.seed);
+    exam.calibration_session = options_.examiner_calibrates;
     if (session_.calibrated()) {  // the subject wears the calibrated carriers
       exam.proximal = session_.settings().carriers[0];
       exam.distal = session_.settings().carriers[1];
@@ -122,7 +119,11 @@ App::App(AppOptions options) : options_(std::move(options)) {
     r.joint = settings.joint;
     r.side = settings.side;
     r.calibration_session = options_.examiner_calibrates;
-    r.misalign_deg = options_.examiner_calibrates ? kExaminerMisalignDeg : 0;
+    r.seed = options_.seed;  // the emulated subject of this seed (core/sim/emulated_subject.h)
+    if (!options_.replay_path.empty()) {  // --replay: the recording, through the same session
+      r.kind = SourceKind::Recording;
+      r.address = options_.replay_path;
+    }
     source_.open(r);
   }
   last_frame_ns_ = steadyNowNs();
@@ -171,6 +172,7 @@ void App::applyPendingEdits() {
   r.distal = session_.settings().distal;
   r.joint = session_.settings().joint;
   r.side = session_.settings().side;
+  r.seed = options_.seed;
   source_.open(r);
   session_.apply(session_.settings());  // a new source: a new neutral and a new exam
   session_.resetClock();

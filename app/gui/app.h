@@ -49,6 +49,8 @@ struct AppOptions {
   std::vector<CarrierDefinition> carriers;
   int proximal = 0, distal = 1;
   std::string carriers_path;
+  unsigned seed = 1;  // the built-in emulator's subject (core/sim/emulated_subject.h)
+  std::string replay_path;  // FILE.rsrec: opened as the source instead of the emulator
   bool present = false;  // opens in presentation mode (F11 toggles)
   int samples = 4;       // offscreen: MSAA samples of the target (1: none)
   float content_scale = 0;  // 0: the window's (GLFW, followed when it changes); > 0: this one

@@ -287,6 +287,16 @@ constexpr std::array kTable = {
     Pair{"messages sent", "已发送消息"},
     Pair{"client", "客户端"},
     Pair{"queued", "排队"},
+    // a calibration refused by its residual gate (core/measure/calibration_fit.h)
+    Pair{"the calibration does not fit the carriers in view: %d of %d frames fail its residual "
+         "gate of %.1f mm (median residual %.1f mm); it was made for other carriers or another "
+         "marker set",
+         "标定与视野中的载体不符：%d 帧（共 %d 帧）超出其残差门限 %.1f mm（残差中位数 %.1f "
+         "mm）；它是为其他载体或另一标记集制作的"},
+    Pair{"the calibration does not fit the carriers in view: its carrier layouts match the "
+         "markers seen in none of %d frames; it was made for other carriers or another marker set",
+         "标定与视野中的载体不符：在 %d 帧中，其载体布局均与所见标记不符；它是为其他载体或另一"
+         "标记集制作的"},
 };
 
 // The visualiser's own words and the clinical terms that do not depend on the joint

@@ -17,6 +17,25 @@ std::string segmentTitle(const SegmentCalibration& s, const Translator& tr) {
   return name + tr(std::string(segmentName(s.segment)).c_str());
 }
 
+// A calibration refused by its residual gate, in the panel's language (the words of
+// calibrationMisfitText, core/measure/calibration_fit.h).
+std::string misfitText(const CalibrationMisfit& m, const Translator& tr) {
+  char text[512];
+  if (m.median_residual_mm > 0)
+    std::snprintf(text, sizeof text,
+                  tr("the calibration does not fit the carriers in view: %d of %d frames fail "
+                     "its residual gate of %.1f mm (median residual %.1f mm); it was made for "
+                     "other carriers or another marker set"),
+                  m.misfits, m.frames, m.gate_mm, m.median_residual_mm);
+  else
+    std::snprintf(text, sizeof text,
+                  tr("the calibration does not fit the carriers in view: its carrier layouts "
+                     "match the markers seen in none of %d frames; it was made for other "
+                     "carriers or another marker set"),
+                  m.frames);
+  return text;
+}
+
 // Why the loaded calibration does not give this joint's angles, in the panel's language: the
 // usual case (a calibration of the other side, or of another joint) is said from the data.
 std::string whyNotApplied(const ExamSession& session, const Calibration& cal,
@@ -31,6 +50,7 @@ std::string whyNotApplied(const ExamSession& session, const Calibration& cal,
     segment += tr(std::string(segmentName(missing->segment)).c_str());
     return std::string(tr("the calibration has no segment this joint reads:")) + " " + segment;
   }
+  if (const auto& misfit = session.calibrationRefusal()) return misfitText(*misfit, tr);
   return session.calibrationMessage();  // any other reason, as the core gives it
 }
 

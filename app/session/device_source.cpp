@@ -34,6 +34,17 @@ std::vector<std::string> splitList(const std::string& csv) {
   return out;
 }
 
+sim::EmulatorConfig emulatorConfigFor(const DeviceSpec& spec) {
+  sim::EmulatorConfig emu;
+  emu.exam = emulatedExam({spec.joint, spec.side, spec.seed, spec.misalign_deg, spec.reach_fraction,
+                           spec.noise_mm, spec.sim_proximal, spec.sim_distal});
+  emu.exam.pointer = spec.sim_pointer;
+  emu.exam.pointer_tip_mm = spec.sim_pointer_tip_mm;
+  emu.exam.calibration_session = spec.sim_calibration_session;
+  emu.seed = spec.seed;
+  return emu;
+}
+
 DeviceSource openDevice(const DeviceSpec& spec) {
   DeviceSource out;
   if (spec.device != "sim" && isRecording(spec.device)) {
@@ -48,22 +59,7 @@ DeviceSource openDevice(const DeviceSpec& spec) {
   session.device = spec.device;
   for (const auto& t : spec.tool_roms) session.tool_roms.emplace_back(t);
   if (spec.device == "sim") {
-    sim::EmulatorConfig emu;
-    emu.exam.joint = spec.joint;
-    emu.exam.side = spec.side;
-    emu.exam.proximal = spec.sim_proximal;
-    emu.exam.distal = spec.sim_distal;
-    emu.exam.seed = spec.seed;
-    emu.exam.misalign_deg = spec.misalign_deg;
-    emu.exam.reach_fraction = spec.reach_fraction;
-    emu.exam.misalign_seed = spec.seed;
-    emu.exam.pointer = spec.sim_pointer;
-    emu.exam.pointer_tip_mm = spec.sim_pointer_tip_mm;
-    emu.exam.calibration_session = spec.sim_calibration_session;
-    emu.exam.landmark_seed = spec.seed;
-    emu.exam.noise_rms3d_mm = spec.noise_mm;
-    emu.seed = spec.seed;
-    out.emulator = sim::EmulatorServer::startPty(emu);
+    out.emulator = sim::EmulatorServer::startPty(emulatorConfigFor(spec));
     session.device = out.emulator->address();
     out.description = "built-in emulator on " + session.device;
   } else {

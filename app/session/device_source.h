@@ -9,6 +9,7 @@
 
 #include "core/acquisition/acquisition.h"
 #include "core/joints/catalogue.h"
+#include "core/sim/emulated_subject.h"
 #include "core/sim/polaris_emulator.h"
 #include "core/tracking/carrier.h"
 
@@ -22,9 +23,11 @@ struct DeviceSpec {
   Side side = Side::Right;
   CarrierDefinition sim_proximal = ExamConfig::defaultProximalCarrier();
   CarrierDefinition sim_distal = ExamConfig::defaultDistalCarrier();
-  unsigned seed = 1;            // also draws the carriers' mounting (ExamConfig::misalign_seed)
-  double misalign_deg = 0;      // the carriers strapped on this far off the anatomy (ExamConfig)
-  double reach_fraction = 0.9;  // of the normal range, each direction (ExamConfig)
+  // the one emulated subject of this seed (core/sim/emulated_subject.h): its carriers'
+  // mounting and palpation errors are drawn from it too
+  unsigned seed = 1;
+  double misalign_deg = kEmulatedMisalignDeg;  // the carriers strapped on this far off the anatomy
+  double reach_fraction = 0.9;                 // of the normal range, each direction (ExamConfig)
   std::optional<CarrierDefinition> sim_pointer;  // a pointer pivoting in a divot
   Eigen::Vector3d sim_pointer_tip_mm = Eigen::Vector3d::Zero();
   // the examiner calibrates with the pointer before the exam (ExamConfig::calibration_session;
@@ -41,7 +44,9 @@ struct DeviceSource {
   bool replay = false;
 };
 
-DeviceSource openDevice(const DeviceSpec& spec);  // throws std::runtime_error / InputError
+DeviceSource openDevice(const DeviceSpec& spec);  // throws InputError / a device error
+// What "sim" serves: the emulated subject of spec.seed (emulatedExam) with its pointer.
+sim::EmulatorConfig emulatorConfigFor(const DeviceSpec& spec);
 std::vector<std::string> splitList(const std::string& csv);
 
 }  // namespace romscope::app

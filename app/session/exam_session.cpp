@@ -85,7 +85,7 @@ void ExamSession::rebuild() {
                     settings_.carriers[static_cast<std::size_t>(settings_.distal)],
                     *settings_.pointer);
   }
-  for (auto& s : series_) s = plot::TimeSeries(plotCapacity(settings_));
+  for (auto& s : series_) s = TimeSeries(plotCapacity(settings_));
   rom_.reset();
   neutral_stillness_deg_ = 0;
   last_ = AngleFrame{};
@@ -105,7 +105,16 @@ void ExamSession::rebuild() {
 
 bool ExamSession::applyCalibration(PipelineConfig* config) {
   calibration_message_.clear();
+  fit_check_.reset();
+  if (settings_.calibration != refused_calibration_) {
+    calibration_refusal_.reset();
+    refused_calibration_.reset();
+  }
   if (!settings_.calibration) return false;
+  if (calibration_refusal_) {
+    calibration_message_ = calibrationMisfitText(*calibration_refusal_);
+    return false;
+  }
   if (!config->preset || settings_.mode != AngleMode::Isb) {
     calibration_message_ = "the calibration applies to ISB presets (two carriers)";
     return false;
@@ -114,6 +123,10 @@ bool ExamSession::applyCalibration(PipelineConfig* config) {
     const CalibratedJoint cj =
         calibratedJoint(*settings_.calibration, *config->preset, settings_.anatomical_zero);
     *config = cj.config;
+    uncalibrated_ = settings_;  // to go back to, should the calibration not fit
+    fit_check_.emplace(settings_.calibration->gate_residual_mm,
+                       static_cast<int>(cj.config.proximal->markers_mm.size() +
+                                        cj.config.distal.markers_mm.size()));
     // the calibrated carriers are the ones on the subject
     settings_.carriers = {*cj.config.proximal, cj.config.distal};
     settings_.proximal = 0;
@@ -216,6 +229,10 @@ void ExamSession::process(const TrackerFrame& frame) {
   joint_rotation_.reset();
   const bool capturing = run_->phase() == ExamPhase::CapturingNeutral;
   last_ = run_->process(dist, prox, frame.device_frame, time_s_);
+  if (fit_check_) {
+    checkCalibrationFit(frame);
+    if (!fit_check_ && !calibrated_) return;  // refused: rebuilt without it, from the next frame
+  }
   if (capturing && run_->phase() == ExamPhase::Ready)
     neutral_stillness_deg_ = pipeline.neutralDistal().stillness_deg;
   if (last_.valid) {
@@ -226,6 +243,22 @@ void ExamSession::process(const TrackerFrame& frame) {
   }
   for (int k = 0; k < 3; ++k)
     series_[static_cast<std::size_t>(k)].push(time_s_, last_.valid ? last_.clinical_deg[k] : kNan);
+}
+
+// The calibration's residual gate on the markers in view: once decided, it either stays (the
+// check ends) or is refused, and the session goes back to the carriers it was given.
+void ExamSession::checkCalibrationFit(const TrackerFrame& frame) {
+  fit_check_->add(last_, frame.stray_count);
+  if (!fit_check_->decided()) return;
+  const std::optional<CalibrationMisfit> misfit = fit_check_->misfit();
+  fit_check_.reset();
+  if (!misfit) return;
+  calibration_refusal_ = misfit;
+  refused_calibration_ = settings_.calibration;
+  ExamSettings back = uncalibrated_;
+  back.calibration = settings_.calibration;
+  settings_ = back;
+  rebuild();
 }
 
 // The carriers' poses (carrier frames) and the pointer's (its definition's coordinates, where its

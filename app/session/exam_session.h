@@ -14,15 +14,16 @@
 #include <Eigen/Core>
 
 #include "app/session/calibration_workflow.h"
+#include "core/acquisition/ring_buffer.h"
 #include "core/calibration/calibration.h"
 #include "core/calibration/pointer_file.h"
 #include "core/exam/exam_run.h"
 #include "core/joints/catalogue.h"
+#include "core/measure/calibration_fit.h"
 #include "core/measure/frame_observer.h"
 #include "core/measure/pipeline.h"
 #include "core/measure/rom.h"
 #include "core/tracking/tracker_frame.h"
-#include "render/plot/ring_buffer.h"
 
 namespace romscope::app {
 
@@ -140,7 +141,7 @@ class ExamSession {
   int unassignedStrays() const { return unassigned_; }
 
   // Plot buffers of the three angles shown (clinical with a preset, raw otherwise); NaN = invalid.
-  const plot::TimeSeries& series(int k) const { return series_[static_cast<std::size_t>(k)]; }
+  const TimeSeries& series(int k) const { return series_[static_cast<std::size_t>(k)]; }
   // Names of the three angles as shown (clinical or "a1 (Z)" …).
   std::string angleName(int k, bool chinese) const;
   const ClinicalAngle* clinical(int k) const;  // nullptr without a preset
@@ -151,12 +152,19 @@ class ExamSession {
   const CalibrationWorkflow& workflow() const { return workflow_; }
   const std::optional<PoseSample>& pointerPose() const { return pointer_pose_; }
   const std::string& calibrationMessage() const { return calibration_message_; }
+  // A calibration whose carriers do not fit the markers in view (its residual gate over the
+  // first second with markers in view, core/measure/calibration_fit.h) is refused: the angles
+  // go back to the uncalibrated ones and this says why, until another calibration is applied.
+  const std::optional<CalibrationMisfit>& calibrationRefusal() const {
+    return calibration_refusal_;
+  }
 
  private:
   void rebuild();
   // The calibrated pipeline for the preset; false (with a message) when it does not apply.
   bool applyCalibration(PipelineConfig* config);
   void readyFromCalibration();
+  void checkCalibrationFit(const TrackerFrame& frame);
   void updateDiagnostics(const TrackerFrame& frame, const LabelingResult& labels);
 
   ExamSettings settings_;
@@ -168,7 +176,7 @@ class ExamSession {
   std::vector<CarrierObservation> obs_;
   AngleFrame last_;
   std::optional<Eigen::Matrix3d> joint_rotation_;
-  std::array<plot::TimeSeries, 3> series_;
+  std::array<TimeSeries, 3> series_;
   RomCapture rom_;  // the shown table: the clinical angles over the latest trial
   ExamMode trial_mode_ = ExamMode::Active;
   std::vector<Measurement> measurements_;
@@ -190,6 +198,10 @@ class ExamSession {
   int unassigned_ = 0;
   bool calibrated_ = false;
   std::string calibration_message_;
+  std::optional<CalibrationFitCheck> fit_check_;  // while the applied calibration is on trial
+  std::optional<CalibrationMisfit> calibration_refusal_;
+  std::shared_ptr<const Calibration> refused_calibration_;  // settings_.calibration, refused
+  ExamSettings uncalibrated_;  // the carriers as given, before the calibration replaced them
   RigidFrame static_distal_, static_proximal_;
   CalibrationWorkflow workflow_;
   std::optional<PoseSample> pointer_pose_;

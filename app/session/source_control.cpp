@@ -5,6 +5,9 @@
 #include <exception>
 #include <filesystem>
 
+#include "core/acquisition/recording_source.h"
+#include "core/io/input_error.h"
+
 namespace romscope::app {
 std::vector<std::string> listSerialPorts() {
   namespace fs = std::filesystem;
@@ -35,13 +38,57 @@ void SourceControl::note(const std::string& text) {
 
 void SourceControl::close() {
   stopRecording();  // flushed: nothing recorded is lost when the source changes
-  if (acquisition_) acquisition_->stop();
-  acquisition_.reset();
-  device_ = DeviceSource{};  // stops the emulator after the thread that talks to it
-  replay_.reset();
+  if (live_) live_->stop({});
+  live_.reset();  // stops the emulator after the thread that talks to it
   status_.state = AcquisitionState::Stopped;
   status_.rate_hz = 0;
 }
+
+// The emulator's subject: the one seeded subject every door builds (DeviceSpec, core/sim).
+DeviceSpec deviceSpecFor(const SourceRequest& request) {
+  DeviceSpec spec;
+  switch (request.kind) {
+    case SourceKind::Emulator:
+      spec.device = "sim";
+      break;
+    case SourceKind::Serial:
+      spec.device = request.address;
+      break;
+    case SourceKind::Tcp:
+      spec.device =
+          request.address.rfind("tcp://", 0) == 0 ? request.address : "tcp://" + request.address;
+      break;
+    case SourceKind::Recording:
+      break;
+  }
+  spec.joint = request.joint;
+  spec.side = request.side;
+  spec.seed = request.seed;
+  spec.sim_calibration_session =
+      request.kind == SourceKind::Emulator && request.calibration_session;
+  spec.misalign_deg = request.kind == SourceKind::Emulator ? request.misalign_deg : 0;
+  const auto n = static_cast<int>(request.carriers.size());
+  if (request.kind == SourceKind::Emulator && n >= 2 && request.proximal >= 0 &&
+      request.proximal < n && request.distal >= 0 && request.distal < n) {
+    spec.sim_proximal = request.carriers[static_cast<std::size_t>(request.proximal)];
+    spec.sim_distal = request.carriers[static_cast<std::size_t>(request.distal)];
+  }
+  return spec;
+}
+
+namespace {
+
+// The visualiser's session: the frame loop polls it; the window handles the signals; the UI
+// thread never allocates for the recording; a tracker not there yet is retried.
+LiveSessionOptions frameLoopOptions() {
+  LiveSessionOptions options;
+  options.handle_signals = false;
+  options.end_without_device = false;
+  options.recording_when_full = WhenQueueFull::CountLost;
+  return options;
+}
+
+}  // namespace
 
 void SourceControl::open(const SourceRequest& request) {
   close();
@@ -52,53 +99,25 @@ void SourceControl::open(const SourceRequest& request) {
     if (request.kind == SourceKind::Recording) {
       Recording recording = readRecording(request.address);
       if (recording.frames.empty())
-        throw std::runtime_error(request.address + ": the recording holds no frames");
+        throw InputError(request.address, "the recording holds no frames");
       status_.description = "recording " + request.address;
       status_.identity = recordingIdentity(recording.header);
       const bool truncated = recording.truncated;
-      replay_.emplace(std::move(recording));
-      replay_->setSpeed(replay_speed_);
+      live_ = std::make_unique<LiveSession>(std::move(recording), status_.description,
+                                            frameLoopOptions());
+      player()->setSpeed(replay_speed_);
       replay_paused_ = false;
+      live_->start();
       status_.state = AcquisitionState::Tracking;
       note(status_.description + (truncated ? " (truncated at the end)" : ""));
       return;
     }
-    DeviceSpec spec;
-    switch (request.kind) {
-      case SourceKind::Emulator:
-        spec.device = "sim";
-        break;
-      case SourceKind::Serial:
-        spec.device = request.address;
-        break;
-      case SourceKind::Tcp:
-        spec.device =
-            request.address.rfind("tcp://", 0) == 0 ? request.address : "tcp://" + request.address;
-        break;
-      case SourceKind::Recording:
-        break;
-    }
-    spec.joint = request.joint;
-    spec.side = request.side;
-    spec.seed = request.seed;
-    spec.sim_calibration_session =
-        request.kind == SourceKind::Emulator && request.calibration_session;
-    spec.misalign_deg = request.kind == SourceKind::Emulator ? request.misalign_deg : 0;
-    const auto n = static_cast<int>(request.carriers.size());
-    if (request.kind == SourceKind::Emulator && n >= 2 && request.proximal >= 0 &&
-        request.proximal < n && request.distal >= 0 && request.distal < n) {
-      spec.sim_proximal = request.carriers[static_cast<std::size_t>(request.proximal)];
-      spec.sim_distal = request.carriers[static_cast<std::size_t>(request.distal)];
-    }
-    device_ = openDevice(spec);
-    status_.description = device_.description;
-    acquisition_ = std::make_unique<AcquisitionThread>(device_.factory);
-    acquisition_->start();
-    note("connecting to " + device_.description);
+    live_ = std::make_unique<LiveSession>(openDevice(deviceSpecFor(request)), frameLoopOptions());
+    status_.description = live_->description();
+    live_->start();
+    note("connecting to " + live_->description());
   } catch (const std::exception& e) {
-    acquisition_.reset();
-    device_ = DeviceSource{};
-    replay_.reset();
+    live_.reset();
     status_.state = AcquisitionState::Stopped;
     note(e.what());
   }
@@ -124,102 +143,88 @@ void SourceControl::showExternal(const std::string& description, std::uint64_t f
   status_.rate_hz = rate_hz;
 }
 
-int SourceControl::drain(ExamSession* session, double dt_s) {
-  int n = 0;
-  drain_oldest_queued_ns_ = 0;
-  if (replay_) {
-    RecordingPlayer& player = *replay_;
-    if (player.takeJump()) session->discontinuity();
-    player.advance(dt_s);
-    TrackerFrame f{};
-    while (player.nextDue(&f)) {
-      f.queued_ns = steadyNowNs();
-      session->process(f);
-      countRate(f.host_time_ns);
-      ++n;
-    }
-    status_.state = player.finished() ? AcquisitionState::Finished : AcquisitionState::Tracking;
-    status_.counters.frames = player.played();
-    return n;
+void SourceControl::noteEvent(const AcquisitionEvent& event) {
+  switch (event.kind) {
+    case AcquisitionEvent::Kind::Connected:
+      note("tracking: " + event.text);
+      status_.identity = event.identity;
+      if (request_.kind == SourceKind::Emulator)
+        status_.identity.model = "romscope emulator (" + status_.identity.model + ")";
+      break;
+    case AcquisitionEvent::Kind::Lost:
+      note("link lost (" + event.text + "); reconnecting");
+      break;
+    case AcquisitionEvent::Kind::Error:
+      note(event.text);
+      break;
+    case AcquisitionEvent::Kind::Finished:
+      note("source finished");
+      break;
   }
-  if (!acquisition_) return 0;
-  AcquisitionEvent event;
-  while (acquisition_->pollEvent(&event)) {
-    switch (event.kind) {
-      case AcquisitionEvent::Kind::Connected:
-        note("tracking: " + event.text);
-        status_.identity = event.identity;
-        if (request_.kind == SourceKind::Emulator)
-          status_.identity.model = "romscope emulator (" + status_.identity.model + ")";
-        break;
-      case AcquisitionEvent::Kind::Lost:
-        note("link lost (" + event.text + "); reconnecting");
-        break;
-      case AcquisitionEvent::Kind::Error:
-        note(event.text);
-        break;
-      case AcquisitionEvent::Kind::Finished:
-        note("source finished");
-        break;
-    }
-  }
-  TrackerFrame f;
-  while (acquisition_->tryPop(&f)) {
-    if (n == 0) drain_oldest_queued_ns_ = f.queued_ns;
-    if (recorder_) recorder_->push(f);  // never blocks; the writer thread writes and flushes
+}
+
+LiveSessionHooks SourceControl::hooksFor(ExamSession* session) {
+  LiveSessionHooks hooks;
+  hooks.event = [this](const AcquisitionEvent& e) { noteEvent(e); };
+  hooks.frame = [this, session](const TrackerFrame& f) {
     session->process(f);
     countRate(f.host_time_ns);
-    ++n;
+  };
+  hooks.discontinuity = [session] { session->discontinuity(); };
+  // what was flushed before the error stays on disk; the rest is counted, then reported
+  hooks.recording_failed = [this](const std::string& text) { note(text); };
+  return hooks;
+}
+
+int SourceControl::drain(ExamSession* session, double dt_s) {
+  drain_oldest_queued_ns_ = 0;
+  if (!live_) return 0;
+  const PollResult polled = live_->poll(hooksFor(session), dt_s);
+  drain_oldest_queued_ns_ = polled.oldest_queued_ns;
+  if (polled.ended) note(std::string("source ended: ") + stopReasonName(*polled.ended));
+  if (const RecordingPlayer* p = player()) {
+    status_.state = p->finished() ? AcquisitionState::Finished : AcquisitionState::Tracking;
+    status_.counters.frames = p->played();
+  } else {
+    status_.state = live_->acquisition().state();
+    status_.counters = live_->acquisition().counters();
   }
-  if (recorder_ && recorder_->failed()) {
-    // what was flushed before the error stays on disk; the rest is counted, then reported
-    recorder_->stop();
-    note(recorder_->error() + " (" + std::to_string(recorder_->written()) + " frames written, " +
-         std::to_string(recorder_->lost()) + " lost; recording stopped)");
-    recorder_.reset();
-  }
-  status_.state = acquisition_->state();
-  status_.counters = acquisition_->counters();
-  return n;
+  return polled.frames;
 }
 
 void SourceControl::startRecording(const std::string& path) {
-  SourceIdentity id = status_.identity;
-  if (status_.rate_hz > 0) id.rate_hz = status_.rate_hz;  // the rate measured here
-  recorder_ =
-      std::make_unique<RecordingWriterThread>(path, recordingHeaderFor(status_.description, id));
+  if (!live_) throw InputError(path, "no source is open to record from");
+  live_->startRecording(path);
   recording_path_ = path;
   note("recording to " + path);
 }
 
 void SourceControl::stopRecording() {
-  if (!recorder_) return;
-  recorder_->stop();  // writes what is queued, flushes, joins
-  std::string text =
-      "recorded " + std::to_string(recorder_->written()) + " frames to " + recording_path_;
-  if (recorder_->lost() > 0) text += " (" + std::to_string(recorder_->lost()) + " lost)";
-  if (recorder_->failed()) text += ": " + recorder_->error();
+  if (!recording()) return;
+  const RecordingSummary s = live_->stopRecording();  // writes what is queued, flushes, joins
+  std::string text = "recorded " + std::to_string(s.written) + " frames to " + s.path;
+  if (s.lost > 0) text += " (" + std::to_string(s.lost) + " lost)";
+  if (!s.error.empty()) text += ": " + s.error;
   note(text);
-  recorder_.reset();
 }
 
 double SourceControl::replayDuration() const {
-  return replay_ ? replay_->duration() : 0;
+  return player() ? player()->duration() : 0;
 }
 
 // scrubbing: replay resumes 2 s before the target so the plots show the moments leading up to it
 void SourceControl::seek(double position_s) {
-  if (replay_) replay_->seek(position_s, 2.0);
+  if (RecordingPlayer* p = player()) p->seek(position_s, 2.0);
 }
 
 void SourceControl::setReplaySpeed(double speed) {
   replay_speed_ = speed;
-  if (replay_) replay_->setSpeed(speed);
+  if (RecordingPlayer* p = player()) p->setSpeed(speed);
 }
 
 void SourceControl::setReplayPaused(bool paused) {
   replay_paused_ = paused;
-  if (replay_) replay_->setPaused(paused);
+  if (RecordingPlayer* p = player()) p->setPaused(paused);
 }
 
 }  // namespace romscope::app

@@ -1,10 +1,12 @@
 #pragma once
 // Where the visualiser's frames come from, switchable at run time: the built-in emulator (the
-// default), a serial port, a TCP address, or a recording. Live sources run in the acquisition
-// thread, which reconnects by itself; a recording is loaded whole and played from the frame loop
-// so its timeline can be scrubbed. Recording to a file works with any live source; the file is
-// written off the UI thread (RecordingWriterThread: flushed at least every 0.5 s, so a crash loses
-// ≤ 1 s; a frame it cannot take is counted in recordingLost(), never dropped silently).
+// default), a serial port, a TCP address, or a recording. Every source is a LiveSession
+// (app/session/live_session.h) that the frame loop polls (LiveSession::poll: never waits), as
+// measure, record and pivot run theirs: live sources in its acquisition thread, which reconnects
+// by itself; a recording loaded whole and played on the frame loop's clock so its timeline can be
+// scrubbed. Recording to a file works with any source; the session writes it off the UI thread
+// (RecordingWriterThread: flushed at least every 0.5 s, so a crash loses ≤ 1 s; a frame it cannot
+// take is counted in recordingLost(), never dropped silently).
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -14,10 +16,8 @@
 
 #include "app/session/device_source.h"
 #include "app/session/exam_session.h"
+#include "app/session/live_session.h"
 #include "core/acquisition/acquisition.h"
-#include "core/acquisition/recording_player.h"
-#include "core/acquisition/recording_source.h"
-#include "core/acquisition/recording_writer_thread.h"
 #include "core/io/recording.h"
 
 namespace romscope::app {
@@ -35,8 +35,12 @@ struct SourceRequest {
   // the emulator's examiner calibrates first (ExamConfig::calibration_session, its timetable
   // ExamSimulator::schedule()); the pointer is ExamConfig::defaultPointer(), tip at the origin
   bool calibration_session = false;
-  double misalign_deg = 0;  // the emulator's carriers strapped on this far off the anatomy
+  // the emulator's carriers strapped on this far off the anatomy: the emulated subject of the
+  // seed, as every door serves it (core/sim/emulated_subject.h)
+  double misalign_deg = kEmulatedMisalignDeg;
 };
+// The device the request opens (for the emulator: its subject, as openDevice serves it).
+DeviceSpec deviceSpecFor(const SourceRequest& request);
 
 // Serial ports worth offering: /dev/serial/by-id/* first, then ttyUSB*, ttyACM*.
 std::vector<std::string> listSerialPorts();
@@ -62,10 +66,11 @@ class SourceControl {
   void open(const SourceRequest& request);
   void close();
   const SourceRequest& request() const { return request_; }
-  bool isOpen() const { return acquisition_ != nullptr || replay_.has_value(); }
+  bool isOpen() const { return live_ != nullptr; }
 
-  // Frame loop: moves every frame that is due into the session (the queue is drained whole; a
-  // replay emits the frames up to its play head). dt_s: real time since the last call.
+  // Frame loop: polls the live session, which moves every frame that is due into the exam
+  // session (the queue is drained whole; a replay emits the frames up to its play head) and
+  // returns at once. dt_s: real time since the last call.
   int drain(ExamSession* session, double dt_s);
   const SourceStatus& status() const { return status_; }
   // The frame loop feeds the session itself (a scripted subject): status shows that source.
@@ -73,37 +78,38 @@ class SourceControl {
   // queued time of the oldest frame the last drain() moved (0 when it moved none)
   std::int64_t lastDrainOldestQueuedNs() const { return drain_oldest_queued_ns_; }
 
-  // Recording of everything received from a live source.
+  // Recording of everything received from the source open now.
   void startRecording(const std::string& path);  // throws InputError naming the file
   void stopRecording();
-  bool recording() const { return recorder_ != nullptr; }
+  bool recording() const { return live_ && live_->recording(); }
   const std::string& recordingPath() const { return recording_path_; }
-  std::uint64_t recordedFrames() const { return recorder_ ? recorder_->written() : 0; }
+  std::uint64_t recordedFrames() const { return recording() ? live_->recordedFrames() : 0; }
   // frames of this recording that did not reach the file (queue full, write error)
-  std::uint64_t recordingLost() const { return recorder_ ? recorder_->lost() : 0; }
+  std::uint64_t recordingLost() const { return recording() ? live_->recordingLost() : 0; }
 
   // Replay control (a recording source).
-  bool replaying() const { return replay_.has_value(); }
+  bool replaying() const { return player() != nullptr; }
   double replayDuration() const;
-  double replayPosition() const { return replay_ ? replay_->position() : 0; }
+  double replayPosition() const { return player() ? player()->position() : 0; }
   void seek(double position_s);  // scrubbing: the session sees a discontinuity
   void setReplaySpeed(double speed);
   double replaySpeed() const { return replay_speed_; }
   void setReplayPaused(bool paused);
   bool replayPaused() const { return replay_paused_; }
-  const Recording* replayRecording() const { return replay_ ? &replay_->recording() : nullptr; }
+  const Recording* replayRecording() const { return player() ? &player()->recording() : nullptr; }
 
  private:
   void note(const std::string& text);
+  void noteEvent(const AcquisitionEvent& event);
   void countRate(std::int64_t host_ns);
+  const RecordingPlayer* player() const { return live_ ? live_->player() : nullptr; }
+  RecordingPlayer* player() { return live_ ? live_->player() : nullptr; }
+  LiveSessionHooks hooksFor(ExamSession* session);
 
   SourceRequest request_;
-  DeviceSource device_;
-  std::unique_ptr<AcquisitionThread> acquisition_;
-  std::optional<RecordingPlayer> replay_;  // the one replay door, as the CLI's RecordingSource
+  std::unique_ptr<LiveSession> live_;  // the source open now
   double replay_speed_ = 1.0;
   bool replay_paused_ = false;
-  std::unique_ptr<RecordingWriterThread> recorder_;
   std::string recording_path_;
   SourceStatus status_;
   std::int64_t rate_window_start_ns_ = 0;

@@ -12,8 +12,10 @@ constexpr auto kFlushPeriodNs = static_cast<std::int64_t>(kFlushPeriodS * 1e9);
 }  // namespace
 
 RecordingWriterThread::RecordingWriterThread(const std::filesystem::path& path,
-                                             const RecordingHeader& header, std::size_t capacity)
-    : writer_(path, header),
+                                             const RecordingHeader& header, std::size_t capacity,
+                                             WhenQueueFull when_full, bool overwrite)
+    : writer_(path, header, overwrite),
+      when_full_(when_full),
       queue_(std::make_unique<moodycamel::BlockingReaderWriterQueue<TrackerFrame, 512>>(capacity)) {
   thread_ = std::thread([this] { run(); });
 }
@@ -25,7 +27,7 @@ RecordingWriterThread::~RecordingWriterThread() {
 bool RecordingWriterThread::push(const TrackerFrame& frame) {
   // after a failure or stop() nothing is taken (stop is called on this thread)
   if (!failed_.load(std::memory_order_acquire) && !stop_.load(std::memory_order_relaxed) &&
-      queue_->try_enqueue(frame))
+      (when_full_ == WhenQueueFull::Grow ? queue_->enqueue(frame) : queue_->try_enqueue(frame)))
     return true;
   lost_.fetch_add(1, std::memory_order_acq_rel);
   return false;
@@ -39,6 +41,11 @@ void RecordingWriterThread::stop() {
   // (the writer thread is gone, so this thread may take the queue's consumer side)
   TrackerFrame frame;
   while (queue_->try_dequeue(frame)) lost_.fetch_add(1, std::memory_order_acq_rel);
+  try {
+    writer_.close();  // everything is flushed already; a replacement is renamed into place
+  } catch (const std::exception& e) {
+    if (!failed()) fail(e.what());
+  }
 }
 
 std::string RecordingWriterThread::error() const {

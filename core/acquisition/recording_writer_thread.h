@@ -32,20 +32,29 @@ namespace romscope {
 
 inline constexpr double kFlushPeriodS = 0.5;
 
+// What push() does when the queue is full: the visualiser's UI thread must never wait or
+// allocate, so it counts the frame as lost; a command line (record, measure --record) must lose
+// nothing, so the queue grows (it allocates a block and keeps the frame).
+enum class WhenQueueFull { CountLost, Grow };
+
 class RecordingWriterThread {
  public:
-  // Creates the file (throws InputError naming it) and starts the writer thread. capacity:
-  // frames the queue holds (4096 ≈ 68 s at 60 Hz).
+  // Creates the file (throws InputError naming it; an existing recording is refused unless
+  // overwrite, and then replaced only by stop(), as RecordingWriter does) and starts the writer
+  // thread. capacity: frames the queue holds before when_full applies (4096 ≈ 68 s at 60 Hz).
   RecordingWriterThread(const std::filesystem::path& path, const RecordingHeader& header,
-                        std::size_t capacity = 4096);
+                        std::size_t capacity = 4096,
+                        WhenQueueFull when_full = WhenQueueFull::CountLost, bool overwrite = false);
   ~RecordingWriterThread();  // stop()
   RecordingWriterThread(const RecordingWriterThread&) = delete;
   RecordingWriterThread& operator=(const RecordingWriterThread&) = delete;
 
-  // Producer side (one thread): never blocks, never allocates. false when the frame was not
-  // taken (queue full, writing failed, or stopped); it is then counted in lost().
+  // Producer side (one thread): never blocks; allocates only with WhenQueueFull::Grow. false
+  // when the frame was not taken (queue full, writing failed, or stopped); it is then counted
+  // in lost().
   bool push(const TrackerFrame& frame);
-  // Writes everything queued, flushes, joins; call it on the producer's thread. Idempotent.
+  // Writes everything queued, flushes, joins, closes the file (a replacement is renamed into
+  // place now; a failure there shows in failed()); call it on the producer's thread. Idempotent.
   void stop();
 
   // frames flushed to the file (so far: it grows at each flush); after stop() every frame pushed
@@ -63,6 +72,7 @@ class RecordingWriterThread {
   void fail(const std::string& text);
 
   RecordingWriter writer_;
+  WhenQueueFull when_full_;
   std::unique_ptr<moodycamel::BlockingReaderWriterQueue<TrackerFrame, 512>> queue_;
   std::thread thread_;
   std::atomic<bool> stop_{false};

@@ -1,5 +1,6 @@
-# romscope::plot — ImGui draw-list widgets (strip charts, the 3D marker view) and their ring
-# buffers; knows nothing of GL or the app.
+# romscope::plot — ImGui draw-list widgets (strip charts, the 3D marker view) over the ring
+# buffers of core/acquisition; knows nothing of GL or the app.
 romscope_library(plot
   SOURCES strip_chart.cpp marker_view.cpp
-  DEPS PkgConfig::IMGUI glm::glm)
+  # acquisition: the ring buffers the charts read (core/acquisition/ring_buffer.h, header only)
+  DEPS romscope::acquisition PkgConfig::IMGUI glm::glm)

@@ -12,8 +12,8 @@
 #include <optional>
 #include <vector>
 
+#include "core/acquisition/ring_buffer.h"
 #include "render/plot/palette.h"
-#include "render/plot/ring_buffer.h"
 
 namespace romscope::plot {
 

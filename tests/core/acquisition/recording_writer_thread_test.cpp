@@ -14,6 +14,7 @@
 #include <doctest/doctest.h>
 
 #include "core/io/input_error.h"
+#include "core/io/output_file.h"
 #include "support/wait_until.h"
 
 using namespace romscope;
@@ -98,6 +99,39 @@ TEST_CASE("a small queue flooded from a producer: every frame is written or coun
   CHECK(rec.frames.size() == written);
   for (std::size_t i = 1; i < rec.frames.size(); ++i)
     REQUIRE(rec.frames[i].device_frame > rec.frames[i - 1].device_frame);
+  fs::remove(path);
+}
+
+TEST_CASE("a small queue that grows (a command's recording) loses nothing under a flood") {
+  const fs::path path = tempPath("grow.rsrec");
+  constexpr std::uint32_t kPushed = 50'000;
+  {
+    RecordingWriterThread writer(path, {"d", "", 60, ""}, 16, WhenQueueFull::Grow);
+    for (std::uint32_t n = 1; n <= kPushed; ++n) REQUIRE(writer.push(frameNo(n)));
+    writer.stop();
+    CHECK(writer.written() == kPushed);
+    CHECK(writer.lost() == 0);
+  }
+  const Recording rec = readRecording(path);
+  REQUIRE(rec.frames.size() == kPushed);
+  CHECK(rec.frames.back().device_frame == kPushed);
+  fs::remove(path);
+}
+
+TEST_CASE("overwriting: the old recording stays whole until stop() renames the new one") {
+  const fs::path path = tempPath("replace.rsrec");
+  {
+    RecordingWriter old(path, {"old", "", 60, ""});
+    for (std::uint32_t n = 1; n <= 5; ++n) old.append(frameNo(n));
+  }
+  CHECK_THROWS_AS(RecordingWriterThread(path, {"new", "", 60, ""}), OutputRefused);
+  RecordingWriterThread writer(path, {"new", "", 60, ""}, 64, WhenQueueFull::CountLost, true);
+  for (std::uint32_t n = 1; n <= 12; ++n) REQUIRE(writer.push(frameNo(n)));
+  CHECK(readRecording(path).header.device == "old");
+  writer.stop();
+  const Recording rec = readRecording(path);
+  CHECK(rec.header.device == "new");
+  CHECK(rec.frames.size() == 12);
   fs::remove(path);
 }
 

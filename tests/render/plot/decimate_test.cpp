@@ -6,6 +6,7 @@
 #include "render/plot/strip_chart.h"
 
 using namespace romscope::plot;
+using romscope::TimeSeries;  // core/acquisition/ring_buffer.h
 
 namespace {
 bool containsPoint(const std::vector<PlotPoint>& pts, float value, float x, float tol_x) {

@@ -13,6 +13,7 @@
 #include "render/plot/strip_chart.h"
 
 using namespace romscope::plot;
+using romscope::TimeSeries;  // core/acquisition/ring_buffer.h
 
 namespace {
 

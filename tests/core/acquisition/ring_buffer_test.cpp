@@ -1,11 +1,11 @@
-#include "render/plot/ring_buffer.h"
+#include "core/acquisition/ring_buffer.h"
 
 #include <cmath>
 
 #include <doctest/doctest.h>
 
-using romscope::plot::RingBuffer;
-using romscope::plot::TimeSeries;
+using romscope::RingBuffer;
+using romscope::TimeSeries;
 
 TEST_CASE("RingBuffer keeps the newest items oldest-first after wrapping") {
   RingBuffer<int> ring(4);

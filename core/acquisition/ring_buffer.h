@@ -1,13 +1,15 @@
 #pragma once
 // Fixed-capacity ring buffers for the live plots (the ImPlot ScrollingBuffer shape): storage is
-// allocated once, a push overwrites the oldest sample, indices run oldest-first. No ImGui here.
+// allocated once, a push overwrites the oldest sample, indices run oldest-first. UI-free, so the
+// session models (app/session) hold them without linking the ImGui widgets (render/plot) that
+// draw them.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
 
-namespace romscope::plot {
+namespace romscope {
 
 // A ring of T. Default-constructed it holds nothing and ignores pushes until given a capacity.
 template <typename T>
@@ -115,4 +117,4 @@ class TimeSeries {
   RingBuffer<TimedSample> samples_;
 };
 
-}  // namespace romscope::plot
+}  // namespace romscope
