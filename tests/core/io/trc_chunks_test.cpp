@@ -92,11 +92,11 @@ TEST_CASE("TRC rows parsed on 2, 3 or 8 threads are those parsed on one, to the 
 TEST_CASE("a bad row anywhere gives the message and line that one thread gives") {
   const std::vector<std::string> good = rows();
   std::size_t checked = 0;
-  for (std::size_t i = 3; i < good.size(); i += 3) {
+  for (std::size_t i = 1; i < good.size(); ++i) {           // so every chunk's first row too
     if (good[i].find('\t') == std::string::npos) continue;  // a blank line
     std::vector<std::string> bad = good;
     const std::string frame = bad[i].substr(0, bad[i].find('\t'));
-    switch ((i / 3) % 4) {
+    switch (i % 3 == 0 ? (i / 3) % 4 : 0) {
       case 0:  // a time that does not increase (also on a chunk's first row)
         bad[i] = frame + "\t0" + bad[i].substr(bad[i].find('\t', frame.size() + 1));
         break;
@@ -118,5 +118,5 @@ TEST_CASE("a bad row anywhere gives the message and line that one thread gives")
     CHECK(errorWith(t, 8) == want);
     ++checked;
   }
-  CHECK(checked > 150);
+  CHECK(checked > 550);
 }
