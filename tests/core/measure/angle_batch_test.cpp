@@ -92,14 +92,18 @@ TEST_CASE("angles in blocks on several threads are the angles frame by frame") {
               want_totals.reasons[static_cast<std::size_t>(InvalidReason::Distance)] >
           10);
 
-  for (const auto& [threads, block] :
-       std::vector<std::pair<unsigned, std::size_t>>{{1, 100000}, {2, 7}, {3, 500}, {4, 1000}}) {
-    CAPTURE(threads);
-    CAPTURE(block);
+  struct Split {
+    unsigned threads;
+    std::size_t block;
+  };
+  for (const Split split : {Split{1, 100000}, Split{2, 7}, Split{3, 500}, Split{4, 1000}}) {
+    CAPTURE(split.threads);
+    CAPTURE(split.block);
     MeasurementPipeline batch = pipelineWithNeutral(t, dc, pc);
     std::string got;
-    const AngleBatchTotals totals = processTrialAngles(
-        batch, t, {&dc, &pc}, [&](std::string_view rows) { got += rows; }, {threads, block});
+    const AngleBatchTotals totals =
+        processTrialAngles(batch, t, {&dc, &pc}, [&](std::string_view rows) { got += rows; },
+                           {split.threads, split.block});
     CHECK(got == want);
     CHECK(totals.valid == want_totals.valid);
     CHECK(totals.reasons == want_totals.reasons);
