@@ -138,7 +138,10 @@ class LiveSession {
   // closed), and those that did not reach it
   std::uint64_t recordedFrames() const;
   std::uint64_t recordingLost() const;
-  bool recording() const { return recorder_ != nullptr; }  // a recording is being written
+  // a recording is being written now (the visualiser's Record button)
+  bool recordingNow() const { return recorder_ != nullptr; }
+  // this session wrote a recording (measure --subject keeps a reference to it with the exam)
+  bool recording() const { return recorder_ != nullptr || !last_recording_.path.empty(); }
   const std::string& recordingPath() const { return recording_path_; }
 
  private:

@@ -81,7 +81,7 @@ class SourceControl {
   // Recording of everything received from the source open now.
   void startRecording(const std::string& path);  // throws InputError naming the file
   void stopRecording();
-  bool recording() const { return live_ && live_->recording(); }
+  bool recording() const { return live_ && live_->recordingNow(); }
   const std::string& recordingPath() const { return recording_path_; }
   std::uint64_t recordedFrames() const { return recording() ? live_->recordedFrames() : 0; }
   // frames of this recording that did not reach the file (queue full, write error)

@@ -129,7 +129,7 @@ TEST_CASE("LiveSession::poll hands on what is queued, in order; stop() hands on 
   session.start();
   gate->released.store(40);
   REQUIRE(pollUntil(session, hooks, 40));
-  CHECK(session.recording());
+  CHECK(session.recordingNow());
   // the producer is ahead when the stop comes: 25 frames queued that no poll has taken
   gate->released.store(65);
   REQUIRE(waitUntil([&] { return gate->produced.load() == 65; }));
@@ -138,7 +138,8 @@ TEST_CASE("LiveSession::poll hands on what is queued, in order; stop() hands on 
   REQUIRE(seen.size() == 65);
   for (std::size_t i = 0; i < seen.size(); ++i) CHECK(seen[i] == i + 1);
   // stop() flushed and closed the writer thread's file: every frame handed on is on disk
-  CHECK_FALSE(session.recording());
+  CHECK_FALSE(session.recordingNow());
+  CHECK(session.recording());  // it wrote one (measure --subject keeps it with the exam)
   CHECK(session.recordedFrames() == 65);
   CHECK(session.recordingLost() == 0);
   const Recording recording = readRecording(rec);
