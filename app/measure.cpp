@@ -6,11 +6,11 @@
 // carriers and segments come from the calibration for --joint/--side and the angles are those
 // between the anatomical frames: zero = the anatomical zero (no neutral capture, rows from the
 // first frame) or, with --zero static, the calibration's static pose.
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -181,7 +181,16 @@ class CsvOutput {
     } else if (!output.empty() && (type == std::filesystem::file_type::not_found ||
                                    type == std::filesystem::file_type::regular)) {
       file_.emplace(output);
-      stream_ = file_->stream();
+      // the loop writes through a FILE of its own on the same open file: commit() closes the
+      // temporary's, and the loop's writer still flushes (nothing) when it is destroyed later
+      const int fd = ::dup(::fileno(file_->stream()));
+      direct_ = fd >= 0 ? ::fdopen(fd, "wb") : nullptr;
+      if (!direct_) {
+        const int err = errno;
+        if (fd >= 0) ::close(fd);
+        throw InputError(output, std::string("cannot open for writing: ") + std::strerror(err));
+      }
+      stream_ = direct_;
     } else {
       direct_ = std::fopen(output.empty() ? "/dev/null" : output.c_str(), "wb");
       if (!direct_)
@@ -200,6 +209,11 @@ class CsvOutput {
   // still saved, the exit is 1.
   bool commit() {
     if (!file_) return true;
+    if (std::fflush(direct_) != 0) {
+      std::fprintf(stderr, "romscope measure: %s: write failed: %s\n", file_->target().c_str(),
+                   std::strerror(errno));
+      return false;
+    }
     try {
       file_->commit();
       return true;
@@ -211,7 +225,7 @@ class CsvOutput {
 
  private:
   std::optional<AtomicOutputFile> file_;  // a regular file, renamed into place by commit()
-  std::FILE* direct_ = nullptr;           // a FIFO, a device or /dev/null
+  std::FILE* direct_ = nullptr;  // what the loop writes: file_'s, a FIFO, a device or /dev/null
   std::FILE* stream_ = nullptr;
 };
 

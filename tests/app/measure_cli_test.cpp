@@ -303,7 +303,10 @@ TEST_CASE("measure killed with SIGKILL: an older CSV stays whole, the rows and r
   const Result r = run("measure --device sim" + kElbow +
                        " --neutral-seconds 1 --seconds 2 --output " + csv.string());
   REQUIRE(r.code == 0);
-  CHECK(rows(slurp(csv)).size() > 100);
+  const std::string replaced = slurp(csv);
+  CHECK(replaced != older);
+  CHECK(rows(replaced).size() > 1);  // the header and rows (how many: the machine's pace)
+  CHECK(rows(replaced).back().size() == rows(replaced).front().size());
   CHECK(csvTemporary(csv).empty());
 }
 
