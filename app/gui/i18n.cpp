@@ -16,6 +16,26 @@ using Pair = std::pair<std::string_view, std::string_view>;
 // they come from core/joints/vocabulary.h, shared with the report and the catalogue.
 constexpr std::array kTable = {
     Pair{"% of normal", "占正常值%"},
+    // the calibration's methods (core/calibration: stored and printed in English)
+    Pair{"axis", "轴"},
+    Pair{"SARA functional axis", "SARA 功能轴"},
+    Pair{"SCoRE functional centre", "SCoRE 功能中心"},
+    Pair{"landmark", "骨性标志点"},
+    Pair{"Harrington 2007 regression", "Harrington 2007 回归"},
+    Pair{"; published LOOCV error about 5 mm per axis", "；文献留一交叉验证误差约每轴 5 mm"},
+    Pair{"given in the static trial as", "取自静态试次的标记"},
+    Pair{"regression", "回归"},
+    Pair{"gap RMS", "间隙均方根"},
+    Pair{"spread", "离散度"},
+    Pair{" over ", "，共 "},
+    Pair{"(max", "（最大"},
+    Pair{"max", "最大"},
+    // the ISB shoulder's caveat (core/joints/catalogue.cpp), shown in the Exam panel
+    Pair{"ISB Y-X-Y is singular with the arm at the side (the neutral pose): plane of elevation "
+         "and axial rotation are undefined until the arm is raised; use --sequence XZY or paper "
+         "mode for single-plane tests.",
+         "ISB Y-X-Y 在手臂垂于体侧（中立位）时奇异：抬起手臂之前，上举平面与轴向旋转无定义；"
+         "单平面测试请在顺序菜单中选择 XZY，或选用论文模式。"},
     Pair{"Back to the emulator", "返回仿真器"},
     Pair{"Built-in emulator", "内置仿真器"},
     Pair{"CRC errors", "CRC 错误"},

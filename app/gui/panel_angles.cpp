@@ -26,10 +26,9 @@ void misalignmentWarning(PanelContext& ctx) {
   for (int k = 0; k < 3; ++k)
     if (session.preset()->angles[static_cast<std::size_t>(k)].name == f->angle)
       angle = session.angleName(k, tr.chinese());
-  ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.3f, 1), "%s %.0f\xC2\xB0: %s", angle.c_str(),
-                     f->range_deg,
-                     tr("the carriers are probably misaligned with the anatomy; a calibration "
-                        "removes it"));
+  ui::TextColored(ImVec4(1.0f, 0.55f, 0.3f, 1), "%s %.0f\xC2\xB0: %s", angle.c_str(), f->range_deg,
+                  tr("the carriers are probably misaligned with the anatomy; a calibration "
+                     "removes it"));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", misalignmentText(*f).c_str());
 }
 
@@ -43,8 +42,8 @@ void drawAnglesPanel(PanelContext& ctx) {
   const ExamSession& session = ctx.session;
   const AngleFrame& a = session.last();
   const bool ready = session.neutralState() == NeutralState::Ready;
-  ImGui::TextDisabled("%s · %s · t = %.1f s", presetTitle(session.isbPreset(), tr).c_str(),
-                      session.sequence().name().c_str(), session.timeS());
+  ui::TextDisabled("%s · %s · t = %.1f s", presetTitle(session.isbPreset(), tr).c_str(),
+                   session.sequence().name().c_str(), session.timeS());
   if (ImGui::BeginTable("angles", 2, ImGuiTableFlags_SizingStretchProp)) {
     ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthStretch, 1.0f);
     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.25f);
@@ -53,44 +52,44 @@ void drawAnglesPanel(PanelContext& ctx) {
       ImGui::TableNextColumn();
       const ClinicalAngle* c = session.clinical(k);
       ImGui::PushStyleColor(ImGuiCol_Text, plot::carrierColour(k));
-      ImGui::TextUnformatted(session.angleName(k, tr.chinese()).c_str());
+      ui::TextUnformatted(session.angleName(k, tr.chinese()).c_str());
       ImGui::PopStyleColor();
       if (c) {
         const Joint joint = session.preset()->joint;  // c is this preset's angle
-        ImGui::TextDisabled("+ %s  \xE2\x88\x92 %s", tr.direction(joint, c->positive).c_str(),
-                            tr.direction(joint, c->negative).c_str());
+        ui::TextDisabled("+ %s  \xE2\x88\x92 %s", tr.direction(joint, c->positive).c_str(),
+                         tr.direction(joint, c->negative).c_str());
       }
       ImGui::TableNextColumn();
       ImGui::PushFont(ctx.fonts.large);
-      ImGui::TextUnformatted(a.valid ? formatDeg(a.clinical_deg[k]).c_str() : "\xE2\x80\x94");
+      ui::TextUnformatted(a.valid ? formatDeg(a.clinical_deg[k]).c_str() : "\xE2\x80\x94");
       ImGui::PopFont();
       if (a.valid) {
         ImGui::SameLine();
         if (std::isfinite(a.sd_deg[k]))
-          ImGui::TextDisabled("\xC2\xB1%.2f\xC2\xB0", a.sd_deg[k]);
+          ui::TextDisabled("\xC2\xB1%.2f\xC2\xB0", a.sd_deg[k]);
         else
-          ImGui::TextDisabled("\xC2\xB1 \xE2\x88\x9E");
+          ui::TextDisabled("\xC2\xB1 \xE2\x88\x9E");
       }
     }
     ImGui::EndTable();
   }
   if (!ready) {
-    ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.3f, 1), "%s",
-                       tr("Capture the neutral pose first (Exam panel)"));
+    ui::TextColored(ImVec4(0.95f, 0.8f, 0.3f, 1), "%s",
+                    tr("Capture the neutral pose first (Exam panel)"));
   } else if (!a.valid) {
-    ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s (%s %d, %s %d)",
-                       tr("No angle: a carrier has fewer than 3 markers"), tr("distal"),
-                       a.visible_distal, tr("proximal"), a.visible_proximal);
+    ui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s (%s %d, %s %d)",
+                    tr("No angle: a carrier has fewer than 3 markers"), tr("distal"),
+                    a.visible_distal, tr("proximal"), a.visible_proximal);
   } else if (a.gimbal_lock) {
-    ImGui::TextColored(ImVec4(1, 0.35f, 0.25f, 1), "%s",
-                       tr("Gimbal lock: the first and third angles are not separable"));
+    ui::TextColored(ImVec4(1, 0.35f, 0.25f, 1), "%s",
+                    tr("Gimbal lock: the first and third angles are not separable"));
   } else if (a.gimbal_margin_deg < 15.0) {
-    ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s %.1f\xC2\xB0", tr("Near gimbal lock: margin"),
-                       a.gimbal_margin_deg);
+    ui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s %.1f\xC2\xB0", tr("Near gimbal lock: margin"),
+                    a.gimbal_margin_deg);
   } else {
-    ImGui::TextDisabled("%s %.0f\xC2\xB0 · %s %.2f / %.2f mm", tr("gimbal margin"),
-                        a.gimbal_margin_deg, tr("fit residual"), a.residual_distal_mm,
-                        a.residual_proximal_mm);
+    ui::TextDisabled("%s %.0f\xC2\xB0 · %s %.2f / %.2f mm", tr("gimbal margin"),
+                     a.gimbal_margin_deg, tr("fit residual"), a.residual_distal_mm,
+                     a.residual_proximal_mm);
   }
   misalignmentWarning(ctx);
 }

@@ -2,6 +2,7 @@
 // (the carrier's misalignment, how the anatomical frame was built), the joint centres and axes
 // with their quality, and the zero the angles are read from.
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 #include "app/gui/panels.h"
@@ -54,6 +55,46 @@ std::string whyNotApplied(const ExamSession& session, const Calibration& cal,
   return session.calibrationMessage();  // any other reason, as the core gives it
 }
 
+// How a centre or axis was found ("right elbow axis: sara, s6/(s4+s5) 0.0123, motion 62°, 300
+// frames"), in the panel's language: the calibration file stores it in English (the CLI prints
+// it so); in 中文 the item, the method and the quality's words are translated, codes and numbers
+// kept.
+std::string methodLine(const MethodRecord& m, const Translator& tr) {
+  if (!tr.chinese()) return m.item + ": " + m.method + ", " + m.quality;
+  std::string item = m.item;  // a landmark's code (EL_R, GH_R) stays as it is
+  for (Side side : {Side::Right, Side::Left})
+    for (Joint joint : allJoints()) {
+      const std::string axis =
+          std::string(sideName(side)) + " " + std::string(jointName(joint)) + " axis";
+      if (m.item == axis)
+        item = std::string(tr(std::string(sideName(side)).c_str())) +
+               tr(std::string(jointName(joint)).c_str()) + tr("axis");
+    }
+  std::string method = m.method;
+  if (method == "sara") method = tr("SARA functional axis");
+  if (method == "score") method = tr("SCoRE functional centre");
+  if (method == "pointer") method = tr("pointer");
+  if (method == "landmark") method = tr("landmark");
+  if (method.rfind("harrington2007", 0) == 0) method = tr("Harrington 2007 regression");
+  std::string quality = m.quality;
+  // longest first, so that a phrase is not broken up by a shorter one inside it
+  static const char* const kPhrases[] = {"; published LOOCV error about 5 mm per axis",
+                                         "given in the static trial as",
+                                         "regression",
+                                         "gap RMS",
+                                         "spread",
+                                         "motion",
+                                         "frames",
+                                         " over ",
+                                         "(max",
+                                         "max"};
+  for (const char* phrase : kPhrases)
+    for (std::size_t at = quality.find(phrase); at != std::string::npos;
+         at = quality.find(phrase, at + 1))
+      quality.replace(at, std::strlen(phrase), tr(phrase));
+  return item + "\xEF\xBC\x9A" + method + "\xEF\xBC\x8C" + quality;  // full-width ： and ，
+}
+
 void loadRow(PanelContext& ctx, ExamSettings* e) {
   PanelState& s = ctx.state;
   const Translator& tr = ctx.tr;
@@ -91,14 +132,14 @@ void segmentTable(const Calibration& cal, const Translator& tr) {
   for (const auto& seg : cal.segments) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(segmentTitle(seg, tr).c_str());
+    ui::TextUnformatted(segmentTitle(seg, tr).c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", seg.method.c_str());
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(tr(seg.carrier.c_str()));  // the built-in carriers' names translated
+    ui::TextUnformatted(tr(seg.carrier.c_str()));  // the built-in carriers' names translated
     ImGui::TableNextColumn();
     // a large misalignment is normal: the calibration removes it; it tells the technician how
     // the carrier sits
-    ImGui::Text("%.1f\xC2\xB0", seg.misalignment_deg);
+    ui::Text("%.1f\xC2\xB0", seg.misalignment_deg);
   }
   ImGui::EndTable();
 }
@@ -117,33 +158,32 @@ void drawCalibrationPanel(PanelContext& ctx) {
   const bool zero_before = e.anatomical_zero;
   loadRow(ctx, &e);
   if (!s.calibration.calibration_message.empty())
-    ImGui::TextWrapped("%s", s.calibration.calibration_message.c_str());
+    ui::TextWrapped("%s", s.calibration.calibration_message.c_str());
   if (e.calibration) {
     const Calibration& cal = *e.calibration;
     // first, so that it shows without scrolling when the panel is short (1366×768)
     if (session.calibrated())
-      ImGui::TextColored(ImVec4(0.4f, 0.85f, 0.4f, 1), "%s",
-                         tr("angles: anatomical (ISB), calibrated"));
+      ui::TextColored(ImVec4(0.4f, 0.85f, 0.4f, 1), "%s",
+                      tr("angles: anatomical (ISB), calibrated"));
     else
-      ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s: %s", tr("not applied"),
-                         whyNotApplied(session, cal, tr).c_str());
+      ui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s: %s", tr("not applied"),
+                      whyNotApplied(session, cal, tr).c_str());
     if (cal.static_seconds > 0)  // from a static trial
-      ImGui::Text("%s %.1f s, %s %.2f mm, %s %.2f mm", tr("static"), cal.static_seconds,
-                  tr("residual"), cal.static_residual_mm, tr("gate"), cal.gate_residual_mm);
+      ui::Text("%s %.1f s, %s %.2f mm, %s %.2f mm", tr("static"), cal.static_seconds,
+               tr("residual"), cal.static_residual_mm, tr("gate"), cal.gate_residual_mm);
     else  // with the pointer
-      ImGui::Text("%s, %s %.2f mm", tr("pointer landmarks"), tr("gate"), cal.gate_residual_mm);
+      ui::Text("%s, %s %.2f mm", tr("pointer landmarks"), tr("gate"), cal.gate_residual_mm);
     segmentTable(cal, tr);
-    for (const auto& m : cal.methods)
-      ImGui::TextWrapped("%s: %s, %s", m.item.c_str(), m.method.c_str(), m.quality.c_str());
-    ImGui::TextUnformatted(tr("zero"));
+    for (const auto& m : cal.methods) ui::TextWrapped("%s", methodLine(m, tr).c_str());
+    ui::TextUnformatted(tr("zero"));
     ImGui::SameLine();
     if (ImGui::RadioButton(tr("anatomical"), e.anatomical_zero)) e.anatomical_zero = true;
     ImGui::SameLine();
     if (ImGui::RadioButton(tr("static pose"), !e.anatomical_zero)) e.anatomical_zero = false;
   } else {
     ImGui::PushTextWrapPos();
-    ImGui::TextDisabled("%s", tr("No calibration: angles are read on the carriers' own axes, "
-                                 "relative to the neutral. Make one with romscope calibrate."));
+    ui::TextDisabled("%s", tr("No calibration: angles are read on the carriers' own axes, "
+                              "relative to the neutral. Make one with romscope calibrate."));
     ImGui::PopTextWrapPos();
   }
   const bool live_changed = drawLiveCalibration(ctx, &e);

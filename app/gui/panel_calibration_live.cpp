@@ -40,7 +40,7 @@ void pivotRow(PanelContext& ctx, CalibrationWorkflow& w) {
   } else {
     if (ImGui::Button(ctx.tr("Finish pivot"))) s.calibration.live_message = w.finishPivot();
     ImGui::SameLine();
-    ImGui::Text("%d %s", w.pivotFrames(), ctx.tr("frames"));
+    ui::Text("%d %s", w.pivotFrames(), ctx.tr("frames"));
   }
   helpMarker(ctx.tr("Rest the tip in a divot and turn the pointer about two axes for 15 s."));
 }
@@ -59,12 +59,12 @@ void landmarkTable(PanelContext& ctx, CalibrationWorkflow& w) {
       ImGui::SetTooltip("%s", std::string(k->info->description).c_str());
     ImGui::TableNextColumn();
     if (const auto it = live.landmarks().find(key); it != live.landmarks().end()) {
-      ImGui::Text("\xE2\x9C\x93 %.1f mm", it->second.spread_mm);  // ✓ and the spread
+      ui::Text("\xE2\x9C\x93 %.1f mm", it->second.spread_mm);  // ✓ and the spread
     } else if (armed) {
       ImGui::ProgressBar(static_cast<float>(live.holdProgress()), ImVec2(-1, 0),
                          ctx.tr("hold still"));
     } else {
-      ImGui::TextDisabled("\xE2\x80\x94");
+      ui::TextDisabled("\xE2\x80\x94");
     }
     ImGui::TableNextColumn();
     if (armed) {  // the live tip in the frame of the bone being touched (its carrier)
@@ -72,7 +72,7 @@ void landmarkTable(PanelContext& ctx, CalibrationWorkflow& w) {
       const auto k = parseLandmarkKey(key);
       const MarkerSetCarrier* own = k ? set.forSegment(k->info->segment, k->side) : nullptr;
       if (const auto tip = live.tipIn(own ? own->def.name : set.carriers[1].def.name))
-        ImGui::TextDisabled("%.0f %.0f %.0f", tip->x(), tip->y(), tip->z());
+        ui::TextDisabled("%.0f %.0f %.0f", tip->x(), tip->y(), tip->z());
     }
   }
   ImGui::EndTable();
@@ -131,12 +131,17 @@ void followExaminerButton(PanelContext& ctx, ExamSettings* e, bool* changed) {
 bool drawLiveCalibration(PanelContext& ctx, ExamSettings* e) {
   PanelState& s = ctx.state;
   bool changed = false;
+  // open while a calibration session runs: the armed landmark and the pivot's progress show
+  if (ctx.session.workflow().active() && !s.calibration.pointer_section_opened) {
+    ImGui::SetNextItemOpen(true, ImGuiCond_Always);
+    s.calibration.pointer_section_opened = true;
+  }
   if (!ImGui::CollapsingHeader(ctx.tr("Calibrate with a pointer"))) return changed;
   pointerRow(ctx, e, &changed);
   followExaminerButton(ctx, e, &changed);
   CalibrationWorkflow& w = ctx.session.workflow();
   if (w.active()) {
-    ImGui::TextColored(
+    ui::TextColored(
         ctx.session.pointerPose() ? ImVec4(0.4f, 0.85f, 0.4f, 1) : ImVec4(1, 0.6f, 0.2f, 1), "%s",
         ctx.tr(ctx.session.pointerPose() ? "pointer seen" : "pointer not seen"));
     pivotRow(ctx, w);
@@ -157,7 +162,7 @@ bool drawLiveCalibration(PanelContext& ctx, ExamSettings* e) {
     }
   }
   if (!s.calibration.live_message.empty())
-    ImGui::TextWrapped("%s", s.calibration.live_message.c_str());
+    ui::TextWrapped("%s", s.calibration.live_message.c_str());
   if (e->calibration) {
     ImGui::SetNextItemWidth(-110);
     ImGui::InputTextWithHint("##save_cal", ctx.tr("save as (CAL.json)"),

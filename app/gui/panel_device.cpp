@@ -42,16 +42,16 @@ void drawStreaming(PanelContext& ctx) {
     ImGui::SetNextItemWidth(80);
     ImGui::InputFloat(tr("max rate, Hz (0: every frame)"), &s.device.stream_rate_hz, 0, 0, "%.0f");
     if (!stream.message().empty())
-      ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.25f, 1), "%s", stream.message().c_str());
+      ui::TextColored(ImVec4(1.0f, 0.35f, 0.25f, 1), "%s", stream.message().c_str());
     return;
   }
   const IgtlServerStats st = stream.stats();
-  ImGui::Text("%s %s", tr("serving on"), stream.address().c_str());
+  ui::Text("%s %s", tr("serving on"), stream.address().c_str());
   ImGui::SameLine();
   if (ImGui::Button(tr("Stop"))) stream.stop();
-  ImGui::Text("%s %zu   %s %llu   %s %llu", tr("clients"), st.clients.size(), tr("messages sent"),
-              static_cast<unsigned long long>(st.messages_sent), tr("dropped"),
-              static_cast<unsigned long long>(st.dropped));
+  ui::Text("%s %zu   %s %llu   %s %llu", tr("clients"), st.clients.size(), tr("messages sent"),
+           static_cast<unsigned long long>(st.messages_sent), tr("dropped"),
+           static_cast<unsigned long long>(st.dropped));
   if (st.clients.empty() ||
       !ImGui::BeginTable("igtl_clients", 4, ImGuiTableFlags_SizingStretchProp))
     return;
@@ -62,13 +62,13 @@ void drawStreaming(PanelContext& ctx) {
   ImGui::TableHeadersRow();
   for (const auto& c : st.clients) {
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(c.peer.c_str());
+    ui::TextUnformatted(c.peer.c_str());
     ImGui::TableNextColumn();
-    ImGui::Text("%llu", static_cast<unsigned long long>(c.frames_sent));
+    ui::Text("%llu", static_cast<unsigned long long>(c.frames_sent));
     ImGui::TableNextColumn();
-    ImGui::Text("%llu", static_cast<unsigned long long>(c.dropped));
+    ui::Text("%llu", static_cast<unsigned long long>(c.dropped));
     ImGui::TableNextColumn();
-    ImGui::Text("%zu", c.queued);
+    ui::Text("%zu", c.queued);
   }
   ImGui::EndTable();
 }
@@ -93,34 +93,34 @@ const char* stateText(const Translator& tr, AcquisitionState s) {
   return "";
 }
 
-// The acquisition's counters, four to a row.
+// The acquisition's counters, five to a row (two rows fit a 720-line screen)
 static void deviceCounters(PanelContext& ctx, const SourceStatus& st) {
   const Translator& tr = ctx.tr;
-  if (!ImGui::BeginTable("device_counters", 4, ImGuiTableFlags_SizingStretchSame)) return;
+  if (!ImGui::BeginTable("device_counters", 5, ImGuiTableFlags_SizingStretchSame)) return;
   const AcquisitionCounters& c = st.counters;
   ImGui::TableNextColumn();
-  ImGui::Text("%s\n%.1f Hz", tr("rate"), st.rate_hz);
+  ui::Text("%s\n%.1f Hz", tr("rate"), st.rate_hz);
   ImGui::TableNextColumn();
-  ImGui::Text("%s\n%u", tr("frame"), ctx.session.deviceFrame());
+  ui::Text("%s\n%u", tr("frame"), ctx.session.deviceFrame());
   ImGui::TableNextColumn();
-  ImGui::Text("%s\n%llu", tr("dropped"), static_cast<unsigned long long>(c.dropped));
+  ui::Text("%s\n%llu", tr("dropped"), static_cast<unsigned long long>(c.dropped));
   ImGui::TableNextColumn();
-  ImGui::Text("%s\n%llu", tr("reconnects"), static_cast<unsigned long long>(c.reconnects));
+  ui::Text("%s\n%llu", tr("reconnects"), static_cast<unsigned long long>(c.reconnects));
   ImGui::TableNextColumn();
-  ImGui::Text("%s\n%llu", tr("CRC errors"), static_cast<unsigned long long>(c.crc_errors));
+  ui::Text("%s\n%llu", tr("CRC errors"), static_cast<unsigned long long>(c.crc_errors));
   ImGui::TableNextColumn();
-  ImGui::Text("%s\n%llu", tr("timeouts"), static_cast<unsigned long long>(c.timeouts));
+  ui::Text("%s\n%llu", tr("timeouts"), static_cast<unsigned long long>(c.timeouts));
   ImGui::TableNextColumn();
-  ImGui::Text("%s\n%llu", tr("resyncs"), static_cast<unsigned long long>(c.resyncs));
+  ui::Text("%s\n%llu", tr("resyncs"), static_cast<unsigned long long>(c.resyncs));
   ImGui::TableNextColumn();
-  ImGui::Text("%s\n%llu", tr("frames"), static_cast<unsigned long long>(c.frames));
+  ui::Text("%s\n%llu", tr("frames"), static_cast<unsigned long long>(c.frames));
   ImGui::TableNextColumn();
-  ImGui::Text("%s\n%llu", tr("missed"), static_cast<unsigned long long>(c.missed_frames));
+  ui::Text("%s\n%llu", tr("missed"), static_cast<unsigned long long>(c.missed_frames));
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("%s", tr("Tracker frames never delivered: skipped by the device, or "
                                "missed while the link was down"));
   ImGui::TableNextColumn();
-  ImGui::Text("%s\n%llu", tr("TX polling"), static_cast<unsigned long long>(c.tx_fallbacks));
+  ui::Text("%s\n%llu", tr("TX polling"), static_cast<unsigned long long>(c.tx_fallbacks));
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("%s", tr("Links that fell back from binary (BX) to text (TX) replies "
                                "after repeated BX failures"));
@@ -133,11 +133,11 @@ void drawDevicePanel(PanelContext& ctx) {
   const PanelWindow window(ctx, "Device", "###device", kDevicePanel, &s.show_device);
   if (!window) return;
   const SourceStatus& st = ctx.source.status();
-  ImGui::TextColored(stateColour(st.state), "\xE2\x97\x8F %s", stateText(tr, st.state));
+  ui::TextColored(stateColour(st.state), "\xE2\x97\x8F %s", stateText(tr, st.state));
   ImGui::SameLine();
-  ImGui::TextWrapped("%s", tr(st.description.c_str()));  // a path stays as it is
+  ui::TextWrapped("%s", tr(st.description.c_str()));  // a path stays as it is
   deviceCounters(ctx, st);
-  if (!st.last_message.empty()) ImGui::TextDisabled("%s", st.last_message.c_str());
+  if (!st.last_message.empty()) ui::TextDisabled("%s", st.last_message.c_str());
 
   ImGui::Separator();
   const char* kinds[] = {tr("Built-in emulator"), tr("Serial port"), tr("TCP"), tr("Recording")};
@@ -156,7 +156,7 @@ void drawDevicePanel(PanelContext& ctx) {
       if (ImGui::Button(tr("Scan ports"))) s.device.ports = listSerialPorts();
       ImGui::SameLine();
       if (s.device.ports.empty()) {
-        ImGui::TextDisabled("%s", tr("no /dev/serial/by-id, ttyUSB or ttyACM"));
+        ui::TextDisabled("%s", tr("no /dev/serial/by-id, ttyUSB or ttyACM"));
       } else {
         s.device.port_choice =
             std::clamp(s.device.port_choice, 0, static_cast<int>(s.device.ports.size()) - 1);

@@ -1,15 +1,26 @@
 // Exam: joint, side, single or two-carrier mode, sequence, carriers; neutral capture with its
 // stillness progress; start and stop; the ROM table against the normal ranges.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 
 #include "app/gui/panels.h"
+#include "core/exam/direction.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
 
 namespace romscope::app {
+
+bool hasNormalRange(const JointPreset& preset, int k) {
+  const ClinicalAngle& a = preset.angles[static_cast<std::size_t>(k)];
+  if (!(a.normal.positive_deg > 0) && !(a.normal.negative_deg > 0)) return false;
+  for (const Direction& d : jointDirections(preset))
+    if (d.angle == k && d.normal_deg > 0) return true;
+  return false;
+}
+
 namespace {
 
 void rebuildWith(PanelContext& ctx, ExamSettings e, bool subject_changed) {
@@ -32,15 +43,14 @@ void rebuildWith(PanelContext& ctx, ExamSettings e, bool subject_changed) {
 void calibrationRefusal(const ExamSession& session, const Translator& tr) {
   if (session.trialRefusal().empty() || session.examRunning()) return;
   const auto& before = session.trialCalibration(session.settings().side);
-  ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1), "%s",
-                     tr("Not started: this side's trials so far used another calibration"));
+  ui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1), "%s",
+                  tr("Not started: this side's trials so far used another calibration"));
   helpMarker(
       tr("One side's ROM is read in one frame. Load that calibration again, or start a "
          "new exam (Subject panel)."));
   if (!before) return;
-  ImGui::Text(
-      "%s %s", tr("earlier trials:"),
-      before->empty() ? tr("no calibration") : (before->sha256.substr(0, 16) + "…").c_str());
+  ui::Text("%s %s", tr("earlier trials:"),
+           before->empty() ? tr("no calibration") : (before->sha256.substr(0, 16) + "…").c_str());
 }
 
 void romTable(PanelContext& ctx) {
@@ -48,54 +58,69 @@ void romTable(PanelContext& ctx) {
   const RomCapture& rom = ctx.session.rom();
   if (!ImGui::BeginTable(
           "rom", 4,
-          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
+          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit))
     return;
-  ImGui::TableSetupColumn(tr("motion"), ImGuiTableColumnFlags_WidthStretch, 1.9f);
-  ImGui::TableSetupColumn(tr("min / max"), ImGuiTableColumnFlags_WidthStretch, 1.6f);
-  ImGui::TableSetupColumn(tr("normal"), ImGuiTableColumnFlags_WidthStretch, 1.4f);
-  ImGui::TableSetupColumn("%", ImGuiTableColumnFlags_WidthStretch, 1.3f);
+  // the numeric columns as wide as their widest text can be, the motion's name takes the rest
+  const auto width = [](const char* widest, const char* header) {
+    return std::max(ImGui::CalcTextSize(widest).x, ImGui::CalcTextSize(header).x);
+  };
+  ImGui::TableSetupColumn(tr("motion"), ImGuiTableColumnFlags_WidthStretch);
+  ImGui::TableSetupColumn(tr("min / max"), ImGuiTableColumnFlags_WidthFixed,
+                          width("\xE2\x88\x92"
+                                "188\xC2\xB0 / +188\xC2\xB0",
+                                tr("min / max")));
+  ImGui::TableSetupColumn(tr("normal"), ImGuiTableColumnFlags_WidthFixed,
+                          width("\xE2\x88\x92"
+                                "188 / +188",
+                                tr("normal")));
+  // the percentages without their % signs: the column's header says it
+  ImGui::TableSetupColumn("%", ImGuiTableColumnFlags_WidthFixed,
+                          width("\xE2\x88\x92"
+                                "188 / +188",
+                                "%"));
   ImGui::TableHeadersRow();
   for (int k = 0; k < 3; ++k) {
     const RomExtent& e = rom.extents()[static_cast<std::size_t>(k)];
     const ClinicalAngle* a = ctx.session.clinical(k);
+    const bool has_normal = a && ctx.session.preset() && hasNormalRange(*ctx.session.preset(), k);
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
     const std::string name = ctx.session.angleName(k, tr.chinese());
     const Joint joint = ctx.session.isbPreset().joint;  // the exam's joint, in either mode
-    ImGui::TextUnformatted(a ? tr.direction(joint, a->positive).c_str() : name.c_str());
+    ui::TextUnformatted(a ? tr.direction(joint, a->positive).c_str() : name.c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", name.c_str(), tr("% of normal"));
     ImGui::TableNextColumn();
     if (e.empty()) {
-      ImGui::TextDisabled("\xE2\x80\x94");
+      ui::TextDisabled("\xE2\x80\x94");
     } else {
-      ImGui::Text("%s / %s", formatDeg(e.min_deg, 0).c_str(), formatDeg(e.max_deg, 0).c_str());
+      ui::Text("%s / %s", formatDeg(e.min_deg, 0).c_str(), formatDeg(e.max_deg, 0).c_str());
     }
     ImGui::TableNextColumn();
-    if (a && (a->normal.positive_deg > 0 || a->normal.negative_deg > 0)) {
-      ImGui::Text("\xE2\x88\x92%.0f / +%.0f", a->normal.negative_deg, a->normal.positive_deg);
+    if (has_normal) {
+      ui::Text("\xE2\x88\x92%.0f / +%.0f", a->normal.negative_deg, a->normal.positive_deg);
       if (ImGui::IsItemHovered() && !a->normal.source.empty())
         ImGui::SetTooltip("%s: %s \xE2\x88\x92 / %s +\n%s", tr("normal range"),
                           tr.direction(joint, a->negative).c_str(),
                           tr.direction(joint, a->positive).c_str(), a->normal.source.c_str());
     } else {
-      ImGui::TextDisabled("\xE2\x80\x94");
+      ui::TextDisabled("\xE2\x80\x94");
     }
     ImGui::TableNextColumn();
-    if (a && !e.empty()) {
+    if (has_normal && !e.empty()) {
       // a direction not yet exercised (under 2°: noise around neutral) shows no percentage
       constexpr double kExercisedDeg = 2.0;
       const double pos = e.max_deg > kExercisedDeg ? percentOfNormal(*a, e.max_deg) : NAN;
       const double neg = e.min_deg < -kExercisedDeg ? percentOfNormal(*a, e.min_deg) : NAN;
       char buf[64] = "";
-      if (std::isfinite(neg)) std::snprintf(buf, sizeof buf, "\xE2\x88\x92%.0f%%", neg);
+      if (std::isfinite(neg)) std::snprintf(buf, sizeof buf, "\xE2\x88\x92%.0f", neg);
       if (std::isfinite(pos))
-        std::snprintf(buf + std::strlen(buf), sizeof buf - std::strlen(buf), "%s+%.0f%%",
+        std::snprintf(buf + std::strlen(buf), sizeof buf - std::strlen(buf), "%s+%.0f",
                       buf[0] ? " / " : "", pos);
       const bool low = (std::isfinite(pos) && pos < 75) || (std::isfinite(neg) && neg < 75);
       if (low)
-        ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1), "%s", buf[0] ? buf : "\xE2\x80\x94");
+        ui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1), "%s", buf[0] ? buf : "\xE2\x80\x94");
       else
-        ImGui::TextUnformatted(buf[0] ? buf : "\xE2\x80\x94");
+        ui::TextUnformatted(buf[0] ? buf : "\xE2\x80\x94");
     }
   }
   ImGui::EndTable();
@@ -186,7 +211,7 @@ void carrierCombo(PanelContext& ctx, SettingsEdit& edit, const char* label, cons
   const char* preview =
       n > 0 ? ctx.tr(carriers[static_cast<std::size_t>(*index)].name.c_str()) : "";
   ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted(label);
+  ui::TextUnformatted(label);
   ImGui::SameLine(ImGui::GetFontSize() * 4.5f);
   ImGui::SetNextItemWidth(-1);
   if (!ImGui::BeginCombo(id, preview)) return;
@@ -231,7 +256,7 @@ void carrierChoice(PanelContext& ctx, SettingsEdit& edit) {
                            s.exam.carriers_path.size());
   ImGui::SameLine();
   if (ImGui::Button(tr("Load"))) loadCarriers(ctx, edit);
-  if (!s.exam.carriers_message.empty()) ImGui::TextWrapped("%s", s.exam.carriers_message.c_str());
+  if (!s.exam.carriers_message.empty()) ui::TextWrapped("%s", s.exam.carriers_message.c_str());
 }
 
 void neutralProgress(PanelContext& ctx) {
@@ -271,7 +296,7 @@ void examControls(PanelContext& ctx) {
   helpMarker(tr("Capture the neutral pose and start the exam as soon as frames arrive"));
   if (session.examRunning()) {  // (SameLine only here: the table below starts a line of its own)
     ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1), "\xE2\x97\x8F %s", tr("measuring"));
+    ui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1), "\xE2\x97\x8F %s", tr("measuring"));
   }
 }
 
@@ -292,7 +317,7 @@ void drawExamPanel(PanelContext& ctx) {
   }
   if (session.preset() && !session.preset()->note.empty()) {
     ImGui::PushTextWrapPos();
-    ImGui::TextColored(ImVec4(0.9f, 0.8f, 0.4f, 1), "%s", session.preset()->note.c_str());
+    ui::TextColored(ImVec4(0.9f, 0.8f, 0.4f, 1), "%s", ctx.tr(session.preset()->note.c_str()));
     ImGui::PopTextWrapPos();
   }
   ImGui::Separator();

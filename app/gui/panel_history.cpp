@@ -47,14 +47,14 @@ void drawHistoryPanel(PanelContext& ctx) {
   if (!window) return;
   SubjectDesk& desk = ctx.desk;
   if (!desk.subject()) {
-    ImGui::TextDisabled("%s", tr("choose a subject in the Subject panel"));
+    ui::TextDisabled("%s", tr("choose a subject in the Subject panel"));
     return;
   }
   const ExamSettings& e = ctx.session.settings();
   const bool refresh = ImGui::Button(tr("Refresh"));
   ImGui::SameLine();
   const JointPreset preset = jointPreset(e.joint, e.side);
-  ImGui::Text("%s, %s", desk.subject()->id.c_str(), presetTitle(preset, tr).c_str());
+  ui::Text("%s, %s", desk.subject()->id.c_str(), presetTitle(preset, tr).c_str());
   const auto& points = desk.history(e.joint, e.side, refresh);
   std::size_t sessions = 0;
   {
@@ -64,9 +64,9 @@ void drawHistoryPanel(PanelContext& ctx) {
     sessions = static_cast<std::size_t>(std::unique(exams.begin(), exams.end()) - exams.begin());
   }
   ImGui::SameLine();
-  ImGui::TextDisabled("%zu %s", sessions, tr("sessions"));
+  ui::TextDisabled("%zu %s", sessions, tr("sessions"));
   if (points.empty()) {
-    ImGui::TextDisabled("%s", tr("no saved exam of this joint and side"));
+    ui::TextDisabled("%s", tr("no saved exam of this joint and side"));
     return;
   }
   if (!ImGui::BeginTable("history", 6,
@@ -84,15 +84,15 @@ void drawHistoryPanel(PanelContext& ctx) {
   for (const auto& c : coursesOf(preset, points)) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(tr.direction(preset.joint, c.direction).c_str());
+    ui::TextUnformatted(tr.direction(preset.joint, c.direction).c_str());
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(tr(std::string(examModeName(c.mode)).c_str()));
+    ui::TextUnformatted(tr(std::string(examModeName(c.mode)).c_str()));
     ImGui::TableNextColumn();
-    ImGui::Text("%.1f\xC2\xB0", c.rom_deg.front());
+    ui::Text("%.1f\xC2\xB0", c.rom_deg.front());
     ImGui::TableNextColumn();
-    ImGui::Text("%.1f\xC2\xB0", c.rom_deg.back());
+    ui::Text("%.1f\xC2\xB0", c.rom_deg.back());
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(formatDeg(c.rom_deg.back() - c.rom_deg.front()).c_str());
+    ui::TextUnformatted(formatDeg(c.rom_deg.back() - c.rom_deg.front()).c_str());
     ImGui::TableNextColumn();
     const float top = static_cast<float>(std::max(
         c.normal_deg, static_cast<double>(*std::max_element(c.rom_deg.begin(), c.rom_deg.end()))));

@@ -1,30 +1,41 @@
 // Layout, menu bar and the small helpers the panels share.
+#include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <imgui_internal.h>
+#include <initializer_list>
 
 #include "app/gui/panels.h"
 
 namespace romscope::app {
 namespace {
 
-struct Rects {
-  float menu, left, right, plots_h, device_h, exam_h, calibration_h, angles_h, teaching_h;
+// A column of panels: the fixed ones take the height their content needed last frame (their
+// share of the column before the first frame), the last one shown takes the rest.
+struct Slot {
+  int panel;
+  float share;  // of the column before anything was measured
 };
 
-Rects rectsFor(int width, int height) {
-  Rects r;
-  r.menu = ImGui::GetFrameHeight();
-  r.left = std::round(std::clamp(0.27f * static_cast<float>(width), 300.0f, 400.0f));
-  r.right = std::round(std::clamp(0.32f * static_cast<float>(width), 340.0f, 480.0f));
-  r.plots_h = std::round(std::clamp(0.40f * static_cast<float>(height), 220.0f, 420.0f));
-  const float body = static_cast<float>(height) - r.menu;
-  r.device_h = std::round(0.34f * body);  // the Recording panel below takes the rest (0.20)
-  r.exam_h = std::round(0.46f * body);
-  r.calibration_h = std::round(0.19f * body);  // taken from the Exam panel while shown
-  r.angles_h = std::round(std::max(185.0f, 0.27f * body));
-  r.teaching_h = std::round(std::max(135.0f, 0.19f * body));
-  return r;
+void stackColumn(PanelState* s, std::initializer_list<Slot> slots, float x, float y0, float w,
+                 float bottom) {
+  std::vector<Slot> shown;
+  for (const Slot& slot : slots)
+    if (!s->displaced[static_cast<std::size_t>(slot.panel)]) shown.push_back(slot);
+  const float column_h = bottom - y0;
+  float y = y0;
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    const auto k = static_cast<std::size_t>(shown[i].panel);
+    float h = bottom - y;  // the last takes the rest
+    if (i + 1 < shown.size()) {
+      const float needed = s->needed_h[k];
+      h = std::round(needed > 0 ? needed : shown[i].share * column_h);
+    }
+    s->rects[k] = {x, y, w, std::max(h, 1.0f)};
+    y += h;
+  }
 }
 
 }  // namespace
@@ -42,38 +53,232 @@ CalibrationPanelState::CalibrationPanelState() {
   std::snprintf(save_calibration_path.data(), save_calibration_path.size(), "calibration.json");
 }
 
+TextAudit& textAudit() {
+  static TextAudit audit;
+  return audit;
+}
+
+std::string loggedText() {
+  ImGuiContext& g = *ImGui::GetCurrentContext();
+  std::string text = g.LogBuffer.c_str();
+  g.LogBuffer.clear();
+  if (!textAudit().log_all && g.LogEnabled) ImGui::LogFinish();
+  return text;
+}
+
+void auditLastItem(const char* text) {
+  TextAudit& audit = textAudit();
+  if (!audit.recording) return;
+  ImGuiWindow* window = ImGui::GetCurrentWindow();
+  if (window->SkipItems) return;
+  if (audit.frame != ImGui::GetFrameCount()) {
+    audit.frame = ImGui::GetFrameCount();
+    audit.texts.clear();
+  }
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  audit.texts.push_back({window->RootWindow->Name, text, ImGui::GetItemRectMin(),
+                         ImGui::GetItemRectMax(), draw->GetClipRectMin(), draw->GetClipRectMax()});
+}
+
+bool fits(const DrawnText& t) {
+  constexpr float kSlack = 0.5f;
+  return t.min.x >= t.clip_min.x - kSlack && t.min.y >= t.clip_min.y - kSlack &&
+         t.max.x <= t.clip_max.x + kSlack && t.max.y <= t.clip_max.y + kSlack;
+}
+
+namespace ui {
+namespace {
+// The formatted text, in a buffer of the context's (ImGui's own Text does the same)
+const char* formatted(const char* fmt, va_list args) {
+  ImGuiContext& g = *ImGui::GetCurrentContext();
+  ImFormatStringV(g.TempBuffer, sizeof g.TempBuffer, fmt, args);
+  return g.TempBuffer;
+}
+
+// Text wraps at its cell's or window's edge unless the caller set a wrap of its own: a long
+// line takes more lines instead of being cut off.
+void show(const char* text, const char* text_end = nullptr) {
+  const bool wrap = ImGui::GetCurrentWindow()->DC.TextWrapPos < 0.0f;
+  if (wrap) ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(text, text_end);
+  if (wrap) ImGui::PopTextWrapPos();
+}
+
+void showColoured(const ImVec4& colour, const char* text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  show(text);
+  ImGui::PopStyleColor();
+  auditLastItem(text);
+}
+}  // namespace
+
+void Text(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  const std::string text = formatted(fmt, args);
+  va_end(args);
+  show(text.c_str());
+  auditLastItem(text.c_str());
+}
+
+void TextUnformatted(const char* text, const char* text_end) {
+  show(text, text_end);
+  if (textAudit().recording) auditLastItem(text_end ? std::string(text, text_end).c_str() : text);
+}
+
+void TextColored(const ImVec4& colour, const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  const std::string text = formatted(fmt, args);
+  va_end(args);
+  showColoured(colour, text.c_str());
+}
+
+void TextDisabled(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  const std::string text = formatted(fmt, args);
+  va_end(args);
+  showColoured(ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], text.c_str());
+}
+
+void TextWrapped(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  const std::string text = formatted(fmt, args);
+  va_end(args);
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::PopTextWrapPos();
+  auditLastItem(text.c_str());
+}
+}  // namespace ui
+
+std::vector<std::string> layoutProblems(const PanelState& state, int width, int height) {
+  struct Shown {
+    std::string name;
+    ImRect rect;
+  };
+  std::vector<Shown> shown;
+  std::vector<std::string> out;
+  const ImRect display(0, 0, static_cast<float>(width), static_cast<float>(height));
+  const ImRect scene(static_cast<float>(state.scene_x), static_cast<float>(state.scene_y),
+                     static_cast<float>(state.scene_x + state.scene_w),
+                     static_cast<float>(state.scene_y + state.scene_h));
+  constexpr float kSlack = 0.5f;
+  const auto overlaps = [&](const ImRect& a, const ImRect& b) {
+    return a.Min.x < b.Max.x - kSlack && b.Min.x < a.Max.x - kSlack && a.Min.y < b.Max.y - kSlack &&
+           b.Min.y < a.Max.y - kSlack;
+  };
+  for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+    const ImGuiWindowFlags transient =
+        ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_Tooltip | ImGuiWindowFlags_Popup;
+    if (!w->Active || w->Hidden || (w->Flags & transient) || w->IsFallbackWindow) continue;
+    // the panels only: a toolbar drawn over the 3D view on purpose is not one
+    if (std::find(state.window_ids.begin(), state.window_ids.end(), w->ID) ==
+        state.window_ids.end())
+      continue;
+    const ImRect r = w->Rect();
+    const std::string name = w->Name;
+    if (r.Min.x < -kSlack || r.Min.y < -kSlack || r.Max.x > display.Max.x + kSlack ||
+        r.Max.y > display.Max.y + kSlack)
+      out.push_back(name + " leaves the display");
+    if (overlaps(r, scene)) out.push_back(name + " covers the 3D view");
+    if (w->ScrollMax.y > kSlack || w->ScrollMax.x > kSlack) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s holds more than it shows (%.0f px hidden)", w->Name,
+                    std::max(w->ScrollMax.x, w->ScrollMax.y));
+      out.emplace_back(buf);
+    }
+    for (const Shown& other : shown)
+      if (overlaps(r, other.rect)) out.push_back(name + " overlaps " + other.name);
+    shown.push_back({name, r});
+  }
+  return out;
+}
+
+void noteDisplayedFrame(FrameRateMeter* m, std::int64_t now_ns) {
+  if (m->frames_in_window == 0 && m->window_start_ns == 0) {
+    m->window_start_ns = now_ns;  // the first frame opens the window; it is not counted
+    return;
+  }
+  ++m->frames_in_window;
+  const std::int64_t span = now_ns - m->window_start_ns;
+  if (span < FrameRateMeter::kMinSpanNs) return;
+  m->fps = static_cast<double>(m->frames_in_window) * 1e9 / static_cast<double>(span);
+  m->measured = true;
+  m->window_start_ns = now_ns;
+  m->frames_in_window = 0;
+}
+
+std::optional<double> measuredFps(const FrameRateMeter& m) {
+  if (!m.measured) return std::nullopt;
+  return m.fps;
+}
+
 void layoutPanels(PanelState* s, int width, int height, bool force) {
-  const Rects r = rectsFor(width, height);
   const float w = static_cast<float>(width), h = static_cast<float>(height);
-  const float centre_w = std::max(1.0f, w - r.left - r.right);
-  s->scene_x = static_cast<int>(r.left);
-  s->scene_y = static_cast<int>(r.menu);
+  const float menu = ImGui::GetFrameHeight();
+  const float left = std::round(std::clamp(0.28f * w, 320.0f, 420.0f));
+  const float right = std::round(std::clamp(0.32f * w, 340.0f, 480.0f));
+  const float plots_h = std::round(std::clamp(0.40f * h, 220.0f, 420.0f));
+  const float centre_w = std::max(1.0f, w - left - right);
+  s->scene_x = static_cast<int>(left);
+  s->scene_y = static_cast<int>(menu);
   s->scene_w = static_cast<int>(centre_w);
-  s->scene_h = static_cast<int>(std::max(1.0f, h - r.menu - r.plots_h));
+  s->scene_h = static_cast<int>(std::max(1.0f, h - menu - plots_h));
+  // the right column: the live angles, then what the user opened (the calibration, the
+  // store's panels) in the place of the teaching and marker panels, which come back after
+  const bool store = s->show_subject || s->show_history;
+  s->displaced.fill(false);
+  // under 760 lines (1280×720) the marker table needs the teaching panel's room
+  s->displaced[kTeachingPanel] = s->show_calibration || store || h < 760.0f;
+  // the marker panel stays beside the calibration where both fit (1920×1080), else it waits
+  const auto needed = [&](int k, float otherwise) {
+    const float n = s->needed_h[static_cast<std::size_t>(k)];
+    return n > 0 ? n : otherwise;
+  };
+  const float body = h - menu;
+  const bool markers_fit = needed(kAnglesPanel, 0.28f * body) +
+                               needed(kCalibrationPanel, 0.5f * body) +
+                               needed(kMarkersPanel, 330.0f) <=
+                           body;
+  s->displaced[kMarkersPanel] = store || (s->show_calibration && !markers_fit);
+  s->displaced[kCalibrationPanel] = !s->show_calibration;
+  s->displaced[kSubjectPanel] = !s->show_subject;
+  s->displaced[kHistoryPanel] = !s->show_history;
   s->relayout = s->relayout || force || s->layout_dirty;
   s->layout_dirty = false;
-  const float cal_h = s->show_calibration ? r.calibration_h : 0.0f;
-  const float exam_h = r.exam_h - cal_h;
-  const float cal_y = r.menu + r.device_h + exam_h;
-  const float rec_y = cal_y + cal_h;
+  stackColumn(s, {{kDevicePanel, 0.36f}, {kExamPanel, 0.47f}, {kRecordingPanel, 0.17f}}, 0, menu,
+              left, h);
+  stackColumn(s,
+              {{kAnglesPanel, 0.28f},
+               {kCalibrationPanel, 0.5f},
+               {kTeachingPanel, 0.19f},
+               {kSubjectPanel, 0.45f},
+               {kMarkersPanel, 0.53f},
+               {kHistoryPanel, 0.27f}},
+              w - right, menu, right, h);
+  s->rects[kPlotsPanel] = {left, h - plots_h, centre_w, plots_h};
+}
 
-  s->rects[kDevicePanel] = {0, r.menu, r.left, r.device_h};
-  s->rects[kExamPanel] = {0, r.menu + r.device_h, r.left, exam_h};
-  s->rects[kCalibrationPanel] = {0, cal_y, r.left, std::max(cal_h, 1.0f)};
-  s->rects[kRecordingPanel] = {0, rec_y, r.left, h - rec_y};
-  s->rects[kAnglesPanel] = {w - r.right, r.menu, r.right, r.angles_h};
-  s->rects[kTeachingPanel] = {w - r.right, r.menu + r.angles_h, r.right, r.teaching_h};
-  const float markers_y = r.menu + r.angles_h + r.teaching_h;
-  s->rects[kMarkersPanel] = {w - r.right, markers_y, r.right, h - markers_y};
-  s->rects[kPlotsPanel] = {r.left, h - r.plots_h, centre_w, r.plots_h};
-  // the store's panels cover the scene (Subject) and the plots (History) while shown
-  s->rects[kSubjectPanel] = {r.left, r.menu, centre_w, h - r.menu - r.plots_h};
-  s->rects[kHistoryPanel] = {r.left, h - r.plots_h, centre_w, r.plots_h};
+void noteNeededHeight(PanelState* s, int which) {
+  ImGuiWindow* window = ImGui::GetCurrentWindow();
+  const float content_top = window->Pos.y - window->Scroll.y;
+  const float needed =
+      std::ceil(window->DC.CursorMaxPos.y - content_top + ImGui::GetStyle().WindowPadding.y);
+  float& known = s->needed_h[static_cast<std::size_t>(which)];
+  if (std::abs(needed - known) >= 1.0f) {
+    known = needed;
+    s->layout_dirty = true;  // laid out again next frame
+  }
 }
 
 PanelWindow::PanelWindow(PanelContext& ctx, const char* english_title, const char* id, int which,
                          bool* open) {
-  if (!*open) return;
+  if (!*open || ctx.state.displaced[static_cast<std::size_t>(which)]) return;
+  state_ = &ctx.state;
+  which_ = which;
   const PanelRect& r = ctx.state.rects[static_cast<std::size_t>(which)];
   const ImGuiCond cond = ctx.state.relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
   ImGui::SetNextWindowPos(ImVec2(r.x, r.y), cond);
@@ -81,13 +286,18 @@ PanelWindow::PanelWindow(PanelContext& ctx, const char* english_title, const cha
   const std::string title = ctx.tr.window(english_title, id);
   begun_ = true;
   visible_ = ImGui::Begin(title.c_str(), open, ImGuiWindowFlags_NoCollapse);
+  ctx.state.window_ids[static_cast<std::size_t>(which)] = ImGui::GetCurrentWindow()->ID;
 }
 
 PanelWindow::~PanelWindow() {
+  if (visible_) noteNeededHeight(state_, which_);
   if (begun_) ImGui::End();
 }
 
 void drawMenuBar(PanelContext& ctx, Translator* tr) {
+  // the audit's log of every rendered text starts with the frame's first window (0: it opens
+  // no tree node)
+  if (textAudit().log_all && !ImGui::GetCurrentContext()->LogEnabled) ImGui::LogToBuffer(0);
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu(ctx.tr("View"))) {
     PanelState& s = ctx.state;
@@ -111,14 +321,18 @@ void drawMenuBar(PanelContext& ctx, Translator* tr) {
     ImGui::EndMenu();
   }
   const SourceStatus& st = ctx.source.status();
+  noteDisplayedFrame(&ctx.state.display_rate, steadyNowNs());
+  const std::optional<double> fps = measuredFps(ctx.state.display_rate);
+  char fps_text[32] = "\xE2\x80\x94";  // em dash: not measured over enough wall time yet
+  if (fps) std::snprintf(fps_text, sizeof fps_text, "%.0f", *fps);
   ImGui::Separator();
-  ImGui::TextDisabled("%s · %s · %s %.1f Hz · %s %.0f fps · %s %.0f ms",
-                      presetTitle(ctx.session.isbPreset(), ctx.tr).c_str(),
-                      stateText(ctx.tr, st.state), ctx.tr("tracker"), st.rate_hz, ctx.tr("display"),
-                      ctx.state.render_fps, ctx.tr("latency"), ctx.state.queue_to_screen_ms);
+  ui::TextDisabled("%s · %s · %s %.1f Hz · %s %s fps · %s %.0f ms",
+                   presetTitle(ctx.session.isbPreset(), ctx.tr).c_str(),
+                   stateText(ctx.tr, st.state), ctx.tr("tracker"), st.rate_hz, ctx.tr("display"),
+                   fps_text, ctx.tr("latency"), ctx.state.queue_to_screen_ms);
   if (!ctx.fonts.message.empty() && ctx.tr.chinese()) {
     ImGui::Separator();
-    ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s", ctx.fonts.message.c_str());
+    ui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s", ctx.fonts.message.c_str());
   }
   ImGui::EndMainMenuBar();
 }
@@ -140,7 +354,7 @@ std::string formatDeg(double value, int decimals) {
 
 void helpMarker(const char* text) {
   ImGui::SameLine();
-  ImGui::TextDisabled("(?)");
+  ui::TextDisabled("(?)");
   if (ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);

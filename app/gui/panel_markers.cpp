@@ -15,7 +15,7 @@ namespace romscope::app {
 namespace {
 
 void warning(const char* text) {
-  ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.25f, 1), "\xE2\x9A\xA0 %s", text);
+  ui::TextColored(ImVec4(1.0f, 0.55f, 0.25f, 1), "\xE2\x9A\xA0 %s", text);
 }
 
 void buildMarkerInput(PanelContext& ctx) {
@@ -94,19 +94,19 @@ void trackerMarkerUse(PanelContext& ctx) {
     if (!t.has_marker_info) continue;
     if (!heading) {
       ImGui::Separator();
-      ImGui::TextUnformatted(tr("markers the tracker used (tools)"));
+      ui::TextUnformatted(tr("markers the tracker used (tools)"));
       heading = true;
     }
     std::uint8_t codes[kMaxToolMarkers];
     for (int i = 0; i < kMaxToolMarkers; ++i) codes[i] = t.markerInfo(i);
-    ImGui::Text("%s %02X%s", tr("tool"), t.handle, t.valid() ? "" : tr(" (missing)"));
+    ui::Text("%s %02X%s", tr("tool"), t.handle, t.valid() ? "" : tr(" (missing)"));
     const int n = plot::trackerMarkersToShow(codes, kMaxToolMarkers);
     for (int i = 0; i < n; ++i) {
       const plot::TrackerMarkerUse use = plot::trackerMarkerUse(codes[i]);
       ImGui::SameLine();
       ImGui::PushStyleColor(ImGuiCol_Text,
                             ImGui::ColorConvertU32ToFloat4(plot::trackerMarkerUseColour(use)));
-      ImGui::Text("%c", static_cast<char>('A' + i));
+      ui::Text("%c", static_cast<char>('A' + i));
       ImGui::PopStyleColor();
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%c: %s", static_cast<char>('A' + i),
@@ -128,10 +128,14 @@ static void markerView(PanelContext& ctx) {
     plot::fitMarkerViewToMarkers(&m.marker_view, m.marker_scratch);
     m.marker_view_fitted = true;
   }
-  const float view_h = std::max(120.0f, ImGui::GetContentRegionAvail().y * 0.42f);
+  // the view takes what the warnings and the table below it (as tall as last frame) leave
+  const float avail = ImGui::GetContentRegionAvail().y;
+  const float below = m.below_view_h > 0 ? m.below_view_h : 0.58f * avail;
+  const float view_h = std::max(90.0f, avail - below);
   plot::MarkerViewInput in{m.marker_scratch, m.carrier_scratch};
   m.marker_view.hint = tr("drag: rotate  right-drag: pan  wheel: zoom  double-click: reset");
   plot::drawMarkerView("##marker_view", ImVec2(-1, view_h), in, &m.marker_view);
+  m.view_bottom_y = ImGui::GetCursorPosY();
   if (ImGui::SmallButton(tr("Fit view")))
     plot::fitMarkerViewToMarkers(&m.marker_view, m.marker_scratch);
   ImGui::SameLine();
@@ -182,8 +186,8 @@ void drawMarkersPanel(PanelContext& ctx) {
     }
   }
   if (ctx.session.unassignedStrays() > 0)
-    ImGui::TextDisabled("%d %s", ctx.session.unassignedStrays(),
-                        tr("unassigned strays (phantoms, other objects)"));
+    ui::TextDisabled("%d %s", ctx.session.unassignedStrays(),
+                     tr("unassigned strays (phantoms, other objects)"));
 
   if (ImGui::BeginTable("marker_table", 4,
                         ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
@@ -200,23 +204,23 @@ void drawMarkersPanel(PanelContext& ctx) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
         ImGui::PushStyleColor(ImGuiCol_Text, colour);
-        ImGui::Text("%s %d", tr(d.name.c_str()), i + 1);
+        ui::Text("%s %d", tr(d.name.c_str()), i + 1);
         ImGui::PopStyleColor();
         ImGui::TableNextColumn();
         double residual = NAN;
         for (const auto& m : markers)
           if (m.carrier == static_cast<int>(c) && m.marker == i) residual = m.residual_mm;
         if (d.visible_now[static_cast<std::size_t>(i)] && std::isfinite(residual))
-          ImGui::Text("%.2f mm", residual);
+          ui::Text("%.2f mm", residual);
         else
-          ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", tr("not seen"));
+          ui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", tr("not seen"));
         ImGui::TableNextColumn();
         const double de = d.distance_error_mm[static_cast<std::size_t>(i)];
         if (d.visible_now[static_cast<std::size_t>(i)]) {
           if (de > 2.0)
-            ImGui::TextColored(ImVec4(1, 0.55f, 0.25f, 1), "%.2f mm", de);
+            ui::TextColored(ImVec4(1, 0.55f, 0.25f, 1), "%.2f mm", de);
           else
-            ImGui::Text("%.2f mm", de);
+            ui::Text("%.2f mm", de);
         }
         ImGui::TableNextColumn();
         visibilityStrip(d, i, colour);
@@ -225,6 +229,7 @@ void drawMarkersPanel(PanelContext& ctx) {
     ImGui::EndTable();
   }
   trackerMarkerUse(ctx);
+  s.markers.below_view_h = ImGui::GetCursorPosY() - s.markers.view_bottom_y;
 }
 
 }  // namespace romscope::app

@@ -27,7 +27,7 @@ void drawPlotsPanel(PanelContext& ctx) {
   ImGui::SameLine();
   const bool fits = ImGui::CalcTextSize(hint).x <= ImGui::GetContentRegionAvail().x;
   if (fits)
-    ImGui::TextDisabled("%s", hint);
+    ui::TextDisabled("%s", hint);
   else
     helpMarker(hint);  // (its own SameLine keeps it beside the controls)
 
@@ -47,7 +47,7 @@ void drawPlotsPanel(PanelContext& ctx) {
     in.series.label = labels[k].c_str();
     const RomExtent& e = rom.extents()[static_cast<std::size_t>(k)];
     if (!e.empty()) in.rom = plot::ValueRange{e.min_deg, e.max_deg};
-    if (c && (c->normal.positive_deg > 0 || c->normal.negative_deg > 0))
+    if (c && hasNormalRange(*session.preset(), k))
       in.normal = plot::ValueRange{-c->normal.negative_deg, c->normal.positive_deg};
     char id[16];
     std::snprintf(id, sizeof id, "##chart%d", k);

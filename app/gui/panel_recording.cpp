@@ -29,20 +29,20 @@ void drawRecordingPanel(PanelContext& ctx) {
     } else {
       if (ImGui::Button(tr("Stop recording"))) src.stopRecording();
       ImGui::SameLine();
-      ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "\xE2\x97\x8F REC %llu %s",
-                         static_cast<unsigned long long>(src.recordedFrames()), tr("frames"));
+      ui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "\xE2\x97\x8F REC %llu %s",
+                      static_cast<unsigned long long>(src.recordedFrames()), tr("frames"));
       if (src.recordingLost() > 0) {  // frames the writer could not take: shown, never hidden
         ImGui::SameLine();
-        ImGui::TextColored(ImVec4(1, 0.6f, 0, 1), "(%llu %s)",
-                           static_cast<unsigned long long>(src.recordingLost()), tr("lost"));
+        ui::TextColored(ImVec4(1, 0.6f, 0, 1), "(%llu %s)",
+                        static_cast<unsigned long long>(src.recordingLost()), tr("lost"));
       }
     }
     if (!s.recording.recording_message.empty())
-      ImGui::TextWrapped("%s", s.recording.recording_message.c_str());
+      ui::TextWrapped("%s", s.recording.recording_message.c_str());
   }
   ImGui::Separator();
   if (!src.replaying()) {
-    ImGui::SetNextItemWidth(-60);
+    ImGui::SetNextItemWidth(-90);  // room for the button and its (?)
     ImGui::InputText("##replay_path2", s.recording.replay_path.data(),
                      s.recording.replay_path.size());
     ImGui::SameLine();
@@ -53,7 +53,7 @@ void drawRecordingPanel(PanelContext& ctx) {
       s.device.source_kind = static_cast<int>(SourceKind::Recording);
       s.device.pending_source = r;
     }
-    ImGui::TextDisabled("%s", tr("Replay opens a recording with a timeline"));
+    helpMarker(tr("Replay opens a recording with a timeline"));  // a line less at 1280×720
   } else {
     const double duration = src.replayDuration();
     float pos = static_cast<float>(src.replayPosition());
@@ -74,11 +74,9 @@ void drawRecordingPanel(PanelContext& ctx) {
     ImGui::SetNextItemWidth(90);
     if (ImGui::Combo(tr("speed"), &speed, kSpeedNames, 6)) src.setReplaySpeed(kSpeeds[speed]);
     if (const Recording* rec = src.replayRecording()) {
-      ImGui::TextDisabled("%zu %s · %s", rec->frames.size(), tr("frames"),
-                          rec->header.device.c_str());
+      ui::TextDisabled("%zu %s · %s", rec->frames.size(), tr("frames"), rec->header.device.c_str());
       if (rec->truncated)
-        ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "%s",
-                           tr("the recording was cut off at the end"));
+        ui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "%s", tr("the recording was cut off at the end"));
     }
     if (ImGui::Button(tr("Back to the emulator"))) {
       SourceRequest r = src.request();

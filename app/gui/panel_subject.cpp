@@ -43,10 +43,10 @@ void subjectFinder(PanelContext& ctx) {
     ImGui::TreePop();
   }
   if (const auto& subject = desk.subject()) {
-    ImGui::Text("%s: %s", tr("subject"), subject->id.c_str());
+    ui::Text("%s: %s", tr("subject"), subject->id.c_str());
     if (subject->name) {
       ImGui::SameLine();
-      ImGui::TextDisabled("%s", subject->name->c_str());
+      ui::TextDisabled("%s", subject->name->c_str());
     }
   }
 }
@@ -101,19 +101,19 @@ void resultsTable(PanelContext& ctx, const ProtocolSpec& spec) {
     const auto b = bestTrial(measurements, second, item.direction.slug, item.mode);
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(tr.direction(spec.joint, item.direction.name).c_str());
+    ui::TextUnformatted(tr.direction(spec.joint, item.direction.name).c_str());
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(tr(std::string(examModeName(item.mode)).c_str()));
+    ui::TextUnformatted(tr(std::string(examModeName(item.mode)).c_str()));
     for (const auto* best : {&a, both ? &b : nullptr}) {
       if (!best) continue;
       ImGui::TableNextColumn();
       if (!*best) {
-        ImGui::TextDisabled("\xE2\x80\x94");
+        ui::TextDisabled("\xE2\x80\x94");
         continue;
       }
       // the reading of core/exam/direction.h, as the grading below takes it
       const DirectionReading r = measurementReading(spec.joint, **best);
-      ImGui::Text("%.1f\xC2\xB0%s", r.deg, r.confined ? " *" : "");
+      ui::Text("%.1f\xC2\xB0%s", r.deg, r.confined ? " *" : "");
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s %d, \xC2\xB1%.1f\xC2\xB0 (%s)%s%s", tr("best of trials:"),
                           (*best)->trial, (*best)->sd_deg, tr("predicted SD"),
@@ -123,9 +123,9 @@ void resultsTable(PanelContext& ctx, const ProtocolSpec& spec) {
     if (both) {
       ImGui::TableNextColumn();
       if (a && b)
-        ImGui::TextUnformatted(formatDeg(storedReadingDeg(*a) - storedReadingDeg(*b)).c_str());
+        ui::TextUnformatted(formatDeg(storedReadingDeg(*a) - storedReadingDeg(*b)).c_str());
       else
-        ImGui::TextDisabled("\xE2\x80\x94");
+        ui::TextDisabled("\xE2\x80\x94");
     }
   }
   ImGui::EndTable();
@@ -135,13 +135,13 @@ void missingLine(PanelContext& ctx, const ProtocolSpec& spec) {
   const Translator& tr = ctx.tr;
   const auto missing = protocolMissing(spec, ctx.session.measurements());
   if (missing.empty()) {
-    ImGui::TextColored(ImVec4(0.5f, 0.9f, 0.5f, 1), "%s", tr("protocol complete"));
+    ui::TextColored(ImVec4(0.5f, 0.9f, 0.5f, 1), "%s", tr("protocol complete"));
     return;
   }
   int trials = 0;
   for (const auto& m : missing) trials += m.required - m.done;
-  ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1), "%s %d (%zu %s)", tr("trials still missing:"),
-                     trials, missing.size(), tr("items"));
+  ui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1), "%s %d (%zu %s)", tr("trials still missing:"),
+                  trials, missing.size(), tr("items"));
   if (ImGui::IsItemHovered()) {
     std::string list;
     for (const auto& m : missing)
@@ -178,9 +178,9 @@ void uncertainLine(PanelContext& ctx, const GradeResult& r) {
   for (const DirectionGrade& d : r.injured.directions)
     if (!d.uncertain_reading.empty()) why = d.uncertain_reading;
   if (why.empty()) return;
-  ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.3f, 1), "%s",
-                     tr("readings uncertain: the carriers are probably misaligned with the "
-                        "anatomy (a calibration removes it)"));
+  ui::TextColored(ImVec4(1.0f, 0.55f, 0.3f, 1), "%s",
+                  tr("readings uncertain: the carriers are probably misaligned with the "
+                     "anatomy (a calibration removes it)"));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", why.c_str());
 }
 
@@ -192,17 +192,17 @@ void gradingLine(PanelContext& ctx, const ProtocolSpec& spec) {
       spec.joint, spec.side, spec.protocol, session.measurements(), session.traces(),
       session.trialCalibration(spec.side), session.trialCalibration(otherSide(spec.side)));
   if (!g.result) {
-    ImGui::TextDisabled("%s", tr("CN-2016 C.7: not graded yet (each direction needs a passive "
-                                 "trial)"));
+    ui::TextDisabled("%s", tr("CN-2016 C.7: not graded yet (each direction needs a passive "
+                              "trial)"));
     if (ImGui::IsItemHovered()) notGradedTooltip(ctx, spec, g);
     return;
   }
   const GradeResult& r = *g.result;
-  ImGui::Text("%s %.1f %%", tr("CN-2016 C.7 joint-function loss:"), r.injured.joint_loss_pct);
+  ui::Text("%s %.1f %%", tr("CN-2016 C.7 joint-function loss:"), r.injured.joint_loss_pct);
   if (r.contralateral) {
     ImGui::SameLine();
-    ImGui::Text("\xC2\xB7 %s %.1f %% \xC2\xB7 %s %.1f %%", tr("contralateral"),
-                r.contralateral->joint_loss_pct, tr("net"), r.net_loss_pct);
+    ui::Text("\xC2\xB7 %s %.1f %% \xC2\xB7 %s %.1f %%", tr("contralateral"),
+             r.contralateral->joint_loss_pct, tr("net"), r.net_loss_pct);
   }
   std::string borderline;
   const JointPreset preset = jointPreset(spec.joint, spec.side);
@@ -213,20 +213,19 @@ void gradingLine(PanelContext& ctx, const ProtocolSpec& spec) {
                   tr.direction(spec.joint, direction ? direction->name : d.direction);
   }
   if (!borderline.empty()) {
-    ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1), "%s %s", tr("borderline:"), borderline.c_str());
+    ui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1), "%s %s", tr("borderline:"), borderline.c_str());
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%s", tr("Within 2 predicted SD of a band edge: one degree more or less "
                                  "changes the loss (the report gives both)."));
   }
   uncertainLine(ctx, r);
   if (r.clauses.empty()) {
-    ImGui::TextDisabled("%s", tr("no disability clause reached"));
+    ui::TextDisabled("%s", tr("no disability clause reached"));
   } else {
     const Clause& c = r.clauses.front();
-    ImGui::Text(
-        "%s %s (%s)", tr("reaches"), c.id.c_str(),
-        (tr.chinese() ? std::to_string(c.grade) + " 级" : "grade " + std::to_string(c.grade))
-            .c_str());
+    ui::Text("%s %s (%s)", tr("reaches"), c.id.c_str(),
+             (tr.chinese() ? std::to_string(c.grade) + " 级" : "grade " + std::to_string(c.grade))
+                 .c_str());
     if (ImGui::IsItemHovered()) {
       std::string all;
       for (const Clause& k : r.clauses)
@@ -245,7 +244,7 @@ void drawSubjectPanel(PanelContext& ctx) {
   if (!window) return;
   SubjectDesk& desk = ctx.desk;
   if (!desk.open()) {
-    ImGui::TextWrapped("%s %s", tr(desk.messageKey().c_str()), desk.messageDetail().c_str());
+    ui::TextWrapped("%s %s", tr(desk.messageKey().c_str()), desk.messageDetail().c_str());
     return;
   }
   subjectFinder(ctx);
@@ -284,7 +283,7 @@ void drawSubjectPanel(PanelContext& ctx) {
     s.show_history = !s.show_history;
     s.layout_dirty = true;
   }
-  ImGui::TextDisabled("%s %s", tr(desk.messageKey().c_str()), desk.messageDetail().c_str());
+  ui::TextDisabled("%s %s", tr(desk.messageKey().c_str()), desk.messageDetail().c_str());
 }
 
 }  // namespace romscope::app

@@ -6,6 +6,7 @@
 // at once; a source change is queued in DevicePanelState and the App applies it before the frame
 // is drawn.
 #include <array>
+#include <cstdint>
 #include <imgui.h>
 #include <optional>
 #include <string>
@@ -71,6 +72,7 @@ struct CalibrationPanelState {
   std::string live_message;
   // following the built-in emulator's examiner through its calibration session
   bool follow_examiner = false;
+  bool pointer_section_opened = false;  // opened once for a calibration session (then the user's)
   std::uint64_t follow_from_frame = 0;
   CalibrationSchedule follow_schedule;
   CalibrationPanelState();
@@ -92,6 +94,7 @@ struct PlotsPanelState {
 struct MarkersPanelState {
   plot::MarkerViewState marker_view;
   bool marker_view_fitted = false;
+  float view_bottom_y = 0, below_view_h = 0;  // the panel's height under the view, last frame
   std::vector<plot::MarkerViewMarker> marker_scratch;
   std::vector<plot::MarkerViewCarrier> carrier_scratch;
   std::vector<std::string> label_scratch;
@@ -109,6 +112,18 @@ struct TeachingPanelState {
   int teach_second = 5;  // ZYX, the paper's
   bool show_ghost = true, show_gizmo = true, show_arc = true;
 };
+
+// The display's frame rate as measured over wall time. A few frames (a screenshot's) span too
+// little time to claim a rate: none is shown until kMinSpanNs of frames have been counted.
+struct FrameRateMeter {
+  static constexpr std::int64_t kMinSpanNs = 1'000'000'000;
+  std::int64_t window_start_ns = 0;
+  int frames_in_window = 0;
+  double fps = 0;
+  bool measured = false;
+};
+void noteDisplayedFrame(FrameRateMeter* meter, std::int64_t now_ns);
+std::optional<double> measuredFps(const FrameRateMeter& meter);  // nullopt: not yet measured
 
 // The App's view state: which panels show, each panel's own state, and the layout.
 struct PanelState {
@@ -128,8 +143,14 @@ struct PanelState {
   std::array<PanelRect, kPanelCount> rects{};
   bool relayout = true;
   bool layout_dirty = false;  // a panel was shown or hidden: lay out again next frame
+  // the height each panel's content needed last frame (0: not drawn yet), which the layout gives
+  // it; and the panels the layout has put aside for others the user opened (not drawn meanwhile)
+  std::array<float, kPanelCount> needed_h{};
+  std::array<bool, kPanelCount> displaced{};
+  std::array<ImGuiID, kPanelCount> window_ids{};  // each panel's ImGui window (for the audit)
   // measured by the App, shown to the user (what peers' users ask for: the rates and latency)
   double render_fps = 0;
+  FrameRateMeter display_rate;  // what the menu bar shows (the menu bar counts the frames)
   double queue_to_screen_ms = 0;  // the last drained tracker frame: queue → on screen
   // where the 3D scene goes (pixels, top-left origin), set by the layout
   int scene_x = 0, scene_y = 0, scene_w = 1, scene_h = 1;
@@ -148,7 +169,9 @@ struct PanelContext {
   double now_s;           // session time, for the plots
 };
 
-// Positions and sizes every panel for a framebuffer of w×h and sets the scene rect.
+// Positions and sizes every panel for a framebuffer of w×h and sets the scene rect: a left column
+// (Device, Exam, Recording), a right one (Live angles, then Calibration / Subject / History when
+// open, else Teaching and Markers) and the plots under the scene, which no panel covers.
 void layoutPanels(PanelState* state, int width, int height, bool force);
 
 // One panel's ImGui window at the layout's rect, with a language-independent ID; nothing when
@@ -163,6 +186,8 @@ class PanelWindow {
 
  private:
   bool begun_ = false, visible_ = false;
+  PanelState* state_ = nullptr;
+  int which_ = 0;
 };
 
 void drawMenuBar(PanelContext& ctx, Translator* tr);
@@ -182,10 +207,49 @@ bool drawLiveCalibration(PanelContext& ctx, ExamSettings* settings);
 // or not the Calibration panel is shown), and apply the calibration once its exam begins.
 void followExaminer(PanelContext& ctx);
 
+// The text audit (issue 19 items 6 and 9): while recording, every text the panels draw through
+// ui:: (and every labelled widget noted with auditLastItem) is kept with its item rect and the
+// rect it must fit, the window's visible content or the table cell's clip rect. Tests read it
+// after a frame; off, it costs one branch per text.
+struct DrawnText {
+  std::string window;  // the ImGui window's name
+  std::string text;
+  ImVec2 min, max;            // the item's rect
+  ImVec2 clip_min, clip_max;  // where it must fit
+};
+struct TextAudit {
+  bool recording = false;
+  bool log_all = false;  // also every text ImGui renders (buttons, headers, menus): loggedText()
+  int frame = -1;  // ImGui's frame count of `texts`; a new frame starts them afresh
+  std::vector<DrawnText> texts;
+};
+TextAudit& textAudit();
+// Every text ImGui rendered since the last call while log_all is on (then off: ends the log).
+std::string loggedText();
+void auditLastItem(const char* text);  // the last item, as drawn, against the current clip rect
+// Whether a drawn text fits where it must (within half a pixel).
+bool fits(const DrawnText& t);
+// After a frame: panel windows that overlap each other, leave the display, cover the 3D view's
+// rect, or hold more than they show (content that needs scrolling); one line each.
+std::vector<std::string> layoutProblems(const PanelState& state, int width, int height);
+
+// The panels' text helpers: ImGui's, recorded for the audit.
+namespace ui {
+void Text(const char* fmt, ...) IM_FMTARGS(1);
+void TextUnformatted(const char* text, const char* text_end = nullptr);
+void TextColored(const ImVec4& colour, const char* fmt, ...) IM_FMTARGS(2);
+void TextDisabled(const char* fmt, ...) IM_FMTARGS(1);
+void TextWrapped(const char* fmt, ...) IM_FMTARGS(1);
+}  // namespace ui
+
 // Formatting shared by the panels.
 std::string formatDeg(double value, int decimals = 1);  // "+12.3°", "—" for NaN
 std::string presetTitle(const JointPreset& preset, const Translator& tr);  // "right elbow", "右肘"
 void helpMarker(const char* text);
+// Whether the preset's clinical angle k is a motion with a normal range, so a % of normal means
+// something: some clinical direction reads its range from it. The ISB shoulder's plane of
+// elevation is where the arm is raised, not how far: no normal, no %.
+bool hasNormalRange(const JointPreset& preset, int k);
 const char* stateText(
     const Translator& tr,
     AcquisitionState state);  // "tracking", "跟踪中"                      // "(?)" with a tooltip

@@ -34,6 +34,7 @@ int ScriptedExam::feedUntil(double until_s, ExamSession* session) {
     if (!has_pending_) {
       if (!sim_.next(&pending_)) {  // the exam ended: the subject starts it over
         offset_s_ += sim_.duration_s();
+        frame_offset_ += static_cast<std::uint32_t>(sim_.frameCount());
         sim_ = ExamSimulator(config_);
         if (!sim_.next(&pending_)) return n;
       }
@@ -41,7 +42,9 @@ int ScriptedExam::feedUntil(double until_s, ExamSession* session) {
     }
     const double t = offset_s_ + pending_.time_s;
     if (t > until_s) break;
-    session->process(trackerFrameFromSim(pending_, static_cast<std::int64_t>(t * 1e9)));
+    TrackerFrame frame = trackerFrameFromSim(pending_, static_cast<std::int64_t>(t * 1e9));
+    frame.device_frame += frame_offset_;
+    session->process(frame);
     has_pending_ = false;
     time_s_ = t;
     ++n;

@@ -25,6 +25,9 @@ class ScriptedExam {
   SimFrame pending_;
   bool has_pending_ = false;
   double offset_s_ = 0;  // exam time of earlier repeats
+  // the tracker's frame counter runs on across repeats (a Polaris counts 60 Hz ticks in 32 bits;
+  // a repeat of the exam is not a reset of the device)
+  std::uint32_t frame_offset_ = 0;
   double time_s_ = 0;
 };
 
