@@ -41,7 +41,7 @@ App::App(AppOptions options) : options_(std::move(options)) {
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is computed; nothing to persist between runs
   content_scale_ = options_.content_scale > 0 ? options_.content_scale
-                  : options_.offscreen        ? 1.0f
+                   : options_.offscreen       ? 1.0f
                                               : window_->contentScale();
   presenting_ = options_.present;
   applyUiTheme(presenting_ ? UiTheme::Presentation : UiTheme::Technician, content_scale_);
@@ -332,10 +332,12 @@ FrameTiming App::frame() {
     glFinish();
     t.scene_ms = msSince(t_gl);
   }
+  // Offscreen, the scene's samples are resolved before the panels: ImGui antialiases its own
+  // edges, and drawing it into the multisampled target tripled its cost on llvmpipe.
+  if (target_) target_->resolve();
   glViewport(0, 0, width_, height_);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (target_) {
-    target_->resolve();  // the MSAA samples into the picture, as a window's swap does
     glFinish();
   } else {
     window_->swap();
@@ -369,7 +371,7 @@ int App::run(const std::function<bool()>& stop_requested) {
 }
 
 std::vector<std::uint8_t> App::readPixels() const {
-  if (target_) target_->resolve();
+  if (target_) target_->bindForReading();
   return render::readPixelsRgba(width_, height_);
 }
 

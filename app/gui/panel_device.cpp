@@ -1,5 +1,6 @@
 // Device: what the frames come from, its state, rate, frame counter and fault counters; switching
 // to a serial port, a TCP address or a recording; Streaming: the OpenIGTLink server for 3D Slicer.
+#include <algorithm>
 #include <cstdio>
 
 #include "app/gui/panels.h"
@@ -93,10 +94,24 @@ const char* stateText(const Translator& tr, AcquisitionState s) {
   return "";
 }
 
-// The acquisition's counters, five to a row (two rows fit a 720-line screen)
+// How many counters fit a row without breaking a label inside a word: up to five (two rows fit
+// a 720-line screen), fewer where the panel is narrow or the language's labels are long.
+static int counterColumns(const Translator& tr) {
+  static constexpr const char* kLabels[] = {"rate",       "frame",     "dropped", "reconnects",
+                                            "CRC errors", "timeouts",  "resyncs", "frames",
+                                            "missed",     "TX polling"};
+  float widest = 0;
+  for (const char* label : kLabels) widest = std::max(widest, ImGui::CalcTextSize(tr(label)).x);
+  const float cell = widest + 2 * ImGui::GetStyle().CellPadding.x + 2;
+  const int fit = static_cast<int>(ImGui::GetContentRegionAvail().x / cell);
+  return std::clamp(fit, 2, 5);
+}
+
+// The acquisition's counters, as many to a row as fit whole
 static void deviceCounters(PanelContext& ctx, const SourceStatus& st) {
   const Translator& tr = ctx.tr;
-  if (!ImGui::BeginTable("device_counters", 5, ImGuiTableFlags_SizingStretchSame)) return;
+  if (!ImGui::BeginTable("device_counters", counterColumns(tr), ImGuiTableFlags_SizingStretchSame))
+    return;
   const AcquisitionCounters& c = st.counters;
   ImGui::TableNextColumn();
   ui::Text("%s\n%.1f Hz", tr("rate"), st.rate_hz);

@@ -49,7 +49,7 @@ void drawPlotsPanel(PanelContext& ctx) {
     if (!e.empty()) in.rom = plot::ValueRange{e.min_deg, e.max_deg};
     if (c && hasNormalRange(*session.preset(), k))
       in.normal = plot::ValueRange{-c->normal.negative_deg, c->normal.positive_deg};
-    char id[16];
+    char id[24];
     std::snprintf(id, sizeof id, "##chart%d", k);
     plot::drawStripChart(id, ImVec2(-1, height), in, &view, ctx.now_s);
   }

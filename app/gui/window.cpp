@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <stdexcept>
 #include <thread>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+
+#include "core/error/error.h"
 
 namespace romscope::app {
 namespace {
@@ -55,7 +56,7 @@ Window::Window(int width, int height, const std::string& title, bool visible) {
   if (!window_) {
     const std::string why = t_glfw_error;
     glfwTerminate();
-    throw std::runtime_error("cannot create an OpenGL 3.3 core window: " + why);
+    throw Error(ErrorKind::Display, "cannot create an OpenGL 3.3 core window: " + why);
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);

@@ -1,7 +1,6 @@
 #include "render/gl/gl_error.h"
 
-#include <stdexcept>
-
+#include "core/error/error.h"
 #include "render/gl/gl.h"
 
 namespace romscope::render {
@@ -49,7 +48,7 @@ std::string glErrors() {
 
 void checkGl(const char* where) {
   const std::string errors = glErrors();
-  if (!errors.empty()) throw std::runtime_error(std::string(where) + ": " + errors);
+  if (!errors.empty()) throw Error(ErrorKind::Internal, where, errors);
 }
 
 }  // namespace romscope::render

@@ -84,6 +84,11 @@ void OffscreenTarget::resolve() const {
   if (scissor == GL_TRUE) glEnable(GL_SCISSOR_TEST);
 }
 
+void OffscreenTarget::bindForReading() const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER,
+                    samples_ > 1 ? resolve_.framebuffer.id() : draw_.framebuffer.id());
+}
+
 void OffscreenTarget::bindDefault() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -25,6 +25,9 @@ class OffscreenTarget {
   // Multisampled: resolves the drawing into the single-sample framebuffer and binds that for
   // reading (readPixelsRgba reads it). Single-sample: binds the FBO for reading.
   void resolve() const;
+  // Binds for reading what resolve() last produced (the single-sample picture), so a read-back
+  // after the panels were drawn over the resolved scene does not blit the samples over them.
+  void bindForReading() const;
   static void bindDefault();  // framebuffer 0
   int width() const { return width_; }
   int height() const { return height_; }

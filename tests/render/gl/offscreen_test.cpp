@@ -174,6 +174,14 @@ TEST_CASE("checkGl names the place and the error, glErrors drains the queue") {
   glEnable(0x7fff);  // not a capability: GL_INVALID_ENUM
   const std::string message = exceptionText([] { checkGl("after bogus glEnable"); });
   CHECK(message == "after bogus glEnable: GL_INVALID_ENUM");
+  glEnable(0x7fff);
+  try {
+    checkGl("again");
+    FAIL("checkGl did not throw");
+  } catch (const Error& e) {  // the vocabulary: an OpenGL error here is a bug, not bad input
+    CHECK(e.kind() == ErrorKind::Internal);
+    CHECK(e.source() == "again");
+  }
   CHECK(glErrors() == "");
   CHECK_NOTHROW(checkGl("nothing pending"));
 }
