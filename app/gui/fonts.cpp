@@ -97,9 +97,10 @@ void loadUiFonts(UiFonts* out, float scale) {
   const char* cjk = cjk_file.empty() ? nullptr : cjk_file.c_str();
   const float size = 15.0f * scale;
   if (latin) {
-    // Latin, Greek (σ), arrows, math (± ≤ ≥ − °) and box glyphs the panels use
+    // Latin, Greek (σ), arrows, math (± ≤ ≥ − °), box glyphs and dingbats (✓ of a digitised
+    // landmark) the panels use
     static const ImWchar latin_ranges[] = {0x0020, 0x024F, 0x0370, 0x03FF, 0x2000,
-                                           0x22FF, 0x2500, 0x26FF, 0};
+                                           0x22FF, 0x2500, 0x27BF, 0};
     fonts.text = io.Fonts->AddFontFromFileTTF(latin, size, nullptr, latin_ranges);
   }
   if (!fonts.text) fonts.text = io.Fonts->AddFontDefault();

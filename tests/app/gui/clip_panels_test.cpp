@@ -3,7 +3,10 @@
 // text the panels draw is checked against the rect it must fit (its window's visible content or
 // its table cell), and no panel may overlap another, leave the display, cover the 3D view or hold
 // more than it shows.
+#include <cstdio>
 #include <filesystem>
+#include <imgui.h>
+#include <imgui_internal.h>  // ImTextCharFromUtf8
 #include <string>
 #include <vector>
 
@@ -31,6 +34,30 @@ std::vector<std::string> clippedTexts() {
   return out;
 }
 
+// Texts with a character the panels' font has no glyph for (drawn as "?" or a box), one line each.
+std::vector<std::string> textsWithoutGlyphs() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImFont* font = io.FontDefault != nullptr ? io.FontDefault : io.Fonts->Fonts[0];
+  std::vector<std::string> out;
+  for (const DrawnText& t : textAudit().texts) {
+    const char* p = t.text.c_str();
+    const char* end = p + t.text.size();
+    while (p < end) {
+      unsigned int c = 0;
+      const int n = ImTextCharFromUtf8(&c, p, end);
+      if (n <= 0) break;
+      p += n;
+      if (c >= 0x20 && font->FindGlyphNoFallback(static_cast<ImWchar>(c)) == nullptr) {
+        char code[16];
+        std::snprintf(code, sizeof code, "U+%04X", c);
+        out.push_back(t.window + ": \"" + t.text + "\" has no glyph for " + code);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 void checkSize(const test::ClipScenario& scenario, int w, int h) {
   App app(test::scenarioOptions(scenario, w, h));
   test::prepare(scenario, &app);
@@ -44,6 +71,7 @@ void checkSize(const test::ClipScenario& scenario, int w, int h) {
     INFO(where);
     CHECK(textAudit().texts.size() > 40);  // the panels' texts were recorded
     for (const std::string& problem : clippedTexts()) CHECK_MESSAGE(false, problem);
+    for (const std::string& problem : textsWithoutGlyphs()) CHECK_MESSAGE(false, problem);
     for (const std::string& problem : layoutProblems(app.panels(), w, h))
       CHECK_MESSAGE(false, problem);
   }
