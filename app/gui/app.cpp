@@ -153,7 +153,11 @@ void App::setContentScale(float scale) {
   if (!(scale > 0) || scale == content_scale_) return;
   content_scale_ = scale;
   ImGui::GetIO().Fonts->Clear();
-  fonts_ = UiFonts{};
+  // reset in place: assigning a fresh UiFonts copies its empty ImVectors through
+  // memcpy(dst, nullptr, 0), which UBSan rejects; loadUiFonts rebuilds the ranges itself
+  fonts_.text = fonts_.large = fonts_.present_value = fonts_.present_label = nullptr;
+  fonts_.cjk = false;
+  fonts_.message.clear();
   loadUiFonts(&fonts_, scale);
   ImGui_ImplOpenGL3_DestroyFontsTexture();
   ImGui_ImplOpenGL3_CreateFontsTexture();
