@@ -37,7 +37,8 @@ set_tests_properties(fuzz_replies_short PROPERTIES TIMEOUT 120 LABELS fuzz)
 set(io_dir ${PROJECT_SOURCE_DIR}/core/io)
 add_executable(romscope_fuzz_c3d
   fuzz_c3d.cpp ${io_dir}/c3d_read.cpp ${io_dir}/c3d_params.cpp ${io_dir}/c3d_write.cpp
-  ${io_dir}/json_text.cpp ${io_dir}/trc_read.cpp ${io_dir}/output_file.cpp)
+  ${io_dir}/json_text.cpp ${io_dir}/trc_read.cpp ${io_dir}/trc_rows.cpp ${io_dir}/mapped_file.cpp
+  ${io_dir}/output_file.cpp)
 target_include_directories(romscope_fuzz_c3d PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(romscope_fuzz_c3d PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(romscope_fuzz_c3d PRIVATE ${ROMSCOPE_FUZZ_FLAGS})
@@ -60,7 +61,8 @@ set_tests_properties(fuzz_c3d_short PROPERTIES TIMEOUT 120 LABELS fuzz)
 set(cal_dir ${PROJECT_SOURCE_DIR}/core/calibration)
 set(core_dir ${PROJECT_SOURCE_DIR}/core)
 add_library(romscope_fuzz_parsers OBJECT
-  ${io_dir}/trc_read.cpp ${io_dir}/trc_write.cpp ${io_dir}/json_text.cpp ${io_dir}/marker_set.cpp
+  ${io_dir}/trc_read.cpp ${io_dir}/trc_rows.cpp ${io_dir}/mapped_file.cpp ${io_dir}/trc_write.cpp
+  ${io_dir}/json_text.cpp ${io_dir}/marker_set.cpp
   ${io_dir}/carrier_json.cpp ${io_dir}/recording.cpp ${io_dir}/utc_time.cpp ${io_dir}/output_file.cpp
   ${cal_dir}/calibration_file.cpp ${cal_dir}/pointer_file.cpp ${ndi_dir}/rom_file.cpp
   ${core_dir}/tracking/carrier.cpp ${core_dir}/joints/segment.cpp ${core_dir}/joints/landmark.cpp
