@@ -12,6 +12,7 @@
 
 #include "app/analyze_setup.h"
 #include "app/angle_choice.h"
+#include "app/batch_memory.h"
 #include "app/commands.h"
 #include "core/calibration/calibration_error.h"
 #include "core/geometry/rotation.h"
@@ -102,6 +103,7 @@ void printSummary(const MeasurementPipeline& pipeline, const AnalyzeSetup& setup
 }
 
 int analyze(const AnalyzeOptions& o) {
+  keepFreedMemoryForReuse();
   // command-line values first: a bad value is a usage error (exit 2)
   const AngleChoice angles = chooseAngles(o.sequence, o.joint, o.side, o.mode);
   FitSolver solver = FitSolver::ClosedForm;

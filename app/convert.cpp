@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "app/batch_memory.h"
 #include "app/commands.h"
 #include "core/io/marker_file.h"
 #include "core/io/output_file.h"
@@ -45,6 +46,7 @@ bool timesAreRegular(const TrcData& d) {
 }  // namespace
 
 int runConvert(const ConvertOptions& o) {
+  keepFreedMemoryForReuse();
   const std::string in_ext = lowerExtension(o.input), out_ext = lowerExtension(o.output);
   if (!isMarkerFile(o.output))
     usage("OUT " + o.output + " must end in .trc or .c3d (it ends in '" + out_ext + "')");

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/angle_choice.h"
+#include "app/batch_memory.h"
 #include "app/commands.h"
 #include "app/session/live_session.h"
 #include "core/acquisition/recording_source.h"
@@ -69,6 +70,7 @@ int runRecord(const RecordOptions& o) {
 }
 
 int runExport(const ExportOptions& o) {
+  keepFreedMemoryForReuse();
   if (!isMarkerFile(o.trc)) {
     std::fprintf(stderr, "romscope %s: %s must end in .trc or .c3d (it ends in '%s')\n",
                  o.command.c_str(), o.trc.c_str(),

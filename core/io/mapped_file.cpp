@@ -1,6 +1,7 @@
 #include "core/io/mapped_file.h"
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fcntl.h>
 #include <string>
@@ -70,6 +71,16 @@ MappedFile::MappedFile(const std::filesystem::path& path, std::string_view what)
 
 MappedFile::~MappedFile() {
   if (mapping_) ::munmap(mapping_, size_);
+}
+
+void adviseHugePages(const void* data, std::size_t bytes) {
+  constexpr std::uintptr_t kPage = 4096;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kPage - 1);
+#ifdef MADV_HUGEPAGE
+  if (end > begin)  // advice only: a kernel without THP refuses it, and nothing changes
+    (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
 }
 
 }  // namespace romscope

@@ -29,4 +29,17 @@ class MappedFile {
   std::string copy_;         // a file that cannot be mapped
 };
 
+// Asks the kernel to back [data, data + bytes) with transparent huge pages (madvise), for a large
+// buffer about to be written for the first time: an hour's coordinate array is then faulted in
+// 2 MiB at a time instead of 4 KiB (7,600 faults of some µs each on a VM). Only the whole pages
+// inside the range are advised; a no-op where the kernel has no THP.
+void adviseHugePages(const void* data, std::size_t bytes);
+
+// v.reserve(n) with the new storage advised for huge pages before anything touches it.
+template <class Vector>
+void reserveHugePages(Vector& v, std::size_t n) {
+  v.reserve(n);
+  adviseHugePages(v.data(), v.capacity() * sizeof(*v.data()));
+}
+
 }  // namespace romscope

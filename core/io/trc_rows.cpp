@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/io/input_error.h"
+#include "core/io/mapped_file.h"
 #include "core/io/parallel.h"
 #include "core/io/trc_text.h"
 
@@ -228,6 +229,7 @@ std::vector<RowChunk> parseRowChunks(std::string_view text, std::size_t first_li
   }
   data.frame_numbers.resize(rows);
   data.times_s.resize(rows);
+  reserveHugePages(data.coords_mm, rows * layout.markers * 3);
   data.coords_mm.resize(rows * layout.markers * 3);
   std::vector<ChunkOutcome> outcomes(chunks.size());
   runInParallel(chunks.size(), [&](std::size_t k) {

@@ -10,6 +10,7 @@
 #include <system_error>
 #include <vector>
 
+#include "core/io/fixed_text.h"
 #include "core/io/input_error.h"
 #include "core/io/output_file.h"
 #include "core/io/parallel.h"
@@ -22,12 +23,6 @@ namespace {
 void appendShortest(std::string& out, double v) {
   char buf[64];
   const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  if (ec == std::errc()) out.append(buf, ptr);
-}
-
-void appendFixed6(std::string& out, double v) {
-  char buf[400];  // fixed notation of any double fits
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
   if (ec == std::errc()) out.append(buf, ptr);
 }
 
@@ -53,7 +48,7 @@ void appendRows(std::string& out, const TrcData& data, std::size_t begin, std::s
       }
       for (int a = 0; a < 3; ++a) {
         out += '\t';
-        appendFixed6(out, p[a]);
+        appendFixed(out, p[a], 6);
       }
     }
     out += '\n';

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/io/fixed_text.h"
+
 namespace romscope {
 
 AngleCsvWriter::AngleCsvWriter(std::FILE* out, const JointPreset* preset, bool two_carrier)
@@ -45,47 +47,53 @@ void AngleCsvWriter::writeHeader() {
 
 namespace {
 
-void appendNumber(std::string& out, double v, int decimals) {
-  if (!std::isfinite(v)) {
-    if (std::isinf(v)) out += v > 0 ? "inf" : "-inf";
-    return;  // NaN: empty cell
-  }
-  char tmp[64];
-  const auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::fixed, decimals);
-  out.append(tmp, r.ptr);
+// One row's cells: at most 24 numbers of kMaxFixedChars, the reason's name and commas.
+constexpr std::size_t kMaxRowChars = 24 * (kMaxFixedChars + 1) + 64;
+
+// Writes v with `decimals`, or nothing for NaN (an empty cell).
+char* writeNumber(char* p, double v, int decimals) {
+  if (std::isnan(v)) return p;
+  return writeFixed(p, v, decimals);
+}
+
+char* writeInteger(char* p, long v) {
+  return std::to_chars(p, p + 24, v).ptr;
 }
 
 }  // namespace
 
 void appendAngleCsvRow(std::string& out, const JointPreset* preset, bool two_carrier, long frame,
                        double time_s, const AngleFrame& a) {
-  char tmp[64];
-  out.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, frame).ptr);
-  out += ',';
-  out.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, time_s).ptr);  // shortest exact form
+  char row[kMaxRowChars];
+  char* p = writeInteger(row, frame);
+  *p++ = ',';
+  p = std::to_chars(p, p + kMaxFixedChars, time_s).ptr;  // shortest exact form
   const auto cell = [&](double v, int decimals) {
-    out += ',';
-    appendNumber(out, v, decimals);
+    *p++ = ',';
+    p = writeNumber(p, v, decimals);
   };
-  const auto blank = [&] { out += ','; };
+  const auto blank = [&] { *p++ = ','; };
   for (int k = 0; k < 3; ++k) a.valid ? cell(a.raw_deg[k], 4) : blank();
-  out += a.valid ? ",1" : ",0";
+  *p++ = ',';
+  *p++ = a.valid ? '1' : '0';
   if (preset)
     for (int k = 0; k < 3; ++k) a.valid ? cell(a.clinical_deg[k], 4) : blank();
-  out += a.valid ? (a.gimbal_lock ? ",1" : ",0") : ",";
+  *p++ = ',';
+  if (a.valid) *p++ = a.gimbal_lock ? '1' : '0';
   a.valid ? cell(a.gimbal_margin_deg, 3) : blank();
   for (int k = 0; k < 3; ++k) a.valid ? cell(a.raw_sd_deg[k], 4) : blank();
   if (preset)
     for (int k = 0; k < 3; ++k) a.valid ? cell(a.sd_deg[k], 4) : blank();
   a.visible_distal >= 3 ? cell(a.residual_distal_mm, 4) : blank();
-  out += ',';
-  out.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, a.visible_distal).ptr);
+  *p++ = ',';
+  p = writeInteger(p, a.visible_distal);
   if (two_carrier) {
     a.visible_proximal >= 3 ? cell(a.residual_proximal_mm, 4) : blank();
-    out += ',';
-    out.append(tmp, std::to_chars(tmp, tmp + sizeof tmp, a.visible_proximal).ptr);
+    *p++ = ',';
+    p = writeInteger(p, a.visible_proximal);
   }
-  out += ',';
+  *p++ = ',';
+  out.append(row, p);
   out += invalidReasonName(a.reason);
   out += '\n';
 }

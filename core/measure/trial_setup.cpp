@@ -4,14 +4,22 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <utility>
 
 #include "core/geometry/rigid_fit.h"
 #include "core/io/input_error.h"
+#include "core/io/parallel.h"
 
 namespace romscope {
 namespace {
 
 using Points = std::array<Eigen::Vector3d, kMaxCarrierMarkers>;
+
+// below this many frames a chunk costs more in threads than it saves
+constexpr std::size_t kMinSpreadChunkFrames = 4096;
 
 // A sample the trial really holds: visible, finite, and not the 0 0 0 some converters write.
 bool seen(const CarrierObservation& obs, std::size_t i) {
@@ -84,20 +92,19 @@ std::optional<std::vector<Eigen::Vector3d>> inOwnFrame(const Points& mean, std::
   return out;
 }
 
-double median(std::vector<double> v) {
+// The median of v, reordering it.
+double medianInPlace(std::vector<double>& v) {
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   if (v.size() % 2) return *mid;
   return 0.5 * (*mid + *std::max_element(v.begin(), mid));
 }
 
-// median + k·1.4826·MAD
-double robustUpper(const std::vector<double>& v) {
-  const double m = median(v);
-  std::vector<double> dev;
-  dev.reserve(v.size());
-  for (double x : v) dev.push_back(std::abs(x - m));
-  return m + kClusterSpreadK * 1.4826 * median(dev);
+// median + k·1.4826·MAD, reordering v and leaving it overwritten by the deviations
+double robustUpperInPlace(std::vector<double>& v) {
+  const double m = medianInPlace(v);
+  for (double& x : v) x = std::abs(x - m);  // the order does not matter to the next median
+  return m + kClusterSpreadK * 1.4826 * medianInPlace(v);
 }
 
 std::string mm(double v) {
@@ -188,8 +195,8 @@ RigidMean rigidMeanLayout(const std::string& name, std::span<const CarrierObserv
 namespace {
 
 // One frame's residual and largest distance error against the layout (none under 3 markers).
-void addFrameSpread(const CarrierDefinition& layout, const CarrierObservation& obs,
-                    CarrierSpread& s) {
+std::optional<std::pair<double, double>> frameSpread(const CarrierDefinition& layout,
+                                                     const CarrierObservation& obs) {
   Points model, measured;
   std::array<std::size_t, kMaxCarrierMarkers> index{};
   std::size_t n = 0;
@@ -200,20 +207,19 @@ void addFrameSpread(const CarrierDefinition& layout, const CarrierObservation& o
       measured[n] = obs.position_mm[i];
       index[n++] = i;
     }
-  if (n < 3) return;
+  if (n < 3) return std::nullopt;
   FitOptions options;
   options.compute_conditioning = false;
   const RigidFit fit =
       fitRigid(std::span(model.data(), n), std::span(measured.data(), n), {}, options);
-  if (!fit.ok) return;
+  if (!fit.ok) return std::nullopt;
   double worst = 0;
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = a + 1; b < n; ++b)
       worst = std::max(
           worst, std::abs((measured[a] - measured[b]).norm() -
                           (layout.markers_mm[index[a]] - layout.markers_mm[index[b]]).norm()));
-  s.residual_mm.push_back(fit.rms_mm);
-  s.distance_error_mm.push_back(worst);
+  return std::pair{fit.rms_mm, worst};
 }
 
 }  // namespace
@@ -221,17 +227,39 @@ void addFrameSpread(const CarrierDefinition& layout, const CarrierObservation& o
 CarrierSpread carrierSpread(const CarrierDefinition& layout,
                             std::span<const CarrierObservation> frames) {
   CarrierSpread s;
-  for (const auto& obs : frames) addFrameSpread(layout, obs, s);
+  for (const auto& obs : frames)
+    if (const auto spread = frameSpread(layout, obs)) {
+      s.residual_mm.push_back(spread->first);
+      s.distance_error_mm.push_back(spread->second);
+    }
   return s;
 }
 
+// In chunks on every core, each writing its frames' slots (NaN: no fit; the slots are never
+// zeroed first), then compacted in frame order: the same vectors as one pass.
 CarrierSpread carrierSpread(const CarrierDefinition& layout, const TrcData& trial,
                             const std::vector<std::size_t>& columns) {
+  const std::size_t frames = trial.frameCount();
+  const std::size_t chunks =
+      std::clamp<std::size_t>(frames / kMinSpreadChunkFrames, 1, workerThreads());
+  constexpr double kNoFit = std::numeric_limits<double>::quiet_NaN();
+  const auto residual = std::make_unique_for_overwrite<double[]>(frames);
+  const auto distance = std::make_unique_for_overwrite<double[]>(frames);
+  runInParallel(chunks, [&](std::size_t k) {
+    for (std::size_t f = frames * k / chunks, end = frames * (k + 1) / chunks; f < end; ++f) {
+      const auto spread = frameSpread(layout, observeCarrier(trial, f, columns));
+      residual[f] = spread ? spread->first : kNoFit;
+      distance[f] = spread ? spread->second : kNoFit;
+    }
+  });
   CarrierSpread s;
-  s.residual_mm.reserve(trial.frameCount());
-  s.distance_error_mm.reserve(trial.frameCount());
-  for (std::size_t f = 0; f < trial.frameCount(); ++f)
-    addFrameSpread(layout, observeCarrier(trial, f, columns), s);
+  s.residual_mm.reserve(frames);
+  s.distance_error_mm.reserve(frames);
+  for (std::size_t f = 0; f < frames; ++f)
+    if (!std::isnan(residual[f])) {
+      s.residual_mm.push_back(residual[f]);
+      s.distance_error_mm.push_back(distance[f]);
+    }
   return s;
 }
 
@@ -247,17 +275,25 @@ CarrierGate userGate(double max_residual_mm) {
               ": given by --max-residual-mm"};
 }
 
-CarrierGate clusterGate(const CarrierSpread& spread) {
+CarrierGate clusterGate(CarrierSpread spread) {
   if (spread.residual_mm.size() < 10) {
     CarrierGate g = rigidCarrierGate();
     g.why = "residual gate " + mm(kRigidGateMm) + ", distance " + mm(2.0 * kRigidGateMm) +
             ": the default (too few frames to measure this cluster's spread)";
     return g;
   }
-  const double residual =
-      std::clamp(robustUpper(spread.residual_mm), kClusterGateFloorMm, kClusterGateCapMm);
-  const double distance =
-      std::clamp(robustUpper(spread.distance_error_mm), 2.0 * residual, 2.0 * kClusterGateCapMm);
+  std::array<double, 2> upper{};  // both at once: each is a few passes over every frame
+  const auto upperOf = [&](std::size_t k) {
+    upper[k] = robustUpperInPlace(k == 0 ? spread.residual_mm : spread.distance_error_mm);
+  };
+  if (spread.residual_mm.size() >= kMinSpreadChunkFrames) {
+    runInParallel(2, upperOf);
+  } else {
+    upperOf(0);
+    upperOf(1);
+  }
+  const double residual = std::clamp(upper[0], kClusterGateFloorMm, kClusterGateCapMm);
+  const double distance = std::clamp(upper[1], 2.0 * residual, 2.0 * kClusterGateCapMm);
   return {FrameGate{residual, distance},
           "residual gate " + mm(residual) + ", distance " + mm(distance) +
               ": from this cluster's own spread (skin markers, labels only; median + 4 × 1.4826 × "

@@ -75,7 +75,7 @@ inline constexpr double kClusterGateCapMm = 5.0;
 CarrierGate rigidCarrierGate();
 CarrierGate userGate(double max_residual_mm);  // --max-residual-mm
 // Falls back to rigidCarrierGate() when the spread has too few frames (< 10) to measure.
-CarrierGate clusterGate(const CarrierSpread& spread);
+CarrierGate clusterGate(CarrierSpread spread);  // by value: its medians reorder it
 
 // What an analysis of a trial needs, once the command line is read.
 struct TrialRequest {
