@@ -226,6 +226,7 @@ class C3dReader {
       data_.frame_numbers[f] = static_cast<long>(first) + static_cast<long>(f);
       data_.times_s[f] = static_cast<double>(f) / data_.data_rate_hz;
     }
+    reserveHugePages(data_.coords_mm, n * points_ * 3);  // see mapped_file.h
     data_.coords_mm.resize(n * points_ * 3);
     const std::size_t bad = decodeAll(n, frame_bytes, value_bytes);
     if (bad != kAllInRange) {

@@ -10,7 +10,9 @@
 #include "core/io/c3d.h"
 #include "core/io/c3d_format.h"
 #include "core/io/input_error.h"
+#include "core/io/mapped_file.h"
 #include "core/io/output_file.h"
+#include "core/io/parallel.h"
 
 namespace romscope {
 
@@ -22,6 +24,7 @@ constexpr float kPointScale = -0.1f;    // negative: float data (its size is the
 constexpr std::size_t kMaxArray = 255;  // a dimension is one byte
 constexpr std::size_t kMaxRecordData = 32000;  // a record's offset is at most 32767
 constexpr std::size_t kMaxU16 = 65535;
+constexpr std::size_t kMinChunkSamples = 1 << 16;  // below it a thread costs more than it saves
 enum Group : int { kPoint = 1, kAnalog = 2, kTrial = 3, kManufacturer = 4 };
 
 void putU16(std::string& out, std::size_t at, std::uint16_t v) {
@@ -181,22 +184,28 @@ std::string header(const TrcData& data, std::uint32_t first, std::size_t data_st
   return h;
 }
 
+// Every sample as X, Y, Z, residual floats, in chunks on every core.
 void appendFrames(std::string& out, const TrcData& data) {
-  const std::size_t frames = data.frameCount(), markers = data.markerCount();
-  std::size_t at = out.size();
-  out.resize(at + frames * markers * 16);
-  char* dst = out.data() + at;
-  for (std::size_t i = 0; i < frames * markers; ++i, dst += 16) {
-    const double* p = data.coords_mm.data() + i * 3;
-    float v[4] = {0, 0, 0, -1};  // a gap: residual -1
-    if (!std::isnan(p[0]) && !std::isnan(p[1]) && !std::isnan(p[2])) {
-      v[0] = static_cast<float>(p[0]);
-      v[1] = static_cast<float>(p[1]);
-      v[2] = static_cast<float>(p[2]);
-      v[3] = 0;
+  const std::size_t samples = data.frameCount() * data.markerCount();
+  const std::size_t at = out.size();
+  out.resize(at + samples * 16);
+  char* const base = out.data() + at;
+  const std::size_t chunks =
+      std::clamp<std::size_t>(samples / kMinChunkSamples, 1, workerThreads());
+  runInParallel(chunks, [&](std::size_t k) {
+    const std::size_t end = samples * (k + 1) / chunks;
+    for (std::size_t i = samples * k / chunks; i < end; ++i) {
+      const double* p = data.coords_mm.data() + i * 3;
+      float v[4] = {0, 0, 0, -1};  // a gap: residual -1
+      if (!std::isnan(p[0]) && !std::isnan(p[1]) && !std::isnan(p[2])) {
+        v[0] = static_cast<float>(p[0]);
+        v[1] = static_cast<float>(p[1]);
+        v[2] = static_cast<float>(p[2]);
+        v[3] = 0;
+      }
+      std::memcpy(base + i * 16, v, 16);
     }
-    std::memcpy(dst, v, 16);
-  }
+  });
 }
 
 }  // namespace
@@ -226,7 +235,10 @@ std::string formatC3d(const TrcData& data, const std::string& file_name) {
                      "cannot be written: its labels need more than 255 parameter blocks");
   }
   const std::size_t data_start = 2 + param_blocks;
-  std::string out = header(data, first, data_start);
+  std::string out;  // on huge pages: an hour's 20 MB is faulted in 2 MiB at a time
+  reserveHugePages(out,
+                   (data_start + 1) * kBlockBytes + data.frameCount() * data.markerCount() * 16);
+  out += header(data, first, data_start);
   out += parameters(data, first, data_start);
   appendFrames(out, data);
   out.resize((out.size() + kBlockBytes - 1) / kBlockBytes * kBlockBytes, '\0');  // whole blocks

@@ -12,6 +12,7 @@
 
 #include "core/io/fixed_text.h"
 #include "core/io/input_error.h"
+#include "core/io/mapped_file.h"
 #include "core/io/output_file.h"
 #include "core/io/parallel.h"
 #include "core/io/trc.h"
@@ -32,26 +33,31 @@ void appendInt(std::string& out, long v) {
   if (ec == std::errc()) out.append(buf, ptr);
 }
 
-// Frames [begin, end) as TRC rows: Frame#, Time, then X/Y/Z in mm (empty cells for a gap).
+// Frames [begin, end) as TRC rows: Frame#, Time, then X/Y/Z in mm (empty cells for a gap). Each
+// row is written into one buffer with room for its longest form, then appended whole.
 void appendRows(std::string& out, const TrcData& data, std::size_t begin, std::size_t end) {
   const std::size_t markers = data.markerCount();
+  std::vector<char> row(64 + kMaxFixedChars + markers * 3 * (kMaxFixedChars + 1));
   for (std::size_t f = begin; f < end; ++f) {
-    appendInt(out,
-              f < data.frame_numbers.size() ? data.frame_numbers[f] : static_cast<long>(f + 1));
-    out += '\t';
-    appendShortest(out, data.times_s[f]);
+    char* p = row.data();
+    const long frame =
+        f < data.frame_numbers.size() ? data.frame_numbers[f] : static_cast<long>(f + 1);
+    p = std::to_chars(p, p + 24, frame).ptr;
+    *p++ = '\t';
+    p = std::to_chars(p, p + kMaxFixedChars, data.times_s[f]).ptr;  // shortest exact form
     for (std::size_t m = 0; m < markers; ++m) {
-      const double* p = data.marker(f, m);
-      if (std::isnan(p[0]) || std::isnan(p[1]) || std::isnan(p[2])) {
-        out += "\t\t\t";
+      const double* xyz = data.marker(f, m);
+      if (std::isnan(xyz[0]) || std::isnan(xyz[1]) || std::isnan(xyz[2])) {
+        for (int a = 0; a < 3; ++a) *p++ = '\t';
         continue;
       }
       for (int a = 0; a < 3; ++a) {
-        out += '\t';
-        appendFixed(out, p[a], 6);
+        *p++ = '\t';
+        p = writeFixed(p, xyz[a], 6);
       }
     }
-    out += '\n';
+    *p++ = '\n';
+    out.append(row.data(), p);
   }
 }
 
@@ -103,7 +109,7 @@ std::vector<std::string> formatTrcPieces(const TrcData& data, const std::string&
   pieces[0] = std::move(out);
   runInParallel(chunks, [&](std::size_t k) {
     const std::size_t begin = frames * k / chunks, end = frames * (k + 1) / chunks;
-    pieces[k + 1].reserve((end - begin) * (24 + markers * 3 * 12));
+    reserveHugePages(pieces[k + 1], (end - begin) * (24 + markers * 3 * 12));
     appendRows(pieces[k + 1], data, begin, end);
   });
   return pieces;
