@@ -58,6 +58,8 @@ std::vector<std::string_view> shaderNames() {
 
 romscope_library(render
   SOURCES
+    antialiasing.cpp
+    fxaa_pass.cpp
     gl_context.cpp
     gl_error.cpp
     gl_objects.cpp

@@ -41,6 +41,15 @@ void RenderbufferKind::destroy(GLuint id) {
   glDeleteRenderbuffers(1, &id);
 }
 
+GLuint TextureKind::create() {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  return id;
+}
+void TextureKind::destroy(GLuint id) {
+  glDeleteTextures(1, &id);
+}
+
 namespace {
 
 std::string shaderLog(GLuint shader) {

@@ -50,11 +50,16 @@ struct RenderbufferKind {
   static GLuint create();
   static void destroy(GLuint id);
 };
+struct TextureKind {
+  static GLuint create();
+  static void destroy(GLuint id);
+};
 
 using Buffer = GlName<BufferKind>;
 using VertexArray = GlName<VertexArrayKind>;
 using Framebuffer = GlName<FramebufferKind>;
 using Renderbuffer = GlName<RenderbufferKind>;
+using Texture = GlName<TextureKind>;
 
 struct ShaderStage {
   GLenum type = GL_VERTEX_SHADER;  // GL_VERTEX_SHADER, GL_FRAGMENT_SHADER, GL_GEOMETRY_SHADER
