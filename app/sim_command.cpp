@@ -33,9 +33,7 @@
 // side, TCP address or option value). A final counters line goes to stderr.
 #include "app/sim_command.h"
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -45,7 +43,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/session/signal_guard.h"
 #include "core/calibration/pointer_file.h"
+#include "core/error/error.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
 #include "core/io/marker_set.h"
@@ -56,13 +56,6 @@
 
 namespace romscope::app {
 namespace {
-
-std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
-
-extern "C" void onStopSignal(int) {
-  g_stop.store(true);
-}
 
 // "HOST:PORT" (HOST may be "[v6]") → host, port; false when malformed.
 bool parseHostPort(const std::string& text, std::string* host, int* port) {
@@ -89,29 +82,6 @@ void printCounters(const sim::EmulatorCounters& c) {
       static_cast<unsigned long long>(c.corrupted), static_cast<unsigned long long>(c.noise_bursts),
       static_cast<unsigned long long>(c.stalls), static_cast<unsigned long long>(c.disconnects));
 }
-
-// Restores the previous SIGINT/SIGTERM handlers when it goes out of scope.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop.store(false);
-    struct sigaction sa {};
-    sa.sa_handler = onStopSignal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 void writeTextFile(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
@@ -148,43 +118,12 @@ void printSchedule(const CalibrationSchedule& s) {
   std::fprintf(stderr, "; exam %.1f–%.1f s\n", s.exam.start_s, s.exam.end_s());
 }
 
-}  // namespace
-
-int runSim(const SimOptions& o) {
-  const auto joint = parseJoint(o.joint);
-  const auto side = parseSide(o.side);
-  if (!joint || !side) {
-    std::fprintf(stderr, "romscope sim: unknown joint \"%s\" or side \"%s\"\n", o.joint.c_str(),
-                 o.side.c_str());
-    return kExitUsage;
-  }
-  std::string host;
-  int port = 0;
-  if (!o.pty) {
-    const std::string address = o.tcp.empty() ? "127.0.0.1:8765" : o.tcp;
-    if (!parseHostPort(address, &host, &port)) {
-      std::fprintf(stderr, "romscope sim: --tcp wants HOST:PORT (port 0–65535), not \"%s\"\n",
-                   address.c_str());
-      return kExitUsage;
-    }
-  }
-  if (!(o.misalign_deg >= 0 && o.misalign_deg <= 90)) {
-    std::fprintf(stderr, "romscope sim: --misalign-deg must be 0–90\n");
-    return kExitUsage;
-  }
-  if (o.seconds < 0 || o.noise_mm < 0 || o.distortion_mm < 0 || o.stall_ms < 0 ||
-      o.disconnect_after < 0 || o.corrupt < 0 || o.corrupt > 1 || o.line_noise < 0 ||
-      o.line_noise > 1 || o.stall < 0 || o.stall > 1) {
-    std::fprintf(stderr,
-                 "romscope sim: --seconds, --noise-mm, --distortion-mm, --stall-ms and "
-                 "--disconnect-after must be ≥ 0, probabilities in [0, 1]\n");
-    return kExitUsage;
-  }
-
+// The emulator's configuration: the one emulated subject of this seed (as the visualiser,
+// measure and record serve it), the faults, and the carriers or pointer files given.
+sim::EmulatorConfig emulatorConfig(const SimOptions& o, Joint joint, Side side) {
   sim::EmulatorConfig cfg;
-  // the one emulated subject of this seed, as the visualiser, measure and record serve it
-  cfg.exam = emulatedExam({*joint, *side, o.seed, o.misalign_deg, o.reach_percent / 100.0,
-                           o.noise_mm, std::nullopt, std::nullopt});
+  cfg.exam = emulatedExam({joint, side, o.seed, o.misalign_deg, o.reach_percent / 100.0, o.noise_mm,
+                           std::nullopt, std::nullopt});
   cfg.seed = o.seed;
   cfg.truth_csv = o.truth_csv;
   cfg.systematic_distortion_mm = o.distortion_mm;
@@ -194,39 +133,63 @@ int runSim(const SimOptions& o) {
   cfg.faults.stall_ms = o.stall_ms;
   cfg.faults.disconnect_after_s = o.disconnect_after;
   cfg.faults.broken_bx = o.broken_bx;
-
-  std::unique_ptr<sim::EmulatorServer> server;
-  {  // errors end through the one guard (app/command_guard.h)
-    if (!o.carriers_path.empty()) {
-      const auto carriers = loadCarriersJson(o.carriers_path);
-      const CarrierDefinition* proximal = nullptr;
-      const CarrierDefinition* distal = nullptr;
-      for (const auto& c : carriers) {
-        if (c.name == "proximal") proximal = &c;
-        if (c.name == "distal") distal = &c;
-      }
-      if (!proximal || !distal)
-        throw InputError(o.carriers_path,
-                         "the emulator needs carriers named \"proximal\" and \"distal\"");
-      cfg.exam.proximal = *proximal;
-      cfg.exam.distal = *distal;
+  if (!o.carriers_path.empty()) {
+    const auto carriers = loadCarriersJson(o.carriers_path);
+    const CarrierDefinition* proximal = nullptr;
+    const CarrierDefinition* distal = nullptr;
+    for (const auto& c : carriers) {
+      if (c.name == "proximal") proximal = &c;
+      if (c.name == "distal") distal = &c;
     }
-    if (!o.pointer_path.empty()) {
-      const PointerDefinition p = loadPointer(o.pointer_path);
-      cfg.exam.pointer = p.carrier;
-      cfg.exam.pointer_tip_mm = p.tip_mm.value_or(Eigen::Vector3d::Zero());
-    }
-    cfg.exam.calibration_session = o.calibration_session;
-    if (o.calibration_session) printSchedule(ExamSimulator(cfg.exam).schedule());
-    if (!o.write_static.empty()) {
-      writeStaticTrial(cfg.exam, o.write_static);
-      if (!o.pty && o.tcp.empty()) return kExitOk;
-    }
-    server =
-        o.pty ? sim::EmulatorServer::startPty(cfg) : sim::EmulatorServer::startTcp(cfg, host, port);
+    if (!proximal || !distal)
+      throw InputError(o.carriers_path,
+                       "the emulator needs carriers named \"proximal\" and \"distal\"");
+    cfg.exam.proximal = *proximal;
+    cfg.exam.distal = *distal;
   }
+  if (!o.pointer_path.empty()) {
+    const PointerDefinition p = loadPointer(o.pointer_path);
+    cfg.exam.pointer = p.carrier;
+    cfg.exam.pointer_tip_mm = p.tip_mm.value_or(Eigen::Vector3d::Zero());
+  }
+  cfg.exam.calibration_session = o.calibration_session;
+  return cfg;
+}
 
-  StopSignals signals;
+}  // namespace
+
+int runSim(const SimOptions& o) {
+  const auto joint = parseJoint(o.joint);
+  const auto side = parseSide(o.side);
+  if (!joint || !side)
+    throw UsageError("unknown joint \"" + o.joint + "\" or side \"" + o.side + "\"");
+  std::string host;
+  int port = 0;
+  if (!o.pty) {
+    const std::string address = o.tcp.empty() ? "127.0.0.1:8765" : o.tcp;
+    if (!parseHostPort(address, &host, &port))
+      throw UsageError("--tcp wants HOST:PORT (port 0–65535), not \"" + address + "\"");
+  }
+  if (!(o.misalign_deg >= 0 && o.misalign_deg <= 90))
+    throw UsageError("--misalign-deg must be 0–90");
+  if (o.seconds < 0 || o.noise_mm < 0 || o.distortion_mm < 0 || o.stall_ms < 0 ||
+      o.disconnect_after < 0 || o.corrupt < 0 || o.corrupt > 1 || o.line_noise < 0 ||
+      o.line_noise > 1 || o.stall < 0 || o.stall > 1)
+    throw UsageError(
+        "--seconds, --noise-mm, --distortion-mm, --stall-ms and --disconnect-after must be ≥ 0, "
+        "probabilities in [0, 1]");
+
+  // errors end through the one guard (app/command_guard.h)
+  const sim::EmulatorConfig cfg = emulatorConfig(o, *joint, *side);
+  if (o.calibration_session) printSchedule(ExamSimulator(cfg.exam).schedule());
+  if (!o.write_static.empty()) {
+    writeStaticTrial(cfg.exam, o.write_static);
+    if (!o.pty && o.tcp.empty()) return kExitOk;
+  }
+  const std::unique_ptr<sim::EmulatorServer> server =
+      o.pty ? sim::EmulatorServer::startPty(cfg) : sim::EmulatorServer::startTcp(cfg, host, port);
+
+  const SignalGuard signals;  // SIGINT / SIGTERM stop the server, restored on every way out
   std::printf("%s\n", server->address().c_str());
   std::fflush(stdout);
   std::fprintf(stderr, "romscope sim: %s %s exam on %s%s; Ctrl-C stops\n",
@@ -234,7 +197,7 @@ int runSim(const SimOptions& o) {
                o.pty ? "pseudo-terminal " : "tcp://", server->address().c_str());
 
   const auto start = std::chrono::steady_clock::now();
-  while (!g_stop.load()) {
+  while (!signals.stopRequested()) {
     if (o.seconds > 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
             o.seconds)

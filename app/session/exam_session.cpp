@@ -273,6 +273,13 @@ void ExamSession::feedWorkflow() {
 }
 
 void ExamSession::updateDiagnostics(const TrackerFrame& frame, const LabelingResult& labels) {
+  updateMarkerDiagnostics(frame, labels);
+  for (int c = 0; c < static_cast<int>(settings_.carriers.size()); ++c)
+    updateCarrierDiagnostic(c, labels);
+}
+
+// Every stray marker of the frame, with the carrier and marker it was labelled as (-1: none).
+void ExamSession::updateMarkerDiagnostics(const TrackerFrame& frame, const LabelingResult& labels) {
   const int n = static_cast<int>(settings_.carriers.size());
   markers_.clear();
   std::array<std::int8_t, kMaxStrays> owner_carrier;
@@ -298,76 +305,84 @@ void ExamSession::updateDiagnostics(const TrackerFrame& frame, const LabelingRes
     markers_.push_back(d);
   }
   unassigned_ = labels.unassigned;
+}
 
-  for (int c = 0; c < n; ++c) {
-    CarrierDiagnostic& cd = carrier_diag_[static_cast<std::size_t>(c)];
-    const CarrierDefinition& def = settings_.carriers[static_cast<std::size_t>(c)];
-    const CarrierObservation& o = obs_[static_cast<std::size_t>(c)];
-    const CarrierLabel* l =
-        c < labels.carrier_count ? &labels.carriers[static_cast<std::size_t>(c)] : nullptr;
-    cd.visible = o.visibleCount();
-    cd.ambiguous = l && l->ambiguous;
-    cd.distance_rms_mm = l ? l->distance_rms_mm : 0;
-    std::uint8_t bits = 0;
-    std::array<Eigen::Vector3d, kMaxCarrierMarkers> model, measured;
-    std::array<int, kMaxCarrierMarkers> which{};
-    int k = 0;
-    for (int i = 0; i < o.count && i < kMaxCarrierMarkers; ++i) {
-      cd.visible_now[static_cast<std::size_t>(i)] = o.visible[static_cast<std::size_t>(i)];
-      cd.distance_error_mm[static_cast<std::size_t>(i)] = 0;
-      if (!o.visible[static_cast<std::size_t>(i)]) continue;
-      bits = static_cast<std::uint8_t>(bits | (1u << i));
-      model[static_cast<std::size_t>(k)] = def.markers_mm[static_cast<std::size_t>(i)];
-      measured[static_cast<std::size_t>(k)] = o.position_mm[static_cast<std::size_t>(i)];
-      which[static_cast<std::size_t>(k)] = i;
-      ++k;
-    }
-    // inter-marker distance errors against the definition (worst pair per marker)
-    for (int a = 0; a < k; ++a)
-      for (int b = a + 1; b < k; ++b) {
-        const auto ia = static_cast<std::size_t>(which[static_cast<std::size_t>(a)]);
-        const auto ib = static_cast<std::size_t>(which[static_cast<std::size_t>(b)]);
-        const double e = std::abs(
-            (measured[static_cast<std::size_t>(a)] - measured[static_cast<std::size_t>(b)]).norm() -
-            (def.markers_mm[ia] - def.markers_mm[ib]).norm());
-        cd.distance_error_mm[ia] = std::max(cd.distance_error_mm[ia], e);
-        cd.distance_error_mm[ib] = std::max(cd.distance_error_mm[ib], e);
-      }
-    cd.history.push_back(bits);
-    while (cd.history.size() > kHistoryFrames) cd.history.pop_front();
-    cd.valid = k >= 3;
-    cd.slipped = false;
-    if (!cd.valid) continue;
-    const RigidFit fit = fitRigid(std::span(model.data(), static_cast<std::size_t>(k)),
-                                  std::span(measured.data(), static_cast<std::size_t>(k)));
-    cd.rms_mm = fit.rms_mm;
-    cd.ill_conditioned = fit.ill_conditioned;
-    cd.frame = fit.R;
-    cd.origin_mm = fit.t;
-    for (int j = 0; j < k; ++j) {
-      const Eigen::Vector3d predicted = fit.R * model[static_cast<std::size_t>(j)] + fit.t;
-      const int marker = which[static_cast<std::size_t>(j)];
-      for (auto& md : markers_)
-        if (md.carrier == c && md.marker == marker)
-          md.residual_mm = (md.position_mm - predicted).norm();
-    }
-    // slip: a residual jump well above the carrier's recent level
-    auto& recent = residual_recent_[static_cast<std::size_t>(c)];
-    std::array<double, 30> sorted = recent;
-    const auto end =
-        std::remove_if(sorted.begin(), sorted.end(), [](double v) { return std::isnan(v); });
-    const auto count = end - sorted.begin();
-    if (count >= 10) {
-      std::nth_element(sorted.begin(), sorted.begin() + count / 2, end);
-      const double median = sorted[static_cast<std::size_t>(count / 2)];
-      cd.slipped = fit.rms_mm > std::max(0.6, 4.0 * median);
-    }
-    if (!cd.slipped) {
-      int& head = residual_head_[static_cast<std::size_t>(c)];
-      recent[static_cast<std::size_t>(head)] = fit.rms_mm;
-      head = (head + 1) % static_cast<int>(recent.size());
-    }
+// Carrier c's visibility, distance errors, fit, the residuals of its markers and the slip flag.
+void ExamSession::updateCarrierDiagnostic(int c, const LabelingResult& labels) {
+  CarrierDiagnostic& cd = carrier_diag_[static_cast<std::size_t>(c)];
+  const CarrierDefinition& def = settings_.carriers[static_cast<std::size_t>(c)];
+  const CarrierObservation& o = obs_[static_cast<std::size_t>(c)];
+  const CarrierLabel* l =
+      c < labels.carrier_count ? &labels.carriers[static_cast<std::size_t>(c)] : nullptr;
+  cd.visible = o.visibleCount();
+  cd.ambiguous = l && l->ambiguous;
+  cd.distance_rms_mm = l ? l->distance_rms_mm : 0;
+  std::uint8_t bits = 0;
+  std::array<Eigen::Vector3d, kMaxCarrierMarkers> model, measured;
+  std::array<int, kMaxCarrierMarkers> which{};
+  int k = 0;
+  for (int i = 0; i < o.count && i < kMaxCarrierMarkers; ++i) {
+    cd.visible_now[static_cast<std::size_t>(i)] = o.visible[static_cast<std::size_t>(i)];
+    cd.distance_error_mm[static_cast<std::size_t>(i)] = 0;
+    if (!o.visible[static_cast<std::size_t>(i)]) continue;
+    bits = static_cast<std::uint8_t>(bits | (1u << i));
+    model[static_cast<std::size_t>(k)] = def.markers_mm[static_cast<std::size_t>(i)];
+    measured[static_cast<std::size_t>(k)] = o.position_mm[static_cast<std::size_t>(i)];
+    which[static_cast<std::size_t>(k)] = i;
+    ++k;
   }
+  // inter-marker distance errors against the definition (worst pair per marker)
+  for (int a = 0; a < k; ++a)
+    for (int b = a + 1; b < k; ++b) {
+      const auto ia = static_cast<std::size_t>(which[static_cast<std::size_t>(a)]);
+      const auto ib = static_cast<std::size_t>(which[static_cast<std::size_t>(b)]);
+      const double e = std::abs(
+          (measured[static_cast<std::size_t>(a)] - measured[static_cast<std::size_t>(b)]).norm() -
+          (def.markers_mm[ia] - def.markers_mm[ib]).norm());
+      cd.distance_error_mm[ia] = std::max(cd.distance_error_mm[ia], e);
+      cd.distance_error_mm[ib] = std::max(cd.distance_error_mm[ib], e);
+    }
+  cd.history.push_back(bits);
+  while (cd.history.size() > kHistoryFrames) cd.history.pop_front();
+  cd.valid = k >= 3;
+  cd.slipped = false;
+  if (!cd.valid) return;
+  const RigidFit fit = fitRigid(std::span(model.data(), static_cast<std::size_t>(k)),
+                                std::span(measured.data(), static_cast<std::size_t>(k)));
+  cd.rms_mm = fit.rms_mm;
+  cd.ill_conditioned = fit.ill_conditioned;
+  cd.frame = fit.R;
+  cd.origin_mm = fit.t;
+  for (int j = 0; j < k; ++j) {
+    const Eigen::Vector3d predicted = fit.R * model[static_cast<std::size_t>(j)] + fit.t;
+    const int marker = which[static_cast<std::size_t>(j)];
+    for (auto& md : markers_)
+      if (md.carrier == c && md.marker == marker)
+        md.residual_mm = (md.position_mm - predicted).norm();
+  }
+  cd.slipped = slipped(c, fit.rms_mm);
+}
+
+// A slip: a residual jump well above the carrier's recent level (the median of its last 30
+// unslipped frames, once it has 10); an unslipped residual joins the recent ones.
+bool ExamSession::slipped(int c, double rms_mm) {
+  auto& recent = residual_recent_[static_cast<std::size_t>(c)];
+  std::array<double, 30> sorted = recent;
+  const auto end =
+      std::remove_if(sorted.begin(), sorted.end(), [](double v) { return std::isnan(v); });
+  const auto count = end - sorted.begin();
+  bool slip = false;
+  if (count >= 10) {
+    std::nth_element(sorted.begin(), sorted.begin() + count / 2, end);
+    const double median = sorted[static_cast<std::size_t>(count / 2)];
+    slip = rms_mm > std::max(0.6, 4.0 * median);
+  }
+  if (!slip) {
+    int& head = residual_head_[static_cast<std::size_t>(c)];
+    recent[static_cast<std::size_t>(head)] = rms_mm;
+    head = (head + 1) % static_cast<int>(recent.size());
+  }
+  return slip;
 }
 
 }  // namespace romscope::app

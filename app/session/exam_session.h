@@ -166,6 +166,9 @@ class ExamSession {
   void readyFromCalibration();
   void checkCalibrationFit(const TrackerFrame& frame);
   void updateDiagnostics(const TrackerFrame& frame, const LabelingResult& labels);
+  void updateMarkerDiagnostics(const TrackerFrame& frame, const LabelingResult& labels);
+  void updateCarrierDiagnostic(int c, const LabelingResult& labels);
+  bool slipped(int c, double rms_mm);
 
   ExamSettings settings_;
   std::optional<JointPreset> preset_;

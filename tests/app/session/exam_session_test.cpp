@@ -140,3 +140,39 @@ TEST_CASE("a missing recording is reported, not thrown") {
   CHECK_FALSE(source.isOpen());
   CHECK(source.status().last_message.find("/nonexistent/romscope.rsrec") != std::string::npos);
 }
+
+TEST_CASE("a marker that jumps on its carrier is flagged as a slip, the steady frames are not") {
+  ExamSession session;
+  ExamSimulator sim(exam());
+  SimFrame f;
+  const auto feed = [&](double dx_mm) {
+    REQUIRE(sim.next(&f));
+    TrackerFrame frame = trackerFrameFromSim(f, static_cast<std::int64_t>(f.time_s * 1e9));
+    // the distal carrier's first marker (the stray nearest where it was: a Polaris reports its
+    // strays in no fixed order), moved along x
+    Eigen::Vector3d was = Eigen::Vector3d::Constant(1e9);
+    for (const auto& m : session.markers())
+      if (m.carrier == 1 && m.marker == 0) was = m.position_mm;
+    int nearest = -1;
+    double best = 20;  // mm: a 60 Hz frame moves a marker far less
+    for (int s = 0; s < frame.stray_count; ++s) {
+      const auto& m = frame.strays[static_cast<std::size_t>(s)];
+      const double d = (Eigen::Vector3d(m.x_mm, m.y_mm, m.z_mm) - was).norm();
+      if (d < best) best = d, nearest = s;
+    }
+    if (dx_mm != 0) REQUIRE(nearest >= 0);
+    if (nearest >= 0) frame.strays[static_cast<std::size_t>(nearest)].x_mm += dx_mm;
+    session.process(frame);
+  };
+  for (int i = 0; i < 40; ++i) feed(0);  // the still start: a level of recent residuals
+  CHECK_FALSE(session.carriers()[1].slipped);
+  feed(5.0);
+  REQUIRE(session.carriers()[1].valid);
+  CHECK(session.carriers()[1].rms_mm > 1.0);
+  CHECK(session.carriers()[1].slipped);
+  CHECK_FALSE(session.carriers()[0].slipped);
+  feed(0);  // back in place: the slipped frame did not raise the level
+  CHECK_FALSE(session.carriers()[1].slipped);
+  feed(5.0);
+  CHECK(session.carriers()[1].slipped);
+}
