@@ -9,6 +9,7 @@
 #include <doctest/doctest.h>
 
 #include "core/io/c3d.h"
+#include "core/io/recording.h"
 #include "core/io/trc.h"
 #include "run_romscope.h"
 
@@ -100,7 +101,10 @@ TEST_CASE("a recording converts to C3D on export's path; export writes C3D too")
   CHECK(contains(r.err, "romscope convert:"));
   const TrcData d = romscope::readC3d(c3d);
   CHECK(d.findLabel("distal_4").has_value());
-  CHECK(d.frameCount() > 30);
+  // every recorded frame (how many 1 s holds is the machine's pace)
+  const std::size_t recorded = romscope::readRecording(rec).frames.size();
+  CHECK(recorded > 0);
+  CHECK(d.frameCount() == recorded);
   r = run("export " + rec.string() + " --trc " + ex.string() + " --carriers " + kCarriers);
   REQUIRE(r.code == 0);
   CHECK(romscope::readC3d(ex).labels == d.labels);

@@ -11,8 +11,10 @@
 #include <doctest/doctest.h>
 
 #include "run_romscope.h"
+#include "support/reported_number.h"
 
 namespace fs = std::filesystem;
+using romscope::test::reportedNumber;
 using romscope::test::Result;
 using romscope::test::scratchDir;
 using romscope::test::slurp;
@@ -57,13 +59,14 @@ Table table(const std::string& csv) {
 // |angle| in the first second (the neutral hold), the largest flexion.
 struct Figures {
   double cross_talk = 0, at_rest = 0, max_flexion = -1e9;
-  long valid = 0;
+  long rows = 0, valid = 0;
 };
 
 Figures figures(const Table& t) {
   const std::size_t flex = t.column("flexion_extension_deg"), valid = t.column("valid");
   const std::size_t time = t.column("time_s");
   Figures f;
+  f.rows = static_cast<long>(t.rows.size());
   for (const auto& r : t.rows) {
     if (r.size() <= flex + 2 || r[valid] != "1") continue;
     ++f.valid;
@@ -99,7 +102,11 @@ TEST_CASE("sim --write-static, calibrate, measure --device sim --calibration: an
   const Figures f = figures(t);
   MESSAGE("calibrated: at rest " << f.at_rest << "°, cross-talk " << f.cross_talk
                                  << "°, max flexion " << f.max_flexion << "°");
-  CHECK(f.valid > 200);
+  // every frame a row (how many 5 s hold is the machine's pace), nearly all of them valid
+  CHECK(f.rows == reportedNumber(r.err, " frames written, "));
+  CHECK(f.valid == reportedNumber(r.err, " valid;"));
+  CHECK(f.valid > 0);
+  CHECK(f.valid >= f.rows - 5);
   CHECK(f.at_rest < 4.0);     // the subject starts at the anatomical zero
   CHECK(f.max_flexion > 90);  // on its way to 135°
   CHECK(f.cross_talk < 8.0);  // pure flexion stays nearly pure (2 mm palpation error)

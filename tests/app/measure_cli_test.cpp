@@ -18,12 +18,14 @@
 #include "app/session/romscope_child.h"
 #include "core/io/recording.h"
 #include "run_romscope.h"
+#include "support/reported_number.h"
 #include "support/wait_until.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
+using romscope::test::reportedNumber;
 using romscope::test::Result;
 using romscope::test::slurp;
 
@@ -54,6 +56,15 @@ std::vector<std::vector<std::string>> rows(const std::string& csv) {
   return out;
 }
 
+// frames in the recording so far (0 while it does not exist or has no complete header)
+std::size_t recordedFrames(const fs::path& path) {
+  try {
+    return romscope::readRecording(path).frames.size();
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
 }  // namespace
 
 TEST_CASE("measure --device sim: one row per tracker frame, tracker frame numbers, a recording") {
@@ -63,20 +74,29 @@ TEST_CASE("measure --device sim: one row per tracker frame, tracker frame number
           csv.string() + " --record " + rec.string());
   REQUIRE(r.code == 0);
   const auto t = rows(slurp(csv));
-  REQUIRE(t.size() > 200);  // 4 s at 60 Hz
+  REQUIRE(t.size() > 1);
   CHECK(t[0][0] == "frame");
+  CHECK(t[0][1] == "time_s");
   CHECK(t[0][6] == "flexion_extension_deg");
+  // every frame the session delivered is a row, and is in the recording: the same frames, in order
+  const long written = reportedNumber(r.err, " frames written, ");
+  CHECK(static_cast<long>(t.size()) - 1 == written);
+  const romscope::Recording recording = romscope::readRecording(rec);
+  REQUIRE(recording.frames.size() == t.size() - 1);
   long previous = -1, valid = 0;
   double max_flexion = -1e9;
   for (std::size_t i = 1; i < t.size(); ++i) {
     const long frame = std::stol(t[i][0]);
     CHECK(frame > previous);  // the tracker's own counter, never repeated
+    CHECK(frame == static_cast<long>(recording.frames[i - 1].device_frame));
     previous = frame;
     if (t[i][5] == "1") {
       ++valid;
       max_flexion = std::max(max_flexion, std::stod(t[i][6]));
     }
   }
+  CHECK(std::stod(t.back()[1]) <= 4.0);  // no row past --seconds
+  CHECK(valid == reportedNumber(r.err, " valid;"));
   CHECK(valid >= static_cast<long>(t.size()) - 5);
   CHECK(max_flexion > 20);  // the subject has begun to flex
   CHECK(r.err.find("neutral pose from") != std::string::npos);
@@ -94,15 +114,20 @@ TEST_CASE("measure --device sim: one row per tracker frame, tracker frame number
 
 TEST_CASE("record, export to TRC, analyze; a truncated recording still exports") {
   const fs::path rec = dir() / "rec.rsrec", trc = dir() / "rec.trc", csv = dir() / "rec.csv";
-  REQUIRE(run("record --device sim --seconds 2 --output " + rec.string()).code == 0);
+  const Result recorded = run("record --device sim --seconds 2 --output " + rec.string());
+  REQUIRE(recorded.code == 0);
+  const long frames = reportedNumber(recorded.err, " frames in");
+  REQUIRE(frames > 0);
+  CHECK(static_cast<long>(romscope::readRecording(rec).frames.size()) == frames);
   Result e = run("export " + rec.string() + " --trc " + trc.string() + " --carriers " + kCarriers);
   REQUIRE(e.code == 0);
+  CHECK(reportedNumber(e.err, " frames, ") == frames);  // every recorded frame exported
   CHECK(slurp(trc).find("distal_4") != std::string::npos);
   Result a = run("analyze " + trc.string() +
                  " --distal distal --proximal proximal --joint elbow --side right --output " +
                  csv.string());
   CHECK(a.code == 0);
-  CHECK(rows(slurp(csv)).size() > 100);
+  CHECK(static_cast<long>(rows(slurp(csv)).size()) - 1 == frames);  // a row per frame
 
   fs::resize_file(rec, fs::file_size(rec) - 10);  // a crash cut the last frame
   e = run("export " + rec.string() + " --trc " + trc.string() + " --carriers " + kCarriers);
@@ -125,7 +150,9 @@ TEST_CASE("romscope sim --pty in one process, romscope measure on its device pat
   const Result r = run("measure --device " + path + kElbow +
                        " --neutral-seconds 1 --seconds 2 --output " + csv.string());
   CHECK(r.code == 0);
-  CHECK(rows(slurp(csv)).size() > 100);
+  const long written = reportedNumber(r.err, " frames written, ");
+  CHECK(written > 0);
+  CHECK(static_cast<long>(rows(slurp(csv)).size()) - 1 == written);
   CHECK(r.err.find("tracking: " + path) != std::string::npos);
 }
 
@@ -161,29 +188,12 @@ TEST_CASE("tool mode from the command line: make-rom, then measure with --tools"
                        " --neutral-seconds 1 --seconds 2 --output " + csv.string());
   REQUIRE(r.code == 0);
   const auto t = rows(slurp(csv));
-  REQUIRE(t.size() > 100);
+  REQUIRE(t.size() > 1);
+  CHECK(static_cast<long>(t.size()) - 1 == reportedNumber(r.err, " frames written, "));
   long valid = 0;
   for (std::size_t i = 1; i < t.size(); ++i) valid += t[i][5] == "1" ? 1 : 0;
   CHECK(valid > static_cast<long>(t.size()) - 5);
   CHECK(run("make-rom --carriers " + kCarriers + " --carrier nothing --output x.rom").code == 1);
-}
-
-// The number before `marker` in `text` ("1234 frames in"), or -1.
-long numberBefore(const std::string& text, const std::string& marker) {
-  const auto at = text.find(marker);
-  if (at == std::string::npos) return -1;
-  auto start = text.rfind(' ', at - 1);
-  start = start == std::string::npos ? 0 : start + 1;
-  return std::stol(text.substr(start, at - start));
-}
-
-// frames in the recording so far (0 while it does not exist or has no complete header)
-std::size_t recordedFrames(const fs::path& path) {
-  try {
-    return romscope::readRecording(path).frames.size();
-  } catch (const std::exception&) {
-    return 0;
-  }
 }
 
 TEST_CASE("SIGINT and SIGTERM stop measure cleanly: every row flushed, the exam saved") {
@@ -205,7 +215,7 @@ TEST_CASE("SIGINT and SIGTERM stop measure cleanly: every row flushed, the exam 
     CHECK(err.find("frames written") != std::string::npos);
     CHECK(err.find("exam 1 saved for subject SIG-1") != std::string::npos);
     const auto t = rows(slurp(csv));
-    CHECK(static_cast<long>(t.size()) - 1 == numberBefore(err, " frames written"));
+    CHECK(static_cast<long>(t.size()) - 1 == reportedNumber(err, " frames written, "));
     CHECK(t.back().size() == t.front().size());  // the last row is complete
     CHECK(run("exam show 1 --db " + db.string()).code == 0);
   }
@@ -224,7 +234,7 @@ TEST_CASE("SIGINT and SIGTERM stop record cleanly: the recording holds every fra
     REQUIRE(romscope::test::waitUntil([&] { return recordedFrames(rec) >= 30; }));
     child.signal(signal_number);
     CHECK(child.waitForExit() == 0);
-    const long said = numberBefore(child.err(), " frames in");
+    const long said = reportedNumber(child.err(), " frames in");
     const romscope::Recording recording = romscope::readRecording(rec);
     CHECK_FALSE(recording.truncated);
     CHECK(recording.frames.size() >= 30);
@@ -242,7 +252,8 @@ TEST_CASE("measure: a subject never still enough for the neutral still gets ever
   REQUIRE(r.code == 0);
   CHECK(r.err.find("no neutral pose") != std::string::npos);
   const auto table = rows(slurp(csv));
-  REQUIRE(table.size() > 100);  // 2 s at 60 Hz, every frame a row
+  REQUIRE(table.size() > 1);
+  CHECK(static_cast<long>(table.size()) - 1 == reportedNumber(r.err, " frames written, "));
   const auto& header = table.front();
   std::size_t valid = 0, reason = 0;
   for (std::size_t k = 0; k < header.size(); ++k) {

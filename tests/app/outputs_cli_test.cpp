@@ -20,6 +20,7 @@
 #include "core/io/recording.h"
 #include "core/io/trc.h"
 #include "run_romscope.h"
+#include "support/reported_number.h"
 
 namespace fs = std::filesystem;
 using romscope::TrcData;
@@ -171,7 +172,10 @@ TEST_CASE("record and measure --record never write over a recording without --ov
   CHECK(slurp(rec) == before);
   r = run("record --device sim --seconds 0.5 --overwrite --output " + rec.string());
   REQUIRE_MESSAGE(r.code == 0, r.err);
-  CHECK(romscope::readRecording(rec).frames.size() > 10);
+  // the new recording, whole (how many frames 0.5 s holds is the machine's pace)
+  CHECK(static_cast<long>(romscope::readRecording(rec).frames.size()) ==
+        romscope::test::reportedNumber(r.err, " frames in"));
+  CHECK_FALSE(romscope::readRecording(rec).frames.empty());
   CHECK(romscope::readRecording(rec).header.device != "test");
 }
 

@@ -54,6 +54,25 @@ std::string stillRecording(const fs::path& path, int frames) {
   return path.string();
 }
 
+// The counts of pivot's summary line ("N frames, M with the pointer (U without 3 of its markers,
+// P fitting its layout worse than …)"); all -1 when the line is missing.
+struct Collected {
+  long frames = -1, posed = -1, unseen = -1, poor_fit = -1;
+};
+
+Collected collectedOf(const std::string& err) {
+  Collected c;
+  const auto line = err.find(" with the pointer (");
+  const auto at = line == std::string::npos ? line : err.rfind("romscope pivot: ", line);
+  if (at == std::string::npos) return c;
+  if (std::sscanf(err.c_str() + at,
+                  "romscope pivot: %ld frames, %ld with the pointer (%ld without 3 of its markers, "
+                  "%ld fitting",
+                  &c.frames, &c.posed, &c.unseen, &c.poor_fit) != 4)
+    return {};
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("pivot --device sim: RMS under 0.3 mm, the tip within 0.5 mm of the emulator's") {
@@ -66,16 +85,22 @@ TEST_CASE("pivot --device sim: RMS under 0.3 mm, the tip within 0.5 mm of the em
   const Result r = run("pivot --device sim --pointer " + in + " --seconds 6 --output " + out);
   REQUIRE(r.code == 0);
   double rms = 0, max = 0;
-  int frames = 0;
-  REQUIRE(std::sscanf(r.out.c_str(), "pivot RMS %lf mm, max %lf mm, %d frames", &rms, &max,
-                      &frames) == 3);
+  int frames = 0, rejected = 0;
+  REQUIRE(std::sscanf(r.out.c_str(), "pivot RMS %lf mm, max %lf mm, %d frames (%d rejected)", &rms,
+                      &max, &frames, &rejected) == 4);
   const romscope::PointerDefinition p = romscope::loadPointer(out);
   REQUIRE(p.tip_mm);
   REQUIRE(p.pivot);
   MESSAGE("pivot RMS " << rms << " mm, max " << max << " mm, " << frames << " frames, tip error "
                        << (*p.tip_mm - truth).norm() << " mm");
   CHECK(rms < 0.3);
-  CHECK(frames > 200);
+  // how many frames 6 s hold is the machine's pace; that the solve saw every frame that had the
+  // pointer, and that each frame is counted once, is the command's
+  const Collected c = collectedOf(r.err);
+  CHECK(c.frames > 0);
+  CHECK(c.frames == c.posed + c.unseen + c.poor_fit);
+  CHECK(frames + rejected == c.posed);
+  CHECK(frames >= 30);  // solvePivot's least (PivotOptions::min_frames)
   CHECK((*p.tip_mm - truth).norm() < 0.5);
   CHECK(p.pivot->rms_mm == doctest::Approx(rms).epsilon(0.01));
   CHECK(r.out.find("previous tip_mm was") != std::string::npos);
