@@ -68,7 +68,7 @@ bool isRecordingFile(const std::string& path) {
 
 std::string recordingStartedAt(const std::string& device) {
   if (!isRecordingFile(device)) return "";
-  return readRecording(device).header.started_utc;
+  return readRecordingHeader(device).started_utc;
 }
 
 std::string runStartedAt(const std::string& device) {

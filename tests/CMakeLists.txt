@@ -137,6 +137,11 @@ add_executable(romscope_make_trc tools/make_trc.cpp)
 target_link_libraries(romscope_make_trc PRIVATE romscope::io)
 romscope_warnings(romscope_make_trc)
 
+# synthetic recordings for timing `romscope export` (docs/figures.md §5)
+add_executable(romscope_make_recording tools/make_recording.cpp)
+target_link_libraries(romscope_make_recording PRIVATE romscope::session romscope::io romscope::sim)
+romscope_warnings(romscope_make_recording)
+
 # the acquisition targets (docs/figures.md), end to end against the emulator
 add_executable(romscope_acquisition_bench tools/acquisition_bench.cpp)
 target_link_libraries(romscope_acquisition_bench PRIVATE romscope::acquisition romscope::sim

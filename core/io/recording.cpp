@@ -7,14 +7,13 @@
 #include <ctime>
 #include <exception>
 #include <fcntl.h>
-#include <fstream>
-#include <iterator>
 #include <system_error>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "core/io/input_error.h"
+#include "core/io/mapped_file.h"
 #include "core/io/utc_time.h"
 
 namespace romscope {
@@ -201,35 +200,49 @@ void RecordingWriter::flush() {
     throw InputError(path_.string(), std::string("write failed: ") + std::strerror(errno));
 }
 
-Recording readRecording(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot be opened");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
-  return parseRecording(bytes, path.string());
-}
+namespace {
 
-Recording parseRecording(std::span<const std::uint8_t> bytes, const std::string& source) {
-  if (bytes.size() < 12 || std::memcmp(bytes.data(), kMagic, 8) != 0)
-    throw InputError(source, "is not a romscope recording (no RSREC001 header)");
-  const std::uint8_t* p = bytes.data() + 8;
-  const std::uint8_t* end = bytes.data() + bytes.size();
+// The header JSON after the magic; p is left on the first record.
+RecordingHeader parseHeader(const std::uint8_t*& p, const std::uint8_t* end,
+                            const std::string& source) {
   std::uint32_t header_len = 0;
   get(p, end, &header_len);
   if (header_len > static_cast<std::size_t>(end - p))
     throw InputError(source, "is truncated inside its header");
-  Recording rec;
+  RecordingHeader header;
   try {
     const auto j = nlohmann::json::parse(p, p + header_len);
-    rec.header.device = j.value("device", "");
-    rec.header.firmware = j.value("firmware", "");
-    rec.header.rate_hz = j.value("rate_hz", 60.0);
-    rec.header.started_utc = j.value("started_utc", "");
+    header.device = j.value("device", "");
+    header.firmware = j.value("firmware", "");
+    header.rate_hz = j.value("rate_hz", 60.0);
+    header.started_utc = j.value("started_utc", "");
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, std::string("has a malformed header: ") + e.what());
   }
   p += header_len;
+  return header;
+}
+
+void checkMagic(std::span<const std::uint8_t> bytes, const std::string& source) {
+  if (bytes.size() < 12 || std::memcmp(bytes.data(), kMagic, 8) != 0)
+    throw InputError(source, "is not a romscope recording (no RSREC001 header)");
+}
+
+std::span<const std::uint8_t> asBytes(std::string_view text) {
+  return {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()};
+}
+
+}  // namespace
+
+RecordingScan scanRecording(std::span<const std::uint8_t> bytes, const std::string& source,
+                            const RecordedFrameVisitor& visit) {
+  checkMagic(bytes, source);
+  const std::uint8_t* p = bytes.data() + 8;
+  const std::uint8_t* end = bytes.data() + bytes.size();
+  RecordingScan scan;
+  scan.header = parseHeader(p, end, source);
   // the next record marker at or after q (end when there is none)
-  const auto scan = [&](const std::uint8_t* q) {
+  const auto next_marker = [&](const std::uint8_t* q) {
     for (; q + 4 <= end; ++q)
       if (std::memcmp(q, &kRecordMarker, 4) == 0) return q;
     return end;
@@ -239,22 +252,22 @@ Recording parseRecording(std::span<const std::uint8_t> bytes, const std::string&
     std::uint16_t len = 0;
     const std::uint8_t* record = p;
     if (!get(p, end, &marker) || !get(p, end, &len)) {
-      rec.truncated = true;
+      scan.truncated = true;
       break;
     }
     if (marker != kRecordMarker) {
-      ++rec.corrupt;
-      p = scan(record + 1);
+      ++scan.corrupt;
+      p = next_marker(record + 1);
       continue;
     }
     if (static_cast<std::size_t>(end - p) < len + 4u) {
       // a cut record at the end is a crash's doing; one followed by more records is corruption
-      const std::uint8_t* next = scan(record + 1);
+      const std::uint8_t* next = next_marker(record + 1);
       if (next == end) {
-        rec.truncated = true;
+        scan.truncated = true;
         break;
       }
-      ++rec.corrupt;
+      ++scan.corrupt;
       p = next;
       continue;
     }
@@ -262,13 +275,43 @@ Recording parseRecording(std::span<const std::uint8_t> bytes, const std::string&
     std::memcpy(&sum, p + len, 4);
     TrackerFrame f;
     if (sum == checksum(p, len) && decode(p, p + len, &f)) {
-      rec.frames.push_back(f);
+      ++scan.frames;
+      if (visit) visit(f);
       p += len + 4;
     } else {
-      ++rec.corrupt;
-      p = scan(record + 1);
+      ++scan.corrupt;
+      p = next_marker(record + 1);
     }
   }
+  return scan;
+}
+
+RecordingScan scanRecordingFile(const std::filesystem::path& path,
+                                const RecordedFrameVisitor& visit) {
+  const MappedFile file(path, "a recording");  // mapped, not copied through a stream
+  return scanRecording(asBytes(file.bytes()), path.string(), visit);
+}
+
+RecordingHeader readRecordingHeader(const std::filesystem::path& path) {
+  const MappedFile file(path, "a recording");
+  const std::span<const std::uint8_t> bytes = asBytes(file.bytes());
+  checkMagic(bytes, path.string());
+  const std::uint8_t* p = bytes.data() + 8;
+  return parseHeader(p, bytes.data() + bytes.size(), path.string());
+}
+
+Recording readRecording(const std::filesystem::path& path) {
+  const MappedFile file(path, "a recording");
+  return parseRecording(asBytes(file.bytes()), path.string());
+}
+
+Recording parseRecording(std::span<const std::uint8_t> bytes, const std::string& source) {
+  Recording rec;
+  const RecordingScan scan =
+      scanRecording(bytes, source, [&](const TrackerFrame& f) { rec.frames.push_back(f); });
+  rec.header = scan.header;
+  rec.truncated = scan.truncated;
+  rec.corrupt = scan.corrupt;
   return rec;
 }
 

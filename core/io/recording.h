@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -60,6 +61,22 @@ struct Recording {
 
 // Throws InputError naming the file when it is not a romscope recording or cannot be read.
 Recording readRecording(const std::filesystem::path& path);
+// The header alone (the records are not read).
+RecordingHeader readRecordingHeader(const std::filesystem::path& path);
+
+// A recording read frame by frame without holding its frames (an hour is 216,000 records;
+// as a Recording about 400 MB): visit(frame) for every whole frame in file order.
+struct RecordingScan {
+  RecordingHeader header;
+  std::uint64_t frames = 0;
+  bool truncated = false;     // as Recording::truncated
+  std::uint64_t corrupt = 0;  // as Recording::corrupt
+};
+using RecordedFrameVisitor = std::function<void(const TrackerFrame&)>;
+RecordingScan scanRecordingFile(const std::filesystem::path& path,
+                                const RecordedFrameVisitor& visit);
+RecordingScan scanRecording(std::span<const std::uint8_t> bytes, const std::string& source,
+                            const RecordedFrameVisitor& visit);
 // The same from the file's bytes in memory; source names it in errors (InputError).
 Recording parseRecording(std::span<const std::uint8_t> bytes, const std::string& source);
 

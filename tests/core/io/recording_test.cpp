@@ -166,3 +166,32 @@ TEST_CASE("parseRecording reads a file's bytes in memory as readRecording reads 
           parseRecording(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + 11), "cut");
         }) == "cut: is not a romscope recording (no RSREC001 header)");
 }
+
+TEST_CASE("a scan visits the frames readRecording holds, in order, with the same counts") {
+  const fs::path p = temp("scan.rsrec");
+  {
+    RecordingWriter w(p, {"sim", "", 60, "2026-12-24T08:00:00Z"});
+    for (std::uint32_t n = 1; n <= 200; ++n) w.append(makeFrame(n));
+  }
+  auto bytes = bytesOf(p);
+  bytes[bytes.size() / 2] ^= 0x5A;  // one corrupt record mid-file
+  bytes.resize(bytes.size() - 7);   // and a cut last one
+  writeBytes(p, bytes);
+  const Recording held = readRecording(p);
+  REQUIRE(held.corrupt >= 1);
+  REQUIRE(held.truncated);
+  std::vector<TrackerFrame> visited;
+  const RecordingScan scan =
+      scanRecordingFile(p, [&](const TrackerFrame& f) { visited.push_back(f); });
+  CHECK(scan.frames == held.frames.size());
+  CHECK(scan.corrupt == held.corrupt);
+  CHECK(scan.truncated == held.truncated);
+  CHECK(scan.header.started_utc == "2026-12-24T08:00:00Z");
+  REQUIRE(visited.size() == held.frames.size());
+  for (std::size_t i = 0; i < visited.size(); ++i) CHECK(same(visited[i], held.frames[i]));
+  CHECK(readRecordingHeader(p).started_utc == "2026-12-24T08:00:00Z");
+  CHECK(readRecordingHeader(p).device == "sim");
+  CHECK(test::errorOf([&] { readRecordingHeader(temp("none.rsrec")); }).find("none.rsrec") !=
+        std::string::npos);
+  fs::remove(p);
+}
