@@ -432,7 +432,8 @@ ExamStaticTrial examStaticTrial(const ExamConfig& config, double seconds, double
   }
   const ExamSimulator::Placement first = sim.place(0, Eigen::Matrix3d::Identity(), false);
   std::mt19937 rng(c.misalign_seed * 2654435761u + 17u);
-  std::normal_distribution<double> skin(0, skin_error_mm / std::sqrt(3.0));
+  // skin_error_mm is a 3D RMS, as every marker-noise figure (MarkerNoiseSpec, the one model)
+  std::normal_distribution<double> skin(0, MarkerNoiseSpec{skin_error_mm}.perAxisSdMm());
   std::vector<Eigen::Vector3d> skin_offset;
   for (const auto& [key, p] : first.landmarks) {
     out.marker_set.landmarks[key] = "LM." + key;
