@@ -17,7 +17,7 @@
 #include "core/io/output_file.h"
 #include "core/io/recording.h"
 #include "core/io/trc.h"
-#include "core/measure/frame_observer.h"
+#include "core/measure/recorded_markers.h"
 #include "core/ndi/rom_file.h"
 #include "core/tracking/labeling.h"
 
@@ -61,40 +61,6 @@ int record(const RecordOptions& o) {
   return reason == StopReason::NoDevice ? kExitData : kExitOk;
 }
 
-// A recording's frames, labeled to the carriers of `carriers_path`, as marker-file columns.
-TrcData labeledFrames(const Recording& rec, const std::string& carriers_path, std::size_t* markers,
-                      std::size_t* carriers) {
-  // a marker set's labels name the TRC columns (default NAME_1, NAME_2, …)
-  const MarkerSet set = loadMarkerSet(carriers_path);
-  const auto defs = loadCarriersJson(carriers_path);
-  if (defs.empty()) throw InputError(carriers_path, "defines no carriers");
-  FrameObserver observer(defs);
-  TrcData trc;
-  trc.data_rate_hz = trc.camera_rate_hz = rec.header.rate_hz > 0 ? rec.header.rate_hz : 60;
-  *markers = 0;
-  *carriers = defs.size();
-  for (const auto& c : set.carriers) {
-    for (std::size_t i = 0; i < c.def.markers_mm.size(); ++i) trc.labels.push_back(c.label(i));
-    *markers += c.def.markers_mm.size();
-  }
-  std::vector<CarrierObservation> obs;
-  const std::int64_t t0 = rec.frames.empty() ? 0 : rec.frames.front().host_time_ns;
-  double last_t = -1;
-  for (const TrackerFrame& f : rec.frames) {
-    double t = static_cast<double>(f.host_time_ns - t0) * 1e-9;
-    if (t <= last_t) t = last_t + 1e-6;  // TRC times must increase
-    last_t = t;
-    observer.observe(f, &obs);
-    trc.frame_numbers.push_back(f.device_frame);
-    trc.times_s.push_back(t);
-    for (std::size_t c = 0; c < defs.size(); ++c)
-      for (std::size_t i = 0; i < defs[c].markers_mm.size(); ++i)
-        for (int k = 0; k < 3; ++k)
-          trc.coords_mm.push_back(obs[c].visible[i] ? obs[c].position_mm[i][k] : std::nan(""));
-  }
-  return trc;
-}
-
 }  // namespace
 
 // Errors end the command in the one guard main() runs every command through (runGuarded:
@@ -112,13 +78,18 @@ int runExport(const ExportOptions& o) {
     throw UsageError(o.trc + " must end in .trc or .c3d (it ends in '" +
                      std::filesystem::path(o.trc).extension().string() + "')");
   refuseOverwritingInput(o.trc, {{o.recording, "the recording"}, {o.carriers_path, "--carriers"}});
-  const Recording rec = readRecording(o.recording);
-  std::size_t markers = 0, carriers = 0;
-  const TrcData trc = labeledFrames(rec, o.carriers_path, &markers, &carriers);
-  writeMarkerFile(o.trc, trc);  // .trc or .c3d
-  std::fprintf(stderr, "romscope %s: %zu frames, %zu markers of %zu carriers → %s%s\n",
-               o.command.c_str(), trc.frameCount(), markers, carriers, o.trc.c_str(),
-               rec.truncated ? " (the recording was truncated; every complete frame is in)" : "");
+  (void)readRecordingHeader(o.recording);  // a file that is no recording is named first
+  // a marker set's labels name the TRC columns (default NAME_1, NAME_2, …)
+  const MarkerSet set = loadMarkerSet(o.carriers_path);
+  const auto defs = loadCarriersJson(o.carriers_path);
+  if (defs.empty()) throw InputError(o.carriers_path, "defines no carriers");
+  // read frame by frame, labeled in file order (core/measure/recorded_markers.h)
+  const RecordedMarkers rec = labelRecording(o.recording, set, defs);
+  writeMarkerFile(o.trc, rec.trc);  // .trc or .c3d
+  std::fprintf(
+      stderr, "romscope %s: %zu frames, %zu markers of %zu carriers → %s%s\n", o.command.c_str(),
+      rec.trc.frameCount(), rec.trc.markerCount(), defs.size(), o.trc.c_str(),
+      rec.scan.truncated ? " (the recording was truncated; every complete frame is in)" : "");
   return kExitOk;
 }
 
