@@ -109,7 +109,43 @@ struct SessionOutcome {
   std::string error;  // compute() refused
   long exam_frames = 0, exam_valid = 0;
   Eigen::Vector3d worst_deg = Eigen::Vector3d::Zero();  // per clinical angle, over the exam
+  // per clinical angle, over the exam: |error| − kNoiseSds × the pipeline's predicted SD of that
+  // frame, i.e. what the marker noise does not explain (the calibration's bias)
+  Eigen::Vector3d worst_beyond_noise_deg = Eigen::Vector3d::Constant(-1e9);
 };
+
+// The noise part of the bound: the pipeline's predicted SD of each frame's clinical angle
+// (marker noise through the carriers' fits), times 5: the emulator's draws are seeded, and a
+// Gaussian error beyond 5 SD comes about once in 3 million frames.
+constexpr double kNoiseSds = 5.0;
+
+// The emulator's palpation error (ExamConfig::landmark_error_mm, its default): each landmark is
+// touched this far off.
+constexpr double kPalpationMm = 2.0;
+
+// The bias part of the bound, in degrees. A segment's mediolateral axis runs through a pair of
+// landmarks L mm apart (femur LE–ME, tibia LM–MM, humerus EL–EM, forearm RS–US); a landmark
+// touched e mm off across it tilts that axis by e/L rad, and the two segments' tilts add in a
+// clinical angle. L is taken from the emulator's skeleton (knee 90 and 70 mm, elbow 60 and
+// 50 mm): at 2 mm, 2.9° for the knee, 4.2° for the elbow. (The knee's femur has no touched hip
+// centre: its regression, Harrington 2007, puts about 2° into flexion, inside this term.)
+double palpationBiasDeg(const ExamSimulator& sim, Joint joint, Side side, double error_mm) {
+  const std::string s = side == Side::Right ? "_R" : "_L";
+  const auto pairs =
+      joint == Joint::Knee
+          ? std::vector<std::pair<std::string, std::string>>{{"LE", "ME"}, {"LM", "MM"}}
+          : std::vector<std::pair<std::string, std::string>>{{"EL", "EM"}, {"RS", "US"}};
+  const auto landmarks = sim.place(0, Eigen::Matrix3d::Identity(), false).landmarks;
+  const auto at = [&](const std::string& key) {
+    const auto it = std::find_if(landmarks.begin(), landmarks.end(),
+                                 [&](const auto& l) { return l.first == key + s; });
+    REQUIRE(it != landmarks.end());
+    return it->second;
+  };
+  double tilt_rad = 0;
+  for (const auto& [a, b] : pairs) tilt_rad += error_mm / (at(a) - at(b)).norm();
+  return tilt_rad * 180.0 / M_PI;
+}
 
 SessionOutcome runSession(const ExamConfig& cfg) {
   ExamSimulator sim(cfg);
@@ -201,9 +237,12 @@ SessionOutcome runSession(const ExamConfig& cfg) {
     ++out.exam_frames;
     if (!a.valid) continue;
     ++out.exam_valid;
-    for (int k = 0; k < 3; ++k)
-      out.worst_deg[k] =
-          std::max(out.worst_deg[k], std::abs(a.clinical_deg[k] - f.truth_clinical_deg[k]));
+    for (int k = 0; k < 3; ++k) {
+      const double error = std::abs(a.clinical_deg[k] - f.truth_clinical_deg[k]);
+      out.worst_deg[k] = std::max(out.worst_deg[k], error);
+      out.worst_beyond_noise_deg[k] =
+          std::max(out.worst_beyond_noise_deg[k], error - kNoiseSds * a.sd_deg[k]);
+    }
   }
   return out;
 }
@@ -212,12 +251,16 @@ void checkSession(Joint joint, Side side) {
   CAPTURE(jointName(joint));
   CAPTURE(sideName(side));
   const ExamConfig cfg = sessionConfig(joint, side);
+  REQUIRE(cfg.landmark_error_mm == kPalpationMm);
   const SessionOutcome r = runSession(cfg);
+  const double bias_deg = palpationBiasDeg(ExamSimulator(cfg), joint, side, kPalpationMm);
   MESSAGE(sideName(side) << " " << jointName(joint) << ": pivot tip off " << r.pivot_tip_error_mm
                          << " mm; " << r.digitised << "/" << r.holds
                          << " landmarks digitised, worst " << r.worst_digitised_mm
                          << " mm from the tip; exam angle errors (flex, abd, rot) "
-                         << r.worst_deg.transpose() << "°");
+                         << r.worst_deg.transpose() << "°, beyond " << kNoiseSds << " SD "
+                         << r.worst_beyond_noise_deg.transpose() << "° (bias term " << bias_deg
+                         << "°)");
   CHECK(r.error.empty());
   if (!r.error.empty()) MESSAGE(r.error);
   CHECK(r.pivot_tip_error_mm < 0.5);
@@ -229,8 +272,12 @@ void checkSession(Joint joint, Side side) {
   CHECK(r.functional);
   CHECK(r.exam_valid > 100);
   CHECK(r.exam_valid >= r.exam_frames - 2);
-  // 2 mm palpation errors and a functional axis: a few degrees at most
-  CHECK(r.worst_deg.maxCoeff() < 4.5);
+  // every frame's error within kNoiseSds predicted SDs plus the palpation bias term (absolute
+  // degrees; seen failing with the palpation error doubled, the test case below)
+  for (int k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    CHECK(r.worst_beyond_noise_deg[k] <= bias_deg);
+  }
 }
 
 }  // namespace
@@ -326,6 +373,21 @@ TEST_CASE("calibration session, right knee: every landmark digitised; the exam r
 
 TEST_CASE("calibration session, left elbow: every landmark digitised; the exam reads the truth") {
   checkSession(Joint::Elbow, Side::Left);
+}
+
+// The bound has teeth: the same right-knee session with twice the palpation error reads outside
+// the 2 mm bias term (its rotation and abduction by 1–2°), so a calibration that doubled its
+// landmark error would fail the test above.
+TEST_CASE("calibration session, right knee: twice the palpation error is outside the bound") {
+  ExamConfig cfg = sessionConfig(Joint::Knee, Side::Right);
+  cfg.landmark_error_mm = 2 * kPalpationMm;
+  const SessionOutcome r = runSession(cfg);
+  REQUIRE(r.error.empty());
+  const double bias_deg =
+      palpationBiasDeg(ExamSimulator(cfg), Joint::Knee, Side::Right, kPalpationMm);
+  MESSAGE("4 mm palpation: beyond " << kNoiseSds << " SD " << r.worst_beyond_noise_deg.transpose()
+                                    << "°, the 2 mm bias term " << bias_deg << "°");
+  CHECK(r.worst_beyond_noise_deg.maxCoeff() > bias_deg);
 }
 
 TEST_CASE("the pointer cannot pass for a carrier: no three of its markers fit one within 10 mm") {
