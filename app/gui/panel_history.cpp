@@ -69,11 +69,10 @@ void drawHistoryPanel(PanelContext& ctx) {
     ui::TextDisabled("%s", tr("no saved exam of this joint and side"));
     return;
   }
-  if (!ImGui::BeginTable("history", 6,
-                         ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
-                             ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY))
-    return;
-  ImGui::TableSetupScrollFreeze(0, 1);
+  if (!ImGui::BeginTable(
+          "history", 6,
+          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
+    return;  // as tall as its rows: the panel scrolls where its column is full
   ImGui::TableSetupColumn(tr("direction"), ImGuiTableColumnFlags_WidthStretch, 1.8f);
   ImGui::TableSetupColumn(tr("mode"), ImGuiTableColumnFlags_WidthStretch, 0.9f);
   ImGui::TableSetupColumn(tr("first"), ImGuiTableColumnFlags_WidthStretch, 0.8f);

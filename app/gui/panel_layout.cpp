@@ -19,20 +19,40 @@ struct Slot {
   float share;  // of the column before anything was measured
 };
 
+// The highest cap such that the panels, each given min(its need, cap), fill at most the
+// column: the panels that need the most share what the others leave (water-filling).
+float heightCap(const std::vector<float>& needs, float column_h) {
+  std::vector<float> sorted = needs;
+  std::sort(sorted.begin(), sorted.end());
+  float left = column_h;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    const float even = left / static_cast<float>(sorted.size() - i);
+    if (sorted[i] > even) return std::floor(even);
+    left -= sorted[i];
+  }
+  return column_h;  // all fit
+}
+
 void stackColumn(PanelState* s, std::initializer_list<Slot> slots, float x, float y0, float w,
                  float bottom) {
   std::vector<Slot> shown;
   for (const Slot& slot : slots)
     if (!s->displaced[static_cast<std::size_t>(slot.panel)]) shown.push_back(slot);
   const float column_h = bottom - y0;
+  std::vector<float> needs;
+  for (const Slot& slot : shown) {
+    const float needed = s->needed_h[static_cast<std::size_t>(slot.panel)];
+    needs.push_back(std::round(needed > 0 ? needed : slot.share * column_h));
+  }
+  // where the column cannot hold every panel whole, the tallest ones scroll inside themselves
+  // (their title bar stays in view) and the others keep their whole height
+  const float cap = heightCap(needs, column_h);
   float y = y0;
   for (std::size_t i = 0; i < shown.size(); ++i) {
     const auto k = static_cast<std::size_t>(shown[i].panel);
-    float h = bottom - y;  // the last takes the rest
-    if (i + 1 < shown.size()) {
-      const float needed = s->needed_h[k];
-      h = std::round(needed > 0 ? needed : shown[i].share * column_h);
-    }
+    float h = std::min(needs[i], cap);
+    if (i + 1 == shown.size()) h = bottom - y;  // the last takes the rest
+    s->scrolls[k] = needs[i] > h + 0.5f;
     s->rects[k] = {x, y, w, std::max(h, 1.0f)};
     y += h;
   }
@@ -76,8 +96,18 @@ void auditLastItem(const char* text) {
     audit.texts.clear();
   }
   ImDrawList* draw = ImGui::GetWindowDrawList();
+  ImVec2 clip_min = draw->GetClipRectMin(), clip_max = draw->GetClipRectMax();
+  if (window->ScrollbarY && window == window->RootWindow) {
+    // a panel that scrolls (the layout's choice where its column is full) shows the rest when
+    // scrolled: a text above or below its visible part is reachable, not cut off; across, the
+    // clip rect still holds. A child region or table that scrolls is held to its visible part.
+    const float top = window->Pos.y - window->Scroll.y;
+    clip_min.y = std::min(clip_min.y, top);
+    clip_max.y = std::max(clip_max.y, top + window->ContentSize.y + 2.0f * window->WindowPadding.y +
+                                          window->TitleBarHeight());
+  }
   audit.texts.push_back({window->RootWindow->Name, text, ImGui::GetItemRectMin(),
-                         ImGui::GetItemRectMax(), draw->GetClipRectMin(), draw->GetClipRectMax()});
+                         ImGui::GetItemRectMax(), clip_min, clip_max});
 }
 
 bool fits(const DrawnText& t) {
@@ -154,12 +184,50 @@ void TextWrapped(const char* fmt, ...) {
 }
 }  // namespace ui
 
+namespace {
+// One window the layout check looks at: a panel, or an overlay drawn over the 3D view on
+// purpose (the view bar, presentation mode's angle band and side column).
+struct ShownWindow {
+  std::string name;
+  ImRect rect;
+  bool overlay = false;
+};
+
+std::vector<ShownWindow> shownWindows(const PanelState& state, std::vector<std::string>* out,
+                                      const std::array<bool, kPanelCount>& scrolls) {
+  constexpr float kSlack = 0.5f;
+  std::vector<ShownWindow> shown;
+  for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+    const ImGuiWindowFlags transient =
+        ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_Tooltip | ImGuiWindowFlags_Popup;
+    if (!w->Active || w->Hidden || (w->Flags & transient) || w->IsFallbackWindow) continue;
+    if (std::strcmp(w->Name, "##MainMenuBar") == 0) continue;  // above the layout's columns
+    const auto panel = std::find(state.window_ids.begin(), state.window_ids.end(), w->ID);
+    const bool overlay = panel == state.window_ids.end();
+    shown.push_back({w->Name, w->Rect(), overlay});
+    if (w->ScrollMax.x > kSlack) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s is cut off at its right (%.0f px hidden)", w->Name,
+                    w->ScrollMax.x);
+      out->emplace_back(buf);
+    }
+    // a panel scrolls only where the layout gave it less than it needs, and then shows its
+    // scroll bar; an overlay never does
+    const bool may_scroll = !overlay &&
+                            scrolls[static_cast<std::size_t>(panel - state.window_ids.begin())] &&
+                            w->ScrollbarY;
+    if (w->ScrollMax.y > kSlack && !may_scroll) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s holds more than it shows (%.0f px hidden)", w->Name,
+                    w->ScrollMax.y);
+      out->emplace_back(buf);
+    }
+  }
+  return shown;
+}
+}  // namespace
+
 std::vector<std::string> layoutProblems(const PanelState& state, int width, int height) {
-  struct Shown {
-    std::string name;
-    ImRect rect;
-  };
-  std::vector<Shown> shown;
   std::vector<std::string> out;
   const ImRect display(0, 0, static_cast<float>(width), static_cast<float>(height));
   const ImRect scene(static_cast<float>(state.scene_x), static_cast<float>(state.scene_y),
@@ -170,29 +238,17 @@ std::vector<std::string> layoutProblems(const PanelState& state, int width, int 
     return a.Min.x < b.Max.x - kSlack && b.Min.x < a.Max.x - kSlack && a.Min.y < b.Max.y - kSlack &&
            b.Min.y < a.Max.y - kSlack;
   };
-  for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
-    const ImGuiWindowFlags transient =
-        ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_Tooltip | ImGuiWindowFlags_Popup;
-    if (!w->Active || w->Hidden || (w->Flags & transient) || w->IsFallbackWindow) continue;
-    // the panels only: a toolbar drawn over the 3D view on purpose is not one
-    if (std::find(state.window_ids.begin(), state.window_ids.end(), w->ID) ==
-        state.window_ids.end())
-      continue;
-    const ImRect r = w->Rect();
-    const std::string name = w->Name;
+  const std::vector<ShownWindow> shown = shownWindows(state, &out, state.scrolls);
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    const ShownWindow& a = shown[i];
+    const ImRect& r = a.rect;
     if (r.Min.x < -kSlack || r.Min.y < -kSlack || r.Max.x > display.Max.x + kSlack ||
         r.Max.y > display.Max.y + kSlack)
-      out.push_back(name + " leaves the display");
-    if (overlaps(r, scene)) out.push_back(name + " covers the 3D view");
-    if (w->ScrollMax.y > kSlack || w->ScrollMax.x > kSlack) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%s holds more than it shows (%.0f px hidden)", w->Name,
-                    std::max(w->ScrollMax.x, w->ScrollMax.y));
-      out.emplace_back(buf);
-    }
-    for (const Shown& other : shown)
-      if (overlaps(r, other.rect)) out.push_back(name + " overlaps " + other.name);
-    shown.push_back({name, r});
+      out.push_back(a.name + " leaves the display");
+    if (!a.overlay && overlaps(r, scene)) out.push_back(a.name + " covers the 3D view");
+    // no window covers another's items: panels tile, overlays float over the 3D view only
+    for (std::size_t j = 0; j < i; ++j)
+      if (overlaps(r, shown[j].rect)) out.push_back(a.name + " overlaps " + shown[j].name);
   }
   return out;
 }

@@ -80,11 +80,12 @@ void resultsTable(PanelContext& ctx, const ProtocolSpec& spec) {
   const Side first = spec.side;
   const Side second = otherSide(first);
   const bool both = spec.protocol == Protocol::Bilateral;
-  if (!ImGui::BeginTable("results", both ? 5 : 3,
-                         ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
-                             ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY))
+  if (!ImGui::BeginTable(
+          "results", both ? 5 : 3,
+          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
     return;
-  ImGui::TableSetupScrollFreeze(0, 1);
+  // as tall as its rows (a protocol has a dozen): the panel scrolls where its column is full,
+  // never a table squeezed to a few pixels between the subject and the buttons
   ImGui::TableSetupColumn(tr("direction"), ImGuiTableColumnFlags_WidthStretch, 2.0f);
   ImGui::TableSetupColumn(tr("mode"), ImGuiTableColumnFlags_WidthStretch, 1.0f);
   ImGui::TableSetupColumn(tr(std::string(sideName(first)).c_str()),
@@ -255,14 +256,8 @@ void drawSubjectPanel(PanelContext& ctx) {
   spec.side = desk.examSide().value_or(ctx.session.settings().side);
   spec.protocol = desk.protocol;
   missingLine(ctx, spec);
-  const float footer = ImGui::GetFrameHeightWithSpacing() * 2 + 4;
-  const float grading = ImGui::GetTextLineHeightWithSpacing() * 3;
-  ImGui::BeginChild("results", ImVec2(0, -footer - grading));
   resultsTable(ctx, spec);
-  ImGui::EndChild();
-  ImGui::BeginChild("grading", ImVec2(0, grading));
   gradingLine(ctx, spec);
-  ImGui::EndChild();
   ImGui::BeginDisabled(!desk.subject() || ctx.session.measurements().empty());
   if (ImGui::Button(desk.examId() ? tr("Save (update the exam)") : tr("Save exam"))) {
     const char* user = std::getenv("USER");

@@ -14,10 +14,10 @@
 
 #include "app/gui/fonts.h"
 #include "app/gui/i18n.h"
-#include "app/session/subject_desk.h"
 #include "app/session/exam_session.h"
 #include "app/session/source_control.h"
 #include "app/session/stream_control.h"
+#include "app/session/subject_desk.h"
 #include "core/sim/exam_model.h"
 #include "render/plot/marker_view.h"
 #include "render/plot/strip_chart.h"
@@ -147,10 +147,12 @@ struct PanelState {
   // it; and the panels the layout has put aside for others the user opened (not drawn meanwhile)
   std::array<float, kPanelCount> needed_h{};
   std::array<bool, kPanelCount> displaced{};
+  // the panels the layout gave less than they need (their column is full): they scroll
+  std::array<bool, kPanelCount> scrolls{};
   std::array<ImGuiID, kPanelCount> window_ids{};  // each panel's ImGui window (for the audit)
   // measured by the App, shown to the user (what peers' users ask for: the rates and latency)
   double render_fps = 0;
-  FrameRateMeter display_rate;  // what the menu bar shows (the menu bar counts the frames)
+  FrameRateMeter display_rate;    // what the menu bar shows (the menu bar counts the frames)
   double queue_to_screen_ms = 0;  // the last drained tracker frame: queue → on screen
   // where the 3D scene goes (pixels, top-left origin), set by the layout
   int scene_x = 0, scene_y = 0, scene_w = 1, scene_h = 1;
@@ -220,7 +222,7 @@ struct DrawnText {
 struct TextAudit {
   bool recording = false;
   bool log_all = false;  // also every text ImGui renders (buttons, headers, menus): loggedText()
-  int frame = -1;  // ImGui's frame count of `texts`; a new frame starts them afresh
+  int frame = -1;        // ImGui's frame count of `texts`; a new frame starts them afresh
   std::vector<DrawnText> texts;
 };
 TextAudit& textAudit();

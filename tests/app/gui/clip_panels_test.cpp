@@ -3,6 +3,7 @@
 // text the panels draw is checked against the rect it must fit (its window's visible content or
 // its table cell), and no panel may overlap another, leave the display, cover the 3D view or hold
 // more than it shows.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <imgui.h>
@@ -78,18 +79,25 @@ void checkSize(const test::ClipScenario& scenario, int w, int h) {
   textAudit().recording = false;
 }
 
+void checkAllSizes(std::size_t scenario) {
+  for (const auto& [w, h] : {std::pair{1280, 720}, {1366, 768}, {1920, 1080}})
+    checkSize(test::clipScenarios()[scenario], w, h);
+}
+
 }  // namespace
 
-TEST_CASE("no panel text is clipped or hidden at 1280x720, 1366x768 and 1920x1080") {
-  const auto& scenarios = test::clipScenarios();
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    for (const auto& [w, h] : {std::pair{1280, 720}, {1366, 768}, {1920, 1080}}) {
-      // not yet: the Calibration panel once calibrated (method lines) at 1280x720 and 1366x768,
-      // and the Subject/History panels (their tables clip at every size), still fail
-      const bool open_issue = (i == 2 && h < 1080) || i == 3;
-      if (!open_issue) checkSize(scenarios[i], w, h);
-    }
-  }
+// One test case per state (-tc="*calibrated*" runs one), each at 1280x720, 1366x768, 1920x1080.
+TEST_CASE("nothing clipped or hidden: the elbow exam") {
+  checkAllSizes(0);
+}
+TEST_CASE("nothing clipped or hidden: the examiner calibrates") {
+  checkAllSizes(1);
+}
+TEST_CASE("nothing clipped or hidden: calibrated by the examiner") {
+  checkAllSizes(2);
+}
+TEST_CASE("nothing clipped or hidden: the shoulder with the store's panels") {
+  checkAllSizes(3);
 }
 
 TEST_CASE("the audit sees a text that does not fit its cell") {
@@ -104,4 +112,24 @@ TEST_CASE("the audit sees a text that does not fit its cell") {
   DrawnText inside{"w", "in", ImVec2(10, 10), ImVec2(99.8f, 24), ImVec2(0, 0), ImVec2(100, 300)};
   CHECK(fits(inside));
   textAudit().recording = false;
+}
+
+TEST_CASE("the layout check sees an overlay over a panel and a panel that scrolls unasked") {
+  // 640x400 leaves the 3D view a pixel wide: the view bar floats over the panels beside it
+  App app(test::scenarioOptions(test::clipScenarios()[0], 640, 400));
+  for (int i = 0; i < 5; ++i) app.frame();
+  const std::vector<std::string> problems = layoutProblems(app.panels(), 640, 400);
+  const auto said = [&](const char* a, const char* b) {
+    return std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {
+      return p.find(a) != std::string::npos && p.find(b) != std::string::npos;
+    });
+  };
+  CHECK(said("view_bar", "overlaps"));
+  // a panel the layout did not mean to scroll is one that holds more than it shows
+  PanelState& s = app.panels();
+  s.scrolls.fill(false);
+  const std::vector<std::string> unasked = layoutProblems(s, 640, 400);
+  CHECK(std::any_of(unasked.begin(), unasked.end(), [](const std::string& p) {
+    return p.find("holds more than it shows") != std::string::npos;
+  }));
 }
