@@ -15,6 +15,7 @@
 #include "core/records/store.h"
 #include "core/sim/exam_model.h"
 #include "run_romscope.h"
+#include "support/measurements.h"
 
 namespace fs = std::filesystem;
 using romscope::test::Result;
@@ -31,19 +32,15 @@ bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+// one passive trial (tests/support/measurements.h), every frame valid, frames and duration unset
 romscope::Measurement passive(romscope::Side side, const std::string& direction, double min_deg,
                               double max_deg, double rom_deg, bool confined) {
-  romscope::Measurement m;
-  m.side = side;
-  m.direction = direction;
-  m.mode = romscope::ExamMode::Passive;
-  m.min_deg = min_deg;
-  m.max_deg = max_deg;
-  m.rom_deg = rom_deg;
+  romscope::Measurement m =
+      romscope::test::passiveTrial(side, direction, min_deg, max_deg, rom_deg);
   m.confined = confined;
-  m.sd_deg = 0.3;
   m.valid_fraction = 1;
-  m.started_at = "2026-12-15T10:00:00Z";
+  m.frames = 0;
+  m.duration_s = 0;
   return m;
 }
 

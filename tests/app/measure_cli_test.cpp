@@ -15,10 +15,10 @@
 
 #include <doctest/doctest.h>
 
-#include "app/session/romscope_child.h"
 #include "core/io/recording.h"
 #include "run_romscope.h"
 #include "support/reported_number.h"
+#include "support/romscope_child.h"
 #include "support/wait_until.h"
 
 namespace fs = std::filesystem;

@@ -8,11 +8,11 @@
 
 #include <doctest/doctest.h>
 
-#include "app/session/romscope_child.h"
 #include "core/calibration/pointer_file.h"
 #include "core/io/recording.h"
 #include "core/sim/exam_model.h"
 #include "run_romscope.h"
+#include "support/romscope_child.h"
 
 namespace fs = std::filesystem;
 using romscope::test::Result;

@@ -19,6 +19,7 @@
 #include "core/io/sha256.h"
 #include "core/records/store.h"
 #include "run_romscope.h"
+#include "support/measurements.h"
 
 namespace fs = std::filesystem;
 using namespace romscope;
@@ -57,19 +58,10 @@ std::string tool(const std::string& command) {
   return slurp(out);
 }
 
+// one passive trial (tests/support/measurements.h)
 Measurement trial(Side side, const char* direction, double min_deg, double max_deg,
                   double rom_deg) {
-  Measurement m;
-  m.side = side;
-  m.direction = direction;
-  m.mode = ExamMode::Passive;
-  m.min_deg = min_deg, m.max_deg = max_deg, m.rom_deg = rom_deg;
-  m.sd_deg = 0.3;
-  m.valid_fraction = 0.98;
-  m.frames = 600;
-  m.started_at = "2026-12-15T10:00:00Z";
-  m.duration_s = 10;
-  return m;
+  return romscope::test::passiveTrial(side, direction, min_deg, max_deg, rom_deg);
 }
 
 ExamRecord bilateral(Joint joint, Side injured, double flexion, double contra_flexion,

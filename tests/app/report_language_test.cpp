@@ -16,6 +16,7 @@
 #include "core/exam/trial_trace.h"
 #include "core/records/store.h"
 #include "run_romscope.h"
+#include "support/measurements.h"
 
 namespace fs = std::filesystem;
 using namespace romscope;
@@ -66,19 +67,10 @@ std::string calibrationJson(Side side) {
      "method": "ISB tibia (LM, MM, LC, MC)", "misalignment_deg": 18.2}]})json";
 }
 
+// one passive trial (tests/support/measurements.h)
 Measurement trial(Side side, const char* direction, double min_deg, double max_deg,
                   double rom_deg) {
-  Measurement m;
-  m.side = side;
-  m.direction = direction;
-  m.mode = ExamMode::Passive;
-  m.min_deg = min_deg, m.max_deg = max_deg, m.rom_deg = rom_deg;
-  m.sd_deg = 0.3;
-  m.valid_fraction = 0.98;
-  m.frames = 600;
-  m.started_at = "2026-12-15T10:00:00Z";
-  m.duration_s = 10;
-  return m;
+  return romscope::test::passiveTrial(side, direction, min_deg, max_deg, rom_deg);
 }
 
 // A calibrated bilateral knee measured by "root"; the injured side reaches 95°, the other 140°.

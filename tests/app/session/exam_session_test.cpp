@@ -10,19 +10,16 @@
 #include "app/session/scripted_exam.h"
 #include "app/session/source_control.h"
 #include "core/io/recording.h"
+#include "support/scripted_subject.h"
 
 using namespace romscope;
 using namespace romscope::app;
 
 namespace {
 
-// The emulator's subject: still for 2 s, then elbow flexion to 90 % of normal and back, …
+// still for 2 s, then elbow flexion to 90 % of normal and back, … (tests/support)
 ExamConfig exam() {
-  ExamConfig c;
-  c.joint = Joint::Elbow;
-  c.side = Side::Right;
-  c.seed = 7;
-  return c;
+  return test::scriptedElbowExam();
 }
 
 }  // namespace

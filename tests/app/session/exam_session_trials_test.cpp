@@ -5,18 +5,16 @@
 #include "app/session/exam_session.h"
 #include "app/session/scripted_exam.h"
 #include "core/exam/protocol.h"
+#include "support/scripted_subject.h"
 
 using namespace romscope;
 using namespace romscope::app;
 
 namespace {
 
+// still for 2 s, then elbow flexion to 90 % of normal and back, … (tests/support)
 ExamConfig exam() {
-  ExamConfig c;
-  c.joint = Joint::Elbow;
-  c.side = Side::Right;
-  c.seed = 7;
-  return c;
+  return test::scriptedElbowExam();
 }
 
 }  // namespace

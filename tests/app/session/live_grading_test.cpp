@@ -8,21 +8,17 @@
 #include <doctest/doctest.h>
 
 #include "core/exam/trial_trace.h"
+#include "support/measurements.h"
 
 using namespace romscope;
 using namespace romscope::app;
 
 namespace {
 
+// one passive trial (tests/support/measurements.h)
 Measurement passive(Side side, const char* direction, double min_deg, double max_deg,
                     double rom_deg) {
-  Measurement m;
-  m.side = side;
-  m.direction = direction;
-  m.mode = ExamMode::Passive;
-  m.min_deg = min_deg, m.max_deg = max_deg, m.rom_deg = rom_deg;
-  m.sd_deg = 0.3;
-  return m;
+  return test::passiveTrial(side, direction, min_deg, max_deg, rom_deg);
 }
 
 }  // namespace
