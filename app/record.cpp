@@ -47,12 +47,15 @@ int record(const RecordOptions& o) {
   };
   const StopReason reason = session.run(hooks);
   const AcquisitionCounters c = session.acquisition().counters();
-  std::fprintf(
-      stderr,
-      "romscope record: %llu frames in %s (%llu dropped, %llu CRC errors, %llu reconnects)\n",
-      static_cast<unsigned long long>(session.recordedFrames()), o.output.c_str(),
-      static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.crc_errors),
-      static_cast<unsigned long long>(c.reconnects));
+  // the frames the session handed on beside those in the file: a recording that lost any says so
+  std::fprintf(stderr,
+               "romscope record: %llu frames in %s of %llu delivered (%llu dropped, %llu CRC "
+               "errors, %llu reconnects)\n",
+               static_cast<unsigned long long>(session.recordedFrames()), o.output.c_str(),
+               static_cast<unsigned long long>(session.framesDelivered()),
+               static_cast<unsigned long long>(c.dropped),
+               static_cast<unsigned long long>(c.crc_errors),
+               static_cast<unsigned long long>(c.reconnects));
   if (reason != StopReason::NoDevice && session.recordedFrames() == 0) {
     std::fprintf(stderr, "romscope record: no frame was received from %s\n",
                  session.description().c_str());

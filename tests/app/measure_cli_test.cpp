@@ -234,7 +234,10 @@ TEST_CASE("SIGINT and SIGTERM stop record cleanly: the recording holds every fra
     REQUIRE(romscope::test::waitUntil([&] { return recordedFrames(rec) >= 30; }));
     child.signal(signal_number);
     CHECK(child.waitForExit() == 0);
+    // every frame the session delivered is in the file: what the writer counts and what the
+    // session handed it (a writer dropping frames, counted or not, fails one of the two)
     const long said = reportedNumber(child.err(), " frames in");
+    CHECK(said == reportedNumber(child.err(), " delivered"));
     const romscope::Recording recording = romscope::readRecording(rec);
     CHECK_FALSE(recording.truncated);
     CHECK(recording.frames.size() >= 30);
