@@ -8,8 +8,22 @@
 #include "app/cli_command.h"
 #include "app/commands.h"
 #include "app/number_checks.h"
+#include "render/gl/antialiasing.h"
 
 namespace romscope::app {
+namespace {
+
+// --aa's check: an empty string when the name is one render::parseAntiAliasing knows
+const CLI::Validator antiAliasingName(
+    [](std::string& text) {
+      return render::parseAntiAliasing(text)
+                 ? std::string()
+                 : "--aa wants auto, fxaa, msaa, msaa2, msaa4, msaa8 or none (got \"" + text +
+                       "\")";
+    },
+    "AA", "antialiasing");
+
+}  // namespace
 
 void addVisualiserOptions(CLI::App& cli, CommandTable& table) {
   const auto gui_ptr = std::make_shared<GuiOptions>();
@@ -49,6 +63,10 @@ void addVisualiserOptions(CLI::App& cli, CommandTable& table) {
   cli.add_flag("--present", gui.present,
                "Presentation mode: the body, the three angles in large type and one plot "
                "full-screen, the technician's panels hidden (F11 toggles it)");
+  cli.add_option("--aa", gui.aa,
+                 "Antialiasing of the 3D view: auto (default: FXAA on a software renderer such "
+                 "as llvmpipe, MSAA 4x on a GPU), fxaa, msaa, msaa2, msaa4, msaa8 or none")
+      ->check(antiAliasingName);
   table.setDefault([gui_ptr, gui_size, gui_frames] {
     if (!gui_size->empty() && !parseSize(*gui_size, &gui_ptr->width, &gui_ptr->height))
       throw UsageError("--size wants WxH between 320x240 and 8192x8192 (got \"" + *gui_size +
@@ -76,9 +94,15 @@ void addBenchCommand(CLI::App& cli, CommandTable& table) {
                          "(default: the offscreen target, ending at glFinish)");
   bench_render->add_flag("--present", br.present,
                          "Time presentation mode (the body and the angles full-screen)");
-  bench_render->add_option("--msaa", br.samples,
-                           "MSAA samples of the offscreen target (default 4; 1: no antialiasing)")
-      ->check(CLI::IsMember({1, 2, 4, 8}));
+  auto* bench_aa = bench_render
+                       ->add_option("--aa", br.aa,
+                                    "Antialiasing: auto (default: FXAA on a software renderer, "
+                                    "MSAA 4x on a GPU), fxaa, msaa, msaa2, msaa4, msaa8 or none")
+                       ->check(antiAliasingName);
+  bench_render
+      ->add_option("--msaa", br.samples, "MSAA with N samples (1: no antialiasing); as --aa msaaN")
+      ->check(CLI::IsMember({1, 2, 4, 8}))
+      ->excludes(bench_aa);
   table.add(bench_render, "bench render", [br_ptr, bench_size] {
     if (!bench_size->empty() && !parseSize(*bench_size, &br_ptr->width, &br_ptr->height))
       throw UsageError("--size wants WxH, e.g. 1280x720 (got \"" + *bench_size + "\")");

@@ -183,6 +183,7 @@ struct GuiOptions {
   unsigned seed = 1;          // the built-in emulator's subject, as `romscope sim --seed`
   std::string replay_path;    // FILE.rsrec: the source is this recording, not the emulator
   bool present = false;       // presentation mode: the body and the angles full-screen (F11)
+  std::string aa = "auto";    // antialiasing: auto | fxaa | msaa | msaaN | none
 };
 int runGui(const GuiOptions& options);
 
@@ -195,7 +196,8 @@ struct BenchRenderOptions {
   // target ending at glFinish; no GL breakdown then (its sync point needs the target)
   bool window = false;
   bool present = false;  // presentation mode instead of the technician's layout
-  int samples = 4;       // MSAA samples of the offscreen target (1: no antialiasing)
+  std::string aa = "auto";  // antialiasing: auto | fxaa | msaa | msaaN | none
+  int samples = 0;          // --msaa N: MSAA with N samples (1: none); 0: --aa decides
 };
 int runBenchRender(const BenchRenderOptions& options);
 // "1280x720" → width, height; false when malformed.

@@ -23,6 +23,7 @@
 #include "core/io/marker_set.h"
 #include "core/io/recording.h"
 #include "core/joints/language.h"
+#include "render/gl/antialiasing.h"
 #include "render/gl/gl_context.h"
 
 namespace romscope::app {
@@ -55,7 +56,7 @@ int terminalFallback(const std::string& why, const GuiOptions& o) {
   m.proximal = "proximal";
   m.joint = o.joint;
   m.side = o.side;
-  m.output = "";  // the live status line only
+  m.output = "";    // the live status line only
   m.seed = o.seed;  // the same emulated subject as the window's (core/sim/emulated_subject.h)
   if (!o.replay_path.empty()) m.device = o.replay_path;  // --replay: the live view replays it
   if (o.examiner_calibrates)
@@ -137,6 +138,7 @@ int runGui(const GuiOptions& o) {
   a.seed = o.seed;
   a.replay_path = o.replay_path;
   a.present = o.present;
+  a.anti_aliasing = render::parseAntiAliasing(o.aa).value_or(render::AntiAliasingRequest{});
   if (o.examiner_calibrates && !o.calibration_path.empty()) {
     std::fprintf(stderr,
                  "romscope: --examiner-calibrates makes its own calibration; leave out "
@@ -190,7 +192,7 @@ int runGui(const GuiOptions& o) {
 
 // The bench's samples: per-frame times of the main pass and of the split-GL pass.
 struct BenchSamples {
-  std::vector<double> total, cpu, drain, ui, gl, scene, platform, latency, split_gl;
+  std::vector<double> total, cpu, drain, ui, gl, scene, aa, platform, latency, split_gl;
   long drained = 0, late = 0;
   double wall_s = 0, fps = 0, gpu_ms = 0, cpu_ms = 0;
   bool exam_running = false;
@@ -219,6 +221,7 @@ BenchSamples sampleFrames(App& app, const BenchRenderOptions& o) {
   for (int i = 0; i < (o.window ? 0 : std::min(o.frames, 120)); ++i) {
     const FrameTiming t = app.frame();
     b.scene.push_back(t.scene_ms);
+    b.aa.push_back(t.aa_ms);
     b.split_gl.push_back(t.gl_ms);
   }
   app.setSplitGlTiming(false);
@@ -248,11 +251,16 @@ void printBenchJson(App& app, const BenchRenderOptions& o, const BenchSamples& b
   j["platform_ms_p50"] = ms(percentile(b.platform, 0.5));
   j["platform_ms_p99"] = ms(percentile(b.platform, 0.99));
   j["present"] = o.present;
-  j["msaa_samples"] = o.window ? 0 : o.samples;  // the window's own samples are the driver's
-  j["window"] = o.window;  // true: frames end at the buffer swap of a real window
+  // which antialiasing ran: fxaa / msaa / none, and whether it was chosen from the renderer
+  j["anti_aliasing"] = std::string(render::antiAliasingName(app.antiAliasing().mode));
+  j["anti_aliasing_automatic"] = app.antiAliasing().automatic;
+  j["msaa_samples"] = app.msaaSamples();  // what the driver gave; 1: no MSAA
+  j["window"] = o.window;                 // true: frames end at the buffer swap of a real window
   j["gl_ms_p50"] = ms(percentile(b.gl, 0.5));
   j["scene_gl_ms_p50"] = ms(percentile(b.scene, 0.5));  // from the split pass
-  j["panels_gl_ms_p50"] = ms(percentile(b.split_gl, 0.5) - percentile(b.scene, 0.5));
+  j["aa_gl_ms_p50"] = ms(percentile(b.aa, 0.5));        // the FXAA pass or the MSAA resolve
+  j["panels_gl_ms_p50"] =
+      ms(percentile(b.split_gl, 0.5) - percentile(b.scene, 0.5) - percentile(b.aa, 0.5));
   j["queue_to_screen_ms_p50"] = ms(percentile(b.latency, 0.5));
   j["queue_to_screen_ms_p99"] = ms(percentile(b.latency, 0.99));
   j["tracker_frames"] = b.drained;
@@ -269,8 +277,9 @@ void printBenchJson(App& app, const BenchRenderOptions& o, const BenchSamples& b
 
 void printBenchText(App& app, const BenchRenderOptions& o, const BenchSamples& b) {
   const auto& mesh = app.humanoid().mesh();
-  std::printf("romscope bench render: %d frames at %dx%d on %s, %s\n", o.frames, app.width(),
-              app.height(), render::glRendererString().c_str(),
+  std::printf("romscope bench render: %d frames at %dx%d on %s, antialiasing %s, %s\n", o.frames,
+              app.width(), app.height(), render::glRendererString().c_str(),
+              render::describe(app.antiAliasing()).c_str(),
               o.window ? "a real window, each frame ending at its buffer swap"
                        : "offscreen, each frame ending at glFinish");
   std::printf("  %.1f frames/s; frame p50 %.2f ms, p99 %.2f ms\n", b.fps, percentile(b.total, 0.5),
@@ -281,9 +290,10 @@ void printBenchText(App& app, const BenchRenderOptions& o, const BenchSamples& b
     std::printf("  GL + swap: p50 %.2f ms\n", percentile(b.gl, 0.5));
   else
     std::printf(
-        "  GL: p50 %.2f ms; split by a sync point: the 3D scene %.2f ms, the panels %.2f ms\n",
-        percentile(b.gl, 0.5), percentile(b.scene, 0.5),
-        percentile(b.split_gl, 0.5) - percentile(b.scene, 0.5));
+        "  GL: p50 %.2f ms; split by sync points: the 3D scene %.2f ms, its antialiasing pass "
+        "%.2f ms, the panels %.2f ms\n",
+        percentile(b.gl, 0.5), percentile(b.scene, 0.5), percentile(b.aa, 0.5),
+        percentile(b.split_gl, 0.5) - percentile(b.scene, 0.5) - percentile(b.aa, 0.5));
   std::printf("  GLFW events + backends' new frame (X server): p50 %.3f ms, p99 %.3f ms\n",
               percentile(b.platform, 0.5), percentile(b.platform, 0.99));
   std::printf(
@@ -306,7 +316,9 @@ int runBenchRender(const BenchRenderOptions& o) {
   a.offscreen = !o.window;
   a.vsync = false;
   a.present = o.present;
-  a.samples = o.samples;
+  a.anti_aliasing = o.samples > 0
+                        ? render::msaaRequest(o.samples)
+                        : render::parseAntiAliasing(o.aa).value_or(render::AntiAliasingRequest{});
   App app(a);
   // warm up on the live emulator (through the pty, the NDI session and the queue) until the
   // exam runs, so every panel has data to draw

@@ -14,6 +14,8 @@
 
 #include "app/gui/humanoid_view.h"
 #include "app/gui/window.h"
+#include "render/gl/fxaa_pass.h"
+#include "render/gl/gl_context.h"
 #include "render/gl/gl_error.h"
 #include "render/gl/offscreen.h"
 #include "render/gl/orbit_camera.h"
@@ -31,10 +33,7 @@ App::App(AppOptions options) : options_(std::move(options)) {
   width_ = options_.width;
   height_ = options_.height;
   tr_.setLanguage(options_.language);
-  window_ = std::make_unique<Window>(width_, height_, "romscope", !options_.offscreen);
-  window_->setVsync(options_.vsync && !options_.offscreen);
-  if (options_.offscreen)
-    target_ = std::make_unique<render::OffscreenTarget>(width_, height_, options_.samples);
+  openWindow();
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -129,9 +128,48 @@ App::App(AppOptions options) : options_(std::move(options)) {
   last_frame_ns_ = steadyNowNs();
 }
 
+// The antialiasing needs the renderer's name, which needs a context: the window opens hidden,
+// and where the choice is MSAA for a visible window it opens again with a multisampled default
+// framebuffer (GLFW fixes the samples when it creates the window).
+void App::openWindow() {
+  const bool visible = !options_.offscreen;
+  const auto windowSamples = [&](const render::AntiAliasingChoice& c) {
+    return visible && c.mode == render::AntiAliasing::Msaa ? c.samples : 0;
+  };
+  const render::AntiAliasingChoice guess = render::chooseAntiAliasing("", options_.anti_aliasing);
+  const bool automatic =
+      options_.anti_aliasing.mode == render::AntiAliasingRequest::Mode::Automatic;
+  const int first_samples = automatic ? 0 : windowSamples(guess);
+  window_ = std::make_unique<Window>(width_, height_, "romscope", false, first_samples);
+  anti_aliasing_ = render::chooseAntiAliasing(render::glRendererString(), options_.anti_aliasing);
+  if (windowSamples(anti_aliasing_) != first_samples) {
+    window_.reset();  // the old one terminates GLFW: it goes before the new one opens
+    window_ =
+        std::make_unique<Window>(width_, height_, "romscope", false, windowSamples(anti_aliasing_));
+  }
+  if (visible) window_->show();
+  window_->setVsync(options_.vsync && visible);
+  if (options_.offscreen) {
+    const int samples =
+        anti_aliasing_.mode == render::AntiAliasing::Msaa ? anti_aliasing_.samples : 1;
+    target_ = std::make_unique<render::OffscreenTarget>(width_, height_, samples);
+  }
+  if (anti_aliasing_.mode == render::AntiAliasing::Fxaa)
+    fxaa_ = std::make_unique<render::FxaaPass>(width_, height_);
+}
+
+int App::msaaSamples() const {
+  if (target_) return target_->samples();
+  GLint samples = 0;  // the default framebuffer's
+  render::OffscreenTarget::bindDefault();
+  glGetIntegerv(GL_SAMPLES, &samples);
+  return std::max(1, static_cast<int>(samples));
+}
+
 App::~App() {
   source_.close();
   humanoid_.reset();  // its GL objects go before the context
+  fxaa_.reset();
   target_.reset();
   if (imgui_ready_) {
     ImGui_ImplOpenGL3_Shutdown();
@@ -209,6 +247,7 @@ void App::buildUi() {
     panels_.scene_y = l.scene_y;
     panels_.scene_w = l.scene_w;
     panels_.scene_h = l.scene_h;
+    scene_behind_band_ = l.scene_behind_band;
     presentation_metrics_ = drawPresentation(ctx, l);
     drawViewBar(ctx, ImVec2(static_cast<float>(l.scene_x), static_cast<float>(l.scene_y)),
                 static_cast<float>(l.scene_w), &present);
@@ -216,6 +255,7 @@ void App::buildUi() {
     if (present != presenting_) setPresenting(present);
     return;
   }
+  scene_behind_band_ = 0;
   drawMenuBar(ctx, &tr_);
   drawDevicePanel(ctx);
   drawExamPanel(ctx);
@@ -328,17 +368,32 @@ FrameTiming App::frame() {
     render::OffscreenTarget::bindDefault();
     glViewport(0, 0, width_, height_);
   }
+  // one clear of the whole framebuffer in the view's colour: the scene does not clear its
+  // viewport again (scissored, that is a full-screen quad on llvmpipe)
   glDisable(GL_SCISSOR_TEST);
-  glClearColor(0.09f, 0.1f, 0.11f, 1.0f);
+  const glm::vec4 background = humanoid_->background();
+  glClearColor(background.r, background.g, background.b, background.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  humanoid_->draw(panels_.scene_x, panels_.scene_y, panels_.scene_w, panels_.scene_h, height_);
+  if (fxaa_) fxaa_->resize(width_, height_);
+  // the rows behind the angle band (presentation mode) are part of the drawn view
+  const int view_y = panels_.scene_y - scene_behind_band_;
+  const int view_h = panels_.scene_h + scene_behind_band_;
+  humanoid_->draw(panels_.scene_x, view_y, panels_.scene_w, view_h, height_, scene_behind_band_,
+                  true);
   if (target_ && split_gl_timing_) {  // a sync point: only for the bench's breakdown pass
     glFinish();
     t.scene_ms = msSince(t_gl);
   }
+  if (fxaa_)
+    fxaa_->apply(target_ ? target_->framebuffer() : 0, panels_.scene_x, height_ - (view_y + view_h),
+                 panels_.scene_w, view_h);
   // Offscreen, the scene's samples are resolved before the panels: ImGui antialiases its own
   // edges, and drawing it into the multisampled target tripled its cost on llvmpipe.
   if (target_) target_->resolve();
+  if (target_ && split_gl_timing_) {
+    glFinish();
+    t.aa_ms = msSince(t_gl) - t.scene_ms;
+  }
   glViewport(0, 0, width_, height_);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (target_) {

@@ -13,15 +13,17 @@
 
 #include "app/gui/fonts.h"
 #include "app/gui/i18n.h"
-#include "app/gui/presentation.h"
 #include "app/gui/panels.h"
+#include "app/gui/presentation.h"
 #include "app/session/exam_session.h"
 #include "app/session/scripted_exam.h"
 #include "app/session/source_control.h"
+#include "render/gl/antialiasing.h"
 
 namespace romscope::render {
+class FxaaPass;
 class OffscreenTarget;
-}
+}  // namespace romscope::render
 
 namespace romscope::app {
 
@@ -49,10 +51,12 @@ struct AppOptions {
   std::vector<CarrierDefinition> carriers;
   int proximal = 0, distal = 1;
   std::string carriers_path;
-  unsigned seed = 1;  // the built-in emulator's subject (core/sim/emulated_subject.h)
+  unsigned seed = 1;        // the built-in emulator's subject (core/sim/emulated_subject.h)
   std::string replay_path;  // FILE.rsrec: opened as the source instead of the emulator
-  bool present = false;  // opens in presentation mode (F11 toggles)
-  int samples = 4;       // offscreen: MSAA samples of the target (1: none)
+  bool present = false;     // opens in presentation mode (F11 toggles)
+  // the 3D view's antialiasing: automatic (FXAA on a software renderer, MSAA 4× on a GPU) or
+  // forced (--aa, --msaa N)
+  render::AntiAliasingRequest anti_aliasing;
   float content_scale = 0;  // 0: the window's (GLFW, followed when it changes); > 0: this one
 };
 inline constexpr double kExaminerMisalignDeg = 25.0;  // as `romscope sim`
@@ -64,6 +68,7 @@ struct FrameTiming {
   double ui_build_ms = 0;     // ImGui::NewFrame … ImGui::Render (CPU only)
   double gl_ms = 0;           // scene + ImGui draw + finish/swap
   double scene_ms = 0;        // of which the 3D scene (with setSplitGlTiming only)
+  double aa_ms = 0;           // and the FXAA pass or the MSAA resolve (setSplitGlTiming only)
   double total_ms = 0;
   int frames_drained = 0;
   // for frames drained this frame: the worst time from entering the queue to being on screen
@@ -107,6 +112,9 @@ class App {
   float contentScale() const { return content_scale_; }
   void setContentScale(float scale);  // reloads the fonts and rescales the style
   const UiFonts& fonts() const { return fonts_; }
+  // The antialiasing chosen for the renderer, and the MSAA samples the driver gave (1: none).
+  const render::AntiAliasingChoice& antiAliasing() const { return anti_aliasing_; }
+  int msaaSamples() const;
 
  private:
   void buildUi();
@@ -114,10 +122,13 @@ class App {
   void applyPendingEdits();
   void startExamAutomatically();
   void tuneFontTexture();
+  void openWindow();
 
   AppOptions options_;
   std::unique_ptr<Window> window_;
   std::unique_ptr<render::OffscreenTarget> target_;
+  std::unique_ptr<render::FxaaPass> fxaa_;  // FXAA: the scene is drawn into its texture first
+  render::AntiAliasingChoice anti_aliasing_;
   UiFonts fonts_;
   Translator tr_;
   ExamSession session_;
@@ -137,6 +148,7 @@ class App {
   bool split_gl_timing_ = false;
   bool font_texture_tuned_ = false;
   bool presenting_ = false;
+  int scene_behind_band_ = 0;  // presentation: the 3D view's rows behind the angle band
   float content_scale_ = 1.0f;
   PresentationMetrics presentation_metrics_;
 };

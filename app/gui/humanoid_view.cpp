@@ -238,8 +238,15 @@ void HumanoidView::update(const ExamSession& session, const PanelState& ui) {
     landmark_ = render::posedLandmark(mesh_, palette_, *live->armed());
 }
 
-void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h) {
-  const float aspect = h > 0 ? static_cast<float>(w) / static_cast<float>(h) : 1.0f;
+glm::vec4 HumanoidView::background() const {
+  return present ? glm::vec4(0.0f, 0.0f, 0.0f, 1.0f) : render::SceneInput{}.background;
+}
+
+void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h, int hidden_top,
+                        bool cleared) {
+  hidden_top = std::clamp(hidden_top, 0, std::max(0, h - 1));
+  const int shown_h = h - hidden_top;  // the camera frames the rows below the overlay
+  const float aspect = shown_h > 0 ? static_cast<float>(w) / static_cast<float>(shown_h) : 1.0f;
   // a new view size (a resize, presentation mode) frames the joint again
   if (std::abs(aspect - last_aspect_) > 0.01f * aspect) fit_pending_ = true;
   if (fit_pending_ && !framing_points_.empty()) {
@@ -248,7 +255,9 @@ void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h) {
   }
   last_aspect_ = aspect;
   render::SceneInput in;
-  if (present) in.background = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // the high-contrast theme
+  in.background = background();  // black in presentation mode: the high-contrast theme
+  in.clear = !cleared;
+  in.hidden_top_px = hidden_top;
   in.palette = palette_;
   if (show_ghost_) in.neutral_palette = neutral_palette_;
   in.highlighted_part = highlight_part_;

@@ -33,8 +33,13 @@ class HumanoidView {
   ~HumanoidView();
 
   void update(const ExamSession& session, const PanelState& ui);
-  // Viewport in window pixels with a top-left origin; framebuffer_h converts to GL's.
-  void draw(int x, int y, int w, int h, int framebuffer_h);
+  // Viewport in window pixels with a top-left origin; framebuffer_h converts to GL's. The top
+  // hidden_top rows lie behind an overlay (presentation mode's angle strip): the camera frames
+  // the joint in the rows below and the figure goes on behind the overlay. cleared: the caller
+  // cleared the viewport to background() already.
+  void draw(int x, int y, int w, int h, int framebuffer_h, int hidden_top = 0,
+            bool cleared = false);
+  glm::vec4 background() const;  // the view's clear colour (black in presentation mode)
   render::OrbitCamera& camera();
   // The camera frames the examined joint's two segments over their normal range (fill of the
   // view's height) on the next draw, from the current yaw and pitch.

@@ -15,6 +15,9 @@ constexpr ImGuiWindowFlags kBareWindow = ImGuiWindowFlags_NoDecoration | ImGuiWi
                                          ImGuiWindowFlags_NoSavedSettings |
                                          ImGuiWindowFlags_NoBringToFrontOnFocus;
 
+const ImU32 kBandShadeTop = IM_COL32(0, 0, 0, 235);
+const ImU32 kBandShadeBottom = IM_COL32(0, 0, 0, 0);
+
 // The ROM arc's and the normal range's colours on the body (humanoid_view.cpp), for the legend.
 const ImVec4 kArcColour(1.0f, 0.6f, 0.1f, 1.0f);
 const ImVec4 kNormalColour(0.3f, 1.0f, 0.45f, 1.0f);
@@ -57,8 +60,15 @@ void drawAngle(PanelContext& ctx, int k, float column_w, PresentationMetrics* m)
 void drawAnglesBand(PanelContext& ctx, const PresentationLayout& l, PresentationMetrics* m) {
   ImGui::SetNextWindowPos(l.angles_pos);
   ImGui::SetNextWindowSize(l.angles_size);
-  if (ImGui::Begin("###present_angles", nullptr, kBareWindow) &&
-      ImGui::BeginTable("present_angles", 3, ImGuiTableFlags_SizingStretchSame)) {
+  // the figure goes on behind the band: a shade from black at the top (the values' lines) to
+  // clear at the bottom, so the angles stay white on black and no edge crosses the figure
+  ImGui::SetNextWindowBgAlpha(0.0f);
+  const bool open = ImGui::Begin("###present_angles", nullptr, kBareWindow);
+  const ImVec2 top = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  ImGui::GetWindowDrawList()->AddRectFilledMultiColor(top, ImVec2(top.x + size.x, top.y + size.y),
+                                                      kBandShadeTop, kBandShadeTop,
+                                                      kBandShadeBottom, kBandShadeBottom);
+  if (open && ImGui::BeginTable("present_angles", 3, ImGuiTableFlags_SizingStretchSame)) {
     const float column_w = l.angles_size.x / 3.0f - 2.0f * ImGui::GetStyle().CellPadding.x;
     for (int k = 0; k < 3; ++k) {
       ImGui::TableNextColumn();
@@ -152,6 +162,7 @@ PresentationLayout presentationLayout(int width, int height, float content_scale
   l.scene_y = static_cast<int>(band_h);
   l.scene_w = static_cast<int>(std::max(1.0f, w - side_w));
   l.scene_h = static_cast<int>(std::max(1.0f, h - band_h));
+  l.scene_behind_band = l.scene_y;
   return l;
 }
 

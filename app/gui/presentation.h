@@ -19,6 +19,9 @@ struct PresentationLayout {
   ImVec2 angles_pos, angles_size;  // the band of large angles across the top
   ImVec2 side_pos, side_size;      // the plot and the ranges' legend on the right
   int scene_x = 0, scene_y = 0, scene_w = 1, scene_h = 1;  // the body: everything else
+  // the 3D view goes on upwards behind the (translucent) angle band, this many rows, so the
+  // figure is not cut at the band's edge; the camera frames the joint in the rows below it
+  int scene_behind_band = 0;
 };
 PresentationLayout presentationLayout(int width, int height, float content_scale);
 

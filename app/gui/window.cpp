@@ -30,7 +30,7 @@ bool displayNamed() {
   return (x && *x) || (w && *w);
 }
 
-Window::Window(int width, int height, const std::string& title, bool visible) {
+Window::Window(int width, int height, const std::string& title, bool visible, int samples) {
   glfwSetErrorCallback(onGlfwError);
   // a display that is resetting (an X server whose last client just left) refuses for a moment:
   // a few tries a tenth of a second apart before calling it absent
@@ -45,11 +45,11 @@ Window::Window(int width, int height, const std::string& title, bool visible) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
-  // MSAA 4× on the default framebuffer of a visible window (a hidden one draws offscreen, into
-  // its own multisampled target); a display without multisampled visuals gets a plain one
-  glfwWindowHint(GLFW_SAMPLES, visible ? 4 : 0);
+  // MSAA on the default framebuffer when asked (the App asks on a GPU; a software renderer gets
+  // FXAA, render/gl/antialiasing.h); a display without multisampled visuals gets a plain one
+  glfwWindowHint(GLFW_SAMPLES, samples > 1 ? samples : 0);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
-  if (!window_ && visible) {
+  if (!window_ && samples > 1) {
     glfwWindowHint(GLFW_SAMPLES, 0);
     window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   }
@@ -103,6 +103,9 @@ void Window::framebufferSize(int* width, int* height) const {
 }
 void Window::swap() {
   glfwSwapBuffers(window_);
+}
+void Window::show() {
+  glfwShowWindow(window_);
 }
 void Window::setVsync(bool on) {
   glfwSwapInterval(on ? 1 : 0);

@@ -20,9 +20,10 @@ class NoDisplay : public Error {
 
 class Window {
  public:
-  // Throws NoDisplay when GLFW cannot open a display, std::runtime_error (GLFW's message)
-  // when there is no OpenGL 3.3 core context.
-  Window(int width, int height, const std::string& title, bool visible);
+  // Throws NoDisplay when GLFW cannot open a display, romscope::Error (kind Display, GLFW's
+  // message) when there is no OpenGL 3.3 core context. samples > 1: a multisampled default
+  // framebuffer (MSAA), or a plain one where the display has no such visual.
+  Window(int width, int height, const std::string& title, bool visible, int samples = 0);
   ~Window();
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;
@@ -33,6 +34,7 @@ class Window {
   void framebufferSize(int* width, int* height) const;
   void swap();
   void setVsync(bool on);
+  void show();  // a window made hidden (while the antialiasing was chosen) appears
   // The monitor's content scale (HiDPI: 2 on a 200 % display), kept current by GLFW's
   // content-scale callback when the window moves to another monitor or the setting changes.
   float contentScale() const { return content_scale_; }

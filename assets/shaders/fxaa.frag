@@ -1,52 +1,39 @@
 #version 330 core
-// Fast approximate antialiasing (after T. Lottes, "FXAA", NVIDIA 2009; the low-cost variant):
-// where the luma of the pixel's 2x2 neighbourhoods spans more than a threshold, the pixel is
-// blurred along the edge, found from the luma gradient, with bilinear taps; a blur that leaves the
-// neighbourhood's luma range (a corner, a thin line) falls back to the two inner taps. Five taps
-// on flat areas, nine on edges: what a software rasteriser can afford over a full screen.
-uniform sampler2D u_scene;  // the scene, linear filtering, same size as the destination
-uniform vec2 u_texel;       // 1 / the texture's size
-uniform vec2 u_uv_min;      // the scene's rectangle (texel centres), so taps stay inside it
-uniform vec2 u_uv_max;
+// Fast approximate antialiasing in the manner of FXAA (T. Lottes, NVIDIA 2009), cut down for a
+// software rasteriser: where the luma of the pixel and its four neighbours spans more than a
+// threshold (an edge), the pixel is blurred ALONG the edge (between the pair of opposite
+// neighbours that differ least), so a staircase's steps take intermediate values while the edge
+// stays sharp across it. Five texelFetch taps at fixed offsets: on llvmpipe each tap costs about
+// as much as a plain copy of the pixel, and one at a data-dependent, filtered position (as the
+// original FXAA's search along the edge) ten times that (docs/figures.md §8.3).
+uniform sampler2D u_scene;  // the scene, same size as the destination
+uniform ivec2 u_min;        // the scene's rectangle in texels: taps stay inside it
+uniform ivec2 u_max;
 
 out vec4 frag_colour;
 
-const float kEdgeThreshold = 1.0 / 8.0;      // contrast, relative to the brightest luma
-const float kEdgeThresholdMin = 1.0 / 24.0;  // dark areas: below this no edge
-const float kReduceMul = 1.0 / 8.0;
-const float kReduceMin = 1.0 / 128.0;
-const float kSpanMax = 8.0;  // texels along the edge at most
+const float kEdgeThreshold = 1.0 / 8.0;      // luma contrast, relative to the brightest
+const float kEdgeThresholdMin = 1.0 / 24.0;  // below this (dark areas) no edge
+const float kBlend = 0.5;                    // of the along-edge mean: a 1/4, 1/2, 1/4 blur
 
 float luma(vec3 rgb) {
   return dot(rgb, vec3(0.299, 0.587, 0.114));
 }
 
-vec3 tap(vec2 uv) {
-  return texture(u_scene, clamp(uv, u_uv_min, u_uv_max)).rgb;
+vec3 tap(ivec2 p) {
+  return texelFetch(u_scene, clamp(p, u_min, u_max), 0).rgb;
 }
 
 void main() {
-  vec2 uv = gl_FragCoord.xy * u_texel;
-  vec3 centre = texture(u_scene, uv).rgb;
-  // bilinear taps half a texel off the centre: the means of the four 2x2 blocks around it
-  float nw = luma(tap(uv + vec2(-0.5, 0.5) * u_texel));
-  float ne = luma(tap(uv + vec2(0.5, 0.5) * u_texel));
-  float sw = luma(tap(uv + vec2(-0.5, -0.5) * u_texel));
-  float se = luma(tap(uv + vec2(0.5, -0.5) * u_texel));
-  float m = luma(centre);
-  float lo = min(m, min(min(nw, ne), min(sw, se)));
-  float hi = max(m, max(max(nw, ne), max(sw, se)));
-  if (hi - lo < max(kEdgeThresholdMin, hi * kEdgeThreshold)) {
-    frag_colour = vec4(centre, 1.0);
-    return;
-  }
-  // perpendicular to the luma gradient (east - west, north - south): the direction along the edge
-  vec2 along = vec2((sw + se) - (nw + ne), (ne + se) - (nw + sw));
-  float reduce = max((nw + ne + sw + se) * 0.25 * kReduceMul, kReduceMin);
-  float scale = 1.0 / (min(abs(along.x), abs(along.y)) + reduce);
-  along = clamp(along * scale, vec2(-kSpanMax), vec2(kSpanMax)) * u_texel;
-  vec3 inner = 0.5 * (tap(uv - along / 6.0) + tap(uv + along / 6.0));
-  vec3 outer = 0.5 * inner + 0.25 * (tap(uv - along * 0.5) + tap(uv + along * 0.5));
-  float outer_luma = luma(outer);
-  frag_colour = vec4(outer_luma < lo || outer_luma > hi ? inner : outer, 1.0);
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec3 c = tap(p);
+  vec3 n = tap(p + ivec2(0, 1)), s = tap(p + ivec2(0, -1));
+  vec3 e = tap(p + ivec2(1, 0)), w = tap(p + ivec2(-1, 0));
+  float lc = luma(c), ln = luma(n), ls = luma(s), le = luma(e), lw = luma(w);
+  float hi = max(lc, max(max(ln, ls), max(le, lw)));
+  float lo = min(lc, min(min(ln, ls), min(le, lw)));
+  bool edge = hi - lo >= max(kEdgeThresholdMin, hi * kEdgeThreshold);
+  // along the edge the two opposite neighbours agree: north/south for a vertical edge
+  vec3 along = abs(ln - ls) < abs(le - lw) ? 0.5 * (n + s) : 0.5 * (e + w);
+  frag_colour = vec4(edge ? mix(c, along, kBlend) : c, 1.0);
 }

@@ -1,5 +1,6 @@
 #include "render/gl/fxaa_pass.h"
 
+#include <algorithm>
 #include <string>
 
 #include "core/error/error.h"
@@ -11,9 +12,8 @@ FxaaPass::FxaaPass(int width, int height)
     : program_(
           programFromAssets({{GL_VERTEX_SHADER, "fxaa.vert"}, {GL_FRAGMENT_SHADER, "fxaa.frag"}})) {
   scene_uniform_ = program_.uniform("u_scene");
-  texel_uniform_ = program_.uniform("u_texel");
-  uv_min_uniform_ = program_.uniform("u_uv_min");
-  uv_max_uniform_ = program_.uniform("u_uv_max");
+  min_uniform_ = program_.uniform("u_min");
+  max_uniform_ = program_.uniform("u_max");
   resize(width, height);
 }
 
@@ -35,19 +35,14 @@ void FxaaPass::allocate() {
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous_framebuffer);
   glBindTexture(GL_TEXTURE_2D, colour_.id());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_, height_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  // linear: the half-texel taps read the mean of 2x2 pixels in one fetch
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  // read with texelFetch; a complete texture all the same (no mipmaps)
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous_texture));
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_stencil_.id());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width_, height_);
-  glBindRenderbuffer(GL_RENDERBUFFER, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_.id(), 0);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                            depth_stencil_.id());
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous_framebuffer));
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -58,13 +53,20 @@ void FxaaPass::allocate() {
   checkGl("FxaaPass::allocate");
 }
 
-void FxaaPass::bindForScene() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-}
-
-void FxaaPass::apply(GLuint destination, int x, int y, int w, int h) const {
-  glBindFramebuffer(GL_FRAMEBUFFER, destination);
-  if (w <= 0 || h <= 0) return;
+void FxaaPass::apply(GLuint framebuffer, int x, int y, int w, int h) const {
+  x = std::clamp(x, 0, width_);
+  y = std::clamp(y, 0, height_);
+  w = std::min(w, width_ - x);
+  h = std::min(h, height_ - y);
+  if (w <= 0 || h <= 0) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    return;
+  }
+  glDisable(GL_SCISSOR_TEST);  // a blit is cut by the scissor
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_.id());
+  glBlitFramebuffer(x, y, x + w, y + h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(x, y, w, h);
   glScissor(x, y, w, h);
   glEnable(GL_SCISSOR_TEST);
@@ -74,13 +76,9 @@ void FxaaPass::apply(GLuint destination, int x, int y, int w, int h) const {
   program_.use();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, colour_.id());
-  const float tx = 1.0f / static_cast<float>(width_), ty = 1.0f / static_cast<float>(height_);
   glUniform1i(scene_uniform_, 0);
-  glUniform2f(texel_uniform_, tx, ty);
-  glUniform2f(uv_min_uniform_, (static_cast<float>(x) + 0.5f) * tx,
-              (static_cast<float>(y) + 0.5f) * ty);
-  glUniform2f(uv_max_uniform_, (static_cast<float>(x + w) - 0.5f) * tx,
-              (static_cast<float>(y + h) - 0.5f) * ty);
+  glUniform2i(min_uniform_, x, y);
+  glUniform2i(max_uniform_, x + w - 1, y + h - 1);
   glBindVertexArray(empty_vertex_array_.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);

@@ -1,5 +1,7 @@
 #include "render/gl/humanoid_scene.h"
 
+#include <algorithm>
+
 #include "render/gl/frames.h"
 #include "render/gl/gl_error.h"
 
@@ -65,6 +67,20 @@ std::vector<glm::vec3> HumanoidScene::jointPositions(std::span<const glm::mat4> 
   return positions;
 }
 
+glm::mat4 HumanoidScene::projection(int viewport_w, int viewport_h, int hidden_top_px) const {
+  const int hidden = std::clamp(hidden_top_px, 0, std::max(0, viewport_h - 1));
+  const int shown_h = viewport_h - hidden;
+  const glm::mat4 shown =
+      camera_.projection(static_cast<float>(viewport_w) / static_cast<float>(shown_h));
+  if (hidden == 0) return shown;
+  // the shown rows' NDC y in [-1, 1] maps to [-1, 1 - 2 hidden / h] of the whole viewport
+  const float a = static_cast<float>(shown_h) / static_cast<float>(viewport_h);
+  glm::mat4 squeeze(1.0f);
+  squeeze[1][1] = a;
+  squeeze[3][1] = a - 1.0f;  // y' = a y + (a - 1) w in clip space
+  return squeeze * shown;
+}
+
 void HumanoidScene::draw(const SceneInput& in, int viewport_x, int viewport_y, int viewport_w,
                          int viewport_h) {
   if (viewport_w <= 0 || viewport_h <= 0) return;
@@ -73,13 +89,14 @@ void HumanoidScene::draw(const SceneInput& in, int viewport_x, int viewport_y, i
   glScissor(viewport_x, viewport_y, viewport_w, viewport_h);
   glEnable(GL_SCISSOR_TEST);
   glDepthMask(GL_TRUE);
-  glClearColor(in.background.r, in.background.g, in.background.b, in.background.a);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (in.clear) {
+    glClearColor(in.background.r, in.background.g, in.background.b, in.background.a);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
 
   const glm::mat4 model = md5ToWorld();
   const glm::mat4 view = camera_.view();
-  const glm::mat4 projection =
-      camera_.projection(static_cast<float>(viewport_w) / static_cast<float>(viewport_h));
+  const glm::mat4 projection = this->projection(viewport_w, viewport_h, in.hidden_top_px);
   const glm::mat4 model_view_projection = projection * view * model;
 
   glEnable(GL_DEPTH_TEST);

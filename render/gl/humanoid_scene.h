@@ -39,6 +39,13 @@ struct SceneInput {
   std::optional<glm::vec3> landmark;   // the landmark to digitise next, drawn over everything
   SceneShow show;
   glm::vec4 background{0.12f, 0.13f, 0.15f, 1.0f};
+  // false: the caller has cleared the viewport to `background` already (a scissored clear is a
+  // full-screen quad on llvmpipe, an unscissored one a fast tile clear)
+  bool clear = true;
+  // rows at the top of the viewport behind an overlay (presentation mode's angle strip): the
+  // camera's picture (its aspect, its centre) is that of the rows below; the figure goes on
+  // behind the overlay instead of being cut at its edge
+  int hidden_top_px = 0;
   float ghost_alpha = 0.35f;
   glm::vec3 ghost_colour{0.55f, 0.8f, 1.0f};  // a pale blue apart from the skin tones
 };
@@ -53,6 +60,9 @@ class HumanoidScene {
 
   // Viewport in framebuffer pixels, GL convention (origin bottom-left). Clears only that region.
   void draw(const SceneInput& in, int viewport_x, int viewport_y, int viewport_w, int viewport_h);
+  // The projection of a viewport whose top hidden_top_px rows are hidden: the camera's own for
+  // the rows below, extended upwards over the hidden ones.
+  glm::mat4 projection(int viewport_w, int viewport_h, int hidden_top_px) const;
 
   // Joint positions (MD5 space) of a palette: palette[j] × bind position.
   std::vector<glm::vec3> jointPositions(std::span<const glm::mat4> palette) const;

@@ -1,6 +1,6 @@
-// FXAA (render/gl/fxaa_pass.h): a diagonal edge drawn into the pass and applied into a
-// single-sample target comes out with intermediate values; flat areas and the part of the
-// destination outside the rectangle are left as they were.
+// FXAA (render/gl/fxaa_pass.h): a diagonal edge drawn into a single-sample target and
+// antialiased in place comes out with intermediate values; flat areas and the part of the
+// target outside the rectangle are left as they were.
 #include <doctest/doctest.h>
 
 #include "core/error/error.h"
@@ -17,18 +17,14 @@ using test::glContext;
 
 constexpr int kSize = 32;
 
-// A white triangle on black whose hypotenuse crosses the view diagonally, drawn into the FXAA
-// pass (or straight into the target when fxaa is false); the target's pixels read back.
+// A white triangle on black whose hypotenuse crosses the view diagonally, antialiased in the
+// rectangle when fxaa is true; the target's pixels read back.
 std::vector<std::uint8_t> drawEdge(bool fxaa, int x, int y, int w, int h) {
   OffscreenTarget target(kSize, kSize, 1);
+  FxaaPass pass(kSize, kSize);
   target.bind();
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  glClearColor(0.0f, 0.0f, 1.0f, 1.0f);  // blue: what the destination held before
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  FxaaPass pass(kSize, kSize);
-  if (fxaa) pass.bindForScene();
-  glViewport(0, 0, kSize, kSize);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   LineBatch batch;
@@ -65,14 +61,18 @@ TEST_CASE("FXAA gives a diagonal edge intermediate values and keeps the flat are
   CHECK(glErrors() == "");
 }
 
-TEST_CASE("FXAA writes only its rectangle of the destination") {
+TEST_CASE("FXAA changes only its rectangle of the target") {
   glContext();
-  // the left half (GL x 0..15): antialiased scene; the right half keeps the destination's blue
+  // the left half (GL x 0..15) antialiased; the right half's edge stays aliased
   const std::vector<std::uint8_t> rgba = drawEdge(true, 0, 0, kSize / 2, kSize);
-  CHECK(greyPixels(rgba) >= 8);
-  CHECK(pixel(rgba, kSize - 1, 0)[2] == 255);
-  CHECK(pixel(rgba, kSize / 2, kSize - 1)[2] == 255);
-  CHECK(pixel(rgba, kSize / 2, kSize - 1)[0] == 0);
+  int grey_left = 0, grey_right = 0;
+  for (int top_y = 0; top_y < kSize; ++top_y)
+    for (int x = 0; x < kSize; ++x) {
+      const std::uint8_t r = pixel(rgba, x, top_y)[0];
+      if (r > 20 && r < 235) ++(x < kSize / 2 ? grey_left : grey_right);
+    }
+  CHECK(grey_left >= 8);
+  CHECK(grey_right == 0);
   CHECK(pixel(rgba, 0, kSize - 1)[0] == 255);  // inside: the triangle's corner
   CHECK(glErrors() == "");
 }

@@ -241,3 +241,38 @@ TEST_CASE("orbit camera: default frames a standing figure, orbit and zoom stay s
 
 }  // namespace
 }  // namespace romscope::render
+
+namespace romscope::render {
+namespace {
+
+// ndc of a world point under a projection and the scene camera's view
+glm::vec2 ndcOf(const glm::mat4& projection, const OrbitCamera& camera, const glm::vec3& p) {
+  const glm::vec4 c = projection * camera.view() * glm::vec4(p, 1.0f);
+  return glm::vec2(c) / c.w;
+}
+
+TEST_CASE("hidden top rows: the picture of the rows below, extended upwards over them") {
+  glContext();
+  HumanoidScene scene(boxFigure());
+  const OrbitCamera& cam = scene.camera();
+  constexpr int kW = 800, kH = 600, kHidden = 150;
+  // no hidden rows: the camera's own projection of the viewport's aspect
+  const glm::mat4 plain = scene.projection(kW, kH, 0);
+  const glm::mat4 own = cam.projection(static_cast<float>(kW) / kH);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) CHECK(plain[c][r] == doctest::Approx(own[c][r]));
+  // hidden rows: what the camera shows in an 800x450 view lands in the viewport's lower 450 rows
+  const glm::mat4 shown = cam.projection(static_cast<float>(kW) / (kH - kHidden));
+  const glm::mat4 full = scene.projection(kW, kH, kHidden);
+  for (const glm::vec3 p : {cam.target, cam.target + glm::vec3(0.2f, 0.3f, 0.0f),
+                            cam.target + glm::vec3(-0.1f, -0.4f, 0.1f)}) {
+    const glm::vec2 a = ndcOf(shown, cam, p), b = ndcOf(full, cam, p);
+    CHECK(b.x == doctest::Approx(a.x));
+    // rows from the bottom: (a.y + 1) / 2 of the shown 450 rows is (b.y + 1) / 2 of all 600
+    CHECK((b.y + 1.0f) * 0.5f * kH == doctest::Approx((a.y + 1.0f) * 0.5f * (kH - kHidden)));
+  }
+  CHECK(glErrors() == "");
+}
+
+}  // namespace
+}  // namespace romscope::render
