@@ -36,6 +36,9 @@ constexpr std::array kTable = {
          "mode for single-plane tests.",
          "ISB Y-X-Y 在手臂垂于体侧（中立位）时奇异：抬起手臂之前，上举平面与轴向旋转无定义；"
          "单平面测试请在顺序菜单中选择 XZY，或选用论文模式。"},
+    Pair{"pivot RMS %.2f mm (max %.2f), %d frames, %.0f° of rotation",
+         "探针枢轴均方根 %.2f mm（最大 %.2f），%d 帧，旋转 %.0f°"},
+    Pair{"t =", "时间"},  // the session's time in the Live angles panel
     Pair{"Back to the emulator", "返回仿真器"},
     Pair{"Built-in emulator", "内置仿真器"},
     Pair{"CRC errors", "CRC 错误"},
@@ -350,7 +353,9 @@ const char* Translator::operator()(const char* english) const {
   const auto it = std::lower_bound(t.begin(), t.end(), key,
                                    [](const Pair& p, std::string_view k) { return p.first < k; });
   // the table's strings are literals, so .data() is NUL-terminated
-  return it != t.end() && it->first == key ? it->second.data() : english;
+  if (it != t.end() && it->first == key) return it->second.data();
+  if (untranslated_ != nullptr) untranslated_->insert(english);
+  return english;
 }
 
 std::string Translator::window(const char* english, const char* id) const {

@@ -3,6 +3,7 @@
 // code reads naturally and a missing translation falls back to English (a test checks that every
 // tr("…") in app/gui has one). The visualiser's own words (buttons, panel titles) are in
 // i18n.cpp; clinical names come from core/joints/vocabulary.h, one home shared with the report.
+#include <set>
 #include <span>
 #include <string>
 #include <string_view>
@@ -29,9 +30,12 @@ class Translator {
   // A direction of motion as this joint's examination names it (wrist flexion: 掌屈), the same
   // name the report gives (core/joints/vocabulary.h directionLabel).
   std::string direction(Joint joint, std::string_view direction) const;
+  // While set (tests), every text looked up in 中文 that has no translation is added to *sink.
+  void recordUntranslated(std::set<std::string>* sink) { untranslated_ = sink; }
 
  private:
   Language language_ = Language::English;
+  std::set<std::string>* untranslated_ = nullptr;
 };
 
 // Every (English, Chinese) pair the visualiser can show, its own words and every clinical term:

@@ -42,8 +42,8 @@ void drawAnglesPanel(PanelContext& ctx) {
   const ExamSession& session = ctx.session;
   const AngleFrame& a = session.last();
   const bool ready = session.neutralState() == NeutralState::Ready;
-  ui::TextDisabled("%s · %s · t = %.1f s", presetTitle(session.isbPreset(), tr).c_str(),
-                   session.sequence().name().c_str(), session.timeS());
+  ui::TextDisabled("%s · %s · %s %.1f s", presetTitle(session.isbPreset(), tr).c_str(),
+                   session.sequence().name().c_str(), tr("t ="), session.timeS());
   if (ImGui::BeginTable("angles", 2, ImGuiTableFlags_SizingStretchProp)) {
     ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthStretch, 1.0f);
     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.25f);

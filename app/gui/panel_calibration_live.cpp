@@ -33,12 +33,31 @@ void pointerRow(PanelContext& ctx, ExamSettings* e, bool* changed) {
   }
 }
 
+// The pivot's result in the panel's language (the workflow words it in English, for the log).
+std::string pivotSummary(const PivotResult& p, const Translator& tr) {
+  char line[192];
+  std::snprintf(line, sizeof line,
+                tr("pivot RMS %.2f mm (max %.2f), %d frames, %.0f° of rotation"), p.rms_mm,
+                p.max_mm, p.frames, p.rotation_deg);
+  return line;
+}
+
+// What the workflow said, in the panel's language: the pivot's result where it is that (the
+// same words in English), else the workflow's own text looked up.
+std::string workflowMessage(const CalibrationWorkflow& w, const std::string& said,
+                            const Translator& tr) {
+  if (w.pivot() && said == pivotSummary(*w.pivot(), Translator{}))
+    return pivotSummary(*w.pivot(), tr);
+  return tr(said.c_str());
+}
+
 void pivotRow(PanelContext& ctx, CalibrationWorkflow& w) {
   PanelState& s = ctx.state;
   if (!w.pivoting()) {
     if (ImGui::Button(ctx.tr(w.live() ? "Pivot again" : "Pivot the pointer"))) w.startPivot();
   } else {
-    if (ImGui::Button(ctx.tr("Finish pivot"))) s.calibration.live_message = w.finishPivot();
+    if (ImGui::Button(ctx.tr("Finish pivot")))
+      s.calibration.live_message = workflowMessage(w, w.finishPivot(), ctx.tr);
     ImGui::SameLine();
     ui::Text("%d %s", w.pivotFrames(), ctx.tr("frames"));
   }
@@ -198,7 +217,7 @@ void followExaminer(PanelContext& ctx) {
     session.apply(e);  // the same carriers: the source goes on
     s.exam.auto_exam_started = false;
   }
-  if (!message.empty()) s.calibration.live_message = ctx.tr(message.c_str());
+  if (!message.empty()) s.calibration.live_message = workflowMessage(w, message, ctx.tr);
   if (exam_begun) s.calibration.follow_examiner = false;
 }
 

@@ -79,12 +79,26 @@ TextAudit& textAudit() {
 }
 
 std::string loggedText() {
-  ImGuiContext& g = *ImGui::GetCurrentContext();
-  std::string text = g.LogBuffer.c_str();
-  g.LogBuffer.clear();
-  if (!textAudit().log_all && g.LogEnabled) ImGui::LogFinish();
+  std::string text;
+  text.swap(textAudit().logged);
   return text;
 }
+
+namespace {
+// ImGui logs the text it renders to a buffer until the window that began the log ends (End()
+// finishes and clears the log): each panel window logs its own, kept before it ends. Every
+// tree node and collapsing header opens while logging, so folded sections are read too.
+void beginWindowLog() {
+  if (textAudit().log_all && !ImGui::GetCurrentContext()->LogEnabled) ImGui::LogToBuffer(16);
+}
+
+void keepWindowLog() {
+  ImGuiContext& g = *ImGui::GetCurrentContext();
+  if (!g.LogEnabled) return;
+  if (textAudit().log_all) textAudit().logged.append(g.LogBuffer.c_str()).append("\n");
+  ImGui::LogFinish();
+}
+}  // namespace
 
 void auditLastItem(const char* text) {
   TextAudit& audit = textAudit();
@@ -343,18 +357,18 @@ PanelWindow::PanelWindow(PanelContext& ctx, const char* english_title, const cha
   begun_ = true;
   visible_ = ImGui::Begin(title.c_str(), open, ImGuiWindowFlags_NoCollapse);
   ctx.state.window_ids[static_cast<std::size_t>(which)] = ImGui::GetCurrentWindow()->ID;
+  if (visible_) beginWindowLog();
 }
 
 PanelWindow::~PanelWindow() {
   if (visible_) noteNeededHeight(state_, which_);
+  if (visible_) keepWindowLog();
   if (begun_) ImGui::End();
 }
 
 void drawMenuBar(PanelContext& ctx, Translator* tr) {
-  // the audit's log of every rendered text starts with the frame's first window (0: it opens
-  // no tree node)
-  if (textAudit().log_all && !ImGui::GetCurrentContext()->LogEnabled) ImGui::LogToBuffer(0);
   if (!ImGui::BeginMainMenuBar()) return;
+  beginWindowLog();
   if (ImGui::BeginMenu(ctx.tr("View"))) {
     PanelState& s = ctx.state;
     ImGui::MenuItem(ctx.tr("Device"), nullptr, &s.show_device);
@@ -390,6 +404,7 @@ void drawMenuBar(PanelContext& ctx, Translator* tr) {
     ImGui::Separator();
     ui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s", ctx.fonts.message.c_str());
   }
+  keepWindowLog();
   ImGui::EndMainMenuBar();
 }
 

@@ -221,12 +221,15 @@ struct DrawnText {
 };
 struct TextAudit {
   bool recording = false;
-  bool log_all = false;  // also every text ImGui renders (buttons, headers, menus): loggedText()
-  int frame = -1;        // ImGui's frame count of `texts`; a new frame starts them afresh
+  // also every text ImGui renders in the panels and the menu bar (buttons, headers, folded
+  // sections opened for it): loggedText()
+  bool log_all = false;
+  std::string logged;
+  int frame = -1;  // ImGui's frame count of `texts`; a new frame starts them afresh
   std::vector<DrawnText> texts;
 };
 TextAudit& textAudit();
-// Every text ImGui rendered since the last call while log_all is on (then off: ends the log).
+// Every text ImGui rendered in the panels since the last call while log_all was on.
 std::string loggedText();
 void auditLastItem(const char* text);  // the last item, as drawn, against the current clip rect
 // Whether a drawn text fits where it must (within half a pixel).
