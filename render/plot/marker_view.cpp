@@ -19,6 +19,7 @@ constexpr ImU32 kVolumeRing = IM_COL32(120, 170, 220, 60);
 constexpr ImU32 kTrackerBody = IM_COL32(210, 210, 215, 200);
 constexpr ImU32 kMarkerOutline = IM_COL32(15, 15, 18, 255);
 constexpr ImU32 kHintText = IM_COL32(200, 200, 205, 120);
+constexpr ImU32 kLabelPlate = IM_COL32(16, 18, 24, 200);
 
 ImVec2 im(glm::vec2 v) {
   return {v.x, v.y};
@@ -130,40 +131,59 @@ void markerTooltip(const MarkerViewMarker& m, const MarkerViewInput& in) {
 void drawLabels(ImDrawList* dl, const ViewProjection& vp, const MarkerViewInput& in,
                 MarkerViewState* state) {
   state->labels.clear();
+  // every marker's dot is taken: a label never covers another marker
+  std::vector<LabelRect>& taken = state->label_scratch;
+  taken.clear();
+  std::vector<float>& radius = state->radius_scratch;
+  radius.assign(in.markers.size(), 0.0f);
+  for (const int i : state->draw_order) {
+    const ProjectedPoint& p = state->projected[static_cast<std::size_t>(i)];
+    const float r =
+        std::clamp(projectedRadius(vp, state->marker_radius_mm, p.depth_mm), 3.5f, 14.0f);
+    radius[static_cast<std::size_t>(i)] = r;
+    taken.push_back({p.screen_px - glm::vec2(r), p.screen_px + glm::vec2(r)});
+  }
   for (auto it = state->draw_order.rbegin(); it != state->draw_order.rend(); ++it) {
     const MarkerViewMarker& m = in.markers[static_cast<std::size_t>(*it)];
     if (m.label.empty()) continue;
     const ProjectedPoint& p = state->projected[static_cast<std::size_t>(*it)];
-    const float r =
-        std::clamp(projectedRadius(vp, state->marker_radius_mm, p.depth_mm), 3.5f, 14.0f);
+    const float r = radius[static_cast<std::size_t>(*it)];
     const ImVec2 text = ImGui::CalcTextSize(m.label.data(), m.label.data() + m.label.size());
-    const auto rect = placeLabel(state->labels, p.screen_px, r, {text.x, text.y});
+    const auto rect = placeLabel(taken, p.screen_px, r, {text.x, text.y});
     if (!rect) continue;
+    taken.push_back(*rect);
     state->labels.push_back(*rect);
     const bool labelled =
         m.carrier >= 0 && static_cast<std::size_t>(m.carrier) < in.carriers.size();
-    dl->AddText(
-        im(rect->min),
-        labelled ? in.carriers[static_cast<std::size_t>(m.carrier)].colour : kUnlabelledGrey,
-        m.label.data(), m.label.data() + m.label.size());
+    const ImU32 colour =
+        labelled ? in.carriers[static_cast<std::size_t>(m.carrier)].colour : kUnlabelledGrey;
+    const glm::vec2 mid = 0.5f * (rect->min + rect->max);
+    if (glm::length(mid - p.screen_px) > r + text.x)  // placed further out: a leader line
+      dl->AddLine(im(p.screen_px), im(mid), withAlpha(colour, 160), 1.0f);
+    // a dark plate under the text keeps it readable over lines and other markers' colours
+    dl->AddRectFilled(im(rect->min - glm::vec2(2, 0)), im(rect->max + glm::vec2(2, 0)), kLabelPlate,
+                      3.0f);
+    dl->AddText(im(rect->min), colour, m.label.data(), m.label.data() + m.label.size());
   }
 }
 
 }  // namespace
 
-std::optional<LabelRect> placeLabel(const std::vector<LabelRect>& placed, glm::vec2 centre_px,
+std::optional<LabelRect> placeLabel(const std::vector<LabelRect>& taken, glm::vec2 centre_px,
                                     float radius_px, glm::vec2 size_px) {
-  const float gap = radius_px + 2.0f;
-  const float right = centre_px.x + gap, left = centre_px.x - gap - size_px.x;
-  const float upper = centre_px.y - gap, lower = upper + size_px.y;
-  const glm::vec2 corners[] = {{right, upper}, {right, lower}, {left, upper}, {left, lower}};
-  for (const glm::vec2 min : corners) {
-    const LabelRect r{min, min + size_px};
-    bool free = true;
-    for (const LabelRect& o : placed)
-      free = free &&
-             (r.max.x <= o.min.x || o.max.x <= r.min.x || r.max.y <= o.min.y || o.max.y <= r.min.y);
-    if (free) return r;
+  const auto free = [&](const LabelRect& r) {
+    for (const LabelRect& o : taken)
+      if (!(r.max.x <= o.min.x || o.max.x <= r.min.x || r.max.y <= o.min.y || o.max.y <= r.min.y))
+        return false;
+    return true;
+  };
+  // beside the marker (right above, right below, left above, left below), then one ring out
+  for (const float gap : {radius_px + 2.0f, radius_px + 2.0f + 1.5f * size_px.y}) {
+    const float right = centre_px.x + gap, left = centre_px.x - gap - size_px.x;
+    const float upper = centre_px.y - gap, lower = upper + size_px.y;
+    const glm::vec2 corners[] = {{right, upper}, {right, lower}, {left, upper}, {left, lower}};
+    for (const glm::vec2 min : corners)
+      if (free({min, min + size_px})) return LabelRect{min, min + size_px};
   }
   return std::nullopt;
 }
@@ -224,6 +244,9 @@ void resetMarkerView(MarkerViewState* state) {
   state->camera = defaultOrbitCamera(state->volume);
 }
 
+// room around the markers' sphere: a limb that moves after the fit stays in view
+constexpr float kFitMargin = 1.8f;
+
 void fitMarkerViewToMarkers(MarkerViewState* state, std::span<const MarkerViewMarker> markers) {
   glm::vec3 lo{HUGE_VALF}, hi{-HUGE_VALF};
   int n = 0;
@@ -238,7 +261,7 @@ void fitMarkerViewToMarkers(MarkerViewState* state, std::span<const MarkerViewMa
   cam.target_mm = 0.5f * (lo + hi);
   const float radius = std::max(0.5f * glm::length(hi - lo), 60.0f);
   cam.distance_mm =
-      std::clamp(1.2f * radius / std::sin(0.5f * cam.fov_y_rad), kMinDistance, kMaxDistance);
+      std::clamp(kFitMargin * radius / std::sin(0.5f * cam.fov_y_rad), kMinDistance, kMaxDistance);
 }
 
 void drawMarkerView(const char* id, ImVec2 size, const MarkerViewInput& in,

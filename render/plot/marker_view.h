@@ -80,8 +80,9 @@ ProjectedPoint projectPoint(const ViewProjection& projection, glm::vec3 world_mm
 struct LabelRect {
   glm::vec2 min{0.0f}, max{0.0f};
 };
-// Where a marker's label goes so that it overlaps no label already placed: beside the marker
-// of radius_px at centre_px, trying right of it, a line lower, then left of it, a line lower.
+// Where a marker's label goes so that it overlaps nothing taken (the labels placed and every
+// marker's dot): beside the marker of radius_px at centre_px, trying right of it, a line lower,
+// then left of it, a line lower; then the same one ring further out (drawn with a leader line).
 // nullopt: every place is taken (the label is left out; the marker's tooltip still names it).
 std::optional<LabelRect> placeLabel(const std::vector<LabelRect>& placed, glm::vec2 centre_px,
                                     float radius_px, glm::vec2 size_px);
@@ -106,6 +107,8 @@ struct MarkerViewState {
   std::vector<int> draw_order;
   std::vector<ProjectedPoint> projected;
   std::vector<LabelRect> labels;
+  std::vector<LabelRect> label_scratch;  // the dots and labels a new label must not cover
+  std::vector<float> radius_scratch;     // each marker's dot radius, px
 };
 
 void resetMarkerView(MarkerViewState* state);

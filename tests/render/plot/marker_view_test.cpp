@@ -117,11 +117,30 @@ TEST_CASE("labels of markers seen on top of each other take the free places arou
     placed.push_back(*r);
   }
   CHECK(placed[0].min == glm::vec2(110.0f, 90.0f));  // the usual place: right of it, above
-  CHECK_FALSE(placeLabel(placed, {102.0f, 100.0f}, 8.0f, size));  // a fifth: left out
+  // a fifth goes one ring further out (drawn with a leader line); when that ring is full too, left
+  // out
+  const auto fifth = placeLabel(placed, {102.0f, 100.0f}, 8.0f, size);
+  REQUIRE(fifth);
+  CHECK(fifth->min == glm::vec2(102.0f + 10.0f + 21.0f, 100.0f - 10.0f - 21.0f));
+  placed.push_back(*fifth);
+  for (int i = 0; i < 3; ++i) placed.push_back(*placeLabel(placed, {102.0f, 100.0f}, 8.0f, size));
+  CHECK_FALSE(placeLabel(placed, {102.0f, 100.0f}, 8.0f, size));
   // a marker far away gets the usual place
   const auto far = placeLabel(placed, {300.0f, 100.0f}, 8.0f, size);
   REQUIRE(far);
   CHECK(far->min == glm::vec2(310.0f, 90.0f));
+}
+
+TEST_CASE("a label covers no other marker's dot") {
+  const glm::vec2 size{20.0f, 14.0f};
+  // a marker at (100, 100) with a neighbour's dot where its usual place (right, above) would be
+  const std::vector<LabelRect> dots = {{{92, 92}, {108, 108}}, {{112, 86}, {128, 102}}};
+  const auto r = placeLabel(dots, {100.0f, 100.0f}, 8.0f, size);
+  REQUIRE(r);
+  for (const LabelRect& o : dots)
+    CHECK(
+        (r->max.x <= o.min.x || o.max.x <= r->min.x || r->max.y <= o.min.y || o.max.y <= r->min.y));
+  CHECK(r->min == glm::vec2(110.0f, 104.0f));  // right of it, a line lower
 }
 
 TEST_CASE("the tracker's marker information: codes 0-3 named and coloured, others unknown") {
