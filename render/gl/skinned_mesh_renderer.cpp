@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstddef>
 #include <glm/gtc/type_ptr.hpp>
-#include <stdexcept>
 #include <string>
 
+#include "core/error/error.h"
 #include "render/gl/gl_error.h"
 #include "render/humanoid/cpu_skinning.h"
 
@@ -25,24 +25,25 @@ const void* offsetPointer(std::size_t offset) {
 
 void validate(const SkinnedMesh& mesh) {
   if (mesh.joints.size() > static_cast<std::size_t>(kMaxSkinJoints)) {
-    throw std::invalid_argument("SkinnedMeshRenderer: " + std::to_string(mesh.joints.size()) +
-                                " joints, the shader holds " + std::to_string(kMaxSkinJoints));
+    throw Error(ErrorKind::Internal, "SkinnedMeshRenderer: " + std::to_string(mesh.joints.size()) +
+                                         " joints, the shader holds " +
+                                         std::to_string(kMaxSkinJoints));
   }
   if (mesh.vertices.empty() || mesh.indices.empty() || mesh.indices.size() % 3 != 0) {
-    throw std::invalid_argument("SkinnedMeshRenderer: mesh has no triangles");
+    throw Error(ErrorKind::Internal, "SkinnedMeshRenderer: mesh has no triangles");
   }
   const int joint_count = static_cast<int>(mesh.joints.size());
   for (const SkinnedVertex& vertex : mesh.vertices) {
     for (int k = 0; k < kMaxInfluences; ++k) {
       if (vertex.joints[k] < 0 || vertex.joints[k] >= std::max(joint_count, 1)) {
-        throw std::invalid_argument("SkinnedMeshRenderer: vertex joint index " +
-                                    std::to_string(vertex.joints[k]) + " out of range");
+        throw Error(ErrorKind::Internal, "SkinnedMeshRenderer: vertex joint index " +
+                                             std::to_string(vertex.joints[k]) + " out of range");
       }
     }
   }
   for (std::uint32_t index : mesh.indices) {
     if (index >= mesh.vertices.size()) {
-      throw std::invalid_argument("SkinnedMeshRenderer: triangle index out of range");
+      throw Error(ErrorKind::Internal, "SkinnedMeshRenderer: triangle index out of range");
     }
   }
 }
@@ -150,9 +151,9 @@ SkinnedMeshRenderer::SkinnedMeshRenderer(const SkinnedMesh& mesh)
 
 void SkinnedMeshRenderer::uploadPalette(std::span<const glm::mat4> palette) {
   if (palette.size() < joint_count_ || palette.size() > static_cast<std::size_t>(kMaxSkinJoints)) {
-    throw std::invalid_argument("SkinnedMeshRenderer: palette has " +
-                                std::to_string(palette.size()) + " matrices for " +
-                                std::to_string(joint_count_) + " joints");
+    throw Error(ErrorKind::Internal, "SkinnedMeshRenderer: palette has " +
+                                         std::to_string(palette.size()) + " matrices for " +
+                                         std::to_string(joint_count_) + " joints");
   }
   // std140 block: u_bone_real[64] then u_bone_dual[64], one vec4 each
   std::vector<glm::vec4> block(2 * kMaxSkinJoints, glm::vec4(0, 0, 0, 1));

@@ -2,8 +2,8 @@
 // in metres for a 1.75 m adult and scaled with stature. Breadths, depths and circumferences are
 // rounded 50th-percentile adult male values (docs/humanoid.md §5.2 names the sources); the
 // skeleton's joint heights are Drillis & Contini's fractions of stature.
-#include <stdexcept>
 
+#include "core/error/error.h"
 #include "render/humanoid/implicit_body.h"
 
 namespace romscope::render {
@@ -33,7 +33,7 @@ class PlanBuilder {
  private:
   int joint(const std::string& name) const {
     const int j = findHumanoidJoint(body_.joints, name);
-    if (j < 0) throw std::logic_error("humanoid body plan: no joint " + name);
+    if (j < 0) throw Error(ErrorKind::Internal, "humanoid body plan: no joint " + name);
     return j;
   }
   glm::dvec3 at(const std::string& name) const {

@@ -4,8 +4,9 @@
 #include <cstdint>
 #include <map>
 #include <numeric>
-#include <stdexcept>
 #include <string>
+
+#include "core/error/error.h"
 
 namespace romscope::render {
 namespace {
@@ -31,7 +32,7 @@ int edgeBetween(const CubeTables& t, int a, int b) {
     if ((t.edges[e].from == a && t.edges[e].to == b) ||
         (t.edges[e].from == b && t.edges[e].to == a))
       return e;
-  throw std::logic_error("iso_surface: corners are not adjacent");
+  throw Error(ErrorKind::Internal, "iso_surface: corners are not adjacent");
 }
 
 glm::dvec3 edgeMidpoint(const CubeTables& t, int e) {
@@ -92,7 +93,8 @@ CubeTables buildTables() {
       std::vector<int> cycle;
       for (int k = e; !used[k]; k = next[k]) {
         if (next[k] < 0)
-          throw std::logic_error("iso_surface: open cycle in case " + std::to_string(mask));
+          throw Error(ErrorKind::Internal,
+                      "iso_surface: open cycle in case " + std::to_string(mask));
         used[k] = true;
         cycle.push_back(k);
       }
@@ -112,14 +114,14 @@ const CubeTables& tables() {
 TriangleMesh polygonise(const ScalarGrid& g) {
   const glm::ivec3 n = g.count;
   if (n.x < 2 || n.y < 2 || n.z < 2 || g.values.size() != static_cast<std::size_t>(n.x) * n.y * n.z)
-    throw std::invalid_argument("polygonise: the grid's values do not match its size");
+    throw Error(ErrorKind::Internal, "polygonise: the grid's values do not match its size");
   for (int z = 0; z < n.z; ++z)
     for (int y = 0; y < n.y; ++y)
       for (int x = 0; x < n.x; ++x) {
         const bool boundary =
             x == 0 || y == 0 || z == 0 || x == n.x - 1 || y == n.y - 1 || z == n.z - 1;
         if (boundary && g.at(x, y, z) < 0)
-          throw std::invalid_argument("polygonise: the surface reaches the grid's boundary");
+          throw Error(ErrorKind::Internal, "polygonise: the surface reaches the grid's boundary");
       }
   const CubeTables& t = tables();
   TriangleMesh mesh;

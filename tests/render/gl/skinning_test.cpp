@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include "core/error/error.h"
 #include "gl_test_support.h"
 #include "render/gl/gl_error.h"
 #include "render/gl/skinned_mesh_renderer.h"
@@ -89,14 +90,14 @@ TEST_CASE("palettes of the wrong size and meshes the shader cannot hold are refu
   const SkinnedMesh mesh = syntheticMesh(8, 30, 0.5f, 5);
   SkinnedMeshRenderer renderer(mesh);
   const std::vector<glm::mat4> short_palette(7, glm::mat4(1.0f));
-  CHECK_THROWS_AS(renderer.captureSkinnedPositions(short_palette), std::invalid_argument);
+  CHECK_THROWS_AS(renderer.captureSkinnedPositions(short_palette), romscope::Error);
   const std::vector<glm::mat4> long_palette(kMaxSkinJoints + 1, glm::mat4(1.0f));
-  CHECK_THROWS_AS(renderer.captureSkinnedPositions(long_palette), std::invalid_argument);
+  CHECK_THROWS_AS(renderer.captureSkinnedPositions(long_palette), romscope::Error);
   CHECK_THROWS_AS(SkinnedMeshRenderer(syntheticMesh(kMaxSkinJoints + 1, 30, 0.5f, 5)),
-                  std::invalid_argument);
+                  romscope::Error);
   SkinnedMesh bad = mesh;
   bad.vertices[3].joints.y = 8;
-  CHECK_THROWS_AS(SkinnedMeshRenderer{bad}, std::invalid_argument);
+  CHECK_THROWS_AS(SkinnedMeshRenderer{bad}, romscope::Error);
   CHECK(glErrors() == "");
 }
 

@@ -8,6 +8,8 @@
 
 #include <doctest/doctest.h>
 
+#include "core/error/error.h"
+
 namespace {
 
 using namespace romscope::render;
@@ -79,8 +81,8 @@ TEST_CASE("every ambiguous face agrees between its two cubes: random fields stay
 
 TEST_CASE("polygonise refuses a surface that would be cut open by the grid's boundary") {
   CHECK_THROWS_AS(polygonise(sample([](glm::dvec3 p) { return glm::length(p) - 2.0; }, 0.1, 10)),
-                  std::invalid_argument);
+                  romscope::Error);
   ScalarGrid bad;
   bad.count = glm::ivec3(3);
-  CHECK_THROWS_AS(polygonise(bad), std::invalid_argument);
+  CHECK_THROWS_AS(polygonise(bad), romscope::Error);
 }
