@@ -1,7 +1,8 @@
 #include "render/humanoid/cpu_skinning.h"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "core/error/error.h"
 
 namespace romscope::render {
 namespace {
@@ -40,7 +41,8 @@ void skinVertexDq(const SkinnedVertex& v, const std::vector<DualQuaternion>& bon
     const double weight = v.weights[k];
     if (weight == 0) continue;
     const auto joint = static_cast<std::size_t>(v.joints[k]);
-    if (joint >= bones.size()) throw std::out_of_range("skinCpu: joint index beyond the palette");
+    if (joint >= bones.size())
+      throw Error(ErrorKind::Internal, "skinCpu: joint index beyond the palette");
     const DualQuaternion& b = bones[joint];
     if (!first) first = &b;
     double dot = 0;
@@ -74,7 +76,8 @@ void skinVertexLinear(const SkinnedVertex& v, std::span<const glm::mat4> palette
     const double w = v.weights[k];
     if (w == 0) continue;
     const auto joint = static_cast<std::size_t>(v.joints[k]);
-    if (joint >= palette.size()) throw std::out_of_range("skinCpu: joint index beyond the palette");
+    if (joint >= palette.size())
+      throw Error(ErrorKind::Internal, "skinCpu: joint index beyond the palette");
     const glm::dmat4 m(palette[joint]);
     const glm::dvec3 q = glm::dvec3(m * glm::dvec4(glm::dvec3(v.position), 1.0));
     const glm::dvec3 r = glm::dmat3(m) * glm::dvec3(v.normal);

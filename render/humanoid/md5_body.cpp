@@ -4,8 +4,8 @@
 // repeated in each block that uses them; the loader welds them again for normals).
 #include <array>
 #include <map>
-#include <stdexcept>
 
+#include "core/error/error.h"
 #include "render/humanoid/implicit_body.h"
 #include "render/humanoid/md5_generator.h"
 
@@ -94,10 +94,11 @@ HumanoidModel buildHumanoid(const HumanoidSpec& spec) {
       largestComponent(polygonise(sampleBody(body, spec.grid_spacing_m * spec.stature_m / 1.75)));
   const MeshTopology topology = meshTopology(skin);
   if (!topology.closedManifold() || topology.euler() != 2)
-    throw std::logic_error(
-        "humanoid skin is not one closed genus-0 surface: Euler characteristic " +
-        std::to_string(topology.euler()) + ", " + std::to_string(topology.edges_not_shared_by_two) +
-        " edges not shared by two triangles");
+    throw Error(ErrorKind::Internal,
+                "humanoid skin is not one closed genus-0 surface: Euler characteristic " +
+                    std::to_string(topology.euler()) + ", " +
+                    std::to_string(topology.edges_not_shared_by_two) +
+                    " edges not shared by two triangles");
 
   HumanoidModel model;
   model.joints = body.joints;
@@ -126,7 +127,8 @@ HumanoidModel buildHumanoid(const HumanoidSpec& spec) {
     vertices[i].influences = skinWeights(body, width, related, p, &scratch);
     vertex_part[i] = joint_part[static_cast<std::size_t>(vertices[i].influences.front().joint)];
     if (vertex_part[i] < 0)
-      throw std::logic_error("humanoid skin: a vertex is carried by a joint without a segment");
+      throw Error(ErrorKind::Internal,
+                  "humanoid skin: a vertex is carried by a joint without a segment");
   }
 
   for (const std::string& name : names) model.parts.push_back({name, {}, {}});

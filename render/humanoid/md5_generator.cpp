@@ -3,7 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
+
+#include "core/error/error.h"
 
 namespace romscope::render {
 namespace {
@@ -93,13 +94,13 @@ void writeHumanoidMd5(const std::string& path, const HumanoidSpec& spec) {
   const std::string temp = path + ".tmp";
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + path + " (cannot create " + temp + ")");
+    if (!out) throw Error(ErrorKind::Input, path, "cannot be written (cannot create " + temp + ")");
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     out.close();
     if (!out) {
       std::error_code ignored;
       std::filesystem::remove(temp, ignored);
-      throw std::runtime_error("cannot write " + path);
+      throw Error(ErrorKind::Input, path, "cannot be written");
     }
   }
   std::error_code ec;
@@ -107,7 +108,7 @@ void writeHumanoidMd5(const std::string& path, const HumanoidSpec& spec) {
   if (ec) {
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
-    throw std::runtime_error("cannot write " + path + ": " + ec.message());
+    throw Error(ErrorKind::Input, path, "cannot be written: " + ec.message());
   }
 }
 

@@ -8,7 +8,7 @@
 
 namespace romscope::render {
 
-// Both throw std::runtime_error naming the file (or name_for_errors) and assimp's message on any
+// Both throw romscope::Error (kind input) naming the file (or name_for_errors) and assimp's message on any
 // failure: missing or unparsable file, no meshes, no bones, more than kMaxSkinJoints joints.
 SkinnedMesh loadSkinnedMesh(const std::string& path);
 SkinnedMesh loadSkinnedMeshFromMemory(const std::string& md5_text,

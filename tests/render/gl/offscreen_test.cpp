@@ -165,7 +165,7 @@ TEST_CASE("embedded shaders: every asset is there and includes are expanded") {
   CHECK(vertex.rfind("#version 330 core", 0) == 0);
   CHECK(vertex.find("#include") == std::string::npos);
   CHECK(vertex.find("SkinPalette") != std::string::npos);
-  CHECK_THROWS_AS(shaderSource("no-such.vert"), std::out_of_range);
+  CHECK_THROWS_AS(shaderSource("no-such.vert"), romscope::Error);
 }
 
 TEST_CASE("checkGl names the place and the error, glErrors drains the queue") {
