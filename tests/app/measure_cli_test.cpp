@@ -246,11 +246,15 @@ TEST_CASE("SIGINT and SIGTERM stop record cleanly: the recording holds every fra
 }
 
 TEST_CASE("measure: a subject never still enough for the neutral still gets every row, invalid") {
-  // one carrier on the swaying emulator: the forearm alone never stays within 1.5° for 1 s
+  // One carrier on the swaying emulator, the window's limit 0.2°: under the frame-to-frame
+  // rotation the marker noise alone gives one carrier (SD about 0.2° per axis), so no 1 s window
+  // completes whatever the sway does. (At the default 1.5°, a window at the sway's turning point
+  // could: the forearm sways about 3° over 2–3 s, and where the sway is when tracking starts
+  // depends on how long the start-up took; at load 14 it was met.)
   const fs::path csv = dir() / "never_still.csv";
   const Result r = run("measure --device sim --carriers " + kCarriers +
                        " --distal distal --joint elbow --side right --mode paper "
-                       "--neutral-seconds 1 --seconds 2 --output " +
+                       "--neutral-seconds 1 --stillness-deg 0.2 --seconds 2 --output " +
                        csv.string());
   REQUIRE(r.code == 0);
   CHECK(r.err.find("no neutral pose") != std::string::npos);

@@ -51,11 +51,15 @@ std::map<std::uint32_t, Eigen::Matrix3d> readTruth(const fs::path& path) {
   return truth;
 }
 
-std::vector<TrackerFrame> track(ndi::Session& session, std::chrono::milliseconds how_long) {
+// Polls until `count` frames have come, or the deadline has passed (then fewer: the test's
+// size check fails and says so). How long `count` frames take is the machine's pace, so no
+// check here counts frames per second of wall time.
+std::vector<TrackerFrame> track(ndi::Session& session, std::size_t count,
+                                std::chrono::milliseconds deadline = 3 * test::kEventDeadline) {
   std::vector<TrackerFrame> frames;
-  const auto until = std::chrono::steady_clock::now() + how_long;
+  const auto until = std::chrono::steady_clock::now() + deadline;
   TrackerFrame f;
-  while (std::chrono::steady_clock::now() < until)
+  while (frames.size() < count && std::chrono::steady_clock::now() < until)
     if (session.poll(&f)) frames.push_back(f);
   return frames;
 }
@@ -109,7 +113,7 @@ sim::EmulatorConfig baseConfig(const std::string& truth_name) {
 
 }  // namespace
 
-TEST_CASE("session over a pseudo-terminal: start-up, 5 s at 60 Hz, no duplicates, angles = truth") {
+TEST_CASE("session over a pseudo-terminal: start-up, 300 frames, no duplicates, angles = truth") {
   const sim::EmulatorConfig cfg = baseConfig("pty_truth.csv");
   auto server = sim::EmulatorServer::startPty(cfg);
   ndi::SessionConfig sc;
@@ -117,12 +121,11 @@ TEST_CASE("session over a pseudo-terminal: start-up, 5 s at 60 Hz, no duplicates
   ndi::Session session(sc);
   session.open();
   CHECK(session.version().freeze_tag.find("Polaris Spectra") != std::string::npos);
-  const auto frames = track(session, 5000ms);
+  const auto frames = track(session, 300);  // 5 s at 60 Hz on an idle machine
   const ndi::SessionCounters counters = session.counters();
   session.close();
   server->stop();
-  CHECK(frames.size() >= 270);  // 300 at 60 Hz
-  CHECK(frames.size() <= 302);
+  CHECK(frames.size() == 300);
   for (std::size_t i = 1; i < frames.size(); ++i)
     REQUIRE(frames[i].device_frame > frames[i - 1].device_frame);
   CHECK(counters.crc_errors == 0);
@@ -140,9 +143,9 @@ TEST_CASE("session over TCP loopback") {
   sc.device = "tcp://" + server->address();
   ndi::Session session(sc);
   session.open();
-  const auto frames = track(session, 2000ms);
+  const auto frames = track(session, 120);
   session.close();
-  CHECK(frames.size() >= 100);
+  CHECK(frames.size() == 120);
   long compared = 0;
   CHECK(worstSigma(frames, cfg, readTruth(cfg.truth_csv), &compared) < 6.0);
   CHECK(compared >= 90);
@@ -163,9 +166,9 @@ TEST_CASE("tool mode: a carrier uploaded as a .rom is reported as a transform") 
   sc.tool_roms = {rom};
   ndi::Session session(sc);
   session.open();
-  const auto frames = track(session, 1500ms);
+  const auto frames = track(session, 90);
   session.close();
-  REQUIRE(frames.size() > 60);
+  REQUIRE(frames.size() == 90);
   int valid = 0;
   for (const auto& f : frames) {
     REQUIRE(f.tool_count >= 1);
@@ -201,10 +204,10 @@ TEST_CASE(
   sc.device = server->address();
   ndi::Session session(sc);
   session.open();
-  const auto frames = track(session, 4000ms);
+  const auto frames = track(session, 240);
   const auto counters = session.counters();
   session.close();
-  CHECK(frames.size() >= 200);
+  CHECK(frames.size() == 240);
   CHECK(counters.crc_errors >= 1);
   for (std::size_t i = 1; i < frames.size(); ++i)
     REQUIRE(frames[i].device_frame > frames[i - 1].device_frame);
