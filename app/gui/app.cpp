@@ -384,9 +384,10 @@ FrameTiming App::frame() {
     glFinish();
     t.scene_ms = msSince(t_gl);
   }
-  if (fxaa_)
-    fxaa_->apply(target_ ? target_->framebuffer() : 0, panels_.scene_x, height_ - (view_y + view_h),
-                 panels_.scene_w, view_h);
+  if (fxaa_) {  // only where the figure and its overlays are: the rest is background and grid
+    const std::array<int, 4> r = humanoid_->contentRect();
+    fxaa_->apply(target_ ? target_->framebuffer() : 0, r[0], r[1], r[2], r[3]);
+  }
   // Offscreen, the scene's samples are resolved before the panels: ImGui antialiases its own
   // edges, and drawing it into the multisampled target tripled its cost on llvmpipe.
   if (target_) target_->resolve();

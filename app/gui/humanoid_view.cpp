@@ -263,6 +263,7 @@ void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h, int hidde
   in.highlighted_part = highlight_part_;
   in.landmark = landmark_;
   in.show.ghost = show_ghost_;
+  in.ghost_moving_joint = driven_;  // elsewhere the neutral pose is the posed body
   in.show.gizmo = show_gizmo_ && driven_ >= 0;
   in.show.arc = show_arc_ && arc_valid_ && arc_max_ > arc_min_;
   if (driven_ >= 0) {
@@ -304,7 +305,54 @@ void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h, int hidde
     if (gimbal_) addGimbal(glm::vec3(g[3]));
     in.overlay = &gimbal_batch_;
   }
-  scene_->draw(in, x, framebuffer_h - (y + h), w, h);
+  const int gl_y = framebuffer_h - (y + h);
+  scene_->draw(in, x, gl_y, w, h);
+  const glm::mat4 projection = scene_->projection(w, h, hidden_top);
+  content_rect_ = contentRect(
+      projection, projection * scene_->camera().view() * render::md5ToWorld(), x, gl_y, w, h, in);
+}
+
+// The joints (posed and neutral) padded by the skin's reach from them, the arcs by their radii;
+// the whole viewport when a point is behind the camera.
+std::array<int, 4> HumanoidView::contentRect(const glm::mat4& projection,
+                                             const glm::mat4& clip_from_md5, int x, int y, int w,
+                                             int h, const render::SceneInput& in) const {
+  constexpr float kSkinReach = 0.22f;  // m: the trunk's half-depth, a hand past its joint
+  constexpr int kMarginPx = 6;         // the edges' own blur and the tubes' width
+  glm::vec2 lo(1e9f), hi(-1e9f);
+  bool behind = false;
+  const auto add = [&](const glm::vec3& p, float reach) {
+    const glm::vec4 c = clip_from_md5 * glm::vec4(p, 1.0f);
+    if (c.w <= 1e-3f) {
+      behind = true;
+      return;
+    }
+    const glm::vec2 ndc = glm::vec2(c) / c.w;
+    // a sphere of the reach about the point (the view is rigid: the projection's scale alone)
+    const glm::vec2 pad(reach * projection[0][0] / c.w, reach * projection[1][1] / c.w);
+    // 1.5: a margin for the perspective of a reach towards or away from the camera
+    lo = glm::min(lo, ndc - glm::abs(pad) * 1.5f);
+    hi = glm::max(hi, ndc + glm::abs(pad) * 1.5f);
+  };
+  for (const glm::mat4& g : globals_) add(glm::vec3(g[3]), kSkinReach);
+  if (!in.neutral_palette.empty())
+    for (const glm::mat4& g : neutral_globals_) add(glm::vec3(g[3]), kSkinReach);
+  for (const auto& arc : {in.arc, in.normal_range})
+    if (arc) add(arc->centre, arc->radius * 1.4f);  // the range's end ticks stand out
+  if (in.show.gizmo && in.gizmo)                    // the arrows' tips, heads included
+    for (int k = 0; k < 3; ++k)
+      add(glm::vec3((*in.gizmo)[3] + (*in.gizmo)[k] * (in.gizmo_length * 1.3f)), 0.03f);
+  if (in.landmark) add(*in.landmark, 0.05f);
+  if (behind) return {x, y, w, h};
+  const int x0 =
+      std::clamp(x + static_cast<int>(std::floor((lo.x + 1) * 0.5f * w)) - kMarginPx, x, x + w);
+  const int x1 =
+      std::clamp(x + static_cast<int>(std::ceil((hi.x + 1) * 0.5f * w)) + kMarginPx, x, x + w);
+  const int y0 =
+      std::clamp(y + static_cast<int>(std::floor((lo.y + 1) * 0.5f * h)) - kMarginPx, y, y + h);
+  const int y1 =
+      std::clamp(y + static_cast<int>(std::ceil((hi.y + 1) * 0.5f * h)) + kMarginPx, y, y + h);
+  return {x0, y0, x1 - x0, y1 - y0};
 }
 
 std::optional<render::RomArc> HumanoidView::normalRangeArc(const render::RomArc& reached) const {

@@ -2,6 +2,7 @@
 // The humanoid in the centre of the window: the measured rotation drives the examined joint
 // through the joint preset's axis mapping (every other joint holds neutral), with a ghost of the
 // neutral pose, an arc of the ROM reached and an axes gizmo on the moving segment.
+#include <array>
 #include <glm/glm.hpp>
 #include <memory>
 #include <optional>
@@ -16,6 +17,7 @@
 
 namespace romscope::render {
 class HumanoidScene;
+struct SceneInput;
 }  // namespace romscope::render
 
 namespace romscope::app {
@@ -40,6 +42,10 @@ class HumanoidView {
   void draw(int x, int y, int w, int h, int framebuffer_h, int hidden_top = 0,
             bool cleared = false);
   glm::vec4 background() const;  // the view's clear colour (black in presentation mode)
+  // Where the last draw put the figure, its ghost, the arcs and the gizmo: GL pixels (x, y, w,
+  // h, origin bottom-left) inside the viewport; the FXAA pass covers only this (the rest of the
+  // view is the background and the floor grid).
+  std::array<int, 4> contentRect() const { return content_rect_; }
   render::OrbitCamera& camera();
   // The camera frames the examined joint's two segments over their normal range (fill of the
   // view's height) on the next draw, from the current yaw and pitch.
@@ -93,6 +99,9 @@ class HumanoidView {
   render::LineBatch gimbal_batch_;
   std::vector<glm::mat4> neutral_globals_;
   double normal_positive_deg_ = 0, normal_negative_deg_ = 0;
+  std::array<int, 4> contentRect(const glm::mat4& projection, const glm::mat4& clip_from_md5, int x,
+                                 int y, int w, int h, const render::SceneInput& in) const;
+  std::array<int, 4> content_rect_{0, 0, 0, 0};
   bool fit_pending_ = true;
   float last_aspect_ = 0.0f;
 };

@@ -50,11 +50,39 @@ class SavedState {
 
 }  // namespace
 
-HumanoidScene::HumanoidScene(const SkinnedMesh& mesh) : mesh_renderer_(mesh) {
+HumanoidScene::HumanoidScene(const SkinnedMesh& mesh)
+    : mesh_renderer_(mesh), indices_(mesh.indices) {
   for (const SkeletonJoint& joint : mesh.joints) {
     bind_positions_.push_back(joint.bind_position);
     parents_.push_back(joint.parent);
   }
+  vertex_joints_.reserve(mesh.vertices.size());
+  for (const SkinnedVertex& v : mesh.vertices) {
+    std::uint64_t bits = 0;
+    for (int k = 0; k < 4; ++k)
+      if (v.weights[k] > 0.0f && v.joints[k] >= 0 && v.joints[k] < 64)
+        bits |= std::uint64_t{1} << v.joints[k];
+    vertex_joints_.push_back(bits);
+  }
+}
+
+// The triangles with a vertex that the joint or a joint below it weighs on.
+void HumanoidScene::selectGhostTriangles(int joint) {
+  ghost_joint_ = joint;
+  std::uint64_t subtree = 0;
+  for (std::size_t j = 0; j < parents_.size() && j < 64; ++j)
+    for (int at = static_cast<int>(j); at >= 0; at = parents_[static_cast<std::size_t>(at)])
+      if (at == joint) {
+        subtree |= std::uint64_t{1} << j;
+        break;
+      }
+  std::vector<std::uint32_t> moving;
+  for (std::size_t t = 0; t + 2 < indices_.size(); t += 3) {
+    const std::uint64_t bits = vertex_joints_[indices_[t]] | vertex_joints_[indices_[t + 1]] |
+                               vertex_joints_[indices_[t + 2]];
+    if (bits & subtree) moving.insert(moving.end(), indices_.begin() + t, indices_.begin() + t + 3);
+  }
+  mesh_renderer_.setSubset(moving);
 }
 
 std::vector<glm::vec3> HumanoidScene::jointPositions(std::span<const glm::mat4> palette) const {
@@ -148,7 +176,10 @@ void HumanoidScene::draw(const SceneInput& in, int viewport_x, int viewport_y, i
     ghost.highlighted_part = -1;
     ghost.alpha = in.ghost_alpha;
     ghost.part_colours.fill(in.ghost_colour);
-    mesh_renderer_.draw(view, projection, model, in.neutral_palette, ghost);
+    const bool moving_only = in.ghost_moving_joint >= 0;
+    if (moving_only && in.ghost_moving_joint != ghost_joint_)
+      selectGhostTriangles(in.ghost_moving_joint);
+    mesh_renderer_.draw(view, projection, model, in.neutral_palette, ghost, moving_only);
   }
   // the caller's figures last, over the body and the ghost, depth-tested among themselves
   if (in.overlay && !in.overlay->empty()) {

@@ -47,6 +47,9 @@ struct SceneInput {
   // behind the overlay instead of being cut at its edge
   int hidden_top_px = 0;
   float ghost_alpha = 0.35f;
+  // ≥ 0: the ghost is drawn only where this joint's subtree moves the skin (the rest of the
+  // neutral pose lies on the posed body, hidden by it, and cost a whole second skin to draw)
+  int ghost_moving_joint = -1;
   glm::vec3 ghost_colour{0.55f, 0.8f, 1.0f};  // a pale blue apart from the skin tones
 };
 
@@ -73,8 +76,13 @@ class HumanoidScene {
   LineRenderer line_renderer_;
   OrbitCamera camera_;
   SkinStyle style_;
+  void selectGhostTriangles(int joint);
+
   std::vector<glm::vec3> bind_positions_;
   std::vector<int> parents_;
+  std::vector<std::uint64_t> vertex_joints_;  // per vertex: a bit per joint that weighs on it
+  std::vector<std::uint32_t> indices_;
+  int ghost_joint_ = -1;    // the joint setSubset() was last given the triangles of
   LineBatch depth_tested_;  // grid
   LineBatch overlay_;       // bones, gizmo: always visible
   LineBatch translucent_;   // ROM arc

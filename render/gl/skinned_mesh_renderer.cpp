@@ -171,7 +171,8 @@ void SkinnedMeshRenderer::uploadPalette(std::span<const glm::mat4> palette) {
 
 void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection,
                                const glm::mat4& model, std::span<const glm::mat4> palette,
-                               const SkinStyle& style) {
+                               const SkinStyle& style, bool subset) {
+  if (subset && subset_count_ == 0) return;
   uploadPalette(palette);
   draw_program_.use();
   glUniformMatrix4fv(draw_program_.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(model));
@@ -188,9 +189,26 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
   const glm::vec3 light = glm::normalize(style.light_direction_view);
   glUniform3fv(draw_program_.uniform("u_light_direction_view"), 1, glm::value_ptr(light));
   glBindVertexArray(vertex_array_.id());
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  if (subset) {  // the element buffer is vertex-array state: swapped for this draw only
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, subset_indices_.id());
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(subset_count_), GL_UNSIGNED_INT, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());
+  } else {
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  }
   glBindVertexArray(0);
   glUseProgram(0);
+}
+
+void SkinnedMeshRenderer::setSubset(std::span<const std::uint32_t> indices) {
+  subset_count_ = indices.size() - indices.size() % 3;
+  glBindVertexArray(0);  // not to change the vertex array's element buffer
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, subset_indices_.id());
+  glBufferData(
+      GL_ELEMENT_ARRAY_BUFFER,
+      static_cast<GLsizeiptr>(std::max<std::size_t>(subset_count_, 1) * sizeof(std::uint32_t)),
+      indices.empty() ? nullptr : indices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
 }
 
 void SkinnedMeshRenderer::runCapturePass() {

@@ -43,8 +43,12 @@ class SkinnedMeshRenderer {
   // palette: global × inverse_bind per joint (MD5 space), rigid (rotation and translation), at
   // least jointCount() and at most kMaxSkinJoints matrices. Draws into the bound framebuffer with
   // the current GL state (depth, culling and blending are the caller's).
+  // subset: only the triangles setSubset() named (the ghost's moving part).
   void draw(const glm::mat4& view, const glm::mat4& projection, const glm::mat4& model,
-            std::span<const glm::mat4> palette, const SkinStyle& style);
+            std::span<const glm::mat4> palette, const SkinStyle& style, bool subset = false);
+  // The triangles (index triples into the mesh's vertices) draw(..., subset = true) draws.
+  void setSubset(std::span<const std::uint32_t> indices);
+  std::size_t subsetTriangleCount() const { return subset_count_ / 3; }
 
   // Runs the skinning vertex shader with transform feedback (rasteriser off) and reads back.
   SkinnedCapture captureSkinned(std::span<const glm::mat4> palette);
@@ -68,6 +72,8 @@ class SkinnedMeshRenderer {
   Buffer indices_;
   Buffer palette_;
   Buffer feedback_;
+  Buffer subset_indices_;
+  std::size_t subset_count_ = 0;
   std::size_t vertex_count_ = 0;
   std::size_t index_count_ = 0;
   std::size_t joint_count_ = 0;

@@ -1,12 +1,15 @@
 // The visualiser's antialiasing (issue 19 Targets): on a software renderer (the tests' llvmpipe)
 // it picks FXAA by itself, a request forces MSAA or none, and FXAA changes the 3D view's pixels
 // only (the angle band and the plot are drawn after it, untouched).
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include <doctest/doctest.h>
 
 #include "app/gui/app.h"
+#include "app/gui/humanoid_view.h"
 #include "app/gui/presentation.h"
 #include "render/gl/antialiasing.h"
 
@@ -34,9 +37,11 @@ render::AntiAliasingChoice chosen(render::AntiAliasingRequest aa, int* samples) 
   return app.antiAliasing();
 }
 
-std::vector<std::uint8_t> picture(render::AntiAliasingRequest aa) {
+std::vector<std::uint8_t> picture(render::AntiAliasingRequest aa,
+                                  std::array<int, 4>* content = nullptr) {
   App app(presenting(aa));
   for (int i = 0; i < 30; ++i) app.frame();
+  if (content) *content = app.humanoid().contentRect();
   return app.readPixels();
 }
 
@@ -72,6 +77,33 @@ TEST_CASE("FXAA changes the 3D view's edges and nothing outside the view") {
       const bool in_view = x < l.scene_w;  // all rows: the view goes on behind the band
       if (differs) ++(in_view ? inside : outside);
     }
-  CHECK(inside > 200);  // the figure's outline, the grid, the arcs
+  CHECK(inside > 200);  // the figure's outline, the arcs, the gizmo
   CHECK(outside == 0);  // the plot and the legend beside the view are drawn after FXAA
+}
+
+TEST_CASE("FXAA's rectangle holds the figure, its ghost, the arcs and the gizmo") {
+  using Mode = render::AntiAliasingRequest::Mode;
+  for (Joint joint : allJoints()) {
+    CAPTURE(static_cast<int>(joint));
+    AppOptions o = presenting({Mode::None, 1});
+    o.joint = joint;
+    App app(o);
+    for (int i = 0; i < 90; ++i) app.frame();
+    const std::array<int, 4> r = app.humanoid().contentRect();  // GL: origin bottom-left
+    const std::vector<std::uint8_t> rgba = app.readPixels();
+    const PresentationLayout l = presentationLayout(1280, 720, 1.0f);
+    CHECK(r[2] > 0);
+    if (joint == Joint::Elbow)  // a limb seen from its side: much of the view is background
+      CHECK(static_cast<long>(r[2]) * r[3] < static_cast<long>(l.scene_w) * 720 * 8 / 10);
+    long coloured_outside = 0;
+    for (int y = l.scene_y + 60; y < 720; ++y)  // below the band and the view bar
+      for (int x = 0; x < l.scene_w; ++x) {
+        const std::uint8_t* p = rgba.data() + (static_cast<std::size_t>(y) * 1280 + x) * 4;
+        const int spread = std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]});
+        const int gl_y = 719 - y;
+        const bool in_rect = x >= r[0] && x < r[0] + r[2] && gl_y >= r[1] && gl_y < r[1] + r[3];
+        if (spread > 30 && !in_rect) ++coloured_outside;  // not black, not the grey grid
+      }
+    CHECK(coloured_outside == 0);
+  }
 }
