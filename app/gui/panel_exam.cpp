@@ -60,24 +60,40 @@ void romTable(PanelContext& ctx) {
           "rom", 4,
           ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit))
     return;
-  // the numeric columns as wide as their widest text can be, the motion's name takes the rest
-  const auto width = [](const char* widest, const char* header) {
-    return std::max(ImGui::CalcTextSize(widest).x, ImGui::CalcTextSize(header).x);
+  // the numeric columns as wide as their widest text can be, the motion's name takes the rest;
+  // where that leaves a name's longest word no room (1280x720 in English: "pronation"), the
+  // numbers take two lines, broken after their " / "
+  const Joint joint = ctx.session.isbPreset().joint;  // the exam's joint, in either mode
+  std::string names[3];
+  float name_w = ui::widestWordWidth(tr("motion"));
+  for (int k = 0; k < 3; ++k) {
+    const ClinicalAngle* a = ctx.session.clinical(k);
+    names[k] = a ? tr.direction(joint, a->positive) : ctx.session.angleName(k, tr.chinese());
+    name_w = std::max(name_w, ui::widestWordWidth(names[k].c_str()));
+  }
+  const char* degrees =
+      "\xE2\x88\x92"
+      "188\xC2\xB0 / +188\xC2\xB0";
+  const char* numbers =
+      "\xE2\x88\x92"
+      "188 / +188";
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float cell = 2.0f * style.CellPadding.x + 1.0f;  // each column's padding and border
+  const float whole = ImGui::CalcTextSize(degrees).x + 2.0f * ImGui::CalcTextSize(numbers).x;
+  const bool two_lines = name_w + whole + 4.0f * cell > ImGui::GetContentRegionAvail().x;
+  const auto width = [&](const char* widest, const char* header) {
+    const char* first_line_end = std::strstr(widest, " / ") + 2;  // "−188° /"
+    const float text =
+        two_lines ? ImGui::CalcTextSize(widest, first_line_end).x : ImGui::CalcTextSize(widest).x;
+    return std::max(text, ui::widestWordWidth(header));
   };
   ImGui::TableSetupColumn(tr("motion"), ImGuiTableColumnFlags_WidthStretch);
   ImGui::TableSetupColumn(tr("min / max"), ImGuiTableColumnFlags_WidthFixed,
-                          width("\xE2\x88\x92"
-                                "188\xC2\xB0 / +188\xC2\xB0",
-                                tr("min / max")));
+                          width(degrees, tr("min / max")));
   ImGui::TableSetupColumn(tr("normal"), ImGuiTableColumnFlags_WidthFixed,
-                          width("\xE2\x88\x92"
-                                "188 / +188",
-                                tr("normal")));
+                          width(numbers, tr("normal")));
   // the percentages without their % signs: the column's header says it
-  ImGui::TableSetupColumn("%", ImGuiTableColumnFlags_WidthFixed,
-                          width("\xE2\x88\x92"
-                                "188 / +188",
-                                "%"));
+  ImGui::TableSetupColumn("%", ImGuiTableColumnFlags_WidthFixed, width(numbers, "%"));
   ImGui::TableHeadersRow();
   for (int k = 0; k < 3; ++k) {
     const RomExtent& e = rom.extents()[static_cast<std::size_t>(k)];
@@ -86,8 +102,7 @@ void romTable(PanelContext& ctx) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
     const std::string name = ctx.session.angleName(k, tr.chinese());
-    const Joint joint = ctx.session.isbPreset().joint;  // the exam's joint, in either mode
-    ui::TextUnformatted(a ? tr.direction(joint, a->positive).c_str() : name.c_str());
+    ui::TextUnformatted(names[k].c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", name.c_str(), tr("% of normal"));
     ImGui::TableNextColumn();
     if (e.empty()) {

@@ -100,6 +100,34 @@ void keepWindowLog() {
 }
 }  // namespace
 
+namespace {
+// The widest run of the text a line may not break inside: characters between spaces, where a
+// CJK character (U+2E80 and above) ends a run (Chinese breaks between any two characters).
+float widestWord(const char* text) {
+  float widest = 0;
+  const char* word = nullptr;
+  const auto close = [&](const char* end) {
+    if (word != nullptr && end > word) widest = std::max(widest, ImGui::CalcTextSize(word, end).x);
+    word = nullptr;
+  };
+  const char* p = text;
+  const char* end = text + std::strlen(text);
+  while (p < end) {
+    unsigned int c = 0;
+    const int n = ImTextCharFromUtf8(&c, p, end);
+    if (n <= 0) break;
+    if (c == ' ' || c == '\n' || c >= 0x2E80) {
+      close(p);
+    } else if (word == nullptr) {
+      word = p;
+    }
+    p += n;
+  }
+  close(end);
+  return widest;
+}
+}  // namespace
+
 void auditLastItem(const char* text) {
   TextAudit& audit = textAudit();
   if (!audit.recording) return;
@@ -121,13 +149,14 @@ void auditLastItem(const char* text) {
                                           window->TitleBarHeight());
   }
   audit.texts.push_back({window->RootWindow->Name, text, ImGui::GetItemRectMin(),
-                         ImGui::GetItemRectMax(), clip_min, clip_max});
+                         ImGui::GetItemRectMax(), clip_min, clip_max, widestWord(text)});
 }
 
 bool fits(const DrawnText& t) {
   constexpr float kSlack = 0.5f;
   return t.min.x >= t.clip_min.x - kSlack && t.min.y >= t.clip_min.y - kSlack &&
-         t.max.x <= t.clip_max.x + kSlack && t.max.y <= t.clip_max.y + kSlack;
+         t.max.x <= t.clip_max.x + kSlack && t.max.y <= t.clip_max.y + kSlack &&
+         t.min.x + t.widest_word <= t.clip_max.x + kSlack;  // wrapped, never cut mid-word
 }
 
 namespace ui {
@@ -155,6 +184,10 @@ void showColoured(const ImVec4& colour, const char* text) {
   auditLastItem(text);
 }
 }  // namespace
+
+float widestWordWidth(const char* text) {
+  return widestWord(text);
+}
 
 void Text(const char* fmt, ...) {
   va_list args;
@@ -355,7 +388,12 @@ PanelWindow::PanelWindow(PanelContext& ctx, const char* english_title, const cha
   ImGui::SetNextWindowSize(ImVec2(r.w, r.h), cond);
   const std::string title = ctx.tr.window(english_title, id);
   begun_ = true;
-  visible_ = ImGui::Begin(title.c_str(), open, ImGuiWindowFlags_NoCollapse);
+  // the scroll bar only where the layout gave the panel less than it needs: a bar shown while
+  // the column is still being measured narrows the content, wraps it taller and keeps it so
+  const ImGuiWindowFlags flags =
+      ImGuiWindowFlags_NoCollapse |
+      (ctx.state.scrolls[static_cast<std::size_t>(which)] ? 0 : ImGuiWindowFlags_NoScrollbar);
+  visible_ = ImGui::Begin(title.c_str(), open, flags);
   ctx.state.window_ids[static_cast<std::size_t>(which)] = ImGui::GetCurrentWindow()->ID;
   if (visible_) beginWindowLog();
 }

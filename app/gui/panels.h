@@ -218,6 +218,7 @@ struct DrawnText {
   std::string text;
   ImVec2 min, max;            // the item's rect
   ImVec2 clip_min, clip_max;  // where it must fit
+  float widest_word = 0;      // its widest unbreakable run: wider than the room is cut mid-word
 };
 struct TextAudit {
   bool recording = false;
@@ -245,6 +246,8 @@ void TextUnformatted(const char* text, const char* text_end = nullptr);
 void TextColored(const ImVec4& colour, const char* fmt, ...) IM_FMTARGS(2);
 void TextDisabled(const char* fmt, ...) IM_FMTARGS(1);
 void TextWrapped(const char* fmt, ...) IM_FMTARGS(1);
+// The width of the text's widest run a line may not break inside (a word; CJK breaks anywhere).
+float widestWordWidth(const char* text);
 }  // namespace ui
 
 // Formatting shared by the panels.

@@ -30,7 +30,8 @@ std::vector<std::string> clippedTexts() {
     std::snprintf(where, sizeof where, " x %.0f..%.0f y %.0f..%.0f in x %.0f..%.0f y %.0f..%.0f",
                   t.min.x, t.max.x, t.min.y, t.max.y, t.clip_min.x, t.clip_max.x, t.clip_min.y,
                   t.clip_max.y);
-    out.push_back(t.window + ": \"" + t.text + "\"" + where);
+    const bool mid_word = t.min.x + t.widest_word > t.clip_max.x + 0.5f;
+    out.push_back(t.window + ": \"" + t.text + "\"" + where + (mid_word ? " (cut mid-word)" : ""));
   }
   return out;
 }
@@ -111,6 +112,10 @@ TEST_CASE("the audit sees a text that does not fit its cell") {
   CHECK_FALSE(fits(low));
   DrawnText inside{"w", "in", ImVec2(10, 10), ImVec2(99.8f, 24), ImVec2(0, 0), ImVec2(100, 300)};
   CHECK(fits(inside));
+  // "flexion" wrapped into "flex" / "ion" in a 40 px cell fits its rect but is cut mid-word
+  DrawnText broken{"w",          "flexion",       ImVec2(10, 10), ImVec2(48, 40),
+                   ImVec2(8, 0), ImVec2(50, 300), 52.0f};
+  CHECK_FALSE(fits(broken));
   textAudit().recording = false;
 }
 

@@ -121,32 +121,36 @@ TEST_CASE("no English left in any panel in 中文") {
   CHECK(drawn.size() == static_cast<std::size_t>(kPanelCount));  // every panel was read
 }
 
-TEST_CASE("the calibration's carriers keep their roles per segment in 中文") {
-  // the examiner's calibration: the humerus wears the proximal carrier, the forearm the distal
-  const test::ClipScenario& scenario = test::clipScenarios()[2];
-  App app(test::scenarioOptions(scenario, 1920, 1080));
-  test::runScenario(scenario, &app, true);
+// The carrier each segment row of the Calibration panel names: the text right of the segment's
+// name, on its line.
+std::string carrierOf(App* app, const char* segment) {
   textAudit().recording = true;
-  // each segment row's carrier: the text drawn right of the segment's name, on its line
-  const auto carrierOf = [&](const char* segment) {
-    app.frame();
-    std::string carrier;
-    for (const DrawnText& name : textAudit().texts) {
-      if (name.window.find("###calibration") == std::string::npos) continue;
-      if (name.text.find(segment) == std::string::npos) continue;
-      for (const DrawnText& cell : textAudit().texts)
-        if (cell.window == name.window && cell.min.y == name.min.y && cell.min.x > name.max.x) {
-          carrier = cell.text;
-          break;
-        }
-      if (!carrier.empty()) break;
-    }
-    return carrier;
-  };
-  CHECK(carrierOf("humerus") == "proximal");
-  CHECK(carrierOf("forearm") == "distal");
-  app.translator().setLanguage(Language::Chinese);
-  CHECK(carrierOf("肱骨") == "近端");
-  CHECK(carrierOf("前臂") == "远端");
+  app->frame();
   textAudit().recording = false;
+  for (const DrawnText& name : textAudit().texts) {
+    if (name.window.find("###calibration") == std::string::npos) continue;
+    if (name.text.find(segment) == std::string::npos) continue;
+    for (const DrawnText& cell : textAudit().texts)
+      if (cell.window == name.window && cell.min.y == name.min.y && cell.min.x > name.max.x)
+        return cell.text;
+  }
+  return "";
+}
+
+TEST_CASE("the calibration's carriers keep their roles per segment in 中文") {
+  // the examiner's calibration, made in either language: the humerus wears the proximal
+  // carrier, the forearm the distal one (the panel showed 近端 for both)
+  for (const Language made_in : {Language::English, Language::Chinese}) {
+    const test::ClipScenario& scenario = test::clipScenarios()[2];
+    App app(test::scenarioOptions(scenario, 1920, 1080));
+    app.translator().setLanguage(made_in);
+    test::runScenario(scenario, &app, true);
+    INFO((made_in == Language::Chinese ? "calibrated in zh" : "calibrated in en"));
+    app.translator().setLanguage(Language::English);
+    CHECK(carrierOf(&app, "humerus") == "proximal");
+    CHECK(carrierOf(&app, "forearm") == "distal");
+    app.translator().setLanguage(Language::Chinese);
+    CHECK(carrierOf(&app, "肱骨") == "近端");
+    CHECK(carrierOf(&app, "前臂") == "远端");
+  }
 }
