@@ -128,7 +128,7 @@ void segmentTable(const Calibration& cal, const Translator& tr) {
   ImGui::TableSetupColumn(tr("segment"));
   ImGui::TableSetupColumn(tr("carrier"));
   ImGui::TableSetupColumn(tr("misalignment"));
-  ImGui::TableHeadersRow();
+  ui::TableHeadersRow();
   for (const auto& seg : cal.segments) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();

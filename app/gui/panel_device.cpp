@@ -60,7 +60,7 @@ void drawStreaming(PanelContext& ctx) {
   ImGui::TableSetupColumn(tr("frames"));
   ImGui::TableSetupColumn(tr("dropped"));
   ImGui::TableSetupColumn(tr("queued"));
-  ImGui::TableHeadersRow();
+  ui::TableHeadersRow();
   for (const auto& c : st.clients) {
     ImGui::TableNextColumn();
     ui::TextUnformatted(c.peer.c_str());

@@ -85,7 +85,7 @@ void romTable(PanelContext& ctx) {
     const char* first_line_end = std::strstr(widest, " / ") + 2;  // "−188° /"
     const float text =
         two_lines ? ImGui::CalcTextSize(widest, first_line_end).x : ImGui::CalcTextSize(widest).x;
-    return std::max(text, ui::widestWordWidth(header));
+    return std::max(text, ImGui::CalcTextSize(header).x);  // a header takes one line
   };
   ImGui::TableSetupColumn(tr("motion"), ImGuiTableColumnFlags_WidthStretch);
   ImGui::TableSetupColumn(tr("min / max"), ImGuiTableColumnFlags_WidthFixed,
@@ -94,7 +94,7 @@ void romTable(PanelContext& ctx) {
                           width(numbers, tr("normal")));
   // the percentages without their % signs: the column's header says it
   ImGui::TableSetupColumn("%", ImGuiTableColumnFlags_WidthFixed, width(numbers, "%"));
-  ImGui::TableHeadersRow();
+  ui::TableHeadersRow();
   for (int k = 0; k < 3; ++k) {
     const RomExtent& e = rom.extents()[static_cast<std::size_t>(k)];
     const ClinicalAngle* a = ctx.session.clinical(k);

@@ -79,7 +79,7 @@ void drawHistoryPanel(PanelContext& ctx) {
   ImGui::TableSetupColumn(tr("latest"), ImGuiTableColumnFlags_WidthStretch, 0.8f);
   ImGui::TableSetupColumn(tr("change"), ImGuiTableColumnFlags_WidthStretch, 0.8f);
   ImGui::TableSetupColumn(tr("course (dashes: normal)"), ImGuiTableColumnFlags_WidthStretch, 2.4f);
-  ImGui::TableHeadersRow();
+  ui::TableHeadersRow();
   for (const auto& c : coursesOf(preset, points)) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();

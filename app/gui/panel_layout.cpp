@@ -189,6 +189,30 @@ float widestWordWidth(const char* text) {
   return widestWord(text);
 }
 
+void TableHeadersRow() {
+  ImGui::TableHeadersRow();
+  TextAudit& audit = textAudit();
+  ImGuiTable* table = ImGui::GetCurrentTable();
+  if (!audit.recording || table == nullptr) return;
+  // a header too wide for its column is drawn with an ellipsis ("moti..."): recorded as the
+  // whole text against its column, so the audit sees it cut
+  const float y = table->RowPosY1 + ImGui::GetStyle().CellPadding.y;
+  const float h = ImGui::GetTextLineHeight();
+  if (audit.frame != ImGui::GetFrameCount()) {
+    audit.frame = ImGui::GetFrameCount();
+    audit.texts.clear();
+  }
+  for (int n = 0; n < table->ColumnsCount; ++n) {
+    const ImGuiTableColumn& c = table->Columns[n];
+    const char* name = ImGui::TableGetColumnName(n);
+    if (!c.IsVisibleX || name == nullptr || *name == '\0') continue;
+    const float w = ImGui::CalcTextSize(name, nullptr, true).x;
+    audit.texts.push_back({ImGui::GetCurrentWindow()->RootWindow->Name, name, ImVec2(c.WorkMinX, y),
+                           ImVec2(c.WorkMinX + w, y + h), ImVec2(c.ClipRect.Min.x, y),
+                           ImVec2(c.WorkMaxX, y + h), 0.0f});
+  }
+}
+
 void Text(const char* fmt, ...) {
   va_list args;
   va_start(args, fmt);

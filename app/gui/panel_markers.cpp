@@ -192,10 +192,17 @@ void drawMarkersPanel(PanelContext& ctx) {
   if (ImGui::BeginTable("marker_table", 4,
                         ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
     ImGui::TableSetupColumn(tr("marker"), ImGuiTableColumnFlags_WidthStretch, 0.9f);
-    ImGui::TableSetupColumn(tr("residual"), ImGuiTableColumnFlags_WidthStretch, 1.0f);
-    ImGui::TableSetupColumn(tr("distance error"), ImGuiTableColumnFlags_WidthStretch, 1.2f);
+    // the numbers' columns as wide as their header or "99.99 mm", whichever is wider (a header
+    // in a stretched column was cut to "distance e..." at 1280x720)
+    const auto fixed = [&](const char* header) {
+      return std::max(ImGui::CalcTextSize(header).x, ImGui::CalcTextSize("99.99 mm").x);
+    };
+    ImGui::TableSetupColumn(tr("residual"), ImGuiTableColumnFlags_WidthFixed,
+                            fixed(tr("residual")));
+    ImGui::TableSetupColumn(tr("distance error"), ImGuiTableColumnFlags_WidthFixed,
+                            fixed(tr("distance error")));
     ImGui::TableSetupColumn(tr("visibility (4 s)"), ImGuiTableColumnFlags_WidthStretch, 2.0f);
-    ImGui::TableHeadersRow();
+    ui::TableHeadersRow();
     const auto& markers = ctx.session.markers();
     for (std::size_t c = 0; c < carriers.size(); ++c) {
       const CarrierDiagnostic& d = carriers[c];

@@ -95,7 +95,7 @@ void resultsTable(PanelContext& ctx, const ProtocolSpec& spec) {
                             ImGuiTableColumnFlags_WidthStretch, 1.6f);
     ImGui::TableSetupColumn(tr("difference"), ImGuiTableColumnFlags_WidthStretch, 1.1f);
   }
-  ImGui::TableHeadersRow();
+  ui::TableHeadersRow();
   for (const auto& item : protocolChecklist(spec, measurements)) {
     if (item.side != first) continue;  // one row per direction and mode
     const auto a = bestTrial(measurements, first, item.direction.slug, item.mode);

@@ -248,6 +248,8 @@ void TextDisabled(const char* fmt, ...) IM_FMTARGS(1);
 void TextWrapped(const char* fmt, ...) IM_FMTARGS(1);
 // The width of the text's widest run a line may not break inside (a word; CJK breaks anywhere).
 float widestWordWidth(const char* text);
+// ImGui's header row, each header recorded against its column (ImGui ellipsises one too wide).
+void TableHeadersRow();
 }  // namespace ui
 
 // Formatting shared by the panels.
