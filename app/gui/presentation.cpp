@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "app/gui/humanoid_view.h"
 #include "app/gui/panels.h"
@@ -32,14 +33,33 @@ float digitHeight(const ImFont* font) {
   return g ? g->Y1 - g->Y0 : 0.0f;
 }
 
-void drawAngle(PanelContext& ctx, int k, float column_w, PresentationMetrics* m) {
+// The scale (≤ 1) at which every one of texts fits width in the current font: one scale for a
+// row of labels keeps them on one line each and their columns aligned (a name wrapped mid-word,
+// "plantarflexi-on", reads as broken).
+float fitScale(const std::vector<std::string>& texts, float width) {
+  float scale = 1.0f;
+  for (const std::string& t : texts) {
+    const float w = ImGui::CalcTextSize(t.c_str()).x;
+    if (w > width && w > 0) scale = std::min(scale, width / w);
+  }
+  return scale;
+}
+
+// The last item's overhang past right (the edge of its cell or window), kept when the largest.
+void noteOverflow(PresentationMetrics* m, float right) {
+  m->text_overflow_px = std::max(m->text_overflow_px, ImGui::GetItemRectMax().x - right);
+}
+
+void drawAngle(PanelContext& ctx, int k, float label_scale, PresentationMetrics* m) {
   const ExamSession& session = ctx.session;
   const AngleFrame& a = session.last();
   ImGui::PushFont(ctx.fonts.present_label);
   ImGui::PushStyleColor(ImGuiCol_Text, plot::carrierColour(k));
-  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + column_w);
+  ImGui::SetWindowFontScale(label_scale);
+  const float cell_right = ImGui::GetCursorScreenPos().x + ImGui::GetContentRegionAvail().x;
   ImGui::TextUnformatted(session.angleName(k, ctx.tr.chinese()).c_str());
-  ImGui::PopTextWrapPos();
+  noteOverflow(m, cell_right);
+  ImGui::SetWindowFontScale(1.0f);
   ImGui::PopStyleColor();
   m->label_glyph_height = ImGui::GetItemRectSize().y;
   ImGui::PopFont();
@@ -69,21 +89,32 @@ void drawAnglesBand(PanelContext& ctx, const PresentationLayout& l, Presentation
                                                       kBandShadeTop, kBandShadeTop,
                                                       kBandShadeBottom, kBandShadeBottom);
   if (open && ImGui::BeginTable("present_angles", 3, ImGuiTableFlags_SizingStretchSame)) {
-    const float column_w = l.angles_size.x / 3.0f - 2.0f * ImGui::GetStyle().CellPadding.x;
+    std::vector<std::string> names;
+    for (int k = 0; k < 3; ++k) names.push_back(ctx.session.angleName(k, ctx.tr.chinese()));
+    float label_scale = 1.0f;
     for (int k = 0; k < 3; ++k) {
       ImGui::TableNextColumn();
-      drawAngle(ctx, k, column_w, m);
+      if (k == 0) {  // the columns are equal: the first cell's width holds for all three
+        ImGui::PushFont(ctx.fonts.present_label);
+        label_scale = fitScale(names, ImGui::GetContentRegionAvail().x);
+        ImGui::PopFont();
+      }
+      drawAngle(ctx, k, label_scale, m);
     }
     ImGui::EndTable();
   }
   ImGui::End();
 }
 
-// "— ROM  +0° – +119°": the dash in the colour the body shows that range in
-void rangeLine(const char* what, ImVec4 colour, double lo, double hi) {
+// "ROM  +0° – +119°", after a dash in the colour the body shows that range in
+std::string rangeText(const char* what, double lo, double hi) {
+  return std::string(what) + "  " + formatDeg(lo, 0) + " \xE2\x80\x93 " + formatDeg(hi, 0);
+}
+
+void rangeLine(const std::string& text, ImVec4 colour) {
   ImGui::TextColored(colour, "\xE2\x80\x94");
   ImGui::SameLine();
-  ImGui::Text("%s  %s \xE2\x80\x93 %s", what, formatDeg(lo, 0).c_str(), formatDeg(hi, 0).c_str());
+  ImGui::TextUnformatted(text.c_str());
 }
 
 void drawSide(PanelContext& ctx, const PresentationLayout& l, PresentationMetrics* m) {
@@ -92,15 +123,25 @@ void drawSide(PanelContext& ctx, const PresentationLayout& l, PresentationMetric
   const ExamSession& session = ctx.session;
   const Translator& tr = ctx.tr;
   if (ImGui::Begin("###present_side", nullptr, kBareWindow)) {
-    ImGui::PushFont(ctx.fonts.present_label);
-    ImGui::TextUnformatted(presetTitle(session.isbPreset(), tr).c_str());
-    ImGui::PopFont();
     const RomExtent& e = session.rom().extents()[0];
     const ClinicalAngle* c = session.clinical(0);
+    const std::string title = presetTitle(session.isbPreset(), tr);
+    const std::string rom = e.empty() ? "" : rangeText(tr("ROM"), e.min_deg, e.max_deg);
+    const std::string normal =
+        hasNormal(c) ? rangeText(tr("normal"), -c->normal.negative_deg, c->normal.positive_deg)
+                     : "";
     ImGui::PushFont(ctx.fonts.present_label);
-    if (!e.empty()) rangeLine(tr("ROM"), kArcColour, e.min_deg, e.max_deg);
-    if (hasNormal(c))
-      rangeLine(tr("normal"), kNormalColour, -c->normal.negative_deg, c->normal.positive_deg);
+    // the title and both ranges in one size, small enough that the widest fits the side
+    const float dash_w = ImGui::CalcTextSize("\xE2\x80\x94").x + ImGui::GetStyle().ItemSpacing.x;
+    const float avail = ImGui::GetContentRegionAvail().x;
+    ImGui::SetWindowFontScale(
+        std::min(fitScale({title}, avail), fitScale({rom, normal}, avail - dash_w)));
+    const float right = ImGui::GetCursorScreenPos().x + avail;
+    ImGui::TextUnformatted(title.c_str());
+    noteOverflow(m, right);
+    if (!rom.empty()) rangeLine(rom, kArcColour), noteOverflow(m, right);
+    if (!normal.empty()) rangeLine(normal, kNormalColour), noteOverflow(m, right);
+    ImGui::SetWindowFontScale(1.0f);
     ImGui::PopFont();
     plot::StripChartInput in;
     const std::string label = session.angleName(0, tr.chinese());

@@ -33,6 +33,8 @@ struct PresentationMetrics {
   float label_glyph_height = 0;
   int angles_drawn = 0;
   bool plot_drawn = false;
+  // how far the widest band label or side line reaches past its cell or window, px (≤ 0: all fit)
+  float text_overflow_px = -1e9f;
 };
 
 // Draws the angles band and the plot for the layout; the App draws the scene in its rect.

@@ -3,6 +3,8 @@
 // the panels back. HiDPI: a content scale of 2 doubles the fonts and the widget sizes.
 #include <imgui.h>
 #include <imgui_internal.h>
+#include <tuple>
+#include <vector>
 
 #include <doctest/doctest.h>
 
@@ -105,4 +107,28 @@ TEST_CASE("a content scale of 2 (HiDPI) doubles the fonts and the widget sizes")
   CHECK(one.fonts().present_value->FontSize == doctest::Approx(2.0f * kPresentValuePx));
   CHECK(ImGui::GetStyle().WindowPadding.x == doctest::Approx(2.0f * padding_1));
   CHECK(ImGui::GetStyle().FramePadding.y == doctest::Approx(2.0f * frame_1));
+}
+
+TEST_CASE("presentation mode: every joint's angle names and ranges fit their cells and the side") {
+  // 1280x720 is the tightest size: every joint there, in both languages; at 1080p the ankle,
+  // whose names are the longest
+  std::vector<std::tuple<int, int, Joint>> cases;
+  for (const Joint joint : allJoints()) cases.emplace_back(1280, 720, joint);
+  cases.emplace_back(1920, 1080, Joint::Ankle);
+  for (const auto& [w, h, joint] : cases)
+    for (const Language language : {Language::English, Language::Chinese}) {
+      AppOptions o = presenting(w, h);
+      o.joint = joint;
+      o.language = language;
+      App app(o);
+      for (int i = 0; i < 150; ++i) app.frame();  // past the neutral: both range lines show
+      REQUIRE_FALSE(app.session().rom().extents()[0].empty());
+      CAPTURE(w);
+      CAPTURE(static_cast<int>(language));
+      CAPTURE(std::string(jointName(joint)));
+      const PresentationMetrics& m = app.presentationMetrics();
+      CHECK(m.angles_drawn == 3);
+      CHECK(m.text_overflow_px <= 0.5f);  // no name cut mid-word, no range past the edge
+      CHECK(m.label_glyph_height >= (h >= 1080 ? 24.0f : 16.0f));  // shrunk, still readable
+    }
 }
