@@ -298,40 +298,36 @@ void App::tuneFontTexture() {
   font_texture_tuned_ = true;
 }
 
-FrameTiming App::frame() {
-  FrameTiming t;
-  const std::int64_t start = steadyNowNs();
-  const double dt = std::clamp(static_cast<double>(start - last_frame_ns_) * 1e-9, 0.0, 0.25);
-  last_frame_ns_ = start;
-  const std::int64_t t_platform = steadyNowNs();
-  glfwPollEvents();
-  t.platform_ms = msSince(t_platform);
-
-  // drain the queue and solve
+// Drains the queue (or feeds the scripted subject) and solves; returns when the oldest frame
+// drained was queued (0: none).
+std::int64_t App::drainAndSolve(double dt, FrameTiming* t) {
   const std::int64_t t_drain = steadyNowNs();
   applyPendingEdits();
   std::int64_t oldest_queued = 0;
   if (scripted_) {
     virtual_time_s_ += 1.0 / options_.scripted_rate_hz;
-    t.frames_drained = scripted_->feedUntil(virtual_time_s_, &session_);
-    if (t.frames_drained > 0) oldest_queued = t_drain;  // made in-process as the drain began
+    t->frames_drained = scripted_->feedUntil(virtual_time_s_, &session_);
+    if (t->frames_drained > 0) oldest_queued = t_drain;  // made in-process as the drain began
     source_.showExternal("built-in emulator's subject, in-process on a virtual clock",
                          session_.frames(), options_.scripted_rate_hz);
   } else {
-    t.frames_drained = source_.drain(&session_, dt);
+    t->frames_drained = source_.drain(&session_, dt);
     oldest_queued = source_.lastDrainOldestQueuedNs();
   }
-  t.late_frames = 0;
+  t->late_frames = 0;
   if (oldest_queued > 0 && previous_drain_ns_ > 0 && oldest_queued < previous_drain_ns_)
-    t.late_frames = 1;  // it was already queued when the previous frame drained: it waited a frame
+    t->late_frames = 1;  // it was already queued when the previous frame drained: it waited a frame
   previous_drain_ns_ = t_drain;
   startExamAutomatically();
   humanoid_->advance(scripted_ ? 1.0 / options_.scripted_rate_hz : dt);
   humanoid_->update(session_, panels_);
   stream_.publish(session_);  // OpenIGTLink: never waits for a client
-  t.drain_solve_ms = msSince(t_drain);
+  t->drain_solve_ms = msSince(t_drain);
+  return oldest_queued;
+}
 
-  // the UI (CPU only)
+// The UI (CPU only): the backends' new frame, the layout and every panel into ImGui's draw data.
+void App::buildFrameUi(double dt, FrameTiming* t) {
   int fb_w = width_, fb_h = height_;
   if (!target_) window_->framebufferSize(&fb_w, &fb_h);
   const bool resized = fb_w != layout_w_ || fb_h != layout_h_;
@@ -351,16 +347,18 @@ FrameTiming App::frame() {
     io.DeltaTime =
         static_cast<float>(scripted_ ? 1.0 / options_.scripted_rate_hz : std::max(dt, 1e-4));
   }
-  t.platform_ms += msSince(t_backend);
+  t->platform_ms += msSince(t_backend);
   const std::int64_t t_ui = steadyNowNs();
   ImGui::NewFrame();
   if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) setPresenting(!presenting_);
   layoutPanels(&panels_, width_, height_, resized);
   buildUi();
   ImGui::Render();
-  t.ui_build_ms = msSince(t_ui);
+  t->ui_build_ms = msSince(t_ui);
+}
 
-  // GL: scene, then ImGui over it
+// GL: one clear, the scene and its antialiasing, then ImGui over it, then the swap.
+void App::drawFrameGl(FrameTiming* t) {
   const std::int64_t t_gl = steadyNowNs();
   if (target_) {
     target_->bind();
@@ -382,7 +380,7 @@ FrameTiming App::frame() {
                   true);
   if (target_ && split_gl_timing_) {  // a sync point: only for the bench's breakdown pass
     glFinish();
-    t.scene_ms = msSince(t_gl);
+    t->scene_ms = msSince(t_gl);
   }
   if (fxaa_) {  // only where the figure and its overlays are: the rest is background and grid
     const std::array<int, 4> r = humanoid_->contentRect();
@@ -393,7 +391,7 @@ FrameTiming App::frame() {
   if (target_) target_->resolve();
   if (target_ && split_gl_timing_) {
     glFinish();
-    t.aa_ms = msSince(t_gl) - t.scene_ms;
+    t->aa_ms = msSince(t_gl) - t->scene_ms;
   }
   glViewport(0, 0, width_, height_);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -402,8 +400,21 @@ FrameTiming App::frame() {
   } else {
     window_->swap();
   }
+  t->gl_ms = msSince(t_gl);
+}
+
+FrameTiming App::frame() {
+  FrameTiming t;
+  const std::int64_t start = steadyNowNs();
+  const double dt = std::clamp(static_cast<double>(start - last_frame_ns_) * 1e-9, 0.0, 0.25);
+  last_frame_ns_ = start;
+  const std::int64_t t_platform = steadyNowNs();
+  glfwPollEvents();
+  t.platform_ms = msSince(t_platform);
+  const std::int64_t oldest_queued = drainAndSolve(dt, &t);
+  buildFrameUi(dt, &t);
+  drawFrameGl(&t);
   const std::int64_t end = steadyNowNs();
-  t.gl_ms = static_cast<double>(end - t_gl) * 1e-6;
   t.total_ms = static_cast<double>(end - start) * 1e-6;
   if (oldest_queued > 0) {
     t.queue_to_screen_ms = static_cast<double>(end - oldest_queued) * 1e-6;

@@ -122,6 +122,9 @@ class App {
   void applyPendingEdits();
   void startExamAutomatically();
   void tuneFontTexture();
+  std::int64_t drainAndSolve(double dt, FrameTiming* t);  // one frame's parts, in order
+  void buildFrameUi(double dt, FrameTiming* t);
+  void drawFrameGl(FrameTiming* t);
   void openWindow();
 
   AppOptions options_;
