@@ -10,6 +10,7 @@
 
 #include "app/gui/panels.h"
 #include "app/session/exam_session.h"
+#include "core/exam/direction.h"
 #include "core/geometry/euler.h"
 #include "render/gl/frames.h"
 #include "render/gl/humanoid_scene.h"
@@ -148,27 +149,48 @@ void HumanoidView::configureFor(const ExamSession& session) {
     cam.yaw_deg = axial ? -50.0f : (preset.side == Side::Left ? 62.0f : -62.0f);
     frameJoint();
   }
-  // the primary (first clinical) angle's axis: pose +10° of it alone and read the rotation back
-  arc_valid_ = false;
-  if (driven_ < 0) return;
-  if (const auto raw = render::rawFromClinical(preset, Eigen::Vector3d(10, 0, 0))) {
-    render::SkeletonPose p = render::bindPose(mesh_);
-    render::applyJointAngles(mesh_, preset, *raw, &p);
-    const glm::mat3 r = p.local_rotation[static_cast<std::size_t>(driven_)];
-    arc_axis_local_ = rotationAxis(r);
-    arc_valid_ = child_ >= 0;
-  }
+  primary_ = primaryAngle(preset);
+  arc_valid_ = driven_ >= 0 && child_ >= 0 && arcAxis(preset, Eigen::Vector3d::Zero());
 }
 
+// The primary angle's axis in the parent's frame: pose +10° of it from `clinical` (the angles
+// before it in the sequence as they are: the shoulder's elevation turns about an axis in the
+// plane of elevation, so the arc lies where the arm is raised) and read the rotation back.
+bool HumanoidView::arcAxis(const JointPreset& preset, Eigen::Vector3d clinical) {
+  for (int k = primary_; k < 3; ++k) clinical[k] = 0;
+  clinical[primary_] = 10;
+  const auto raw = render::rawFromClinical(preset, clinical);
+  if (!raw || driven_ < 0) return false;
+  render::SkeletonPose at = render::bindPose(mesh_), from = render::bindPose(mesh_);
+  render::applyJointAngles(mesh_, preset, *raw, &at);
+  clinical[primary_] = 0;
+  if (const auto base = render::rawFromClinical(preset, clinical))
+    render::applyJointAngles(mesh_, preset, *base, &from);
+  const std::size_t j = static_cast<std::size_t>(driven_);
+  arc_axis_local_ = rotationAxis(at.local_rotation[j] * glm::transpose(from.local_rotation[j]));
+  return true;
+}
+
+// The segments over the primary angle's normal range (both ends and halfway), in each plane an
+// earlier angle of the sequence names (the shoulder: the abduction and the flexion plane).
 void HumanoidView::collectFramingPoints(const JointPreset& preset) {
   segment_joints_ = segmentJoints(mesh_, driven_);
   framing_points_.clear();
-  const ClinicalAngle& primary = preset.angles[0];
+  const int k = primaryAngle(preset);
+  const ClinicalAngle& primary = preset.angles[static_cast<std::size_t>(k)];
   normal_positive_deg_ = primary.normal.positive_deg;
   normal_negative_deg_ = primary.normal.negative_deg;
-  for (double clinical : {0.0, primary.normal.positive_deg, -primary.normal.negative_deg}) {
+  std::vector<Eigen::Vector3d> poses;
+  for (double plane : {0.0, k > 0 ? preset.angles[0].normal.positive_deg : 0.0})
+    for (double f : {0.0, 0.5, 1.0, -0.5, -1.0}) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      if (k > 0) c[0] = plane;
+      c[k] = f > 0 ? f * primary.normal.positive_deg : f * primary.normal.negative_deg;
+      poses.push_back(c);
+    }
+  for (const Eigen::Vector3d& c : poses) {
     render::SkeletonPose p = render::bindPose(mesh_);
-    if (const auto raw = render::rawFromClinical(preset, Eigen::Vector3d(clinical, 0, 0)))
+    if (const auto raw = render::rawFromClinical(preset, c))
       render::applyJointAngles(mesh_, preset, *raw, &p);
     const std::vector<glm::mat4> g = render::jointGlobals(mesh_, p);
     for (int j : segment_joints_)
@@ -214,6 +236,7 @@ void HumanoidView::update(const ExamSession& session, const PanelState& ui) {
     const Eigen::Matrix3d rotation = presetRotation(preset, *r);
     const Eigen::Vector3d raw = decomposeEuler(rotation, preset.sequence).deg();
     render::applyJointAngles(mesh_, preset, raw, &pose_);
+    if (primary_ > 0) arc_valid_ = child_ >= 0 && arcAxis(preset, clinicalAngles(preset, raw));
     if (show_gimbal && !present) {
       const auto& seq = allEulerSequences()[static_cast<std::size_t>(ui.teaching.teach_first)];
       const Eigen::Vector3d a = decomposeEuler(rotation, seq).deg();
@@ -226,13 +249,14 @@ void HumanoidView::update(const ExamSession& session, const PanelState& ui) {
   for (std::size_t j = 0; j < palette_.size(); ++j)
     globals_[j] = palette_[j] * mesh_.joints[j].bind_global;
   // the arc shows the primary angle's ROM, in the ISB clinical sense of the preset
-  const auto& e = session.rom().extents()[0];
-  const ClinicalAngle* shown = session.clinical(0);
+  const auto& e = session.rom().extents()[static_cast<std::size_t>(primary_)];
+  const ClinicalAngle* shown = session.clinical(primary_);
   arc_min_ = e.empty() ? 0 : e.min_deg;
   arc_max_ = e.empty() ? 0 : e.max_deg;
   // the ROM table may be in another sequence than the ISB preset: the arc is drawn only when the
-  // first shown angle is the preset's first clinical angle
-  if (!shown || shown->name != preset.angles[0].name) arc_min_ = arc_max_ = 0;
+  // angle shown there is the preset's primary angle
+  if (!shown || shown->name != preset.angles[static_cast<std::size_t>(primary_)].name)
+    arc_min_ = arc_max_ = 0;
   landmark_.reset();
   if (const LiveCalibration* live = session.workflow().live(); live && live->armed())
     landmark_ = render::posedLandmark(mesh_, palette_, *live->armed());

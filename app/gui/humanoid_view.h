@@ -53,8 +53,8 @@ class HumanoidView {
   void lookFrom(render::ClinicalView view);  // then frames the joint
   void wholeBody();                          // the standing figure, three-quarter front
   bool turntable = false;                    // the camera turns kTurntableDegPerS about the body
-  bool close_up = false;  // the camera follows the moving segment and what it carries, close
-  void advance(double seconds);              // the turntable's time
+  bool close_up = false;         // the camera follows the moving segment and what it carries, close
+  void advance(double seconds);  // the turntable's time
   // render::SceneInput::mark_drawn: the scene marks in the stencil what it draws (FXAA's mode)
   bool mark_drawn = false;
   // GL world points the camera frames: the two segments' joints at neutral and at both ends of
@@ -82,6 +82,7 @@ class HumanoidView {
   void collectFramingPoints(const JointPreset& preset);
   void addGimbal(const glm::vec3& centre);
   std::optional<render::RomArc> normalRangeArc(const render::RomArc& reached) const;
+  bool arcAxis(const JointPreset& preset, Eigen::Vector3d clinical);
 
   render::SkinnedMesh mesh_;
   std::unique_ptr<render::HumanoidScene> scene_;
@@ -92,6 +93,7 @@ class HumanoidView {
   int configured_joint_ = -1, configured_side_ = -1;
   int driven_ = -1, child_ = -1, highlight_part_ = -1;
   glm::vec3 arc_axis_local_{1, 0, 0};  // the primary angle's rotation axis, parent frame
+  int primary_ = 0;                    // the preset's primary angle (core/exam/direction.h)
   bool show_ghost_ = true, show_gizmo_ = true, show_arc_ = true;
   double arc_min_ = 0, arc_max_ = 0;
   bool arc_valid_ = false;

@@ -13,14 +13,6 @@
 
 namespace romscope::app {
 
-bool hasNormalRange(const JointPreset& preset, int k) {
-  const ClinicalAngle& a = preset.angles[static_cast<std::size_t>(k)];
-  if (!(a.normal.positive_deg > 0) && !(a.normal.negative_deg > 0)) return false;
-  for (const Direction& d : jointDirections(preset))
-    if (d.angle == k && d.normal_deg > 0) return true;
-  return false;
-}
-
 namespace {
 
 void rebuildWith(PanelContext& ctx, ExamSettings e, bool subject_changed) {

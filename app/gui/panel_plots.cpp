@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/gui/panels.h"
+#include "core/exam/direction.h"
 
 namespace romscope::app {
 

@@ -272,10 +272,6 @@ void TableHeadersRow();
 std::string formatDeg(double value, int decimals = 1);  // "+12.3°", "—" for NaN
 std::string presetTitle(const JointPreset& preset, const Translator& tr);  // "right elbow", "右肘"
 void helpMarker(const char* text);
-// Whether the preset's clinical angle k is a motion with a normal range, so a % of normal means
-// something: some clinical direction reads its range from it. The ISB shoulder's plane of
-// elevation is where the arm is raised, not how far: no normal, no %.
-bool hasNormalRange(const JointPreset& preset, int k);
 const char* stateText(
     const Translator& tr,
     AcquisitionState state);  // "tracking", "跟踪中"                      // "(?)" with a tooltip

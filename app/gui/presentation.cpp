@@ -7,6 +7,7 @@
 
 #include "app/gui/humanoid_view.h"
 #include "app/gui/panels.h"
+#include "core/exam/direction.h"
 #include "render/plot/palette.h"
 
 namespace romscope::app {
@@ -23,9 +24,13 @@ const ImU32 kBandShadeBottom = IM_COL32(0, 0, 0, 0);
 const ImVec4 kArcColour(1.0f, 0.6f, 0.1f, 1.0f);
 const ImVec4 kNormalColour(0.3f, 1.0f, 0.45f, 1.0f);
 
-// Rows with no clinical normal (plane of elevation) get no normal range
-bool hasNormal(const ClinicalAngle* c) {
-  return c && c->normal.positive_deg + c->normal.negative_deg > 0;
+// The angle the side shows, and whether it has a normal range (the shoulder's plane of
+// elevation has none: its scale 0°–90° is not a range of motion)
+int shownAngle(const ExamSession& session) {
+  return session.preset() ? primaryAngle(*session.preset()) : 0;
+}
+bool hasNormal(const ExamSession& session, int k) {
+  return session.preset() && hasNormalRange(*session.preset(), k);
 }
 
 float digitHeight(const ImFont* font) {
@@ -123,12 +128,14 @@ void drawSide(PanelContext& ctx, const PresentationLayout& l, PresentationMetric
   const ExamSession& session = ctx.session;
   const Translator& tr = ctx.tr;
   if (ImGui::Begin("###present_side", nullptr, kBareWindow)) {
-    const RomExtent& e = session.rom().extents()[0];
-    const ClinicalAngle* c = session.clinical(0);
+    const int k = shownAngle(session);
+    const RomExtent& e = session.rom().extents()[static_cast<std::size_t>(k)];
+    const ClinicalAngle* c = session.clinical(k);
+    const bool normal_shown = c && hasNormal(session, k);
     const std::string title = presetTitle(session.isbPreset(), tr);
     const std::string rom = e.empty() ? "" : rangeText(tr("ROM"), e.min_deg, e.max_deg);
     const std::string normal =
-        hasNormal(c) ? rangeText(tr("normal"), -c->normal.negative_deg, c->normal.positive_deg)
+        normal_shown ? rangeText(tr("normal"), -c->normal.negative_deg, c->normal.positive_deg)
                      : "";
     ImGui::PushFont(ctx.fonts.present_label);
     // the title and both ranges in one size, small enough that the widest fits the side
@@ -144,12 +151,12 @@ void drawSide(PanelContext& ctx, const PresentationLayout& l, PresentationMetric
     ImGui::SetWindowFontScale(1.0f);
     ImGui::PopFont();
     plot::StripChartInput in;
-    const std::string label = session.angleName(0, tr.chinese());
-    in.series.samples = &session.series(0);
-    in.series.colour = plot::carrierColour(0);
+    const std::string label = session.angleName(k, tr.chinese());
+    in.series.samples = &session.series(k);
+    in.series.colour = plot::carrierColour(k);
     in.series.label = label.c_str();
     if (!e.empty()) in.rom = plot::ValueRange{e.min_deg, e.max_deg};
-    if (hasNormal(c)) in.normal = plot::ValueRange{-c->normal.negative_deg, c->normal.positive_deg};
+    if (normal_shown) in.normal = plot::ValueRange{-c->normal.negative_deg, c->normal.positive_deg};
     const float hint_h = ImGui::GetTextLineHeightWithSpacing();
     const float plot_h = std::max(80.0f, ImGui::GetContentRegionAvail().y - hint_h);
     plot::drawStripChart("##present_plot", ImVec2(-1, plot_h), in, &ctx.state.plots.plot_view,

@@ -89,6 +89,17 @@ std::vector<Direction> jointDirections(const JointPreset& preset) {
   return out;
 }
 
+bool hasNormalRange(const JointPreset& preset, int k) {
+  for (const Direction& d : jointDirections(preset))
+    if (d.angle == k && d.normal_deg > 0) return true;
+  return false;
+}
+
+int primaryAngle(const JointPreset& preset) {
+  const std::vector<Direction> directions = jointDirections(preset);
+  return directions.empty() ? 0 : directions.front().angle;
+}
+
 std::optional<Direction> findDirection(const JointPreset& preset, std::string_view text) {
   const std::string slug = directionSlug(text);
   for (const Direction& d : jointDirections(preset))

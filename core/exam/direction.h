@@ -35,6 +35,13 @@ struct Direction {
 // elevation in the quadrant of planes around each (flexion plane ±45°, …), then internal and
 // external rotation.
 std::vector<Direction> jointDirections(const JointPreset& preset);
+// Whether angle k has a clinical normal range: a direction of it with a normal ROM. The ISB
+// shoulder's plane of elevation has none (it says where the arm is raised, not how far).
+bool hasNormalRange(const JointPreset& preset, int k);
+// The one angle a single-angle view shows (the ROM arc and the normal range on the body, the
+// camera's framing, presentation mode's plot and ranges): the angle of the first direction, so
+// the sagittal one, and the ISB shoulder's elevation; 0 when the joint has no direction.
+int primaryAngle(const JointPreset& preset);
 // By slug or name, case-insensitive, '_', '-' and ' ' alike; nullopt when the joint has none.
 std::optional<Direction> findDirection(const JointPreset& preset, std::string_view text);
 std::string directionSlug(std::string_view name);  // "internal rotation" → "internal_rotation"

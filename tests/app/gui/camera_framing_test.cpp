@@ -51,6 +51,21 @@ TEST_CASE("the camera fits the examined joint's segments at 1366x768") {
   }
 }
 
+// The shoulder's primary angle is the elevation (the plane of elevation has no range of its own):
+// the camera frames the arm over it, so the raised arm stays in view while the exam moves it
+// (framed over the plane of elevation's scale, the raised arm left the view at the right).
+TEST_CASE("the raised arm stays in view through the shoulder's exam") {
+  AppOptions o = laptop();
+  o.joint = Joint::Shoulder;
+  App app(o);
+  for (int frame = 0; frame < 900; ++frame) {
+    app.frame();
+    if (frame % 30 != 29) continue;
+    CAPTURE(frame);
+    checkFramed(app);
+  }
+}
+
 TEST_CASE("the clinical views and the turntable keep the joint framed") {
   App app(laptop());
   for (int i = 0; i < 60; ++i) app.frame();

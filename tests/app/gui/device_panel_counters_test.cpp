@@ -1,6 +1,7 @@
 // Issue 19 item 10: the Device panel's readouts say only what was measured. The tracker's frame
-// counter runs on when the built-in emulator's exam repeats (it is not a device reset), the
-// display rate needs enough wall time behind it, and a row with no normal range shows no %.
+// counter runs on when the built-in emulator's exam repeats (it is not a device reset) and the
+// display rate needs enough wall time behind it. (A row with no normal range shows no %:
+// tests/core/exam/direction_test.cpp, hasNormalRange.)
 #include <cmath>
 
 #include <doctest/doctest.h>
@@ -42,16 +43,4 @@ TEST_CASE("a display rate is claimed only over at least a second of wall time") 
   // slower now: the next full second says so
   for (int i = 0; i < 80; ++i, now += 33'333'333) noteDisplayedFrame(&meter, now);
   CHECK(*measuredFps(meter) == doctest::Approx(30.0).epsilon(0.05));
-}
-
-TEST_CASE("no % of normal for a row that has no normal range") {
-  const JointPreset shoulder = jointPreset(Joint::Shoulder, Side::Right, AngleMode::Isb);
-  REQUIRE(shoulder.angles[0].column == "plane_of_elevation_deg");
-  CHECK_FALSE(hasNormalRange(shoulder, 0));  // where the arm is raised, not how far
-  CHECK(hasNormalRange(shoulder, 1));        // elevation
-  CHECK(hasNormalRange(shoulder, 2));        // axial rotation
-  const JointPreset elbow = jointPreset(Joint::Elbow, Side::Right, AngleMode::Isb);
-  CHECK(hasNormalRange(elbow, 0));        // flexion/extension
-  CHECK_FALSE(hasNormalRange(elbow, 1));  // the carrying angle: no clinical norm
-  CHECK(hasNormalRange(elbow, 2));        // pronation/supination
 }

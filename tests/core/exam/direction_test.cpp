@@ -197,3 +197,28 @@ TEST_CASE("the ISB shoulder's directions: elevation in a quadrant of planes, the
   CHECK(knee.normal_deg == 135);
   CHECK(knee.plane_angle == -1);
 }
+
+TEST_CASE("no % of normal for a row that has no normal range") {
+  const JointPreset shoulder = jointPreset(Joint::Shoulder, Side::Right, AngleMode::Isb);
+  REQUIRE(shoulder.angles[0].column == "plane_of_elevation_deg");
+  CHECK_FALSE(hasNormalRange(shoulder, 0));  // where the arm is raised, not how far
+  CHECK(hasNormalRange(shoulder, 1));        // elevation
+  CHECK(hasNormalRange(shoulder, 2));        // axial rotation
+  const JointPreset elbow = jointPreset(Joint::Elbow, Side::Right, AngleMode::Isb);
+  CHECK(hasNormalRange(elbow, 0));        // flexion/extension
+  CHECK_FALSE(hasNormalRange(elbow, 1));  // the carrying angle: no clinical norm
+  CHECK(hasNormalRange(elbow, 2));        // pronation/supination
+}
+
+TEST_CASE("the primary angle: the ISB shoulder's elevation, the sagittal angle elsewhere") {
+  const JointPreset shoulder = jointPreset(Joint::Shoulder, Side::Right, AngleMode::Isb);
+  CHECK(primaryAngle(shoulder) == 1);  // not the plane of elevation
+  for (Joint j : allJoints()) {
+    CAPTURE(static_cast<int>(j));
+    const JointPreset p = jointPreset(j, Side::Left, AngleMode::Isb);
+    const int k = primaryAngle(p);
+    CHECK(hasNormalRange(p, k));
+    if (j != Joint::Shoulder)
+      CHECK(p.angles[static_cast<std::size_t>(k)].name.find("flexion") != std::string::npos);
+  }
+}
