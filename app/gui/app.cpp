@@ -197,6 +197,7 @@ void App::setContentScale(float scale) {
   // reset in place: assigning a fresh UiFonts copies its empty ImVectors through
   // memcpy(dst, nullptr, 0), which UBSan rejects; loadUiFonts rebuilds the ranges itself
   fonts_.text = fonts_.large = fonts_.present_value = fonts_.present_label = nullptr;
+  fonts_.present_label_steps = {};
   fonts_.cjk = false;
   fonts_.message.clear();
   loadUiFonts(&fonts_, scale);

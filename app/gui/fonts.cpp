@@ -1,5 +1,6 @@
 #include "app/gui/fonts.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fontconfig/fontconfig.h>
 #include <imgui.h>
@@ -55,29 +56,35 @@ void loadPresentationFonts(UiFonts* fonts, const char* latin, const char* cjk, f
   fonts->present_value =
       io.Fonts->AddFontFromFileTTF(latin, kPresentValuePx * scale, nullptr, value_ranges);
   static const ImWchar label_latin[] = {0x0020, 0x00FF, 0x2012, 0x2014, 0x2212, 0x2212, 0};
-  fonts->present_label =
-      io.Fonts->AddFontFromFileTTF(latin, kPresentLabelPx * scale, nullptr, label_latin);
-  if (!cjk || !fonts->present_label) return;
-  Translator zh;
-  zh.setLanguage(Language::Chinese);
-  ImFontGlyphRangesBuilder builder;
-  for (Joint j : allJoints())
-    for (Side s : {Side::Right, Side::Left}) {
-      const JointPreset preset = jointPreset(j, s);
-      builder.AddText(presetTitle(preset, zh).c_str());
-      for (const auto& a : preset.angles) {
-        builder.AddText(a.name_zh.c_str());
-        builder.AddText(zh.direction(j, a.positive).c_str());
-        builder.AddText(zh.direction(j, a.negative).c_str());
+  if (cjk) {
+    Translator zh;
+    zh.setLanguage(Language::Chinese);
+    ImFontGlyphRangesBuilder builder;
+    for (Joint j : allJoints())
+      for (Side s : {Side::Right, Side::Left}) {
+        const JointPreset preset = jointPreset(j, s);
+        builder.AddText(presetTitle(preset, zh).c_str());
+        for (const auto& a : preset.angles) {
+          builder.AddText(a.name_zh.c_str());
+          builder.AddText(zh.direction(j, a.positive).c_str());
+          builder.AddText(zh.direction(j, a.negative).c_str());
+        }
       }
-    }
-  for (const char* word : {"ROM", "normal", "F11: the technician's layout"})
-    builder.AddText(zh(word));
-  fonts->label_ranges.clear();
-  builder.BuildRanges(&fonts->label_ranges);
-  ImFontConfig merge;
-  merge.MergeMode = true;
-  io.Fonts->AddFontFromFileTTF(cjk, kPresentLabelPx * scale, &merge, fonts->label_ranges.Data);
+    for (const char* word : {"ROM", "normal", "F11: the technician's layout"})
+      builder.AddText(zh(word));
+    fonts->label_ranges.clear();
+    builder.BuildRanges(&fonts->label_ranges);
+  }
+  for (std::size_t i = 0; i < kPresentLabelSteps.size(); ++i) {
+    const float px = kPresentLabelPx * kPresentLabelSteps[i] * scale;
+    ImFont* face = io.Fonts->AddFontFromFileTTF(latin, px, nullptr, label_latin);
+    fonts->present_label_steps[i] = face;
+    if (!face || !cjk) continue;
+    ImFontConfig merge;
+    merge.MergeMode = true;
+    io.Fonts->AddFontFromFileTTF(cjk, px, &merge, fonts->label_ranges.Data);
+  }
+  fonts->present_label = fonts->present_label_steps[0];
 }
 
 }  // namespace
@@ -137,6 +144,19 @@ void loadUiFonts(UiFonts* out, float scale) {
   if (latin) loadPresentationFonts(&fonts, latin, cjk, scale);
   if (!fonts.present_value) fonts.present_value = fonts.large;
   if (!fonts.present_label) fonts.present_label = fonts.large;
+}
+
+LabelFace presentLabelFace(const UiFonts& fonts, float fit) {
+  LabelFace face{fonts.present_label, std::min(fit, 1.0f)};
+  if (fit >= 1.0f) return {fonts.present_label, 1.0f};
+  // 2 % to spare: a smaller size's hinted advances are not exactly proportional
+  for (std::size_t i = 0; i < kPresentLabelSteps.size(); ++i) {
+    ImFont* step = fonts.present_label_steps[i];
+    if (!step) continue;
+    face = {step, fit / kPresentLabelSteps[i]};
+    if (kPresentLabelSteps[i] <= 0.98f * fit) return {step, 1.0f};
+  }
+  return face;  // the smallest step, scaled the rest of the way
 }
 
 }  // namespace romscope::app

@@ -58,15 +58,17 @@ void noteOverflow(PresentationMetrics* m, float right) {
 void drawAngle(PanelContext& ctx, int k, float label_scale, PresentationMetrics* m) {
   const ExamSession& session = ctx.session;
   const AngleFrame& a = session.last();
-  ImGui::PushFont(ctx.fonts.present_label);
+  const LabelFace face = presentLabelFace(ctx.fonts, label_scale);
+  ImGui::PushFont(face.font);
   ImGui::PushStyleColor(ImGuiCol_Text, plot::carrierColour(k));
-  ImGui::SetWindowFontScale(label_scale);
+  ImGui::SetWindowFontScale(face.scale);
   const float cell_right = ImGui::GetCursorScreenPos().x + ImGui::GetContentRegionAvail().x;
   ImGui::TextUnformatted(session.angleName(k, ctx.tr.chinese()).c_str());
   noteOverflow(m, cell_right);
   ImGui::SetWindowFontScale(1.0f);
   ImGui::PopStyleColor();
   m->label_glyph_height = ImGui::GetItemRectSize().y;
+  m->label_texture_scale = std::min(m->label_texture_scale, face.scale);
   ImGui::PopFont();
   ImGui::PushFont(ctx.fonts.present_value);
   ImGui::TextUnformatted(a.valid ? formatDeg(a.clinical_deg[k], 0).c_str() : "\xE2\x80\x94");
@@ -141,8 +143,12 @@ void drawSide(PanelContext& ctx, const PresentationLayout& l, PresentationMetric
     // the title and both ranges in one size, small enough that the widest fits the side
     const float dash_w = ImGui::CalcTextSize("\xE2\x80\x94").x + ImGui::GetStyle().ItemSpacing.x;
     const float avail = ImGui::GetContentRegionAvail().x;
-    ImGui::SetWindowFontScale(
-        std::min(fitScale({title}, avail), fitScale({rom, normal}, avail - dash_w)));
+    const LabelFace face = presentLabelFace(
+        ctx.fonts, std::min(fitScale({title}, avail), fitScale({rom, normal}, avail - dash_w)));
+    ImGui::PopFont();
+    ImGui::PushFont(face.font);
+    ImGui::SetWindowFontScale(face.scale);
+    m->label_texture_scale = std::min(m->label_texture_scale, face.scale);
     const float right = ImGui::GetCursorScreenPos().x + avail;
     ImGui::TextUnformatted(title.c_str());
     noteOverflow(m, right);
