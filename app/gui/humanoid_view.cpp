@@ -274,17 +274,7 @@ void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h, int hidde
   // a new view size (a resize, presentation mode) frames the joint again
   if (std::abs(aspect - last_aspect_) > 0.01f * aspect) fit_pending_ = true;
   if (close_up && driven_ >= 0) {
-    // the driven joint and its subtree as posed (the elbow: the forearm and the hand), each
-    // frame; joints come after their parents
-    std::vector<bool> carried(mesh_.joints.size(), false);
-    std::vector<glm::vec3> near;
-    for (std::size_t j = static_cast<std::size_t>(driven_); j < mesh_.joints.size(); ++j) {
-      const int parent = mesh_.joints[j].parent;
-      carried[j] = static_cast<int>(j) == driven_ ||
-                   (parent >= 0 && carried[static_cast<std::size_t>(parent)]);
-      if (carried[j]) near.push_back(toWorld(globals_[j]));
-    }
-    scene_->camera().fit(near, aspect, kCloseUpFill);
+    scene_->camera().fit(closeUpPoints(), aspect, kCloseUpFill);
     fit_pending_ = false;
   } else if (fit_pending_ && !framing_points_.empty()) {
     scene_->camera().fit(framing_points_, aspect, kJointFill);
@@ -348,6 +338,35 @@ void HumanoidView::draw(int x, int y, int w, int h, int framebuffer_h, int hidde
   const glm::mat4 projection = scene_->projection(w, h, hidden_top);
   content_rect_ = contentRect(
       projection, projection * scene_->camera().view() * render::md5ToWorld(), x, gl_y, w, h, in);
+}
+
+// The driven joint and its subtree as posed (the elbow: the forearm and the hand), each frame.
+// A subtree shorter than kCloseUpMinSpanM (the wrist's hand, the ankle's foot) would show no
+// angle: the proximal bones' near part is added, up from the joint, until the points span it.
+std::vector<glm::vec3> HumanoidView::closeUpPoints() const {
+  std::vector<bool> carried(mesh_.joints.size(), false);
+  std::vector<glm::vec3> near;
+  glm::vec3 lo(1e9f), hi(-1e9f);
+  const auto add = [&](const glm::vec3& p) {
+    near.push_back(p);
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  };
+  for (std::size_t j = static_cast<std::size_t>(driven_); j < mesh_.joints.size(); ++j) {
+    const int parent = mesh_.joints[j].parent;  // joints come after their parents
+    carried[j] = static_cast<int>(j) == driven_ ||
+                 (parent >= 0 && carried[static_cast<std::size_t>(parent)]);
+    if (carried[j]) add(toWorld(globals_[j]));
+  }
+  for (int from = driven_, up = mesh_.joints[static_cast<std::size_t>(driven_)].parent;
+       up >= 0 && glm::length(hi - lo) < kCloseUpMinSpanM;
+       from = up, up = mesh_.joints[static_cast<std::size_t>(up)].parent) {
+    const glm::vec3 a = toWorld(globals_[static_cast<std::size_t>(from)]);
+    const glm::vec3 b = toWorld(globals_[static_cast<std::size_t>(up)]);
+    for (int step = 1; step <= 10 && glm::length(hi - lo) < kCloseUpMinSpanM; ++step)
+      add(glm::mix(a, b, 0.1f * static_cast<float>(step)));
+  }
+  return near;
 }
 
 // The joints (posed and neutral) padded by the skin's reach from them, the arcs by their radii;

@@ -83,6 +83,7 @@ class HumanoidView {
   void addGimbal(const glm::vec3& centre);
   std::optional<render::RomArc> normalRangeArc(const render::RomArc& reached) const;
   bool arcAxis(const JointPreset& preset, Eigen::Vector3d clinical);
+  std::vector<glm::vec3> closeUpPoints() const;
 
   render::SkinnedMesh mesh_;
   std::unique_ptr<render::HumanoidScene> scene_;
@@ -116,5 +117,7 @@ class HumanoidView {
 inline constexpr float kJointFill = 0.78f;
 // The close-up: the moving segment and what it carries, with room for the skin around them.
 inline constexpr float kCloseUpFill = 0.72f;
+// m: the least a close-up frames, so that the proximal segment shows and with it the angle
+inline constexpr float kCloseUpMinSpanM = 0.26f;
 
 }  // namespace romscope::app

@@ -60,3 +60,28 @@ TEST_CASE("the close-up follows the forearm and the hand, closer than the joint'
   for (int i = 0; i < 3; ++i) app.frame();
   CHECK_FALSE(app.humanoid().close_up);
 }
+
+// The wrist's subtree is the hand alone: framed by itself it filled the view and no forearm
+// showed, so no angle did. The close-up takes the forearm's distal part with it.
+TEST_CASE("the wrist's close-up shows the forearm's end with the hand") {
+  AppOptions o = laptop();
+  o.joint = Joint::Wrist;
+  App app(o);
+  for (int i = 0; i < 120; ++i) app.frame();
+  const float joint_distance = app.humanoid().camera().distance;
+  app.panels().view_request = CameraView::CloseUp;
+  for (int look = 0; look < 6; ++look) {
+    for (int i = 0; i < 100; ++i) app.frame();
+    HumanoidView& h = app.humanoid();
+    REQUIRE(h.close_up);
+    // forearm_twist (mid-forearm), the wrist and the hand's end, where the exam has them
+    const std::vector<glm::vec3> points = h.segmentPoints();
+    REQUIRE(points.size() == 3);
+    const render::ScreenSpan s = render::screenSpan(h.camera(), points, h.lastAspect());
+    CAPTURE(look);
+    CHECK(std::abs(s.centre.x) + s.width <= 1.0f);
+    CHECK(std::abs(s.centre.y) + s.height <= 1.0f);
+    CHECK(std::max(s.width, s.height) >= 0.5f);  // still a close-up
+    CHECK(h.camera().distance < joint_distance);
+  }
+}
