@@ -10,6 +10,7 @@
 
 #include "app/gui/app.h"
 #include "app/gui/humanoid_view.h"
+#include "offscreen_options.h"
 
 using namespace romscope;
 using namespace romscope::app;
@@ -17,13 +18,7 @@ using namespace romscope::app;
 namespace {
 
 AppOptions presenting(int w, int h) {
-  AppOptions o;
-  o.width = w;
-  o.height = h;
-  o.offscreen = true;
-  o.scripted = true;
-  o.present = true;
-  return o;
+  return test::offscreenScripted(w, h, /*present=*/true);
 }
 
 // Whether the ImGui window with this ###id was begun in the last frame.

@@ -77,25 +77,61 @@ MeasurementPipeline pipelineWithNeutral(const TrcData& t, const std::vector<std:
   return p;
 }
 
+// The reference the batch must match: every frame through process() in order, its CSV rows and
+// its valid and flagged counts. Without a proximal's columns, the distal carrier alone.
+struct FrameByFrame {
+  std::string rows;
+  AngleBatchTotals totals;
+};
+
+FrameByFrame frameByFrame(MeasurementPipeline& p, const TrcData& t,
+                          const std::vector<std::size_t>& dc, const std::vector<std::size_t>* pc) {
+  FrameByFrame want;
+  for (std::size_t f = 0; f < t.frameCount(); ++f) {
+    const CarrierObservation d = observeCarrier(t, f, dc);
+    const CarrierObservation q = pc ? observeCarrier(t, f, *pc) : CarrierObservation{};
+    const AngleFrame a = p.process(d, pc ? &q : nullptr, t.frame_numbers[f], t.times_s[f]);
+    want.totals.valid += a.valid ? 1 : 0;
+    ++want.totals.reasons[static_cast<std::size_t>(a.reason)];
+    appendAngleCsvRow(want.rows, nullptr, pc != nullptr, t.frame_numbers[f], t.times_s[f], a);
+  }
+  return want;
+}
+
+std::size_t flagged(const AngleBatchTotals& totals, InvalidReason r) {
+  return totals.reasons[static_cast<std::size_t>(r)];
+}
+
+// What the batch gave against the frame-by-frame reference: the rows byte for byte, the counts,
+// and the ROM with the first frame (and its time) that reached each extreme.
+void checkSameAsFrameByFrame(const std::string& rows, const AngleBatchTotals& totals,
+                             const MeasurementPipeline& batch, const FrameByFrame& want,
+                             const MeasurementPipeline& serial) {
+  CHECK(rows == want.rows);
+  CHECK(totals.valid == want.totals.valid);
+  CHECK(totals.reasons == want.totals.reasons);
+  CHECK(batch.rom().samples() == serial.rom().samples());
+  for (std::size_t k = 0; k < 3; ++k) {
+    const RomExtent &g = batch.rom().extents()[k], &w = serial.rom().extents()[k];
+    CHECK(g.min_deg == w.min_deg);
+    CHECK(g.max_deg == w.max_deg);
+    CHECK(g.min_frame == w.min_frame);  // the first frame that reached it
+    CHECK(g.max_frame == w.max_frame);
+    CHECK(g.min_time_s == w.min_time_s);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("angles in blocks on several threads are the angles frame by frame") {
   const TrcData t = trial();
   const std::vector<std::size_t> pc{0, 1, 2, 3}, dc{4, 5, 6, 7};
   MeasurementPipeline serial = pipelineWithNeutral(t, dc, pc);
-  std::string want;
-  AngleBatchTotals want_totals;
-  for (std::size_t f = 0; f < t.frameCount(); ++f) {
-    const auto d = observeCarrier(t, f, dc), q = observeCarrier(t, f, pc);
-    const AngleFrame a = serial.process(d, &q, t.frame_numbers[f], t.times_s[f]);
-    want_totals.valid += a.valid ? 1 : 0;
-    ++want_totals.reasons[static_cast<std::size_t>(a.reason)];
-    appendAngleCsvRow(want, nullptr, true, t.frame_numbers[f], t.times_s[f], a);
-  }
-  REQUIRE(want_totals.valid > 2000);
-  REQUIRE(want_totals.reasons[static_cast<std::size_t>(InvalidReason::Occluded)] +
-              want_totals.reasons[static_cast<std::size_t>(InvalidReason::Residual)] +
-              want_totals.reasons[static_cast<std::size_t>(InvalidReason::Distance)] >
+  const FrameByFrame want = frameByFrame(serial, t, dc, &pc);
+  REQUIRE(want.totals.valid > 2000);
+  REQUIRE(flagged(want.totals, InvalidReason::Occluded) +
+              flagged(want.totals, InvalidReason::Residual) +
+              flagged(want.totals, InvalidReason::Distance) >
           10);
 
   for (const Split split : {Split{1, 100000}, Split{2, 7}, Split{3, 500}, Split{4, 1000}}) {
@@ -106,18 +142,7 @@ TEST_CASE("angles in blocks on several threads are the angles frame by frame") {
     const AngleBatchTotals totals =
         processTrialAngles(batch, t, {&dc, &pc}, [&](std::string_view rows) { got += rows; },
                            {split.threads, split.block});
-    CHECK(got == want);
-    CHECK(totals.valid == want_totals.valid);
-    CHECK(totals.reasons == want_totals.reasons);
-    CHECK(batch.rom().samples() == serial.rom().samples());
-    for (std::size_t k = 0; k < 3; ++k) {
-      const RomExtent &g = batch.rom().extents()[k], &w = serial.rom().extents()[k];
-      CHECK(g.min_deg == w.min_deg);
-      CHECK(g.max_deg == w.max_deg);
-      CHECK(g.min_frame == w.min_frame);  // the first frame that reached it
-      CHECK(g.max_frame == w.max_frame);
-      CHECK(g.min_time_s == w.min_time_s);
-    }
+    checkSameAsFrameByFrame(got, totals, batch, want, serial);
   }
 }
 
@@ -228,21 +253,9 @@ TEST_CASE("gates measured from the spread after the analysis give the rows of ga
     MeasurementPipeline serial = skinPipeline(t, c, false, gates);
     for (std::size_t k = 0; k < 2; ++k)
       if (c.from_spread[k]) REQUIRE(gates[k].gate.max_residual_mm > kClusterGateFloorMm);
-    std::string want;
-    AngleBatchTotals want_totals;
-    for (std::size_t f = 0; f < t.frameCount(); ++f) {
-      const auto d = observeCarrier(t, f, dc), q = observeCarrier(t, f, pc);
-      const AngleFrame a =
-          serial.process(d, c.two ? &q : nullptr, t.frame_numbers[f], t.times_s[f]);
-      want_totals.valid += a.valid ? 1 : 0;
-      ++want_totals.reasons[static_cast<std::size_t>(a.reason)];
-      appendAngleCsvRow(want, nullptr, c.two, t.frame_numbers[f], t.times_s[f], a);
-    }
-    const auto flagged = [&](InvalidReason r) {
-      return want_totals.reasons[static_cast<std::size_t>(r)];
-    };
-    REQUIRE(flagged(InvalidReason::Residual) > 20);
-    REQUIRE(flagged(InvalidReason::Occluded) > 10);
+    const FrameByFrame want = frameByFrame(serial, t, dc, c.two ? &pc : nullptr);
+    REQUIRE(flagged(want.totals, InvalidReason::Residual) > 20);
+    REQUIRE(flagged(want.totals, InvalidReason::Occluded) > 10);
     for (const Split split : {Split{1, 100000}, Split{2, 7}, Split{3, 500}}) {
       CAPTURE(split.threads);
       MeasurementPipeline batch = skinPipeline(t, c, true, gates);
@@ -251,9 +264,7 @@ TEST_CASE("gates measured from the spread after the analysis give the rows of ga
       const AngleBatchTotals totals = processTrialAngles(
           batch, t, {&dc, c.two ? &pc : nullptr}, [&](std::string_view rows) { got += rows; },
           options);
-      CHECK(got == want);
-      CHECK(totals.valid == want_totals.valid);
-      CHECK(totals.reasons == want_totals.reasons);
+      checkSameAsFrameByFrame(got, totals, batch, want, serial);
       for (std::size_t k = 0; k < 2; ++k) {
         REQUIRE(totals.spread_gates[k].has_value() == c.from_spread[k]);
         if (!c.from_spread[k]) continue;
@@ -261,14 +272,6 @@ TEST_CASE("gates measured from the spread after the analysis give the rows of ga
         CHECK(totals.spread_gates[k]->gate.max_distance_error_mm ==
               gates[k].gate.max_distance_error_mm);
         CHECK(totals.spread_gates[k]->why == gates[k].why);
-      }
-      CHECK(batch.rom().samples() == serial.rom().samples());
-      for (std::size_t k = 0; k < 3; ++k) {
-        const RomExtent &g = batch.rom().extents()[k], &w = serial.rom().extents()[k];
-        CHECK(g.min_deg == w.min_deg);
-        CHECK(g.max_deg == w.max_deg);
-        CHECK(g.min_frame == w.min_frame);
-        CHECK(g.max_frame == w.max_frame);
       }
     }
   }

@@ -40,6 +40,32 @@ SkinnedMesh boxFigure() {
   return mesh;
 }
 
+// The box from straight in front on a black 200x200 target, every layer off: the ghost, stencil
+// and landmark tests start here and turn on what each checks. The posed palette moves the box 1 m
+// to the character's left (+X), out of the way of the neutral ghost at the centre.
+struct FrontView {
+  HiddenGlContext& context = glContext();  // current before the scene makes its GL objects
+  SkinnedMesh mesh = boxFigure();
+  HumanoidScene scene{mesh};
+  OffscreenTarget target{200, 200};
+  const std::vector<glm::mat4> posed{glm::translate(glm::mat4(1.0f), glm::vec3(1.0f, 0, 0))};
+  const std::vector<glm::mat4> neutral{glm::mat4(1.0f)};
+  SceneInput in;
+
+  FrontView() {
+    target.bind();
+    scene.camera().yaw_deg = 0.0f;  // straight at the front
+    scene.camera().pitch_deg = 0.0f;
+    in.show = SceneShow{false, false, false, false, false};
+    in.background = {0, 0, 0, 1};
+  }
+  ~FrontView() { OffscreenTarget::bindDefault(); }
+  FrontView(const FrontView&) = delete;
+  FrontView& operator=(const FrontView&) = delete;
+
+  void draw() { scene.draw(in, 0, 0, 200, 200); }
+};
+
 int pixelsDifferentFrom(const std::vector<std::uint8_t>& rgba, int w, int x0, int y0, int x1,
                         int y1, glm::u8vec3 colour) {
   int count = 0;
@@ -104,28 +130,16 @@ TEST_CASE("the scene draws every layer into its viewport only and restores ImGui
 }
 
 TEST_CASE("the ghost is translucent: it blends with the background where the pose left it") {
-  glContext();
-  const SkinnedMesh mesh = boxFigure();
-  HumanoidScene scene(mesh);
-  OffscreenTarget target(200, 200);
-  target.bind();
-  // Posed: moved 1 m to the character's left (+X), out of the ghost's way.
-  const std::vector<glm::mat4> posed{glm::translate(glm::mat4(1.0f), glm::vec3(1.0f, 0, 0))};
-  const std::vector<glm::mat4> neutral{glm::mat4(1.0f)};
-  scene.camera().yaw_deg = 0.0f;  // straight at the front
-  scene.camera().pitch_deg = 0.0f;
-  SceneInput in;
-  in.palette = posed;
-  in.show = SceneShow{false, false, false, false, false};
-  in.background = {0, 0, 0, 1};
-  scene.style().part_colours.fill(glm::vec3(1.0f));
-  scene.style().light_direction_view = {0, 0, 1};
-  scene.draw(in, 0, 0, 200, 200);
+  FrontView view;
+  view.in.palette = view.posed;
+  view.scene.style().part_colours.fill(glm::vec3(1.0f));
+  view.scene.style().light_direction_view = {0, 0, 1};
+  view.draw();
   const std::vector<std::uint8_t> without = readPixelsRgba(200, 200);
-  in.neutral_palette = neutral;
-  in.show.ghost = true;
-  in.ghost_alpha = 0.25f;
-  scene.draw(in, 0, 0, 200, 200);
+  view.in.neutral_palette = view.neutral;
+  view.in.show.ghost = true;
+  view.in.ghost_alpha = 0.25f;
+  view.draw();
   const std::vector<std::uint8_t> with = readPixelsRgba(200, 200);
   CHECK(glErrors() == "");
   // The centre column (the ghost's place) goes from black to a dim grey, never to full white.
@@ -134,27 +148,15 @@ TEST_CASE("the ghost is translucent: it blends with the background where the pos
   CHECK(before[0] < 5);
   CHECK(after[0] > 20);
   CHECK(after[0] < 100);
-  OffscreenTarget::bindDefault();
 }
 
 // For FXAA's marked mode: the scene's stencil holds kDrawnStencil where it drew (the body, the
 // ghost, the lines) and the clear's 0 on the background; nothing when it is not asked to.
 TEST_CASE("the scene marks in the stencil what it drew, when asked, and leaves alpha at 1") {
-  glContext();
-  const SkinnedMesh mesh = boxFigure();
-  HumanoidScene scene(mesh);
-  OffscreenTarget target(200, 200);
-  target.bind();
-  scene.camera().yaw_deg = 0.0f;
-  scene.camera().pitch_deg = 0.0f;
-  const std::vector<glm::mat4> posed{glm::translate(glm::mat4(1.0f), glm::vec3(1.0f, 0, 0))};
-  const std::vector<glm::mat4> neutral{glm::mat4(1.0f)};
-  SceneInput in;
-  in.palette = posed;
-  in.neutral_palette = neutral;  // the ghost at the centre, the posed box to its side
-  in.show = SceneShow{false, false, false, false, false};
-  in.show.ghost = true;
-  in.background = {0, 0, 0, 1};
+  FrontView view;
+  view.in.palette = view.posed;
+  view.in.neutral_palette = view.neutral;  // the ghost at the centre, the posed box to its side
+  view.in.show.ghost = true;
   const auto stencil = [] {
     std::vector<std::uint8_t> s(200 * 200);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -166,10 +168,10 @@ TEST_CASE("the scene marks in the stencil what it drew, when asked, and leaves a
     for (std::uint8_t v : s) n += v == kDrawnStencil ? 1 : 0;
     return n;
   };
-  scene.draw(in, 0, 0, 200, 200);
+  view.draw();
   CHECK(marked(stencil()) == 0);
-  in.mark_drawn = true;
-  scene.draw(in, 0, 0, 200, 200);
+  view.in.mark_drawn = true;
+  view.draw();
   const std::vector<std::uint8_t> s = stencil();
   const std::vector<std::uint8_t> rgba = readPixelsRgba(200, 200);
   CHECK(glErrors() == "");
@@ -188,41 +190,29 @@ TEST_CASE("the scene marks in the stencil what it drew, when asked, and leaves a
   CHECK(marked_drawn == drawn);  // every drawn pixel marked
   CHECK(translucent == 0);  // the ghost's blending keeps the target opaque (a screenshot's alpha)
   CHECK(marked(s) < 200 * 200 / 2);
-  OffscreenTarget::bindDefault();
 }
 
 TEST_CASE("the landmark to digitise is drawn in yellow over the body, even inside it") {
-  glContext();
-  const SkinnedMesh mesh = boxFigure();
-  HumanoidScene scene(mesh);
-  OffscreenTarget target(200, 200);
-  target.bind();
-  scene.camera().yaw_deg = 0.0f;
-  scene.camera().pitch_deg = 0.0f;
-  const std::vector<glm::mat4> palette{glm::mat4(1.0f)};
-  SceneInput in;
-  in.palette = palette;
-  in.show = SceneShow{false, false, false, false, false};
-  in.background = {0, 0, 0, 1};
-  scene.style().part_colours.fill(glm::vec3(0.3f));
+  FrontView view;
+  view.in.palette = view.neutral;  // the box at the centre, unmoved
+  view.scene.style().part_colours.fill(glm::vec3(0.3f));
   const auto yellow = [](const std::vector<std::uint8_t>& rgba) {
     int n = 0;
     for (std::size_t i = 0; i + 3 < rgba.size(); i += 4)
       n += rgba[i] > 200 && rgba[i + 1] > 180 && rgba[i + 2] < 80 ? 1 : 0;
     return n;
   };
-  scene.draw(in, 0, 0, 200, 200);
+  view.draw();
   CHECK(yellow(readPixelsRgba(200, 200)) == 0);
-  in.landmark = glm::vec3(0.0f, 0.0f, 1.0f);  // the box's centre: hidden by its front face
-  scene.draw(in, 0, 0, 200, 200);
+  view.in.landmark = glm::vec3(0.0f, 0.0f, 1.0f);  // the box's centre: hidden by its front face
+  view.draw();
   CHECK(glErrors() == "");
   CHECK(yellow(readPixelsRgba(200, 200)) > 20);
   LineBatch batch;
   addLandmarkMarker(batch, glm::vec3(1, 2, 3), 0.5f, glm::vec4(1));
   CHECK(batch.lines.size() == 2 * (3 * 24 + 3));  // three rings of 24 segments and a cross
-  for (const ColouredVertex& v : batch.lines)
-    CHECK(glm::length(v.position - glm::vec3(1, 2, 3)) <= 0.81f);
-  OffscreenTarget::bindDefault();
+  for (const ColouredVertex& p : batch.lines)
+    CHECK(glm::length(p.position - glm::vec3(1, 2, 3)) <= 0.81f);
 }
 
 TEST_CASE("line helpers: arc rim, grid and axes") {
