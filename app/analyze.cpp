@@ -16,6 +16,7 @@
 #include "app/commands.h"
 #include "core/calibration/calibration_error.h"
 #include "core/geometry/rotation.h"
+#include "core/io/angle_text.h"
 #include "core/io/input_error.h"
 #include "core/io/marker_file.h"
 #include "core/io/output_file.h"
@@ -38,11 +39,12 @@ void printRom(const MeasurementPipeline& pipeline, const JointPreset* preset) {
       std::fprintf(stderr, "  %-28s no valid frames\n", label.c_str());
       continue;
     }
+    // the extremes as a person reads them: a minimum of -0.001 is "0.00", not "-0.00"
     std::fprintf(
-        stderr,
-        "  %-28s min %8.2f° (frame %ld, %.2f s)   max %8.2f° (frame %ld, %.2f s)   range %.2f°\n",
-        label.c_str(), ext[k].min_deg, ext[k].min_frame, ext[k].min_time_s, ext[k].max_deg,
-        ext[k].max_frame, ext[k].max_time_s, ext[k].range_deg());
+        stderr, "  %-28s min %s° (frame %ld, %.2f s)   max %s° (frame %ld, %.2f s)   range %.2f°\n",
+        label.c_str(), numberText(ext[k].min_deg, 2, 8).c_str(), ext[k].min_frame,
+        ext[k].min_time_s, numberText(ext[k].max_deg, 2, 8).c_str(), ext[k].max_frame,
+        ext[k].max_time_s, ext[k].range_deg());
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "core/exam/exam_run.h"
+#include "core/io/angle_text.h"
 #include "core/sim/exam_model.h"
 #include "core/tracking/labeling.h"
 
@@ -42,7 +43,8 @@ void printSummary(const ExamRun& run, const std::vector<Measurement>& ms, const 
     const ClinicalAngle& a = preset.angles[static_cast<std::size_t>(d.angle)];
     const double normal = d.normal_deg;
     if (d.angle != shown)
-      std::printf("  %-26s %7.1f° %7.1f°", a.name.c_str(), m.min_deg, m.max_deg);
+      std::printf("  %-26s %s° %s°", a.name.c_str(), numberText(m.min_deg, 1, 7).c_str(),
+                  numberText(m.max_deg, 1, 7).c_str());
     else
       std::printf("  %-26s %8s %8s", "", "", "");
     shown = d.angle;
@@ -61,7 +63,8 @@ void printRow(const SimFrame& frame, const AngleFrame& a, const ExamConfig& exam
               static_cast<int>(exam.distal.markers_mm.size()));
   for (int k = 0; k < 3; ++k) {
     if (a.valid)
-      std::printf("  %+9.1f° ±%-5.2f     ", a.clinical_deg[k], a.sd_deg[k]);
+      std::printf("  %s° ±%-5.2f     ", signedNumberText(a.clinical_deg[k], 1, 9).c_str(),
+                  a.sd_deg[k]);
     else
       std::printf("  %22s", "—");
   }

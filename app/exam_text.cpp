@@ -8,6 +8,7 @@
 
 #include "core/exam/direction.h"
 #include "core/exam/protocol.h"
+#include "core/io/angle_text.h"
 
 namespace romscope::app {
 namespace {
@@ -34,8 +35,8 @@ std::string bestCell(const ExamRecord& e, Side side, const std::string& slug, Ex
   int trials = 0;
   for (const auto& m : all) trials += m.side == side && m.direction == slug && m.mode == mode;
   const DirectionReading reading = measurementReading(e.joint, *best);
-  std::string cell =
-      format("%.1f°", reading.deg) + format(" ±%.1f", best->sd_deg) + " x" + std::to_string(trials);
+  std::string cell = numberText(reading.deg, 1) + "°" + format(" ±%.1f", best->sd_deg) + " x" +
+                     std::to_string(trials);
   if (reading.confined) cell += " confined";
   if (best->muscle) cell += " " + muscleGradeName(*best->muscle);
   return cell;
@@ -86,7 +87,7 @@ std::string examText(const ExamRecord& e) {
       const auto b = bestTrial(e.measurements, second, d.slug, mode);
       if (!a && !(both && b)) continue;
       const std::string diff =
-          a && b ? format("%+.1f°", storedReadingDeg(*a) - storedReadingDeg(*b)) : "-";
+          a && b ? signedNumberText(storedReadingDeg(*a) - storedReadingDeg(*b), 1) + "°" : "-";
       t += "  " + pad(d.name, 22) + pad(std::string(examModeName(mode)), 9) +
            pad(bestCell(e, first, d.slug, mode), 27) +
            (both ? pad(bestCell(e, second, d.slug, mode), 27) + diff : std::string()) + "\n";
@@ -175,11 +176,8 @@ std::string historyText(const std::string& subject, Joint joint, Side side,
     t += cell;
     for (const auto& [dir, mode] : columns) {
       const auto it = rows[exam].find({dir, static_cast<int>(mode)});
-      if (it == rows[exam].end())
-        std::snprintf(cell, sizeof cell, " %14s", "-");
-      else
-        std::snprintf(cell, sizeof cell, " %14.1f", it->second->rom_deg);
-      t += cell;
+      t += it == rows[exam].end() ? std::string(14, ' ') + "-"
+                                  : " " + numberText(it->second->rom_deg, 1, 14);
     }
     t += "\n";
   }

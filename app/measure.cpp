@@ -28,6 +28,7 @@
 #include "core/calibration/calibration_error.h"
 #include "core/exam/exam_run.h"
 #include "core/exam/plausibility.h"
+#include "core/io/angle_text.h"
 #include "core/io/carrier_json.h"
 #include "core/io/input_error.h"
 #include "core/io/output_file.h"
@@ -142,8 +143,9 @@ void printSummary(const ExamRun& run, const std::optional<JointPreset>& preset,
     const auto& e = run.trialExtents()[k].extent;
     const std::string name = preset ? preset->angles[k].name : "angle" + std::to_string(k + 1);
     if (!e.empty())
-      std::fprintf(stderr, "  %-28s min %8.2f° (frame %ld)   max %8.2f° (frame %ld)\n",
-                   name.c_str(), e.min_deg, e.min_frame, e.max_deg, e.max_frame);
+      std::fprintf(stderr, "  %-28s min %s° (frame %ld)   max %s° (frame %ld)\n", name.c_str(),
+                   numberText(e.min_deg, 2, 8).c_str(), e.min_frame,
+                   numberText(e.max_deg, 2, 8).c_str(), e.max_frame);
   }
   for (const auto& m : measurements)
     std::fprintf(stderr, "  %-24s %s ROM %6.1f° ±%.1f%s\n", m.direction.c_str(),

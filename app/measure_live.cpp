@@ -6,6 +6,7 @@
 
 #include "app/measure_exam.h"
 #include "core/calibration/calibration_error.h"
+#include "core/io/angle_text.h"
 
 namespace romscope::app {
 
@@ -164,10 +165,10 @@ std::string MeasureLoop::statusLine() const {
   } else if (run_.last().valid) {
     for (int k = 0; k < 3; ++k) {
       const auto& ext = run_.trialExtents()[static_cast<std::size_t>(k)].extent;
-      char a[96];
-      std::snprintf(a, sizeof a, " %+7.1f° [%+.0f, %+.0f]", run_.last().clinical_deg[k],
-                    ext.empty() ? 0.0 : ext.min_deg, ext.empty() ? 0.0 : ext.max_deg);
-      angles_text += a;
+      // " -12.3° [-15, +2]": the trial's extent signed as shown, "+0" for a minimum of -0.2
+      angles_text += " " + signedNumberText(run_.last().clinical_deg[k], 1, 7) + "° [" +
+                     signedNumberText(ext.empty() ? 0.0 : ext.min_deg, 0) + ", " +
+                     signedNumberText(ext.empty() ? 0.0 : ext.max_deg, 0) + "]";
     }
   } else {
     angles_text = "carrier not visible";

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "app/gui/panels.h"
+#include "core/io/angle_text.h"
 
 namespace romscope::app {
 namespace {
@@ -517,14 +518,7 @@ std::string presetTitle(const JointPreset& preset, const Translator& tr) {
 }
 
 std::string formatDeg(double value, int decimals) {
-  if (!std::isfinite(value)) return "\xE2\x80\x94";  // em dash
-  char digits[32];
-  std::snprintf(digits, sizeof digits, "%.*f", decimals, std::abs(value));
-  // the sign of what is shown: −0.3 at 0 decimals is "+0°", not "−0°"
-  const bool shown_zero =
-      std::string_view(digits).find_first_of("123456789") == std::string_view::npos;
-  // U+2212 minus reads better than a hyphen in large numbers
-  return std::string(value < 0 && !shown_zero ? "\xE2\x88\x92" : "+") + digits + "\xC2\xB0";
+  return signedDegreesText(value, decimals);
 }
 
 void helpMarker(const char* text) {

@@ -8,6 +8,7 @@
 #include "app/gui/panels.h"
 #include "core/exam/direction.h"
 #include "core/exam/protocol.h"
+#include "core/io/angle_text.h"
 
 namespace romscope::app {
 namespace {
@@ -114,7 +115,7 @@ void resultsTable(PanelContext& ctx, const ProtocolSpec& spec) {
       }
       // the reading of core/exam/direction.h, as the grading below takes it
       const DirectionReading r = measurementReading(spec.joint, **best);
-      ui::Text("%.1f\xC2\xB0%s", r.deg, r.confined ? " *" : "");
+      ui::Text("%s\xC2\xB0%s", numberText(r.deg, 1).c_str(), r.confined ? " *" : "");  // not -0.0
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s %d, \xC2\xB1%.1f\xC2\xB0 (%s)%s%s", tr("best of trials:"),
                           (*best)->trial, (*best)->sd_deg, tr("predicted SD"),

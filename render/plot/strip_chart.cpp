@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <imgui_internal.h>  // SetItemUsingMouseWheel: keep the wheel from scrolling the panel
 
+#include "core/io/angle_text.h"
+
 namespace romscope::plot {
 namespace {
 
@@ -109,7 +111,7 @@ void drawSeries(ImDrawList* dl, const std::vector<PlotPoint>& points, float x0, 
 
 void formatValue(char* buf, std::size_t n, double v, int decimals, const char* unit) {
   if (std::isfinite(v)) {
-    std::snprintf(buf, n, "%.*f%s", decimals, v, unit);
+    std::snprintf(buf, n, "%s%s", numberText(v, decimals).c_str(), unit);  // never "-0.0"
   } else {
     std::snprintf(buf, n, "--");
   }
@@ -165,7 +167,8 @@ void drawGrid(ImDrawList* dl, const ChartArea& a, const YMap& y, ValueRange y_ra
   for (double v = std::ceil(y_range.min / y_step) * y_step; v <= y_range.max + 1e-9; v += y_step) {
     const float py = y(v);
     dl->AddLine({a.p0.x, py}, {a.p1.x, py}, kGridLine);
-    std::snprintf(buf, sizeof buf, y_step >= 1 ? "%.0f" : "%.1f", std::abs(v) < 1e-9 ? 0.0 : v);
+    // the sum of steps can land a hair below zero: numberText shows it as "0"
+    std::snprintf(buf, sizeof buf, "%s", numberText(v, y_step >= 1 ? 0 : 1).c_str());
     // the top tick's value stays inside the chart's rect (it reached into the row above)
     const float label_y = std::max(py - 0.5f * a.font, a.p0.y - kTopMargin);
     addRightAlignedText(dl, a.log, a.p0.x - 4.0f, label_y, kAxisText, buf);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/io/angle_text.h"
 #include "render/report/report_text.h"
 
 namespace romscope::report {
@@ -52,11 +53,9 @@ std::string examinerOf(const ReportInput& in, const ExamRecord& exam) {
   return exam.examiner.empty() ? labels(in.lang).not_given : exam.examiner;
 }
 
+// the number the report's tables and charts show; a reading of -0.02 is "0.0", not "-0.0"
 std::string formatDeg(std::optional<double> deg, int decimals) {
-  if (!deg) return "—";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, *deg);
-  return buf;
+  return deg ? numberText(*deg, decimals) : "—";
 }
 
 void heading(Canvas& c, const std::string& text, double keep) {

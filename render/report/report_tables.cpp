@@ -1,11 +1,11 @@
 // The report's tables: ROM per direction (with the grading per direction), the grading summary
 // and every trial.
 #include <algorithm>
-#include <cstdio>
 
 #include "core/exam/direction.h"
 #include "core/exam/plausibility.h"
 #include "core/exam/protocol.h"
+#include "core/io/angle_text.h"
 #include "render/report/report_sections.h"
 #include "render/report/report_text.h"
 
@@ -49,10 +49,8 @@ const AaosDirection* aaosOf(const std::optional<AaosResult>& r, const std::strin
 }
 
 std::string pct(double v) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%.0f", v);
-  return buf;
-}
+  return numberText(v, 0);
+}  // "0", not "-0", for -0.3 %
 
 std::string gradeName(Language lang, int grade) {
   if (lang == Language::English) return "grade " + std::to_string(grade);

@@ -17,6 +17,7 @@
 
 #include "core/io/recording.h"
 #include "run_romscope.h"
+#include "support/negative_zero.h"
 #include "support/reported_number.h"
 #include "support/romscope_child.h"
 #include "support/wait_until.h"
@@ -101,6 +102,19 @@ TEST_CASE("measure --device sim: one row per tracker frame, tracker frame number
   CHECK(max_flexion > 20);  // the subject has begun to flex
   CHECK(r.err.find("neutral pose from") != std::string::npos);
   CHECK(r.err.find("0 dropped") != std::string::npos);
+  // the live line (one a status off a terminal) signs what it shows: a trial's extent starts
+  // "[+0, +0]", a reading of -0.02 is "+0.0°" (it showed "[-0, +0]" and "-0.0°")
+  std::istringstream status(r.err);
+  int angle_lines = 0;
+  for (std::string line; std::getline(status, line);) {
+    const bool live =
+        line.find(" Hz  markers ") != std::string::npos && line.find("° [") != std::string::npos;
+    if (!live && line.find("° (frame ") == std::string::npos) continue;  // the summary's extents
+    angle_lines += live ? 1 : 0;
+    CAPTURE(line);
+    CHECK_FALSE(romscope::test::showsNegativeZero(line));
+  }
+  CHECK(angle_lines >= 2);
 
   // the recording replays through the same pipeline to the same angles
   const fs::path replay = dir() / "replay.csv";

@@ -14,17 +14,20 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/exam/direction.h"
 #include "core/exam/trial_trace.h"
 #include "core/grading/exam_grading.h"
 #include "core/io/sha256.h"
 #include "core/records/store.h"
 #include "run_romscope.h"
 #include "support/measurements.h"
+#include "support/negative_zero.h"
 
 namespace fs = std::filesystem;
 using namespace romscope;
 using romscope::test::Result;
 using romscope::test::scratchDir;
+using romscope::test::showsNegativeZero;
 using romscope::test::slurp;
 using romscope::test::spit;
 
@@ -395,4 +398,36 @@ TEST_CASE("report and grade: an uncalibrated exam whose carrying angle swung is 
   r = run("grade --exam " + id + " --json");
   REQUIRE_MESSAGE(r.code == 0, r.err);
   CHECK(nlohmann::json::parse(r.out)["directions"][0]["reading_uncertain"] == true);
+}
+
+TEST_CASE("report: a reading of -0.02° is written 0.0, never -0.0, in the tables and the trials") {
+  CHECK(showsNegativeZero("min -0.0 max"));  // the check itself
+  CHECK(
+      showsNegativeZero("ROM \xE2\x88\x92"
+                        "0\xC2\xB0"));
+  CHECK_FALSE(showsNegativeZero("2026-05-01 -0.02 -10 0.0"));
+  exams();
+  // the extension never reached neutral by 0.02° (a confined reading of -0.02°); the flexion
+  // trials start 0.02° below neutral
+  ExamRecord e = bilateral(Joint::Elbow, Side::Right, 121, 146, dir() / "near_zero.rsrec");
+  for (Measurement& m : e.measurements) {
+    m.min_deg = -0.02;
+    if (m.direction != "extension") continue;
+    m.min_deg = 0.02;
+    m.rom_deg = 0;
+    m.confined = true;
+  }
+  REQUIRE(storedReadingDeg(e.measurements[1]) == doctest::Approx(-0.02));
+  const std::string id = std::to_string(
+      Store::open(StoreLocation{StoreLocation::Kind::Sqlite, db().string()})->saveExam(e));
+  for (const char* args : {"", " --standard aaos", " --lang zh"}) {
+    const std::string options = args;
+    CAPTURE(options);
+    const fs::path out = dir() / "near_zero.pdf";
+    const Result r = run("report " + id + args + " --output " + out.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    const std::string text = tool("pdftotext -layout " + out.string() + " -");
+    CHECK(text.find("121.0") != std::string::npos);  // the tables are there
+    CHECK_FALSE(showsNegativeZero(text));
+  }
 }
