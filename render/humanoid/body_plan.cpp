@@ -1,8 +1,8 @@
 // The adult body plan (docs/humanoid.md §5.2, §5.4): where the primitives of humanoidBody() sit,
-// in metres for a 1.75 m adult and scaled with stature. Breadths, depths and circumferences are
-// design values near the ANSUR II male medians, not fitted to them: docs/humanoid.md §5.2 lists
-// each against the median (the chest is wider, the waist, thigh and neck thinner); the
-// skeleton's joint heights are Drillis & Contini's fractions of stature.
+// in metres for a 1.75 m adult and scaled with stature. The flesh is the ANSUR II male median
+// body: breadths, depths, circumferences and weight measured on the generated skin are within
+// 1.5 cm (circumferences 2.5 cm, weight 10 %) of the medians (tests/render/humanoid/
+// proportions_test.cpp); the skeleton's joint heights are Drillis & Contini's fractions of stature.
 
 #include "core/error/error.h"
 #include "render/humanoid/implicit_body.h"
@@ -57,20 +57,20 @@ class PlanBuilder {
   }
 
   void torso() {
-    ellipsoid("pelvis", {0, 0.0, 0.94}, {0.155, 0.105, 0.115}, 0.04);
+    ellipsoid("pelvis", {0, 0.0, 0.94}, {0.155, 0.13, 0.12}, 0.04);
     for (double s : {1.0, -1.0}) {
-      ellipsoid("pelvis", {0.07, 0.04, 0.89}, {0.085, 0.075, 0.095}, 0.03, s);      // buttock
-      ellipsoid(sided("hip", s), {0.13, 0.0, 0.88}, {0.045, 0.06, 0.07}, 0.03, s);  // trochanter
+      ellipsoid("pelvis", {0.07, 0.045, 0.89}, {0.09, 0.095, 0.11}, 0.03, s);       // buttock
+      ellipsoid(sided("hip", s), {0.12, 0.0, 0.88}, {0.045, 0.06, 0.07}, 0.03, s);  // trochanter
     }
-    ellipsoid("lumbar", {0, 0.005, 1.075}, {0.14, 0.10, 0.14}, 0.05);
-    ellipsoid("thorax", {0, 0.0, 1.26}, {0.16, 0.11, 0.17}, 0.05);
+    ellipsoid("lumbar", {0, -0.008, 1.075}, {0.163, 0.135, 0.155}, 0.05);
+    ellipsoid("thorax", {0, 0.0, 1.26}, {0.143, 0.13, 0.19}, 0.05);
     for (double s : {1.0, -1.0}) {
-      ellipsoid("thorax", {0.065, -0.065, 1.29}, {0.075, 0.05, 0.065}, 0.03, s);  // pectoral
-      ellipsoid("thorax", {0.07, 0.06, 1.32}, {0.08, 0.05, 0.09}, 0.03, s);       // scapula
+      ellipsoid("thorax", {0.065, -0.075, 1.29}, {0.075, 0.05, 0.065}, 0.03, s);  // pectoral
+      ellipsoid("thorax", {0.07, 0.072, 1.32}, {0.08, 0.05, 0.09}, 0.03, s);      // scapula
       capsule(sided("clavicle", s), {0.0, 0.02, 1.43}, {0.17, 0.01, 1.415}, 0.05, 0.045, 0.03,
               s);  // trapezius over the clavicle
     }
-    capsule("neck", {0, 0.012, 1.40}, {0, 0.015, 1.54}, 0.058, 0.052, 0.03);
+    capsule("neck", {0, 0.012, 1.40}, {0, 0.015, 1.54}, 0.063, 0.057, 0.03);
   }
 
   void head() {
@@ -93,11 +93,11 @@ class PlanBuilder {
     const std::string sh = sided("shoulder", side), el = sided("elbow", side);
     const std::string tw = sided("forearm_twist", side);
     ellipsoid(sh, {0.195, 0.0, 1.395}, {0.05, 0.058, 0.075}, 0.03, side);  // deltoid
-    capsule(sh, shoulder, elbow, 0.045, 0.036, 0.025, side);
-    ellipsoid(sh, glm::mix(shoulder, elbow, 0.5) + glm::dvec3(0, -0.012, 0), {0.037, 0.038, 0.08},
+    capsule(sh, shoulder, elbow, 0.049, 0.04, 0.025, side);
+    ellipsoid(sh, glm::mix(shoulder, elbow, 0.5) + glm::dvec3(0, -0.012, 0), {0.042, 0.045, 0.09},
               0.02, side);  // biceps
     capsule(el, elbow, twist, 0.038, 0.033, 0.02, side);
-    ellipsoid(el, glm::mix(elbow, wrist, 0.22) + glm::dvec3(0, -0.005, 0), {0.042, 0.039, 0.075},
+    ellipsoid(el, glm::mix(elbow, wrist, 0.22) + glm::dvec3(0, -0.005, 0), {0.05, 0.047, 0.085},
               0.025, side);  // forearm muscle belly
     capsule(tw, twist, wrist + glm::dvec3(0, 0, 0.01), 0.033, 0.026, 0.02, side);
     ellipsoid(tw, wrist + glm::dvec3(0, 0, 0.006), {0.03, 0.02, 0.025}, 0.015, side);
@@ -133,11 +133,15 @@ class PlanBuilder {
     const glm::dvec3 knee = mirror(at(sided("knee", side)), side);
     const glm::dvec3 ankle = mirror(at(sided("ankle", side)), side);
     const std::string h = sided("hip", side), k = sided("knee", side);
-    capsule(h, hip, knee, 0.085, 0.055, 0.03, side);
-    ellipsoid(h, {hip.x + 0.0025, -0.02, 0.74}, {0.072, 0.075, 0.16}, 0.03, side);  // quadriceps
+    // from below the hip joint: from the joint, its cap reached the abdomen's flank (the lumbar
+    // and hip joints are unrelated: their weights would jump there)
+    capsule(h, hip - glm::dvec3(0, 0, 0.03), knee, 0.08, 0.055, 0.03, side);
+    // quadriceps and hamstrings: deeper than broad and a little lateral, clear of the other
+    // thigh and of the hanging hand (docs/humanoid.md §5.2)
+    ellipsoid(h, {hip.x + 0.008, -0.005, 0.74}, {0.082, 0.115, 0.2}, 0.03, side);
     ellipsoid(h, knee + glm::dvec3(0, -0.045, 0.005), {0.03, 0.02, 0.035}, 0.015, side);  // patella
-    capsule(k, knee, ankle, 0.05, 0.034, 0.025, side);
-    ellipsoid(k, {knee.x, 0.022, 0.36}, {0.05, 0.05, 0.11}, 0.03, side);  // calf
+    capsule(k, knee, ankle, 0.053, 0.036, 0.025, side);
+    ellipsoid(k, {knee.x, 0.026, 0.36}, {0.058, 0.06, 0.12}, 0.03, side);  // calf
     ellipsoid(k, ankle + glm::dvec3(0, 0.005, 0.005), {0.037, 0.03, 0.03}, 0.015,
               side);  // malleoli
   }

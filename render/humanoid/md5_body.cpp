@@ -28,7 +28,7 @@ constexpr JointRole kRoles[] = {
     {"neck", "neck", 0.035},
     {"head", "head", 0.03},
     {"clavicle", "thorax", 0.03},
-    {"shoulder", "upperarm", 0.02},
+    {"shoulder", "upperarm", 0.025},
     {"elbow", "forearm", 0.025},
     {"forearm_twist", "forearm", 0.025},
     {"wrist", "hand", 0.02},

@@ -11,7 +11,7 @@ namespace romscope::render {
 
 struct HumanoidSpec {
   double stature_m = 1.75;
-  double grid_spacing_m = 0.0105;  // marching-cubes cell of the skin (sets the triangle count)
+  double grid_spacing_m = 0.011;  // marching-cubes cell of the skin (sets the triangle count)
 };
 
 struct HumanoidJoint {
