@@ -27,7 +27,7 @@ constexpr JointRole kRoles[] = {
     {"thorax", "thorax", 0.05},
     {"neck", "neck", 0.035},
     {"head", "head", 0.03},
-    {"clavicle", "thorax", 0.03},
+    {"clavicle", "thorax", 0.04},  // the girdle pulls the upper chest wall (docs/humanoid.md §5.3)
     {"shoulder", "upperarm", 0.025},
     {"elbow", "forearm", 0.025},
     {"forearm_twist", "forearm", 0.025},

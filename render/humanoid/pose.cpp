@@ -35,8 +35,8 @@ double toRad(double deg) {
 // joint two thirds (Inman, Saunders & Abbott 1944: about 2:1). The girdle turns at the
 // clavicle's medial end about the humerus's axis of elevation, lifting the shoulder; the
 // glenohumeral joint turns by what is left, so the humerus points where the measured angles put
-// it (the figure's pose changes, not the angles). It halves the skin folded in the armpit in
-// abduction (tests/render/humanoid/armpit_test.cpp).
+// it (the figure's pose changes, not the angles). With the girdle's pull on the chest wall
+// (md5_body.cpp) the armpit hardly folds at 150° (tests/render/humanoid/armpit_test.cpp).
 constexpr double kSettingPhaseDeg = 30.0;
 constexpr double kGirdleShare = 1.0 / 3.0;
 

@@ -1,8 +1,9 @@
-// Armpit folds at high shoulder elevation (issue 19): with the whole elevation at the glenohumeral
-// joint, the skin between chest and arm folded over itself at 150° (small flaps in the armpit).
-// The scapulohumeral rhythm (pose.cpp) gives part of the elevation to the shoulder girdle: the
-// figure's humerus points where the measured angles say and half as much armpit skin folds in
-// abduction. Folds remain (the trunk's flesh beside the armpit follows the thorax alone).
+// Armpit folds at high shoulder elevation (issue 19): the skin between chest and arm folded over
+// itself at 150° (27, 63 and 76 triangles in abduction, the scapular plane and flexion on the
+// slim figure). The scapulohumeral rhythm (pose.cpp) gives part of the elevation to the shoulder
+// girdle, the humerus pointing where the measured angles say; the median body's narrower chest
+// (docs/humanoid.md §5.2) and the girdle's wider pull on the chest wall (md5_body.cpp, §5.5)
+// leave almost none, and fewer folds anywhere on the skin at 90° and 150° than before.
 #include <cmath>
 #include <glm/glm.hpp>
 
@@ -46,22 +47,35 @@ bool inArmpit(const SkinnedVertex& v) {
   return trunk >= 0.05f && arm >= 0.05f && v.position.z < shoulder.z - 0.02f;
 }
 
-// Armpit triangles whose posed face faces against the skin's posed normals at its corners: the
-// skin folded over itself there.
-int foldedInArmpit(const SkeletonPose& pose) {
+// Triangles (of the armpit, or anywhere) whose posed face faces against the skin's posed normals
+// at its corners: the skin folded over itself there.
+int folded(const SkeletonPose& pose, bool armpit_only) {
   const SkinnedMesh& mesh = test::generatedHumanoid();
   std::vector<glm::vec3> p, n;
   skinCpu(mesh, skinningPalette(mesh, pose), &p, &n);
-  int folded = 0;
+  int count = 0;
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
-    if (!inArmpit(mesh.vertices[a]) && !inArmpit(mesh.vertices[b]) && !inArmpit(mesh.vertices[c]))
+    if (armpit_only && !inArmpit(mesh.vertices[a]) && !inArmpit(mesh.vertices[b]) &&
+        !inArmpit(mesh.vertices[c]))
       continue;
     const glm::vec3 face = glm::cross(p[b] - p[a], p[c] - p[a]);
     if (glm::length(face) < 1e-12f) continue;
-    if (glm::dot(face, n[a] + n[b] + n[c]) < 0) ++folded;
+    if (glm::dot(face, n[a] + n[b] + n[c]) < 0) ++count;
   }
-  return folded;
+  return count;
+}
+
+int foldedInArmpit(const SkeletonPose& pose) {
+  return folded(pose, true);
+}
+
+int armpitTriangles() {
+  const SkinnedMesh& mesh = test::generatedHumanoid();
+  int count = 0;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+    count += inArmpit(mesh.vertices[mesh.indices[t]]) ? 1 : 0;
+  return count;
 }
 
 }  // namespace
@@ -100,15 +114,25 @@ TEST_CASE("the shoulder girdle takes part of the elevation; the humerus points a
   }
 }
 
-TEST_CASE("the rhythm halves the armpit's folded skin at 150° of abduction") {
-  CHECK(foldedInArmpit(bindPose(test::generatedHumanoid())) == 0);
-  for (const double plane : {0.0, 45.0, 90.0}) {  // abduction, scapular plane, flexion
-    const SkeletonPose pose = shoulderPose({plane, 150, 0});
-    const int folded = foldedInArmpit(pose), alone = foldedInArmpit(glenohumeralAlone(pose));
-    MESSAGE("plane of elevation " << plane << "°, elevation 150°: " << folded
+TEST_CASE("the armpit does not fold at 150° of elevation in any plane") {
+  CHECK(folded(bindPose(test::generatedHumanoid()), false) == 0);
+  CHECK(armpitTriangles() >= 150);  // the skin the chest and the arm share is there to fold
+  struct Plane {
+    double plane_deg;
+    int armpit_at_150, anywhere_at_90, anywhere_at_150;  // at most (the slim figure's in brackets)
+  };
+  // abduction, the scapular plane, flexion
+  for (const Plane& c : {Plane{0, 3, 36, 140}, Plane{45, 3, 26, 95}, Plane{90, 10, 6, 16}}) {
+    const SkeletonPose pose = shoulderPose({c.plane_deg, 150, 0});
+    const int armpit = foldedInArmpit(pose), alone = foldedInArmpit(glenohumeralAlone(pose));
+    const int at_90 = folded(shoulderPose({c.plane_deg, 90, 0}), false);
+    const int at_150 = folded(pose, false);
+    MESSAGE("plane of elevation " << c.plane_deg << "°: at 150° " << armpit
                                   << " folded armpit triangles (glenohumeral alone: " << alone
-                                  << ")");
-    if (plane == 0.0) CHECK(folded <= alone * 0.6);  // abduction: seen 27 against 55
-    CHECK(folded <= alone * 1.1);                    // elsewhere no worse (seen 63/61, 76/84)
+                                  << "), anywhere " << at_150 << "; at 90° anywhere " << at_90);
+    CHECK(armpit <= c.armpit_at_150);    // seen 0, 0, 7 (27, 63, 76)
+    CHECK(at_90 <= c.anywhere_at_90);    // seen 31, 21, 3 (69, 73, 56)
+    CHECK(at_150 <= c.anywhere_at_150);  // seen 131, 84, 11 (199, 186, 116)
+    CHECK(armpit <= alone);              // the rhythm never adds folds
   }
 }
