@@ -62,11 +62,11 @@ class PlanBuilder {
       ellipsoid("pelvis", {0.07, 0.045, 0.89}, {0.09, 0.095, 0.11}, 0.03, s);       // buttock
       ellipsoid(sided("hip", s), {0.12, 0.0, 0.88}, {0.045, 0.06, 0.07}, 0.03, s);  // trochanter
     }
-    ellipsoid("lumbar", {0, -0.008, 1.075}, {0.163, 0.135, 0.155}, 0.05);
+    ellipsoid("lumbar", {0, 0.0, 1.075}, {0.163, 0.122, 0.155}, 0.05);
     ellipsoid("thorax", {0, 0.0, 1.26}, {0.143, 0.13, 0.19}, 0.05);
     for (double s : {1.0, -1.0}) {
-      ellipsoid("thorax", {0.065, -0.075, 1.29}, {0.075, 0.05, 0.065}, 0.03, s);  // pectoral
-      ellipsoid("thorax", {0.07, 0.072, 1.32}, {0.08, 0.05, 0.09}, 0.03, s);      // scapula
+      ellipsoid("thorax", {0.06, -0.07, 1.31}, {0.085, 0.045, 0.075}, 0.04, s);  // pectoral
+      ellipsoid("thorax", {0.07, 0.072, 1.32}, {0.08, 0.05, 0.09}, 0.03, s);     // scapula
       capsule(sided("clavicle", s), {0.0, 0.02, 1.43}, {0.17, 0.01, 1.415}, 0.05, 0.045, 0.03,
               s);  // trapezius over the clavicle
     }
