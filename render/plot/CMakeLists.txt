@@ -3,4 +3,6 @@
 romscope_library(plot
   SOURCES strip_chart.cpp marker_view.cpp
   # acquisition: the ring buffers the charts read (core/acquisition/ring_buffer.h, header only)
-  DEPS romscope::acquisition PkgConfig::IMGUI glm::glm)
+  DEPS romscope::acquisition PkgConfig::IMGUI glm::glm
+  # io: how a value is written for a person (core/io/angle_text.h), in the .cpp only
+  PRIVATE_DEPS romscope::io)
