@@ -70,7 +70,9 @@ void loadPresentationFonts(UiFonts* fonts, const char* latin, const char* cjk, f
           builder.AddText(zh.direction(j, a.negative).c_str());
         }
       }
-    for (const char* word : {"ROM", "normal", "F11: the technician's layout"})
+    for (const char* word :
+         {"ROM", "normal", "F11: the technician's layout",
+          "the carriers are probably misaligned with the anatomy; a calibration removes it"})
       builder.AddText(zh(word));
     fonts->label_ranges.clear();
     builder.BuildRanges(&fonts->label_ranges);

@@ -13,26 +13,32 @@
 namespace romscope::app {
 namespace {
 
+void misalignmentWarning(PanelContext& ctx) {
+  const std::string line = misalignmentLine(ctx.session, ctx.tr);
+  if (line.empty()) return;
+  ui::TextColored(kMisalignmentColour, "%s", line.c_str());
+  if (const auto f = checkRunAlignment(ctx.session.run(), *ctx.session.preset());
+      f && ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", misalignmentText(*f).c_str());
+}
+
+}  // namespace
+
 // Carrier-relative angles whose undriven angle swings over the trial while the driven one sweeps
 // (core/exam/plausibility.h): the carriers are probably misaligned with the anatomy.
-void misalignmentWarning(PanelContext& ctx) {
-  const ExamSession& session = ctx.session;
-  const ExamRun& run = session.run();
-  if (session.calibrated() || !session.preset()) return;
-  const auto f = checkRunAlignment(run, *session.preset());
-  if (!f) return;
-  const Translator& tr = ctx.tr;
+std::string misalignmentLine(const ExamSession& session, const Translator& tr) {
+  if (session.calibrated() || !session.preset()) return "";
+  const auto f = checkRunAlignment(session.run(), *session.preset());
+  if (!f) return "";
   std::string angle = f->angle;  // in the panel's language
   for (int k = 0; k < 3; ++k)
     if (session.preset()->angles[static_cast<std::size_t>(k)].name == f->angle)
       angle = session.angleName(k, tr.chinese());
-  ui::TextColored(ImVec4(1.0f, 0.55f, 0.3f, 1), "%s %.0f\xC2\xB0: %s", angle.c_str(), f->range_deg,
-                  tr("the carriers are probably misaligned with the anatomy; a calibration "
-                     "removes it"));
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", misalignmentText(*f).c_str());
+  char range[16];
+  std::snprintf(range, sizeof range, " %.0f\xC2\xB0: ", f->range_deg);
+  return angle + range +
+         tr("the carriers are probably misaligned with the anatomy; a calibration removes it");
 }
-
-}  // namespace
 
 void drawAnglesPanel(PanelContext& ctx) {
   PanelState& s = ctx.state;

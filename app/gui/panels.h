@@ -271,6 +271,11 @@ void TableHeadersRow();
 // Formatting shared by the panels.
 std::string formatDeg(double value, int decimals = 1);  // "+12.3°", "—" for NaN
 std::string presetTitle(const JointPreset& preset, const Translator& tr);  // "right elbow", "右肘"
+// "carrying angle 31°: the carriers are probably misaligned with the anatomy; a calibration
+// removes it" (translated) while the uncalibrated run's undriven angle swings
+// (core/exam/plausibility.h); "" otherwise. The Live angles panel and presentation mode show it.
+std::string misalignmentLine(const ExamSession& session, const Translator& tr);
+inline const ImVec4 kMisalignmentColour(1.0f, 0.55f, 0.3f, 1.0f);
 void helpMarker(const char* text);
 const char* stateText(
     const Translator& tr,

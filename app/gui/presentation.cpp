@@ -156,6 +156,15 @@ void drawSide(PanelContext& ctx, const PresentationLayout& l, PresentationMetric
     if (!normal.empty()) rangeLine(normal, kNormalColour), noteOverflow(m, right);
     ImGui::SetWindowFontScale(1.0f);
     ImGui::PopFont();
+    // the room sees the values: say when the off-axis ones are the carriers' misalignment
+    if (const std::string warning = misalignmentLine(session, tr); !warning.empty()) {
+      ImGui::PushFont(presentLabelFace(ctx.fonts, 0.5f).font);
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextColored(kMisalignmentColour, "%s", warning.c_str());
+      ImGui::PopTextWrapPos();
+      ImGui::PopFont();
+      m->misalignment_shown = true;
+    }
     plot::StripChartInput in;
     const std::string label = session.angleName(k, tr.chinese());
     in.series.samples = &session.series(k);

@@ -33,6 +33,7 @@ struct PresentationMetrics {
   float label_glyph_height = 0;
   // the smallest scale a label's atlas glyphs were drawn at (1: every label at its own size, sharp)
   float label_texture_scale = 1.0f;
+  bool misalignment_shown = false;  // the uncalibrated carriers' warning, under the ranges
   int angles_drawn = 0;
   bool plot_drawn = false;
   // how far the widest band label or side line reaches past its cell or window, px (≤ 0: all fit)
