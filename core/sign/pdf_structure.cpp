@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <cstdio>
+#include <limits>
 
 #include "core/sign/signing_key.h"
 
@@ -50,6 +51,10 @@ long long lookUp(std::string_view pdf, long long offset, int number, long long& 
   long long found = -1;
   for (long long first = 0, count = 0;
        readInteger(pdf, at, first) && readInteger(pdf, at, count);) {
+    // object numbers are ints: a larger first or count would overflow `first + i` below
+    if (first < 0 || count < 0 || first > std::numeric_limits<int>::max() - count)
+      throw SigningError("the PDF's xref subsection \"" + std::to_string(first) + " " +
+                         std::to_string(count) + "\" is not a range of object numbers");
     at = skipSpace(pdf, at);
     for (long long i = 0; i < count; ++i, at += 20) {
       if (at + 18 > pdf.size()) throw SigningError("the PDF's xref table is cut short");

@@ -153,6 +153,16 @@ TEST_CASE("PDFs that cannot take the update are refused with what is wrong") {
   const std::string twice = signPdf(tinyPdf(), key(), request());
   CHECK_THROWS_WITH_AS(signPdf(twice, key(), request()), doctest::Contains("already has a form"),
                        SigningError);
+  // an xref subsection that starts past any int object number (the fuzzer's: first + i
+  // overflowed), or a negative count
+  for (const char* header : {"xref\n9223372036854775807 5\n", "xref\n0 -5\n"}) {
+    CAPTURE(header);
+    std::string bad = tinyPdf();
+    bad.replace(bad.rfind("xref\n0 5\n"), 9, header);
+    CHECK_THROWS_WITH_AS(objectText(bad, readTrailer(bad), 1),
+                         doctest::Contains("not a range of object numbers"), SigningError);
+    CHECK_THROWS_AS(signPdf(bad, key(), request()), SigningError);
+  }
 }
 
 TEST_CASE("text strings: ASCII escaped, anything else UTF-16BE") {
